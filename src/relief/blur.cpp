@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include "big_buffer.hpp"
+
+#include <vector>
 
 namespace basso::relief {
 
@@ -21,29 +24,87 @@ BigVector<float> gaussian_kernel(double sigma)
     return w; // unnormalised: the normalised convolution divides it out
 }
 
+// Eight floats: GCC lowers it to one AVX register, or two SSE ones.
+typedef float v8f __attribute__((vector_size(32)));
+
+template <int vectors>
+__attribute__((always_inline)) inline int weighted_blocks(const float* const* src, const float* w,
+                                                          int taps, int c0, int n, float* out)
+{
+    constexpr int block = 8 * vectors;
+    for (; c0 + block <= n; c0 += block) {
+        v8f acc[vectors] = {};
+        for (int k = 0; k < taps; ++k) {
+            const v8f wk = v8f{} + w[k];
+            const float* x = src[k] + c0;
+            for (int v = 0; v < vectors; ++v) {
+                v8f xv;
+                std::memcpy(&xv, x + 8 * v, sizeof xv);
+                acc[v] += wk * xv;
+            }
+        }
+        std::memcpy(out + c0, acc, sizeof acc);
+    }
+    return c0;
+}
+
+// out[j] = sum_k w[k] * src[k][j] for j < n: the one kernel of both passes
+// (vertical: src[k] = input row r + k; horizontal: src[k] = padded row + k).
+// Blocks of `block` columns keep the accumulators in (8) vector registers, so
+// each tap costs one load and one multiply-add (the old row-streaming loops
+// loaded and stored the accumulator row at every tap).
+template <int block>
+__attribute__((always_inline)) inline void weighted_sum_body(const float* const* src,
+                                                             const float* w, int taps, int n,
+                                                             float* out)
+{
+    int c0 = weighted_blocks<block / 8>(src, w, taps, 0, n, out);
+    c0 = weighted_blocks<1>(src, w, taps, c0, n, out); // the tail, still vectorised
+    for (; c0 < n; ++c0) {
+        float acc = 0.0f;
+        for (int k = 0; k < taps; ++k)
+            acc += w[k] * src[k][c0];
+        out[c0] = acc;
+    }
+}
+
+__attribute__((target("avx2,fma"))) void
+weighted_sum_avx2(const float* const* src, const float* w, int taps, int n, float* out)
+{
+    weighted_sum_body<64>(src, w, taps, n, out);
+}
+
+void weighted_sum_sse(const float* const* src, const float* w, int taps, int n, float* out)
+{
+    weighted_sum_body<32>(src, w, taps, n, out); // 4 x 2 SSE registers
+}
+
+// AVX2 + FMA when the CPU has them (checked once; a virtual CPU may hide
+// some x86-64-v3 features, so the two are asked for by name).
+void weighted_sum(const float* const* src, const float* w, int taps, int n, float* out)
+{
+    static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (avx2)
+        weighted_sum_avx2(src, w, taps, n, out);
+    else
+        weighted_sum_sse(src, w, taps, n, out);
+}
+
 // Vertical pass: out(r, :) = sum_k w_k * in(r+k, :) (rows outside are 0); `in`
-// must already be 0 where the mask is. With in == nullptr the mask itself is
-// convolved (the normalisation weights).
-void vertical(const float* in, std::span<const std::uint8_t> mask, int rows, int cols,
-              const BigVector<float>& w, float* out)
+// must already be 0 where the mask is.
+void vertical(const float* in, int rows, int cols, const BigVector<float>& w, float* out)
 {
     const int radius = static_cast<int>(w.size() / 2);
-#pragma omp parallel for schedule(static)
-    for (int r = 0; r < rows; ++r) {
-        float* o = out + static_cast<std::size_t>(r) * cols;
-        std::fill(o, o + cols, 0.0f);
-        for (int k = std::max(-radius, -r); k <= std::min(radius, rows - 1 - r); ++k) {
-            const std::size_t row = static_cast<std::size_t>(r + k) * cols;
-            const float wk = w[static_cast<std::size_t>(k + radius)];
-            if (in) {
-                const float* x = in + row;
-                for (int c = 0; c < cols; ++c)
-                    o[c] += wk * x[c];
-            } else {
-                const std::uint8_t* m = mask.data() + row;
-                for (int c = 0; c < cols; ++c)
-                    o[c] += wk * static_cast<float>(m[c]);
-            }
+#pragma omp parallel
+    {
+        std::vector<const float*> src(w.size());
+#pragma omp for schedule(static)
+        for (int r = 0; r < rows; ++r) {
+            const int k0 = std::max(-radius, -r), k1 = std::min(radius, rows - 1 - r);
+            for (int k = k0; k <= k1; ++k)
+                src[static_cast<std::size_t>(k - k0)] = in + static_cast<std::size_t>(r + k) * cols;
+            weighted_sum(src.data(), w.data() + (k0 + radius), k1 - k0 + 1, cols,
+                         out + static_cast<std::size_t>(r) * cols);
         }
     }
 }
@@ -54,30 +115,29 @@ void horizontal(float* data, int rows, int cols, const BigVector<float>& w)
     const int radius = static_cast<int>(w.size() / 2);
 #pragma omp parallel
     {
-        BigVector<float> buf(static_cast<std::size_t>(cols) + 2 * radius, 0.0f);
-        BigVector<float> acc(static_cast<std::size_t>(cols));
+        std::vector<float> buf(static_cast<std::size_t>(cols) + 2 * radius, 0.0f);
+        std::vector<const float*> src(w.size());
+        for (std::size_t k = 0; k < w.size(); ++k)
+            src[k] = buf.data() + k;
 #pragma omp for schedule(static)
         for (int r = 0; r < rows; ++r) {
             float* row = data + static_cast<std::size_t>(r) * cols;
             std::copy(row, row + cols, buf.begin() + radius);
-            std::fill(acc.begin(), acc.end(), 0.0f);
-            for (std::size_t k = 0; k < w.size(); ++k) {
-                const float wk = w[k];
-                const float* b = buf.data() + k;
-                for (int c = 0; c < cols; ++c)
-                    acc[c] += wk * b[c];
-            }
-            std::copy(acc.begin(), acc.end(), row);
+            weighted_sum(src.data(), w.data(), static_cast<int>(w.size()), cols, row);
         }
     }
 }
 
-// weights = G * mask, the normalisation of the masked blur.
+// weights = G * mask, the normalisation of the masked blur (`tmp`: scratch).
 BigVector<float> blur_weights(std::span<const std::uint8_t> mask, int rows, int cols,
-                                const BigVector<float>& w)
+                              const BigVector<float>& w, BigVector<float>& tmp)
 {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+        tmp[k] = static_cast<float>(mask[k]);
     BigVector<float> weight(mask.size());
-    vertical(nullptr, mask, rows, cols, w, weight.data());
+    vertical(tmp.data(), rows, cols, w, weight.data());
     horizontal(weight.data(), rows, cols, w);
     return weight;
 }
@@ -86,7 +146,7 @@ void blur_one(std::span<float> x, std::span<const std::uint8_t> mask, int rows, 
               const BigVector<float>& w, const BigVector<float>& weight,
               BigVector<float>& tmp)
 {
-    vertical(x.data(), mask, rows, cols, w, tmp.data());
+    vertical(x.data(), rows, cols, w, tmp.data());
     horizontal(tmp.data(), rows, cols, w);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
@@ -108,8 +168,8 @@ void masked_blur(std::span<const std::span<float>> fields, std::span<const std::
                  int rows, int cols, double sigma)
 {
     const BigVector<float> w = gaussian_kernel(sigma);
-    const BigVector<float> weight = blur_weights(mask, rows, cols, w);
     BigVector<float> tmp(mask.size());
+    const BigVector<float> weight = blur_weights(mask, rows, cols, w, tmp);
     for (std::span<float> x : fields) {
         zero_masked(x, mask);
         blur_one(x, mask, rows, cols, w, weight, tmp);
@@ -120,14 +180,14 @@ void unsharp_mask(std::span<const std::span<float>> fields, std::span<const std:
                   int rows, int cols, double sigma1, double sigma2, double alpha)
 {
     const BigVector<float> w1 = gaussian_kernel(sigma1);
-    BigVector<float> weight = blur_weights(mask, rows, cols, w1);
     BigVector<float> tmp(mask.size()), low(mask.size());
+    BigVector<float> weight = blur_weights(mask, rows, cols, w1, tmp);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
     BigVector<float> w2;
     BigVector<float> weight2;
     if (sigma2 > 0.0) {
         w2 = gaussian_kernel(sigma2);
-        weight2 = blur_weights(mask, rows, cols, w2);
+        weight2 = blur_weights(mask, rows, cols, w2, tmp);
     }
     for (std::span<float> x : fields) {
         zero_masked(x, mask);

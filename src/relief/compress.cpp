@@ -7,6 +7,7 @@
 #include "big_buffer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -102,6 +103,21 @@ BigVector<std::uint8_t> threshold(std::span<float> x, std::span<float> y,
     }
     return c;
 }
+
+/// Seconds since the last call (the first call starts the clock).
+class StageClock {
+public:
+    double lap()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - m_last).count();
+        m_last = now;
+        return s;
+    }
+
+private:
+    std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
 
 std::size_t count(const BigVector<std::uint8_t>& m)
 {
@@ -248,11 +264,13 @@ HeightField compress(const HeightField& input, const ReliefParams& params,
 {
     validate(params);
     ReliefStats stats;
+    StageClock clock;
     BigVector<float> rhs;
     Prepared p;
     {
         BigVector<float> h;
         p = prepare(input, h);
+        stats.seconds_prepare = clock.lap();
         stats.input_range = p.hi - p.lo;
         if (params.method == Method::linear) {
             rhs = std::move(h); // finish() rescales the heights themselves
@@ -265,6 +283,7 @@ HeightField compress(const HeightField& input, const ReliefParams& params,
             progress.done("relief: filter");
         }
     }
+    stats.seconds_filter = clock.lap();
     BigVector<float> u;
     if (params.method == Method::linear) {
         u = std::move(rhs);
@@ -272,8 +291,10 @@ HeightField compress(const HeightField& input, const ReliefParams& params,
         const PoissonSolver solver(std::vector<std::uint8_t>(p.fg.begin(), p.fg.end()), p.rows,
                                    p.cols);
         u.assign(rhs.size(), 0.0f);
+        stats.seconds_setup = clock.lap();
         const SolveReport report =
             solver.solve(std::span<const float>(rhs), std::span<float>(u), progress);
+        stats.seconds_solve = clock.lap();
         stats.solver_iterations = report.iterations;
         stats.solver_residual = report.relative_residual;
         rhs = {};
@@ -281,6 +302,7 @@ HeightField compress(const HeightField& input, const ReliefParams& params,
     const double target =
         params.depth_mm ? *params.depth_mm : params.ratio.value_or(0.02) * stats.input_range;
     HeightField out = finish(input, u, p, target, stats);
+    stats.seconds_finish = clock.lap();
     if (stats_out)
         *stats_out = stats;
     return out;

@@ -1,6 +1,10 @@
 #include "multigrid.hpp"
+#include "row_kernels.hpp"
 
 #include <algorithm>
+#include <vector>
+
+#include <omp.h>
 
 namespace basso::relief::detail {
 
@@ -46,95 +50,91 @@ BigVector<std::uint8_t> coarse_diagonal(const Grid& fine, const BigVector<std::u
     return cd;
 }
 
-// One half-sweep of red-black Gauss-Seidel on the cells with (r + c) % 2 == colour.
-// Written as a full-row update that keeps the other colour's old values, so it
-// vectorises: a red cell reads only black neighbours, which this sweep never
-// changes, hence the in-place loop has no real dependence (ivdep).
-void relax(const Grid& g, const BigVector<std::uint8_t>& d, const BigVector<float>& f,
-           BigVector<float>& u, int colour)
+// One half-sweep of red-black Gauss-Seidel on the cells with (r + c) % 2 == colour,
+// over the unknown spans only (row_kernels.cpp has the row loop).
+void relax(const Level& l, BigVector<float>& u, int colour)
 {
-    const std::ptrdiff_t s = g.stride;
+    const std::ptrdiff_t s = l.grid.stride;
     float* uu = u.data();
-    const float* ff = f.data();
-    const std::uint8_t* dd = d.data();
-#pragma omp parallel for schedule(static) if (big(g))
-    for (int r = 0; r < g.rows; ++r) {
-        const std::size_t row = g.at(r, 0);
-        const int first = (r + colour) & 1;
-        float* ur = uu + row;
-        const float* fr = ff + row;
-        const std::uint8_t* dr = dd + row;
-#pragma GCC ivdep
-        for (int c = 0; c < g.cols; ++c) {
-            const float v = (fr[c] + ur[c - 1] + ur[c + 1] + ur[c - s] + ur[c + s]) *
-                            inverse_diag[dr[c]];
-            ur[c] = ((c & 1) == first) ? v : ur[c];
+    const float* ff = l.f.data();
+    const std::uint8_t* dd = l.diag.data();
+    row_blocks(l.spans, [&](int r0, int r1) {
+        for (int r = r0; r < r1; ++r) {
+            const std::size_t row = l.grid.at(r, 0);
+            relax_row(uu + row, ff + row, dd + row, s, l.spans.lo[static_cast<std::size_t>(r)],
+                      l.spans.hi[static_cast<std::size_t>(r)], (r + colour) & 1);
         }
-    }
+    });
 }
 
 // The first half-sweep from u = 0: red cells get f / diag (their neighbours
-// are 0), black cells 0. Saves clearing u before every cycle.
-void relax_from_zero(const Grid& g, const BigVector<std::uint8_t>& d,
-                     const BigVector<float>& f, BigVector<float>& u)
+// are 0), black cells 0. Saves clearing u before every cycle (outside the
+// spans u is never anything but 0).
+void relax_from_zero(const Level& l, BigVector<float>& u)
 {
-#pragma omp parallel for schedule(static) if (big(g))
-    for (int r = -1; r <= g.rows + 1; ++r) {
-        const std::size_t row = static_cast<std::size_t>(r + 1) * g.stride;
-        if (r < 0 || r >= g.rows) {
-            std::fill_n(u.begin() + static_cast<std::ptrdiff_t>(row), g.stride, 0.0f);
-            continue;
+    row_blocks(l.spans, [&](int r0, int r1) {
+        for (int r = r0; r < r1; ++r) {
+            const std::size_t row = l.grid.at(r, 0);
+            float* ur = u.data() + row;
+            const float* fr = l.f.data() + row;
+            const std::uint8_t* dr = l.diag.data() + row;
+            const int first = r & 1, hi = l.spans.hi[static_cast<std::size_t>(r)];
+            for (int c = l.spans.lo[static_cast<std::size_t>(r)]; c < hi; ++c)
+                ur[c] = ((c & 1) == first) ? fr[c] * inverse_diag[dr[c]] : 0.0f;
         }
-        for (int c = -1; c < g.cols + 2; ++c) {
-            const std::size_t k = row + static_cast<std::size_t>(c + 1);
-            const bool red = c >= 0 && c < g.cols && ((r + c) & 1) == 0;
-            u[k] = red ? f[k] * inverse_diag[d[k]] : 0.0f;
-        }
-    }
+    });
 }
 
 // res = f - A u on unknowns, 0 elsewhere.
-void residual(const Grid& g, const BigVector<std::uint8_t>& d, const BigVector<float>& f,
-              const BigVector<float>& u, BigVector<float>& res)
+void residual(const Level& l, BigVector<float>& res)
 {
-    const std::ptrdiff_t s = g.stride;
-#pragma omp parallel for schedule(static) if (big(g))
-    for (int r = 0; r < g.rows; ++r) {
-        const std::size_t row = g.at(r, 0);
-        for (int c = 0; c < g.cols; ++c) {
-            const std::size_t k = row + static_cast<std::size_t>(c);
-            const float au = d[k] * u[k] - (u[k - 1] + u[k + 1] + u[k - s] + u[k + s]);
-            res[k] = d[k] ? f[k] - au : 0.0f;
+    const std::ptrdiff_t s = l.grid.stride;
+    row_blocks(l.spans, [&](int r0, int r1) {
+        for (int r = r0; r < r1; ++r) {
+            const std::size_t row = l.grid.at(r, 0);
+            const float* u = l.u.data() + row;
+            const float* f = l.f.data() + row;
+            const std::uint8_t* d = l.diag.data() + row;
+            float* out = res.data() + row;
+            const int hi = l.spans.hi[static_cast<std::size_t>(r)];
+            for (int c = l.spans.lo[static_cast<std::size_t>(r)]; c < hi; ++c) {
+                const float au = d[c] * u[c] - (u[c - 1] + u[c + 1] + u[c - s] + u[c + s]);
+                out[c] = d[c] ? f[c] - au : 0.0f;
+            }
         }
-    }
+    });
 }
 
 // Coarse f = P^T res: weights (1,3,3,1)/4 per direction over fine rows and
 // columns 2R-1 .. 2R+2 (the transpose of bilinear cell-centred prolongation).
 // Separable: the four fine rows are combined first, then pairs of columns.
-void restrict_residual(const Grid& fine, const BigVector<float>& res, const Grid& coarse,
-                       const BigVector<std::uint8_t>& cd, BigVector<float>& cf)
+void restrict_residual(const Level& fine, Level& coarse)
 {
-#pragma omp parallel if (big(coarse))
-    {
-        BigVector<float> t(static_cast<std::size_t>(fine.stride));
-#pragma omp for schedule(static)
-        for (int r = 0; r < coarse.rows; ++r) {
-            const float* a = res.data() + fine.at(2 * r - 1, -1);
-            const float* b = a + fine.stride;
-            const float* c = b + fine.stride;
-            const float* e = c + fine.stride;
-            for (int j = 0; j < fine.stride; ++j)
-                t[j] = 0.25f * (a[j] + e[j]) + 0.75f * (b[j] + c[j]);
-            const std::size_t kc = coarse.at(r, 0);
+    const Grid& fg = fine.grid;
+    row_blocks(coarse.spans, [&](int r0, int r1) {
+        std::vector<float> t(static_cast<std::size_t>(fg.stride));
+        for (int r = r0; r < r1; ++r) {
+            const int lo = coarse.spans.lo[static_cast<std::size_t>(r)],
+                      hi = coarse.spans.hi[static_cast<std::size_t>(r)];
+            if (lo == hi)
+                continue;
+            const float* a = fine.r.data() + fg.at(2 * r - 1, -1);
+            const float* b = a + fg.stride;
+            const float* c = b + fg.stride;
+            const float* e = c + fg.stride;
             // t[j] holds fine column j - 1; coarse column cc reads 2cc-1 .. 2cc+2.
-            for (int cc = 0; cc < coarse.cols; ++cc) {
+            for (int j = 2 * lo; j < 2 * hi + 2; ++j)
+                t[j] = 0.25f * (a[j] + e[j]) + 0.75f * (b[j] + c[j]);
+            const std::size_t kc = coarse.grid.at(r, 0);
+            float* cf = coarse.f.data() + kc;
+            const std::uint8_t* cd = coarse.diag.data() + kc;
+            for (int cc = lo; cc < hi; ++cc) {
                 const float* q = t.data() + 2 * cc;
                 const float v = 0.25f * (q[0] + q[3]) + 0.75f * (q[1] + q[2]);
-                cf[kc + cc] = cd[kc + cc] ? v : 0.0f;
+                cf[cc] = cd[cc] ? v : 0.0f;
             }
         }
-    }
+    });
 }
 
 // u += P e: bilinear cell-centred interpolation (9, 3, 3, 1)/16 from the four
@@ -142,38 +142,42 @@ void restrict_residual(const Grid& fine, const BigVector<float>& res, const Grid
 // beyond the image edge the nearest coarse cell is used (constant extension).
 // Rows are blended first (3/4 near + 1/4 far), then each coarse column feeds
 // its two fine children.
-void prolong_add(const Grid& coarse, const BigVector<float>& e, const Grid& fine,
-                 const BigVector<std::uint8_t>& fd, BigVector<float>& u, bool neumann)
+void prolong_add(const Level& coarse, Level& fine, bool neumann)
 {
+    const Grid& cg = coarse.grid;
+    const Grid& fg = fine.grid;
     const auto far_index = [neumann](int i, int n) {
         const int near = i / 2, far = (i & 1) ? near + 1 : near - 1;
         return neumann ? std::clamp(far, 0, n - 1) : far;
     };
-#pragma omp parallel if (big(fine))
-    {
-        BigVector<float> t(static_cast<std::size_t>(coarse.stride));
-#pragma omp for schedule(static)
-        for (int r = 0; r < fine.rows; ++r) {
-            const float* near = e.data() + coarse.at(r / 2, -1);
-            const float* far = e.data() + coarse.at(far_index(r, coarse.rows), -1);
-            for (int j = 0; j < coarse.stride; ++j)
+    row_blocks(fine.spans, [&](int r0, int r1) {
+        std::vector<float> t(static_cast<std::size_t>(cg.stride));
+        for (int r = r0; r < r1; ++r) {
+            const int lo = fine.spans.lo[static_cast<std::size_t>(r)] / 2,
+                      hi = (fine.spans.hi[static_cast<std::size_t>(r)] + 1) / 2;
+            if (lo == hi)
+                continue;
+            const float* near = coarse.u.data() + cg.at(r / 2, -1);
+            const float* far = coarse.u.data() + cg.at(far_index(r, cg.rows), -1);
+            // t[j] = coarse column j - 1; coarse column cc reads cc - 1 .. cc + 1.
+            for (int j = lo; j < hi + 2; ++j)
                 t[j] = 0.75f * near[j] + 0.25f * far[j];
             if (neumann) { // constant extension across the west and east edges
                 t[0] = t[1];
-                t[static_cast<std::size_t>(coarse.cols) + 1] = t[static_cast<std::size_t>(coarse.cols)];
+                t[static_cast<std::size_t>(cg.cols) + 1] = t[static_cast<std::size_t>(cg.cols)];
             }
-            const std::size_t row = fine.at(r, 0);
-            float* ur = u.data() + row;
-            const std::uint8_t* dr = fd.data() + row;
+            const std::size_t row = fg.at(r, 0);
+            float* ur = fine.u.data() + row;
+            const std::uint8_t* dr = fine.diag.data() + row;
             const float* tc = t.data() + 1; // tc[cc] = coarse column cc
-            for (int cc = 0; cc < coarse.cols; ++cc) {
+            for (int cc = lo; cc < hi; ++cc) {
                 const int c = 2 * cc;
                 ur[c] += dr[c] ? 0.75f * tc[cc] + 0.25f * tc[cc - 1] : 0.0f;
-                if (c + 1 < fine.cols)
+                if (c + 1 < fg.cols)
                     ur[c + 1] += dr[c + 1] ? 0.75f * tc[cc] + 0.25f * tc[cc + 1] : 0.0f;
             }
         }
-    }
+    });
 }
 
 // Neumann: mirror the residual into the ghost cells the restriction reads, so
@@ -196,22 +200,31 @@ void mirror_ghosts(const Grid& g, BigVector<float>& res)
 }
 
 // Subtracts the mean over the unknowns.
-void remove_mean(const BigVector<std::uint8_t>& d, BigVector<float>& v)
+void remove_mean(const Level& l, BigVector<float>& v)
 {
-    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(v.size());
-    double sum = 0.0;
-    std::ptrdiff_t n = 0;
-#pragma omp parallel for schedule(static) reduction(+ : sum, n) if (size > 65536)
-    for (std::ptrdiff_t k = 0; k < size; ++k)
-        if (d[k])
-            sum += v[k], ++n;
-    if (n == 0)
+    const auto rows = [&](int r0, int r1, auto&& op) {
+        for (int r = r0; r < r1; ++r) {
+            const std::size_t row = l.grid.at(r, 0);
+            for (int c = l.spans.lo[static_cast<std::size_t>(r)];
+                 c < l.spans.hi[static_cast<std::size_t>(r)]; ++c)
+                if (l.diag[row + static_cast<std::size_t>(c)])
+                    op(v[row + static_cast<std::size_t>(c)]);
+        }
+    };
+    const double sum = row_blocks_sum(l.spans, [&](int r0, int r1) {
+        double s = 0.0;
+        rows(r0, r1, [&](float x) { s += x; });
+        return s;
+    });
+    const double n = row_blocks_sum(l.spans, [&](int r0, int r1) {
+        double k = 0.0;
+        rows(r0, r1, [&](float) { k += 1.0; });
+        return k;
+    });
+    if (n == 0.0)
         return;
-    const float mean = static_cast<float>(sum / static_cast<double>(n));
-#pragma omp parallel for schedule(static) if (size > 65536)
-    for (std::ptrdiff_t k = 0; k < size; ++k)
-        if (d[k])
-            v[k] -= mean;
+    const float mean = static_cast<float>(sum / n);
+    row_blocks(l.spans, [&](int r0, int r1) { rows(r0, r1, [&](float& x) { x -= mean; }); });
 }
 
 } // namespace
@@ -232,14 +245,16 @@ Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool n
                      int smoothing_sweeps)
     : m_neumann(neumann), m_sweeps(std::max(1, smoothing_sweeps))
 {
-    m_levels.push_back(Level{fine, std::move(fine_diag), {}, {}, {}});
+    m_levels.push_back(Level{fine, std::move(fine_diag), {}, {}, {}, {}});
     while (std::max(m_levels.back().grid.rows, m_levels.back().grid.cols) > coarsest_side) {
         const Level& f = m_levels.back();
         const Grid g = make_grid((f.grid.rows + 1) / 2, (f.grid.cols + 1) / 2);
         BigVector<std::uint8_t> d = coarse_diagonal(f.grid, f.diag, g, neumann);
-        m_levels.push_back(Level{g, std::move(d), {}, {}, {}});
+        m_levels.push_back(Level{g, std::move(d), {}, {}, {}, {}});
     }
     for (Level& l : m_levels) {
+        l.spans = make_spans(l.diag.data(), l.grid.rows, l.grid.cols, l.grid.stride,
+                             parallel_min_cells);
         l.u.assign(l.grid.size(), 0.0f);
         l.f.assign(l.grid.size(), 0.0f);
         if (&l != &m_levels.back())
@@ -247,16 +262,12 @@ Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool n
     }
 }
 
-const BigVector<float>& Multigrid::apply(const BigVector<double>& r)
+const BigVector<float>& Multigrid::apply()
 {
     Level& top = m_levels.front();
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(r.size());
-#pragma omp parallel for schedule(static) if (big(top.grid))
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-        top.f[k] = static_cast<float>(r[k]);
     cycle(0, true);
     if (m_neumann)
-        remove_mean(top.diag, top.u);
+        remove_mean(top, top.u);
     return top.u;
 }
 
@@ -264,46 +275,46 @@ void Multigrid::cycle(std::size_t level, bool zero_start)
 {
     Level& l = m_levels[level];
     if (zero_start)
-        relax_from_zero(l.grid, l.diag, l.f, l.u);
+        relax_from_zero(l, l.u);
     else
-        relax(l.grid, l.diag, l.f, l.u, 0);
+        relax(l, l.u, 0);
     if (level + 1 == m_levels.size()) {
         // Neumann: the coarsest operator is singular; projecting out the
         // constant keeps its mode from swamping float precision (and keeps the
         // map symmetric: Pi S Pi).
         if (m_neumann)
-            remove_mean(l.diag, l.f);
+            remove_mean(l, l.f);
         // R B R B ... R reads the same backwards: a symmetric approximate solve
         // (the first R was done above).
         for (int i = 0; i < coarsest_sweeps; ++i) {
-            relax(l.grid, l.diag, l.f, l.u, 1);
-            relax(l.grid, l.diag, l.f, l.u, 0);
+            relax(l, l.u, 1);
+            relax(l, l.u, 0);
         }
         if (m_neumann)
-            remove_mean(l.diag, l.u);
+            remove_mean(l, l.u);
         return;
     }
-    relax(l.grid, l.diag, l.f, l.u, 1);
+    relax(l, l.u, 1);
     for (int i = 1; i < m_sweeps; ++i) {
-        relax(l.grid, l.diag, l.f, l.u, 0);
-        relax(l.grid, l.diag, l.f, l.u, 1);
+        relax(l, l.u, 0);
+        relax(l, l.u, 1);
     }
-    residual(l.grid, l.diag, l.f, l.u, l.r);
+    residual(l, l.r);
     if (m_neumann)
         mirror_ghosts(l.grid, l.r);
     Level& c = m_levels[level + 1];
-    restrict_residual(l.grid, l.r, c.grid, c.diag, c.f);
+    restrict_residual(l, c);
     cycle(level + 1, true);
     // W-cycle: a second coarse iteration u += B(f - Au) makes the coarse solve
     // nearly exact at about twice the (small) coarse cost; 2B - BAB stays symmetric.
     if (level + 2 < m_levels.size())
         for (int i = 1; i < m_gamma; ++i)
             cycle(level + 1, false);
-    prolong_add(c.grid, c.u, l.grid, l.diag, l.u, m_neumann);
+    prolong_add(c, l, m_neumann);
     // Post-smoothing in the reverse colour order: the adjoint of the pre-smoother.
     for (int i = 0; i < m_sweeps; ++i) {
-        relax(l.grid, l.diag, l.f, l.u, 1);
-        relax(l.grid, l.diag, l.f, l.u, 0);
+        relax(l, l.u, 1);
+        relax(l, l.u, 0);
     }
 }
 

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include "big_buffer.hpp"
+#include "row_spans.hpp"
 
 #include <span>
 
@@ -24,6 +25,15 @@ struct Grid {
     }
 };
 
+/// One multigrid level: its grid, stencil diagonal, the row spans of its
+/// unknowns, and work arrays (solution, right-hand side, residual).
+struct Level {
+    Grid grid;
+    BigVector<std::uint8_t> diag;
+    RowSpans spans;
+    BigVector<float> u, f, r;
+};
+
 /// Builds the padded diagonal of level 0 from a row-major unpadded mask.
 BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
                                         bool neumann);
@@ -33,20 +43,20 @@ public:
     Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool neumann,
               int smoothing_sweeps);
 
+    /// The fine right-hand side r of apply(), padded like the fine grid; the
+    /// caller fills it on the unknown spans (0 elsewhere, never written).
+    BigVector<float>& rhs() { return m_levels.front().f; }
     /// One W-cycle from zero: returns z ~ A^-1 r (padded like the fine grid,
     /// valid until the next call). Symmetric positive definite as a linear map
     /// (Neumann: on the mean-free subspace; z has mean 0).
-    const BigVector<float>& apply(const BigVector<double>& r);
+    const BigVector<float>& apply();
 
     int levels() const { return static_cast<int>(m_levels.size()); }
     const BigVector<std::uint8_t>& fine_diag() const { return m_levels.front().diag; }
 
+    const RowSpans& fine_spans() const { return m_levels.front().spans; }
+
 private:
-    struct Level {
-        Grid grid;
-        BigVector<std::uint8_t> diag;
-        BigVector<float> u, f, r;
-    };
     void cycle(std::size_t level, bool zero_start);
     std::vector<Level> m_levels;
     bool m_neumann = false;

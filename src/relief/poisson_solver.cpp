@@ -2,6 +2,7 @@
 
 #include "basso/core/error.hpp"
 #include "multigrid.hpp"
+#include "row_spans.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,37 +15,40 @@ using detail::Grid;
 
 namespace {
 
-double dot(const BigVector<double>& a, const BigVector<double>& b)
+using detail::RowSpans;
+
+// Sum of op(k) over the unknown spans (background columns are 0 in every
+// solver array, so they add nothing); op must be a pure per-cell function.
+template <class Op> double span_sum(const Grid& g, const RowSpans& spans, Op&& op)
 {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(a.size());
-    double sum = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : sum)
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-        sum += a[k] * b[k];
-    return sum;
+    return detail::row_blocks_sum(spans, [&](int r0, int r1) {
+        double acc = 0.0;
+        for (int r = r0; r < r1; ++r) {
+            const std::size_t k0 = g.at(r, 0);
+            const int lo = spans.lo[static_cast<std::size_t>(r)],
+                      hi = spans.hi[static_cast<std::size_t>(r)];
+#pragma omp simd reduction(+ : acc)
+            for (int c = lo; c < hi; ++c)
+                acc += op(k0 + static_cast<std::size_t>(c));
+        }
+        return acc;
+    });
 }
 
 // q = A p with A = -Δ (the stencil diagonal d, 0 off the unknowns); returns p.q.
-double apply_operator(const Grid& g, const BigVector<std::uint8_t>& d,
+double apply_operator(const Grid& g, const RowSpans& spans, const BigVector<std::uint8_t>& d,
                       const BigVector<double>& p, BigVector<double>& q)
 {
-    const std::ptrdiff_t s = g.stride;
-    double pq = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : pq)
-    for (int r = 0; r < g.rows; ++r) {
-        const std::size_t row = g.at(r, 0);
-        for (int c = 0; c < g.cols; ++c) {
-            const std::size_t k = row + static_cast<std::size_t>(c);
-            const double v = d[k] * p[k] - (p[k - 1] + p[k + 1] + p[k - s] + p[k + s]);
-            q[k] = d[k] ? v : 0.0;
-            pq += p[k] * q[k];
-        }
-    }
-    return pq;
+    const std::size_t s = static_cast<std::size_t>(g.stride);
+    return span_sum(g, spans, [&](std::size_t k) {
+        const double v = d[k] * p[k] - (p[k - 1] + p[k + 1] + p[k - s] + p[k + s]);
+        q[k] = d[k] ? v : 0.0;
+        return p[k] * q[k];
+    });
 }
 
 // Removes the mean over the unknowns: the Neumann problem's null space.
-void remove_mean(const BigVector<std::uint8_t>& d, BigVector<double>& v, std::size_t unknowns)
+double remove_mean(const BigVector<std::uint8_t>& d, BigVector<double>& v, std::size_t unknowns)
 {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(v.size());
     double sum = 0.0;
@@ -56,6 +60,7 @@ void remove_mean(const BigVector<std::uint8_t>& d, BigVector<double>& v, std::si
     for (std::ptrdiff_t k = 0; k < n; ++k)
         if (d[k])
             v[k] -= mean;
+    return mean;
 }
 
 } // namespace
@@ -75,16 +80,18 @@ struct PoissonSolver::Impl {
     }
     const BigVector<std::uint8_t>& diag() const { return multigrid.fine_diag(); }
 
-    template <class T> BigVector<double> padded_rhs(std::span<const T> f) const;
+    template <class T> BigVector<double> padded_rhs(std::span<const T> f, double& shift) const;
     template <class T> SolveReport solve(std::span<const T> f, std::span<T> u,
                                          const Progress& progress);
-    SolveReport conjugate_gradients(const BigVector<double>& b, BigVector<double>& x,
-                                    const Progress& progress);
+    template <class B>
+    SolveReport conjugate_gradients(BigVector<double>& r, BigVector<double>& x,
+                                    const Progress& progress, B&& b_at);
 };
 
-// b = -f on the unknowns (A = -Δ), checked finite; Neumann: made compatible.
+// b = -f on the unknowns (A = -Δ), checked finite; Neumann: made compatible
+// (b = -f - shift, shift = the mean of -f).
 template <class T>
-BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f) const
+BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f, double& shift) const
 {
     const std::size_t n = static_cast<std::size_t>(grid.rows) * grid.cols;
     if (f.size() != n)
@@ -105,44 +112,48 @@ BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f) const
         }
     if (!finite)
         throw NumericalError("poisson solver: the right-hand side is not finite");
-    if (neumann)
-        remove_mean(d, b, unknowns);
+    shift = neumann ? remove_mean(d, b, unknowns) : 0.0;
     return b;
 }
 
-SolveReport PoissonSolver::Impl::conjugate_gradients(const BigVector<double>& b,
-                                                     BigVector<double>& x,
-                                                     const Progress& progress)
+// r: b on entry, the recursive residual on return. b_at(row, col) gives b
+// again for the true residual at the end (b itself is not kept: 8 bytes/pixel).
+// The multigrid right-hand side (float r) is written by the r update itself.
+template <class B>
+SolveReport PoissonSolver::Impl::conjugate_gradients(BigVector<double>& r, BigVector<double>& x,
+                                                     const Progress& progress, B&& b_at)
 {
     SolveReport report{0, 0.0, multigrid.levels(), neumann};
-    const double b_norm = std::sqrt(dot(b, b));
+    const RowSpans& spans = multigrid.fine_spans();
+    BigVector<float>& mg_rhs = multigrid.rhs();
+    const double b_norm = std::sqrt(span_sum(grid, spans, [&](std::size_t k) {
+        mg_rhs[k] = static_cast<float>(r[k]);
+        return r[k] * r[k];
+    }));
     x.assign(grid.size(), 0.0);
     if (b_norm == 0.0)
         return report;
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-    BigVector<double> r = b, p(grid.size()), q(grid.size(), 0.0);
+    BigVector<double> p(grid.size(), 0.0), q(grid.size(), 0.0);
     double rz = 0.0;
     {
-        const BigVector<float>& z = multigrid.apply(r);
-#pragma omp parallel for schedule(static) reduction(+ : rz)
-        for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const BigVector<float>& z = multigrid.apply();
+        rz = span_sum(grid, spans, [&](std::size_t k) {
             p[k] = z[k];
-            rz += r[k] * z[k];
-        }
+            return r[k] * z[k];
+        });
     }
     const double log_tol = std::log(options.tolerance);
     for (int it = 1;; ++it) {
-        const double pq = apply_operator(grid, diag(), p, q);
+        const double pq = apply_operator(grid, spans, diag(), p, q);
         if (!(pq > 0.0) || !std::isfinite(rz))
             throw NumericalError("poisson solver: conjugate gradients broke down");
         const double step = rz / pq;
-        double rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr)
-        for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const double rr = span_sum(grid, spans, [&](std::size_t k) {
             x[k] += step * p[k];
             r[k] -= step * q[k];
-            rr += r[k] * r[k];
-        }
+            mg_rhs[k] = static_cast<float>(r[k]);
+            return r[k] * r[k];
+        });
         const double rel = std::sqrt(rr) / b_norm;
         report.iterations = it;
         report.relative_residual = rel;
@@ -152,23 +163,28 @@ SolveReport PoissonSolver::Impl::conjugate_gradients(const BigVector<double>& b,
         if (it >= options.max_iterations || !std::isfinite(rel))
             throw NumericalError("poisson solver: no convergence after " + std::to_string(it) +
                                  " iterations (relative residual " + std::to_string(rel) + ")");
-        const BigVector<float>& z = multigrid.apply(r);
-        double rz_new = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rz_new)
-        for (std::ptrdiff_t k = 0; k < n; ++k)
-            rz_new += r[k] * z[k];
+        const BigVector<float>& z = multigrid.apply();
+        const double rz_new = span_sum(grid, spans, [&](std::size_t k) { return r[k] * z[k]; });
         const double beta = rz_new / rz;
         rz = rz_new;
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t k = 0; k < n; ++k)
+        span_sum(grid, spans, [&](std::size_t k) {
             p[k] = z[k] + beta * p[k];
+            return 0.0;
+        });
     }
     // The recursive residual drifts from the true one; report the true one.
-    apply_operator(grid, diag(), x, q);
-    double rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr)
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-        rr += (b[k] - q[k]) * (b[k] - q[k]);
+    apply_operator(grid, spans, diag(), x, q);
+    const double rr = detail::row_blocks_sum(spans, [&](int r0, int r1) {
+        double acc = 0.0;
+        for (int row = r0; row < r1; ++row)
+            for (int c = spans.lo[static_cast<std::size_t>(row)];
+                 c < spans.hi[static_cast<std::size_t>(row)]; ++c) {
+                const std::size_t k = grid.at(row, c);
+                const double e = diag()[k] ? b_at(row, c) - q[k] : 0.0;
+                acc += e * e;
+            }
+        return acc;
+    });
     report.relative_residual = std::sqrt(rr) / b_norm;
     progress.done("relief: solve");
     return report;
@@ -185,8 +201,11 @@ SolveReport PoissonSolver::Impl::solve(std::span<const T> f, std::span<T> u,
     BigVector<double> x;
     SolveReport report;
     {
-        const BigVector<double> b = padded_rhs(f);
-        report = conjugate_gradients(b, x, progress);
+        double shift = 0.0;
+        BigVector<double> r = padded_rhs(f, shift);
+        report = conjugate_gradients(r, x, progress, [&](int row, int c) {
+            return -static_cast<double>(f[static_cast<std::size_t>(row) * grid.cols + c]) - shift;
+        });
     }
     if (neumann)
         remove_mean(diag(), x, unknowns);

@@ -5,17 +5,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <tuple>
 #include <limits>
 #include <vector>
 
 using namespace basso;
-
-namespace {
-
-std::vector<float> values(const HeightField& h) { return h.heights(); }
-
-} // namespace
 
 TEST_CASE("divergence of the forward gradient is the 5-point Laplacian", "[relief]")
 {
@@ -106,6 +103,47 @@ TEST_CASE("masked blur: constants stay, masked pixels neither give nor get", "[r
             REQUIRE(x[k] == 0.0f);
             REQUIRE(y[k] == 0.0f);
         }
+    }
+}
+
+TEST_CASE("masked blur equals the brute-force normalised convolution", "[relief]")
+{
+    // Widths that exercise the 64-column blocks, the 8-column tail blocks and
+    // the scalar remainder of the separable kernel; a sigma whose 3-sigma
+    // kernel is wider than some of the grids.
+    for (const auto& [R, C, sigma] : {std::tuple{23, 150, 2.3}, std::tuple{41, 13, 5.1},
+                                     std::tuple{64, 71, 1.0}}) {
+        const auto mask = test::relief::random_mask(R, C, 0.7, unsigned(R * C));
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+        std::vector<float> x(std::size_t(R) * C);
+        for (float& v : x)
+            v = value(rng);
+        std::vector<float> blurred = x;
+        const std::span<float> fields[1] = {blurred};
+        relief::masked_blur(fields, mask, R, C, sigma);
+        const int radius = std::max(1, int(std::ceil(3 * sigma)));
+        double worst = 0.0;
+        for (int r = 0; r < R; ++r)
+            for (int c = 0; c < C; ++c) {
+                const std::size_t k = std::size_t(r) * C + c;
+                if (!mask[k]) {
+                    REQUIRE(blurred[k] == 0.0f);
+                    continue;
+                }
+                double num = 0.0, den = 0.0;
+                for (int i = std::max(0, r - radius); i <= std::min(R - 1, r + radius); ++i)
+                    for (int j = std::max(0, c - radius); j <= std::min(C - 1, c + radius); ++j) {
+                        const std::size_t q = std::size_t(i) * C + j;
+                        const double g = std::exp(-0.5 * ((i - r) * (i - r) + 0.0) / (sigma * sigma)) *
+                                         std::exp(-0.5 * (j - c) * (j - c) / (sigma * sigma));
+                        num += mask[q] ? g * x[q] : 0.0;
+                        den += mask[q] ? g : 0.0;
+                    }
+                worst = std::max(worst, std::fabs(blurred[k] - num / den));
+            }
+        INFO(R << "x" << C << " sigma " << sigma);
+        CHECK(worst < 1e-5);
     }
 }
 

@@ -67,6 +67,11 @@ struct ReliefStats {
     double masked_fraction = 0.0; ///< foreground pixels whose gradient was removed
     int solver_iterations = 0;
     double solver_residual = 0.0;
+    /// Wall-clock seconds per stage (for benchmarks): reading the input into
+    /// the working grid, the filters (steps 1-6), building the multigrid
+    /// hierarchy, the solve (step 7), the finish (step 8).
+    double seconds_prepare = 0.0, seconds_filter = 0.0, seconds_setup = 0.0,
+           seconds_solve = 0.0, seconds_finish = 0.0;
 };
 
 /// Compresses `input` into a relief on the same grid (same rows, cols, pixel,

@@ -18,9 +18,11 @@
 /// extension at the image border in the Neumann case), rediscretised 5-point
 /// coarse operators. The iteration count does not grow with the grid size:
 /// 8-11 CG iterations for a relative residual of 1e-6 from 64^2 to 4096^2 on
-/// disks, holey/irregular masks and random masks. Matrix-free; about 60 bytes
-/// per pixel while solving; both cores via OpenMP (grids under 65536 cells
-/// run serially).
+/// disks, holey/irregular masks and random masks. Matrix-free; about 50 bytes
+/// per pixel while solving; every kernel runs only over the per-row spans of
+/// the unknowns (the background columns left and right of the model are
+/// skipped); both cores via OpenMP with work-balanced row blocks (levels with
+/// under 65536 span cells run serially, outside any OpenMP construct).
 #include <cstdint>
 #include <memory>
 #include <span>
