@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace basso::morph {
 
@@ -33,45 +34,46 @@ HeightField framed_like(const HeightField& field, int margin, float fill)
 
 /// The CL surface with `margin` cells around the grid. arg (may be null):
 /// for each CL cell, the index of a grid cell the tool touches there.
-HeightField cl_with_margin(const HeightField& field, const std::vector<float>& heights,
+HeightField cl_with_margin(const HeightField& field, const float* heights,
                            const Footprint& footprint, int margin, std::vector<int>* arg)
 {
     HeightField cl = framed_like(field, margin, minus_infinity);
     if (arg)
         arg->assign(cl.size(), -1);
-    detail::dilate(heights.data(), field.rows(), field.cols(), margin, footprint,
+    detail::dilate(heights, field.rows(), field.cols(), margin, footprint,
                    cl.heights().data(), arg ? arg->data() : nullptr, cl.rows(), cl.cols());
     return cl;
 }
 
 /// M from the CL surface extended by the footprint's reach: a min-plus
-/// dilation, done as the max-plus one on -CL. A cell the tool touches from
-/// some position is left exactly as it is (M <= CL + t = h there, and
-/// M >= h always), so only the cells no position touches are computed.
-HeightField open_from_extended(const HeightField& field, const std::vector<float>& heights,
-                               const HeightField& cl_extended, const std::vector<int>& touching,
+/// dilation, done as the max-plus one on -CL (negated in place: the caller
+/// is done with it). A cell the tool touches from some position is left
+/// exactly as it is (M <= CL + t = h there, and M >= h always), so only the
+/// cells no position touches are computed.
+HeightField open_from_extended(const HeightField& field, const float* heights,
+                               HeightField& cl_extended, const std::vector<int>& touching,
                                const Footprint& footprint)
 {
     // Plain loops on every thread: on two cores these serial steps were a
     // tenth of the time.
-    std::vector<std::uint8_t> untouched(heights.size(), 1);
+    const std::size_t cells = field.size();
+    std::vector<std::uint8_t> untouched(cells, 1);
     for (std::size_t q = 0; q < touching.size(); ++q) // scattered writes: serial
         if (touching[q] >= 0)
             untouched[static_cast<std::size_t>(touching[q])] = 0;
     const int margin = footprint.reach();
     const detail::RowIntervals wanted =
         detail::intervals_of(untouched, field.rows(), field.cols(), 2 * margin + 1);
-    const std::vector<float>& extended = cl_extended.heights();
-    std::vector<float> negated(extended.size());
-    const std::ptrdiff_t extended_size = static_cast<std::ptrdiff_t>(extended.size());
+    float* negated = cl_extended.heights().data();
+    const std::ptrdiff_t extended_size = static_cast<std::ptrdiff_t>(cl_extended.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < extended_size; ++i)
-        negated[i] = extended[i] == minus_infinity ? minus_infinity : -extended[i];
+        negated[i] = negated[i] == minus_infinity ? minus_infinity : -negated[i];
     HeightField opened = framed_like(field, 0, minus_infinity);
-    detail::dilate(negated.data(), cl_extended.rows(), cl_extended.cols(), -margin, footprint,
+    detail::dilate(negated, cl_extended.rows(), cl_extended.cols(), -margin, footprint,
                    opened.heights().data(), nullptr, opened.rows(), opened.cols(), &wanted);
     float* out = opened.heights().data();
-    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(heights.size());
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(cells);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < size; ++i)
         out[i] = untouched[i] ? -out[i] : heights[i];
@@ -95,7 +97,8 @@ HeightField cl_surface(const HeightField& field, const tool::Cutter& cutter, int
 {
     if (margin_px < 0)
         throw InputError("cl surface", "margin must be >= 0 cells");
-    const std::vector<float> heights = detail::material_heights(field, "cl surface");
+    std::vector<float> storage;
+    const float* heights = detail::material_heights(field, "cl surface", storage);
     return cl_with_margin(field, heights, Footprint(cutter, field.pixel()), margin_px, nullptr);
 }
 
@@ -106,13 +109,13 @@ HeightField opening(const HeightField& field, const tool::Cutter& cutter)
 
 Machinable machinable(const HeightField& field, const tool::Cutter& cutter)
 {
-    const std::vector<float> heights = detail::material_heights(field, "cl surface");
+    std::vector<float> storage;
+    const float* heights = detail::material_heights(field, "cl surface", storage);
     const Footprint footprint(cutter, field.pixel());
     std::vector<int> touching;
-    const HeightField extended =
-        cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
-    return Machinable{crop(extended, field, footprint.reach()),
-                      open_from_extended(field, heights, extended, touching, footprint)};
+    HeightField extended = cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
+    HeightField cl = crop(extended, field, footprint.reach());
+    return Machinable{std::move(cl), open_from_extended(field, heights, extended, touching, footprint)};
 }
 
 } // namespace basso::morph

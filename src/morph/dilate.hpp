@@ -31,5 +31,9 @@ void dilate(const float* src, int rows, int cols, int offset, const Footprint& f
 /// height as 0. Throws InputError(source, ...) for an empty field or a
 /// non-finite foreground height.
 std::vector<float> material_heights(const HeightField& field, const char* source);
+/// The same without a copy when every stored height holds material (the
+/// usual case): the field's own heights, else `storage` filled as above.
+const float* material_heights(const HeightField& field, const char* source,
+                              std::vector<float>& storage);
 
 } // namespace basso::morph::detail

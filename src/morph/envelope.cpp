@@ -160,7 +160,8 @@ void RowEnvelopes::sweep(const float* f, int shift, const Lane& lane, int a, int
         return;
     if (simd_build_available()) {
         simd_sweep(SimdSweep{f, g, w, shift, source, start, count, x_begin, x_end, lane.first,
-                             lane.second, source_base});
+                             lane.second, source_base, lane.live, lane.live_origin,
+                             lane.live_chunks});
         return;
     }
     int k = static_cast<int>(std::upper_bound(start, start + count, x_begin) - start) - 1;

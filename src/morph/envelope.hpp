@@ -45,7 +45,7 @@ struct RowTarget {
 };
 
 /// Sources are pruned in blocks of this many columns (see Lane::skip).
-constexpr int prune_block = 16;
+constexpr int prune_block = 8;
 
 /// Fewer kernels than this left over after whole SIMD groups: the scalar
 /// build (a SIMD group step costs about as much as this many scalar chains).
@@ -59,6 +59,13 @@ struct Lane {
     /// Per block of prune_block sources (may be null): nonzero when no source
     /// of the block can raise the targets above what they already hold.
     const std::uint8_t* skip = nullptr;
+    /// Per chunk of prune_block cells (may be null): nonzero where some
+    /// source that was not skipped may raise a target; cells of the other
+    /// chunks are left out of the write-out. Chunk c covers the cells from
+    /// live_origin + c * prune_block on; there are live_chunks of them.
+    const std::uint8_t* live = nullptr;
+    int live_origin = 0;
+    int live_chunks = 0;
 };
 
 /// Upper envelopes of one source row under several kernels at once. The

@@ -19,6 +19,7 @@ namespace {
 std::atomic<bool> g_simd_allowed{true};
 }
 
+
 void set_simd_allowed(bool allowed) noexcept
 {
     g_simd_allowed.store(allowed, std::memory_order_relaxed);
@@ -86,7 +87,7 @@ BASSO_AVX512_INLINE __m512i search(const float* table, const Pair& p, __m512i lo
 /// The ball's closed-form switch point (see arc_crossing in envelope.cpp),
 /// clamped to [lo, hi]; checked by the caller.
 BASSO_AVX512_INLINE __m512i arc_guess(const Pair& p, __m512 rho2, float inv_pixel, __m512i lo,
-                                      __m512i hi)
+                                      __m512i hi, __mmask16& trusted)
 {
     const __m512 da = _mm512_mul_ps(_mm512_sub_ps(p.fj, p.fi), _mm512_set1_ps(inv_pixel));
     const __m512 dx = _mm512_cvtepi32_ps(_mm512_sub_epi32(p.xj, p.xi));
@@ -105,12 +106,18 @@ BASSO_AVX512_INLINE __m512i arc_guess(const Pair& p, __m512 rho2, float inv_pixe
     const __m512 hi_f = _mm512_cvtepi32_ps(hi);
     const __m512 clamped = _mm512_min_ps(_mm512_max_ps(xc, _mm512_sub_ps(lo_f, _mm512_set1_ps(1.0f))), hi_f);
     const __m512i floor_xc = _mm512_cvt_roundps_epi32(clamped, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    // As arc_crossing: a switch point well inside a cell (its error is
+    // ~1e-4 cell) needs no check against the table.
+    const __m512 fraction = _mm512_sub_ps(xc, _mm512_roundscale_ps(xc, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+    const __mmask16 inside = _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.01f), _CMP_GT_OQ) &
+                             _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.99f), _CMP_LT_OQ);
     __m512i s = _mm512_add_epi32(floor_xc, _mm512_set1_epi32(1));
     s = _mm512_min_epi32(_mm512_max_epi32(s, lo), hi);
     // No crossing of the upper halves: the higher source wins throughout.
     const __mmask16 higher = _mm512_cmp_ps_mask(da, _mm512_setzero_ps(), _CMP_GT_OQ);
     s = _mm512_mask_mov_epi32(s, none & higher, lo);
     s = _mm512_mask_mov_epi32(s, none & ~higher, hi);
+    trusted = inside & ~none;
     return s;
 }
 
@@ -130,7 +137,11 @@ BASSO_AVX512_INLINE __m512i crossing(const float* table, const Pair& p, const Gr
             s = _mm512_mask_mov_epi32(s, inner, search(table, p, _mm512_add_epi32(lo, one), last, inner));
         return s;
     }
-    const __m512i s = arc_guess(p, group.rho2, inv_pixel, lo, hi);
+    __mmask16 trusted = 0;
+    const __m512i s = arc_guess(p, group.rho2, inv_pixel, lo, hi, trusted);
+    m &= ~trusted;
+    if (!m)
+        return s;
     const __m512i before = _mm512_sub_epi32(s, one);
     // Wrong when j already wins one cell earlier, or not yet at s.
     const __mmask16 early = wins(table, p, before, _mm512_mask_cmpgt_epi32_mask(m, s, lo));
@@ -284,6 +295,21 @@ BASSO_AVX512 void simd_sweep(const SimdSweep& in)
             x0 = in.start[k + 1];
             if (x0 >= in.x_end)
                 break;
+        }
+        if (in.live) {
+            // No source left in the envelope can raise a cell of a dead
+            // chunk: jump to the next live one.
+            int c = std::max(0, (x0 - in.live_origin) / prune_block);
+            while (c < in.live_chunks && !in.live[c])
+                ++c;
+            const int x_live = std::max(x0, in.live_origin + c * prune_block);
+            if (c >= in.live_chunks || x_live >= in.x_end)
+                break;
+            if (x_live > x0) {
+                x0 = x_live;
+                while (k + 1 < in.count && in.start[k + 1] < x0)
+                    ++k;
+            }
         }
         const int cells = std::min(simd_lanes, in.x_end - x0);
         const __mmask16 valid = static_cast<__mmask16>((1u << cells) - 1u);

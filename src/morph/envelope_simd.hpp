@@ -7,9 +7,13 @@
 //
 // Exactness: every crossing is the first x where the later source's float
 // value f[j] - g[x - xj] is at least the earlier one's, as in the scalar
-// build: a ball's closed-form guess is always checked against the table at
-// both sides and otherwise a binary search on the table decides.
+// build: a ball's closed-form guess is taken as it is when it falls well
+// inside a cell (its error is ~1e-4 cell, so no cell changes owner), and is
+// otherwise checked against the table at both sides; any other profile is
+// decided by a binary search on the table.
 #include "envelope.hpp"
+
+#include <cstdint>
 
 namespace basso::morph::detail {
 
@@ -52,6 +56,8 @@ struct SimdSweep {
     int count = 0, x_begin = 0, x_end = 0;
     RowTarget first, second; // second.value null: none
     int source_base = 0;
+    const std::uint8_t* live = nullptr; // as Lane::live
+    int live_origin = 0, live_chunks = 0;
 };
 void simd_sweep(const SimdSweep& in);
 

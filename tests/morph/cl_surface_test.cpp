@@ -3,6 +3,7 @@
 #include "basso/core/error.hpp"
 #include "basso/morph/brute_force.hpp"
 
+#include "morph_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,36 +15,10 @@
 using basso::HeightField;
 using basso::tool::Cutter;
 namespace morph = basso::morph;
+using basso::test::cutters_of_radius;
+using basso::test::max_difference;
 
 namespace {
-
-/// Largest |a - b| over all cells (both -inf counts as equal).
-double max_difference(const HeightField& a, const HeightField& b)
-{
-    REQUIRE(a.rows() == b.rows());
-    REQUIRE(a.cols() == b.cols());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const float x = a.heights()[i];
-        const float y = b.heights()[i];
-        if (x == y)
-            continue;
-        worst = std::max(worst, std::isfinite(x) && std::isfinite(y) ? std::abs(double(x) - y) : 1e30);
-    }
-    return worst;
-}
-
-/// Every shape, scaled so that its radius is `radius_mm`.
-std::vector<Cutter> cutters_of_radius(double radius_mm)
-{
-    const double d = 2.0 * radius_mm;
-    return {Cutter::flat(d),
-            Cutter::ball(d),
-            Cutter::bull(d, 0.4 * radius_mm),
-            Cutter::vbit(d, 60.0),
-            Cutter::vbit(d, 120.0, 0.3 * d),
-            Cutter::tapered_ball(0.5 * d, 12.0, d)};
-}
 
 /// A field with smooth hills, a step and noise: walls, peaks and flats.
 HeightField mixed_field(int rows, int cols, double pixel, std::uint32_t seed)

@@ -4,11 +4,10 @@
 // against brute force, on the cases where they differ most: many row
 // kernels (large R), pruned blocks (a dome on a floor), rough fields
 // (many crossings corrected by search), NaN-free background holes.
-#include "../../src/morph/envelope_simd.hpp"
-
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 
+#include "morph_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -19,23 +18,10 @@
 using basso::HeightField;
 using basso::tool::Cutter;
 namespace morph = basso::morph;
+using basso::test::max_difference;
+using basso::test::SimdSwitch;
 
 namespace {
-
-double max_difference(const HeightField& a, const HeightField& b)
-{
-    REQUIRE(a.rows() == b.rows());
-    REQUIRE(a.cols() == b.cols());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const float x = a.heights()[i];
-        const float y = b.heights()[i];
-        if (x == y)
-            continue;
-        worst = std::max(worst, std::isfinite(x) && std::isfinite(y) ? std::abs(double(x) - y) : 1e30);
-    }
-    return worst;
-}
 
 /// Rough noise, a wall, holes in the mask and a raised plateau.
 HeightField test_field(int rows, int cols, double pixel, std::uint32_t seed)
@@ -52,12 +38,6 @@ HeightField test_field(int rows, int cols, double pixel, std::uint32_t seed)
         }
     return field;
 }
-
-/// Restores SIMD on scope exit, whatever the test does.
-struct SimdSwitch {
-    explicit SimdSwitch(bool allowed) { morph::detail::set_simd_allowed(allowed); }
-    ~SimdSwitch() { morph::detail::set_simd_allowed(true); }
-};
 
 } // namespace
 

@@ -3,8 +3,9 @@
 ///
 /// Row-major float32 heights, row 0 is the top (north) row, column 0 the west
 /// column. Square pixels of `pixel()` mm. An explicit foreground mask: a
-/// background cell holds no material of the model; its height is ignored by
-/// the algorithms (conventionally stored as 0).
+/// background cell holds no material of the model (conventionally stored as
+/// 0); where an algorithm needs a surface there (morph: the floor the relief
+/// stands on) it uses the stored height, a non-finite one as 0.
 /// Cell (r, c) of an H-row grid has its centre at
 ///   X = (c + 0.5) * pixel,  Y = (H - r - 0.5) * pixel   (ARCHITECTURE.md).
 #include <cstddef>

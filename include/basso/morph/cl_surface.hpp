@@ -16,8 +16,13 @@
 /// is convex in dx, so each image row is a 1D upper envelope of shifted
 /// copies of it (Felzenszwalb-Huttenlocher style, closed-form crossings for
 /// a ball). Runs on every OpenMP thread; with AVX-512 the envelopes of 16
-/// row offsets are built side by side in one register (same results). The opening skips the cells a tool
-/// position touches (there M = h exactly) and computes only the others.
+/// row offsets are built side by side in one register (same results). Row
+/// offset 0 and every 16th run first, so that each row holds nearly its
+/// final value early; then, per row offset, blocks of sources that cannot
+/// raise what the rows they reach already hold are skipped, and cells no
+/// remaining source can raise are not written (exact: the tests are the
+/// float comparisons a full pass would make). The opening skips the cells a
+/// tool position touches (there M = h exactly) and computes only the others.
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
 
