@@ -1,7 +1,7 @@
 // basso mill end to end (read EXR, plan, write G-code) on a synthetic relief,
 // JSON lines on stdout. Default job: 640 x 820 cells, 80 mm wide, ball 3.175,
 // stepover 0.5 mm, tolerance 0.01 mm, linuxcnc post. `mill_bench big` adds
-// 4000 x 4000 cells at 0.05 mm.
+// 4000 x 4000 cells at 0.05 mm (only that, with progress on stderr; `big all`: both).
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/io/exr.hpp"
@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -37,7 +38,7 @@ HeightField synthetic(int rows, int cols, double pixel)
     return f;
 }
 
-void run(const char* name, int rows, int cols, double pixel)
+void run(const char* name, int rows, int cols, double pixel, bool show_progress)
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
     const auto exr = dir / "basso_mill_bench.exr";
@@ -51,22 +52,29 @@ void run(const char* name, int rows, int cols, double pixel)
     for (float& v : f.heights())
         v -= top;
     const double t1 = now();
+    const std::clock_t cpu1 = std::clock(); // CPU of all threads: less sensitive to a loaded machine
     toolpath::MillJob job;
     job.finish_tool = tool::Cutter::ball(3.175);
     job.stepover_mm = 0.5;
     job.tolerance_mm = 0.01;
-    const toolpath::MillPlan plan = toolpath::plan_mill(f, job);
+    const toolpath::MillPlan plan =
+        toolpath::plan_mill(f, job, show_progress ? console_progress(false) : Progress());
     const double t2 = now();
+    const double plan_cpu = static_cast<double>(std::clock() - cpu1) / CLOCKS_PER_SEC;
     const auto files = gcode::write_gcode(plan.program, post);
     std::FILE* out = std::fopen((dir / "basso_mill_bench.ngc").c_str(), "wb");
     std::fwrite(files[0].text.data(), 1, files[0].text.size(), out);
     std::fclose(out);
     const double t3 = now();
+    const toolpath::MillTimings& tm = plan.stats.timings;
     std::printf("{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
-                "\"read_s\":%.4f,\"plan_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
+                "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
+                "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
+                "\"estimate_s\":%.4f,\"line_spacing_mm\":%g,"
                 "\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
-                name, rows, cols, pixel, t1 - t0, t2 - t1, t3 - t2, t3 - t0, plan.stats.moves,
-                files[0].text.size(), files[0].lines);
+                name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
+                tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, plan.stats.line_spacing_mm,
+                plan.stats.moves, files[0].text.size(), files[0].lines);
     std::filesystem::remove(exr);
 }
 
@@ -74,8 +82,10 @@ void run(const char* name, int rows, int cols, double pixel)
 
 int main(int argc, char** argv)
 {
-    run("640x820", 820, 640, 80.0 / 640);
-    if (argc > 1 && std::string(argv[1]) == "big")
-        run("4000x4000", 4000, 4000, 0.05);
+    const bool big = argc > 1 && std::string(argv[1]) == "big";
+    if (!big || argc > 2)
+        run("640x820", 820, 640, 80.0 / 640, false);
+    if (big)
+        run("4000x4000", 4000, 4000, 0.05, true); // progress on stderr
     return 0;
 }

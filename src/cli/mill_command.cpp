@@ -25,7 +25,7 @@ namespace {
 struct MillOptions {
     std::string input, output, post, tool, tools, rough_tool;
     GridSizeOptions grid;
-    std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm;
+    std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm, ramp;
     std::string stepover = "10%";
     double angle = 0.0, tolerance = 0.01, margin = 0.0;
     std::string pattern = "zigzag", boundary = "stock", direction = "climb";
@@ -55,13 +55,14 @@ void add_options(CLI::App& app, MillOptions& o)
     app.add_option("--feed", o.feed, "cutting feed, mm/min (default 1000, or the tool library's)");
     app.add_option("--plunge", o.plunge, "plunge feed, mm/min (default 300)");
     app.add_option("--rpm", o.rpm, "spindle speed, rev/min (default 18000)");
+    app.add_option("--ramp", o.ramp, "entry ramp after a retract, degrees from horizontal along the next pass (0 = plunge; default 5 for roughing and flat/bull finishing, plunge for ball/taper/vbit)");
     app.add_option("--safe-z", o.safe_z, "retract height above the stock top, mm (default 5)");
     app.add_option("--boundary", o.boundary, "stock (default) | silhouette | circle | circle:D (mm)");
     app.add_option("--margin", o.margin, "mm: stock boundary inset; silhouette / circle grown outward (default 0)");
     app.add_flag("--die", o.die, "cut the negative of the relief, mirrored in X (a striking die)");
-    app.add_option("--grid", o.grid_mm, "resample the relief to this machine grid in mm (default: the relief's own grid)");
+    app.add_option("--grid", o.grid_mm, "resample the relief to this machine grid in mm (default: the relief's own grid, refined by an odd factor when raster lines k cells apart would lose > 10 % of the stepover)");
     app.add_option("--toolpath-png", o.toolpath_png, "draw the toolpath over the shaded relief (.png)");
-    app.add_flag("--no-arcs", o.no_arcs, "fit lines only");
+    app.add_flag("--no-arcs", o.no_arcs, "fit lines only (no G2/G3, no G5 splines on contours)");
     app.add_flag("--force", o.force, "cut even if the relief is deeper than the flute length");
 }
 
@@ -90,7 +91,7 @@ Tools resolve_tools(const MillOptions& o)
     return t;
 }
 
-HeightField load_relief(const MillOptions& o)
+HeightField load_relief(const MillOptions& o, const Tools& t, bool quiet)
 {
     HeightField field = io::read_depth_image(o.input);
     o.grid.apply(field);
@@ -98,8 +99,13 @@ HeightField load_relief(const MillOptions& o)
         throw InputError("--pixel", o.input + " does not say its pixel size: give --pixel MM or --size-mm W");
     if (o.depth)
         rescale_to_depth(field, *o.depth);
-    if (o.grid_mm)
+    if (o.grid_mm) {
         field = morph::resample(field, require_positive(*o.grid_mm, "--grid"));
+    } else {
+        const double stepover = parse_length_or_percent(o.stepover, "--stepover")
+                                    .resolve(t.finish.cutter.diameter());
+        field = to_machine_grid(field, stepover, o.pattern != "contour", o.angle, quiet);
+    }
     return place_relief(field, o.die);
 }
 
@@ -152,6 +158,11 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t, double depth)
     job.boundary = toolpath::parse_boundary(o.boundary);
     job.boundary.margin_mm = require_finite(o.margin, "--margin");
     job.arcs = !o.no_arcs;
+    if (o.ramp) {
+        job.ramp_deg = *o.ramp;
+        if (!(job.ramp_deg >= 0 && job.ramp_deg < 90))
+            throw InputError("--ramp", "must be an angle from horizontal in [0, 90) degrees");
+    }
     job.stock_depth_mm = depth;
     if (t.rough) {
         job.rough_tool = t.rough->cutter;
@@ -186,11 +197,12 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
         check_output(o.toolpath_png, {".png"});
     const gcode::Post post = gcode::load_post(o.post, post_dirs());
     const Tools tools = resolve_tools(o);
-    const HeightField relief = load_relief(o);
+    const HeightField relief = load_relief(o, tools, global.quiet);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_job(o, tools, relief, depth);
-    const toolpath::MillJob job = make_job(o, tools, depth);
+    toolpath::MillJob job = make_job(o, tools, depth);
+    job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
     const toolpath::MillPlan plan = toolpath::plan_mill(relief, job, console_progress(global.quiet));
     std::size_t file_count = 0;
     const std::size_t bytes = write_programs(o, plan.program, post, file_count);

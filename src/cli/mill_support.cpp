@@ -1,9 +1,12 @@
 #include "mill_support.hpp"
 
 #include "basso/io/preview.hpp"
+#include "basso/morph/resample.hpp"
+#include "basso/toolpath/plan.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace basso::cli {
 
@@ -25,6 +28,27 @@ HeightField place_relief(const HeightField& relief, bool die)
             out.set_foreground(r, c, relief.foreground(r, src));
         }
     return out;
+}
+
+HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool raster,
+                            double angle_deg, bool quiet)
+{
+    const double quarter = angle_deg / 90.0;
+    if (!raster || std::fabs(quarter - std::round(quarter)) > 1e-12)
+        return relief;
+    const toolpath::MachineGrid g =
+        toolpath::machine_grid(relief.pixel(), relief.rows(), relief.cols(), stepover_mm);
+    if (!quiet) {
+        if (!g.lines_on_grid)
+            std::fprintf(stderr, "mill: machine grid %.6g mm (the relief's); a grid fine enough "
+                                 "for lines on cell rows would be too large\n", g.pixel_mm);
+        else
+            std::fprintf(stderr,
+                         "mill: machine grid %.6g mm (the relief's / %d), raster lines %.6g mm "
+                         "apart (%d cells; stepover %.6g mm)\n",
+                         g.pixel_mm, g.refine, g.spacing_mm, g.line_cells, stepover_mm);
+    }
+    return g.refine == 1 ? relief : morph::resample(relief, g.pixel_mm);
 }
 
 namespace {

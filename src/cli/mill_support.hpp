@@ -13,6 +13,15 @@ namespace basso::cli {
 /// mirrored in X (its background at Z0). Mask and pixel are kept (mirrored too).
 HeightField place_relief(const HeightField& relief, bool die);
 
+/// The machine grid when --grid is not given (toolpath::machine_grid): the
+/// relief's own grid, or resampled by the smallest odd factor that puts
+/// raster lines at most `stepover_mm` and within 10 % of it apart on rows of
+/// cell centres. Only axis rasters (`raster`, angle a multiple of 90 deg)
+/// use grid lines; anything else keeps the relief's grid. Says on stderr
+/// what it chose unless `quiet`. Throws InputError("--stepover", ...).
+HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool raster,
+                            double angle_deg, bool quiet);
+
 /// Draws every feed move of `program` (blue) and rapid (red) over the shaded
 /// relief, one image pixel per cell, and writes it as PNG. Throws InputError.
 void write_toolpath_png(const std::string& path, const HeightField& relief_z,

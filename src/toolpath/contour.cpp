@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 
 namespace basso::toolpath {
@@ -18,14 +19,44 @@ struct Segments {
     std::vector<std::pair<long, long>> seg;
 };
 
-Vec3 edge_point(const HeightField& cl, long id, double z)
+/// Where the drop-cutter crosses level z between `out` (drop <= z) and `in`
+/// (drop > z): regula falsi (Illinois) down to 1e-5 mm, returning the outer
+/// end, so the point is within 1e-5 mm of the level and never inside it.
+Vec3 crossing(const DropCutter& drop, Vec3 out, double f_out, Vec3 in, double f_in, double z)
+{
+    for (int it = 0; it < 60 && std::hypot(in.x - out.x, in.y - out.y) > 1e-5; ++it) {
+        const double t = std::clamp(f_out / (f_out - f_in), 0.05, 0.95);
+        const Vec3 m{out.x + t * (in.x - out.x), out.y + t * (in.y - out.y), z};
+        const double f = drop.at(m.x, m.y) - z;
+        if (f <= 0) {
+            out = m, f_out = f;
+            f_in *= 0.5; // Illinois: keeps the far end moving
+        } else {
+            in = m, f_in = f;
+            f_out *= 0.5;
+        }
+    }
+    return {out.x, out.y, z};
+}
+
+/// The contour point on grid edge `id`: on the exact level of the
+/// drop-cutter when the cell centres bracket it (they do unless the rim
+/// margin shifts a value across z), else linearly interpolated (and lifted
+/// later if it lies inside).
+Vec3 edge_point(const DropCutter& drop, const HeightField& cl, long id, double z)
 {
     const long cell = id / 2;
     const int r = static_cast<int>(cell / cl.cols()), c = static_cast<int>(cell % cl.cols());
     const int r2 = (id % 2) ? r + 1 : r, c2 = (id % 2) ? c : c + 1;
     const double a = cl.at(r, c), b = cl.at(r2, c2);
     const double t = std::clamp((z - a) / (b - a), 0.0, 1.0);
-    return {cl.x_of(c) + t * (cl.x_of(c2) - cl.x_of(c)), cl.y_of(r) + t * (cl.y_of(r2) - cl.y_of(r)), z};
+    const Vec3 pa{cl.x_of(c), cl.y_of(r), z}, pb{cl.x_of(c2), cl.y_of(r2), z};
+    const double fa = drop.at(pa.x, pa.y) - z, fb = drop.at(pb.x, pb.y) - z;
+    if (fa <= 0 && fb > 0)
+        return crossing(drop, pa, fa, pb, fb, z);
+    if (fb <= 0 && fa > 0)
+        return crossing(drop, pb, fb, pa, fa, z);
+    return {pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y), z};
 }
 
 std::vector<std::vector<long>> chains_at(const HeightField& cl, double z)
@@ -79,16 +110,11 @@ std::vector<std::vector<long>> chains_at(const HeightField& cl, double z)
     return chains;
 }
 
-/// Appends p, and between the last point and p the drop-cutter profile, each
-/// point lifted to max(level, drop-cutter): the contour's chords follow the
-/// exact surface where the interpolated contour would cut into it.
-void append_segment(const DropCutter& drop, std::vector<Vec3>& points, const Vec3& p, double z,
+/// The old way for a chord the level cannot follow: the drop-cutter
+/// profile from points.back() to p, each point lifted to max(z, drop).
+void lifted_profile(const DropCutter& drop, std::vector<Vec3>& points, const Vec3& p, double z,
                     const ContourParams& params)
 {
-    if (points.empty()) {
-        points.push_back({p.x, p.y, std::max(z, drop.at(p.x, p.y))});
-        return;
-    }
     ProfileParams pp;
     pp.step_mm = std::max(0.01, drop.relief().pixel() / 2);
     pp.below_mm = 0.03 * params.tolerance_mm;
@@ -100,6 +126,64 @@ void append_segment(const DropCutter& drop, std::vector<Vec3>& points, const Vec
         points.push_back({prof[k].x, prof[k].y, std::max(z, prof[k].z)});
 }
 
+/// The level-z point nearest the chord a-b's midpoint along its normal,
+/// searched out to a pixel on either side; nullopt when there is none.
+std::optional<Vec3> level_midpoint(const DropCutter& drop, const Vec3& a, const Vec3& b, double z)
+{
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (!(len > 0))
+        return std::nullopt;
+    const Vec3 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), z};
+    const double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;
+    const double fm = drop.at(m.x, m.y) - z;
+    const double reach = drop.relief().pixel();
+    for (double s = reach / 16; s <= reach * 1.0001; s *= 2)
+        for (const double sign : {1.0, -1.0}) {
+            const Vec3 q{m.x + sign * s * nx, m.y + sign * s * ny, z};
+            const double fq = drop.at(q.x, q.y) - z;
+            if ((fq <= 0) != (fm <= 0))
+                return fm <= 0 ? crossing(drop, m, fm, q, fq, z) : crossing(drop, q, fq, m, fm, z);
+        }
+    return fm <= 0 ? std::optional<Vec3>(m) : std::nullopt;
+}
+
+/// Appends the contour from points.back() to p (both on the level): chords
+/// are split at level points while the drop-cutter along them rises more
+/// than below_mm over z or the level curve strays more than above_mm from
+/// them; a chord that cannot be split (a wall a flat end mill meets edge on,
+/// a level point off the chord's normal) follows the drop-cutter profile
+/// instead, each point lifted to max(z, drop-cutter).
+void append_segment(const DropCutter& drop, const DropCutter& level, std::vector<Vec3>& points,
+                    const Vec3& p, double z, const ContourParams& params)
+{
+    if (points.empty()) {
+        points.push_back({p.x, p.y, std::max(z, drop.at(p.x, p.y))});
+        return;
+    }
+    const double below = 0.03 * params.tolerance_mm, above = 0.3 * params.tolerance_mm;
+    std::vector<Vec3> todo{p};
+    while (!todo.empty()) {
+        const Vec3 a = points.back(), b = todo.back();
+        const bool on_level = a.z == z && b.z == z;
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        std::optional<Vec3> m =
+            on_level && len > 0.002 ? level_midpoint(level, a, b, z) : std::nullopt;
+        const double off = m ? std::hypot(m->x - 0.5 * (a.x + b.x), m->y - 0.5 * (a.y + b.y)) : 0;
+        if (off > 0.5 * len || todo.size() > 40)
+            m.reset(); // the level turns away from the chord: splitting would not converge
+        const bool clear = drop.segment_bound(a.x, a.y, b.x, b.y) <= z + below;
+        if (on_level && clear && off <= above) {
+            points.push_back(b);
+            todo.pop_back();
+        } else if (m) {
+            todo.push_back(*m);
+        } else {
+            todo.pop_back();
+            lifted_profile(drop, points, b, z, params);
+        }
+    }
+}
+
 } // namespace
 
 std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundary,
@@ -108,6 +192,7 @@ std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundar
     if (!(params.z_step_mm > 0) || !std::isfinite(params.z_step_mm))
         throw InputError("--stepdown", "contour spacing must be > 0 mm");
     const HeightField cl = morph::cl_surface(drop.relief(), drop.cutter());
+    const DropCutter level(drop.relief(), drop.cutter(), params.level_margin_mm);
     const auto range = std::minmax_element(cl.heights().begin(), cl.heights().end());
     const double top = *range.second, floor = *range.first;
     std::vector<Pass> out;
@@ -116,13 +201,13 @@ std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundar
             Pass pass;
             pass.plane = PassPlane::horizontal;
             for (long e : chain) {
-                Vec3 p = edge_point(cl, e, z);
+                Vec3 p = edge_point(level, cl, e, z);
                 if (!boundary.inside(p.x, p.y)) {
                     if (pass.points.size() > 1) out.push_back(pass);
                     pass.points.clear();
                     continue;
                 }
-                append_segment(drop, pass.points, p, z, params);
+                append_segment(drop, level, pass.points, p, z, params);
             }
             if (pass.points.size() > 1)
                 out.push_back(std::move(pass));

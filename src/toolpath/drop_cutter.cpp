@@ -23,20 +23,6 @@ DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter,
     m_floor = std::isfinite(lo) ? lo : 0.0;
 }
 
-double DropCutter::lift(double d2, double rad) const noexcept
-{
-    if (m_flat)
-        return 0.0;
-    if (m_margin > 0.0) {
-        // The cutter grown by the margin: t(max(0, d - margin)).
-        const double d = std::max(0.0, std::sqrt(d2) - m_margin);
-        d2 = d * d;
-    }
-    if (m_ball)
-        return rad - std::sqrt(std::max(0.0, rad * rad - d2));
-    return m_cutter.height_at(std::min(rad, std::sqrt(d2)));
-}
-
 double DropCutter::at(double x, double y) const noexcept
 {
     const HeightField& f = *m_relief;

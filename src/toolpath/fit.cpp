@@ -1,6 +1,7 @@
 #include "basso/toolpath/fit.hpp"
 
 #include "fit_arcs.hpp"
+#include "fit_contour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,6 +80,10 @@ std::size_t vertical_run_for_arcs(const std::vector<Vec3>& p, std::size_t i, dou
 {
     return vertical_run(p, i, below, above);
 }
+std::size_t planar_run_for_contours(const std::vector<Vec3>& p, std::size_t i, double dist)
+{
+    return planar_run(p, i, dist);
+}
 } // namespace detail
 
 std::vector<Vec3> fit_lines(const std::vector<Vec3>& points, const FitParams& params,
@@ -104,6 +109,10 @@ FittedPass fit_pass(const Pass& pass, const FitParams& params)
     if (pass.points.empty())
         return out;
     out.start = pass.points.front();
+    if (pass.plane == PassPlane::horizontal && params.drop) {
+        detail::fit_contour(pass, params, out);
+        return out;
+    }
     const bool vertical = pass.plane != PassPlane::horizontal;
     const bool arcs = params.arcs && (pass.plane == PassPlane::vertical_xz ||
                                       pass.plane == PassPlane::vertical_yz ||

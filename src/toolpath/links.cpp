@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace basso::toolpath {
 
@@ -34,10 +35,26 @@ struct Builder {
             path.feed_rate(f);
         feed = f;
     }
-    void approach(const Vec3& b)
+    /// From the safe height onto the start of `pass`: ramp when that is
+    /// asked for and safe, else rapid down to the stock top + clearance
+    /// and plunge.
+    bool approach(const DropCutter& drop, const FittedPass& pass)
     {
-        path.rapid({b.x, b.y, p.safe_z_mm});
+        const Vec3& b = pass.start;
         const double floor = std::min(p.safe_z_mm, p.clearance_mm);
+        const std::vector<Vec3> ramp =
+            b.z < floor ? ramp_entry(drop, pass, floor, p) : std::vector<Vec3>{};
+        if (!ramp.empty()) {
+            path.rapid({ramp.front().x, ramp.front().y, p.safe_z_mm});
+            path.rapid(ramp.front());
+            // Never faster down than the plunge rate.
+            const double sine = std::sin(p.ramp_deg * std::numbers::pi / 180.0);
+            set_feed(std::min(p.feed_mm_min, p.plunge_mm_min / sine));
+            for (std::size_t k = 1; k < ramp.size(); ++k)
+                path.line(ramp[k]);
+            return true;
+        }
+        path.rapid({b.x, b.y, p.safe_z_mm});
         if (b.z < floor) {
             path.rapid({b.x, b.y, floor});
             set_feed(p.plunge_mm_min);
@@ -45,6 +62,7 @@ struct Builder {
             set_feed(p.feed_mm_min);
         }
         path.line(b);
+        return false;
     }
     void retract(const Vec3& a) { path.rapid({a.x, a.y, std::max(a.z, p.safe_z_mm)}); }
     void stay_down(const Vec3& a, const Vec3& b)
@@ -74,7 +92,7 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
     for (std::size_t k = 0; k < passes.size(); ++k) {
         const FittedPass& pass = passes[k];
         if (k == 0) {
-            b.approach(pass.start);
+            local.ramps += b.approach(drop, pass);
             ++local.retracts;
         } else {
             const Vec3 from = passes[k - 1].end();
@@ -83,7 +101,7 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
                 ++local.stay_down;
             } else {
                 b.retract(from);
-                b.approach(pass.start);
+                local.ramps += b.approach(drop, pass);
                 ++local.retracts;
             }
         }
@@ -94,6 +112,7 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
     if (stats) {
         stats->retracts += local.retracts;
         stats->stay_down += local.stay_down;
+        stats->ramps += local.ramps;
     }
 }
 

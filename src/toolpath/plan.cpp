@@ -6,7 +6,9 @@
 #include "basso/toolpath/roughing.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace basso::toolpath {
 
@@ -51,6 +53,8 @@ void validate(const MillJob& job)
     require_positive(job.rpm, "--rpm");
     require_positive(job.safe_z_mm, "--safe-z");
     require_finite(job.angle_deg, "--angle");
+    if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
+        throw InputError("--ramp", "must be an angle from horizontal in [0, 90) degrees");
     if (!(job.stepover_mm > 0) || !std::isfinite(job.stepover_mm))
         throw InputError("--stepover", "must be a length > 0");
     if (job.stepover_mm > job.finish_tool.diameter())
@@ -74,6 +78,9 @@ Toolpath operation_start(int tool, double rpm)
     return path;
 }
 
+/// What a machinist expects from a roughing end mill entering the stock.
+constexpr double default_ramp_deg = 5.0;
+
 LinkParams link_params(const MillJob& job, const HeightField& relief, double offset)
 {
     LinkParams l;
@@ -85,6 +92,36 @@ LinkParams link_params(const MillJob& job, const HeightField& relief, double off
     l.max_stay_down_mm = std::max(5.0, 4.0 * job.stepover_mm);
     l.feed_mm_min = job.feed_mm_min;
     l.plunge_mm_min = job.plunge_mm_min;
+    // Roughing, and every operation when the angle is given.
+    l.ramp_deg = job.ramp_deg >= 0 ? job.ramp_deg : default_ramp_deg;
+    l.below_mm = 0.07 * job.tolerance_mm;
+    return l;
+}
+
+std::string grid_comment(double grid_mm, double spacing_mm)
+{
+    char text[96];
+    std::snprintf(text, sizeof text, "machine grid %.6g mm, raster lines %.6g mm apart", grid_mm,
+                  spacing_mm);
+    return text;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point& t)
+{
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+}
+
+/// Finishing links: a ball, tapered ball or V-bit plunges by default (they
+/// cut at the centre), a flat or bull end mill ramps.
+LinkParams finish_link_params(const MillJob& job, const HeightField& relief)
+{
+    LinkParams l = link_params(job, relief, 0.0);
+    const tool::Shape shape = job.finish_tool.shape();
+    if (job.ramp_deg < 0 && shape != tool::Shape::flat && shape != tool::Shape::bull)
+        l.ramp_deg = 0.0;
     return l;
 }
 
@@ -110,15 +147,19 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
 }
 
 Operation finishing(const HeightField& relief, const MillJob& job, const Boundary& boundary,
-                    int tool, MillStats& stats)
+                    int tool, MillStats& stats, const Progress& progress)
 {
+    auto clock = std::chrono::steady_clock::now();
     const DropCutter drop(relief, job.finish_tool, rim_margin_mm);
+    stats.timings.setup_s += seconds_since(clock);
     const double step = std::min(relief.pixel(), 0.5);
     std::vector<Pass> passes;
     if (job.pattern == FinishPattern::contour) {
         ContourParams c;
         c.z_step_mm = job.stepdown_mm;
         c.tolerance_mm = job.tolerance_mm;
+        // Room for the fitted curves' chords inside the level (FitParams::chord_sag_mm).
+        c.level_margin_mm = rim_margin_mm + 0.05 * job.tolerance_mm;
         passes = contour_passes(drop, boundary, c);
     } else {
         RasterParams r;
@@ -129,12 +170,25 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                                                           : RasterPattern::zigzag;
         r.climb = job.climb;
         r.profile = profile_params(job.tolerance_mm, step);
+        r.on_grid = true;
+        r.progress = progress;
         passes = raster_passes(drop, boundary, r);
+        stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
     }
+    stats.timings.passes_s += seconds_since(clock);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;
+    if (job.pattern == FinishPattern::contour) { // XY curves, verified against the drop-cutter
+        fit.drop = &drop;
+        fit.splines = job.arcs && job.splines;
+    }
     Operation op{"finishing " + job.finish_tool.describe(), operation_start(tool, job.rpm)};
-    link_passes(op.path, fit_all(passes, fit), drop, link_params(job, relief, 0.0), &stats.links);
+    if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
+        op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
+    const std::vector<FittedPass> fitted = fit_all(passes, fit);
+    stats.timings.fit_s += seconds_since(clock);
+    link_passes(op.path, fitted, drop, finish_link_params(job, relief), &stats.links);
+    stats.timings.links_s += seconds_since(clock);
     stats.passes += passes.size();
     return op;
 }
@@ -145,6 +199,7 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
 {
     validate(job);
     MillPlan plan;
+    plan.stats.grid_mm = relief_z.pixel();
     Program& program = plan.program;
     program.name = job.name;
     program.safe_z_mm = job.safe_z_mm;
@@ -162,7 +217,9 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
                                  job.rough_description.empty() ? job.rough_tool->spec()
                                                                : job.rough_description,
                                  job.rough_tool->diameter()});
+        auto clock = std::chrono::steady_clock::now();
         program.operations.push_back(roughing(relief_z, job, boundary, plan.stats));
+        plan.stats.timings.roughing_s = seconds_since(clock);
         tool = 2;
     }
     progress.update("mill: finishing", job.rough_tool ? 0.5 : 0.0);
@@ -170,12 +227,15 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
                              job.finish_description.empty() ? job.finish_tool.spec()
                                                             : job.finish_description,
                              job.finish_tool.diameter()});
-    program.operations.push_back(finishing(relief_z, job, boundary, tool, plan.stats));
+    program.operations.push_back(finishing(relief_z, job, boundary, tool, plan.stats,
+                                           progress.part(job.rough_tool ? 0.5 : 0.0, 0.9)));
     progress.done("mill: finishing");
+    auto clock = std::chrono::steady_clock::now();
     double seconds = 0.0;
     for (const Operation& op : program.operations)
         seconds += estimate_seconds(op.path, job.rapid_mm_min, &plan.stats);
     plan.stats.seconds = seconds;
+    plan.stats.timings.estimate_s = seconds_since(clock);
     program.estimated_seconds = seconds;
     if (plan.stats.cut_length_mm <= 0)
         throw JobError("mill: nothing to cut inside the boundary");

@@ -1,6 +1,9 @@
 #include "basso/toolpath/raster.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/toolpath/grid_line.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,52 +22,63 @@ PassPlane plane_of(double ux, double uy)
     return PassPlane::other;
 }
 
-/// One raster at `angle_deg`; `flip` toggles the direction of every line.
-std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
-                             const RasterParams& p, double angle_deg)
+/// Reports the fraction of `done` lines out of `total` from thread 0 only
+/// (the callback need not be thread-safe).
+void report(const RasterParams& p, int done, int total)
+{
+    if (!p.progress.silent() && omp_get_thread_num() == 0 && total > 0)
+        p.progress.update("mill: raster lines", static_cast<double>(done) / total);
+}
+
+struct Frame {
+    double ux = 1, uy = 0, nx = 0, ny = 1;
+    double t_min = 0, t_max = 0, n_min = 0, n_max = 0;
+};
+
+Frame frame_of(const Boundary& boundary, double angle_deg)
 {
     const double a = angle_deg * std::numbers::pi / 180.0;
-    double ux = std::cos(a), uy = std::sin(a);
+    Frame f;
+    f.ux = std::cos(a);
+    f.uy = std::sin(a);
     // Snap axis directions so X / Y rasters are exactly in their planes.
-    if (std::fabs(ux) < 1e-12) ux = 0;
-    if (std::fabs(uy) < 1e-12) uy = 0;
-    const double nx = -uy, ny = ux;
-    const double w = boundary.width(), h = boundary.height();
-    double t_min = 1e300, t_max = -1e300, n_min = 1e300, n_max = -1e300;
-    for (double cx : {0.0, w})
-        for (double cy : {0.0, h}) {
-            t_min = std::min(t_min, cx * ux + cy * uy);
-            t_max = std::max(t_max, cx * ux + cy * uy);
-            n_min = std::min(n_min, cx * nx + cy * ny);
-            n_max = std::max(n_max, cx * nx + cy * ny);
+    if (std::fabs(f.ux) < 1e-12) f.ux = 0;
+    if (std::fabs(f.uy) < 1e-12) f.uy = 0;
+    f.nx = -f.uy;
+    f.ny = f.ux;
+    f.t_min = f.n_min = 1e300;
+    f.t_max = f.n_max = -1e300;
+    for (double cx : {0.0, boundary.width()})
+        for (double cy : {0.0, boundary.height()}) {
+            f.t_min = std::min(f.t_min, cx * f.ux + cy * f.uy);
+            f.t_max = std::max(f.t_max, cx * f.ux + cy * f.uy);
+            f.n_min = std::min(f.n_min, cx * f.nx + cy * f.ny);
+            f.n_max = std::max(f.n_max, cx * f.nx + cy * f.ny);
         }
-    const double span = n_max - n_min;
-    const int lines = std::max(1, static_cast<int>(std::ceil(span / p.stepover_mm - 1e-9)) + 1);
-    const double spacing = lines > 1 ? span / (lines - 1) : 0.0;
-    std::vector<std::vector<Pass>> per_line(static_cast<std::size_t>(lines));
-    const PassPlane plane = plane_of(ux, uy);
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int k = 0; k < lines; ++k) {
-        const double off = lines > 1 ? n_min + k * spacing : 0.5 * (n_min + n_max);
-        const double ox = off * nx, oy = off * ny;
-        bool reverse = false;
-        if (p.pattern == RasterPattern::oneway)
-            reverse = p.climb;
-        else
-            reverse = (k % 2) == 1;
-        auto spans = boundary.clip(ox, oy, ux, uy, t_min - 1e-9, t_max + 1e-9);
-        if (reverse)
-            std::reverse(spans.begin(), spans.end());
-        for (auto [t0, t1] : spans) {
-            if (reverse)
-                std::swap(t0, t1);
-            Pass pass;
-            pass.plane = plane;
-            pass.points = drop_profile(drop, ox + t0 * ux, oy + t0 * uy, ox + t1 * ux,
-                                       oy + t1 * uy, p.profile);
-            per_line[static_cast<std::size_t>(k)].push_back(std::move(pass));
-        }
+    return f;
+}
+
+bool reversed_line(const RasterParams& p, int k)
+{
+    return p.pattern == RasterPattern::oneway ? p.climb : (k % 2) == 1;
+}
+
+/// The spans of one line (origin o, direction u) in cutting order, each as
+/// its start and end parameter.
+std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const Frame& f,
+                                                 double ox, double oy, bool reverse)
+{
+    auto spans = boundary.clip(ox, oy, f.ux, f.uy, f.t_min - 1e-9, f.t_max + 1e-9);
+    if (reverse) {
+        std::reverse(spans.begin(), spans.end());
+        for (auto& s : spans)
+            std::swap(s.first, s.second);
     }
+    return spans;
+}
+
+std::vector<Pass> flatten(std::vector<std::vector<Pass>>& per_line)
+{
     std::vector<Pass> out;
     for (auto& line : per_line)
         for (auto& pass : line)
@@ -72,16 +86,121 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
     return out;
 }
 
+/// One raster at `angle_deg`, lines evenly spread over the extent.
+std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
+                             const RasterParams& p, double angle_deg)
+{
+    const Frame f = frame_of(boundary, angle_deg);
+    const double span = f.n_max - f.n_min;
+    const int lines = std::max(1, static_cast<int>(std::ceil(span / p.stepover_mm - 1e-9)) + 1);
+    const double spacing = lines > 1 ? span / (lines - 1) : 0.0;
+    std::vector<std::vector<Pass>> per_line(static_cast<std::size_t>(lines));
+    const PassPlane plane = plane_of(f.ux, f.uy);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int k = 0; k < lines; ++k) {
+        const double off = lines > 1 ? f.n_min + k * spacing : 0.5 * (f.n_min + f.n_max);
+        const double ox = off * f.nx, oy = off * f.ny;
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, k))) {
+            Pass pass;
+            pass.plane = plane;
+            pass.points = drop_profile(drop, ox + t0 * f.ux, oy + t0 * f.uy, ox + t1 * f.ux,
+                                       oy + t1 * f.uy, p.profile);
+            per_line[static_cast<std::size_t>(k)].push_back(std::move(pass));
+        }
+        report(p, k, lines);
+    }
+    return flatten(per_line);
+}
+
+/// Grid lines of an axis raster in normal order: every k-th row / column of
+/// cell centres from the first edge, plus the last edge line.
+std::vector<int> grid_line_order(int count, int k)
+{
+    std::vector<int> order;
+    for (int m = 0; m < count; m += k)
+        order.push_back(m);
+    if (order.back() != count - 1)
+        order.push_back(count - 1);
+    return order;
+}
+
+/// One raster at an axis angle (quarter = 0..3 for 0, 90, 180, 270 deg),
+/// lines on cell-centre rows or columns.
+std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
+                              const RasterParams& p, int quarter)
+{
+    const Frame f = frame_of(boundary, 90.0 * quarter);
+    const GridAxis axis = quarter % 2 == 0 ? GridAxis::x : GridAxis::y;
+    const GridRaster grid(drop, axis);
+    const double px = drop.relief().pixel();
+    const int k = std::max(1, static_cast<int>(std::floor(p.stepover_mm / px + 1e-9)));
+    const std::vector<int> order = grid_line_order(grid.lines(), k);
+    const int lines = static_cast<int>(order.size());
+    std::vector<std::vector<Pass>> per_line(order.size());
+    const PassPlane plane = plane_of(f.ux, f.uy);
+    // Normal order m to line index: the normal is +Y (0 deg), -X (90), -Y
+    // (180), +X (270); rows count from the north, columns from the west.
+    const bool flip = quarter == 0 || quarter == 1;
+#pragma omp parallel for schedule(dynamic, 2)
+    for (int m = 0; m < lines; ++m) {
+        const int normal = order[static_cast<std::size_t>(m)];
+        const int i = flip ? grid.lines() - 1 - normal : normal;
+        const double c = grid.line_coord(i);
+        const double ox = axis == GridAxis::x ? 0.0 : c, oy = axis == GridAxis::x ? c : 0.0;
+        const double u = axis == GridAxis::x ? f.ux : f.uy; // along coordinate = t * u
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m))) {
+            Pass pass;
+            pass.plane = plane;
+            pass.points = grid.profile(i, t0 * u, t1 * u, p.profile);
+            per_line[static_cast<std::size_t>(m)].push_back(std::move(pass));
+        }
+        report(p, m, lines);
+    }
+    return flatten(per_line);
+}
+
+/// 0..3 when angle_deg is a multiple of 90 deg, else -1.
+int axis_quarter(double angle_deg)
+{
+    const double q = angle_deg / 90.0;
+    const double r = std::round(q);
+    if (std::fabs(q - r) > 1e-12)
+        return -1;
+    return static_cast<int>(((static_cast<long long>(r) % 4) + 4) % 4);
+}
+
+std::vector<Pass> any_raster(const DropCutter& drop, const Boundary& boundary,
+                             const RasterParams& p, double angle_deg)
+{
+    const int quarter = axis_quarter(angle_deg);
+    if (p.on_grid && quarter >= 0)
+        return grid_raster(drop, boundary, p, quarter);
+    return one_raster(drop, boundary, p, angle_deg);
+}
+
 } // namespace
+
+double raster_line_spacing(const HeightField& relief, const Boundary& boundary,
+                           const RasterParams& params)
+{
+    if (params.on_grid && axis_quarter(params.angle_deg) >= 0) {
+        const double px = relief.pixel();
+        return std::max(1, static_cast<int>(std::floor(params.stepover_mm / px + 1e-9))) * px;
+    }
+    const Frame f = frame_of(boundary, params.angle_deg);
+    const double span = f.n_max - f.n_min;
+    const int lines = std::max(1, static_cast<int>(std::ceil(span / params.stepover_mm - 1e-9)) + 1);
+    return lines > 1 ? span / (lines - 1) : 0.0;
+}
 
 std::vector<Pass> raster_passes(const DropCutter& drop, const Boundary& boundary,
                                 const RasterParams& params)
 {
     if (!(params.stepover_mm > 0) || !std::isfinite(params.stepover_mm))
         throw InputError("--stepover", "must be a length > 0");
-    std::vector<Pass> out = one_raster(drop, boundary, params, params.angle_deg);
+    std::vector<Pass> out = any_raster(drop, boundary, params, params.angle_deg);
     if (params.pattern == RasterPattern::cross) {
-        std::vector<Pass> second = one_raster(drop, boundary, params, params.angle_deg + 90.0);
+        std::vector<Pass> second = any_raster(drop, boundary, params, params.angle_deg + 90.0);
         for (auto& pass : second)
             out.push_back(std::move(pass));
     }

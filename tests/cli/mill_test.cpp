@@ -122,6 +122,9 @@ double worst_gouge(const std::vector<test::Canon>& commands, const toolpath::Dro
     for (const test::Canon& c : commands) {
         if (c.name == "SELECT_PLANE" && !c.words.empty())
             plane = c.words[0];
+        if (c.name == "NURBS_FEED")
+            z = 1e9; // a G5 spline: rs274 prints no end point, so skip the next segment
+                     // (contour_curves_test checks the splines themselves)
         if ((c.name == "STRAIGHT_FEED" || c.name == "STRAIGHT_TRAVERSE") && c.args.size() >= 3) {
             const double len = std::hypot(c.args[0] - x, c.args[1] - y);
             const int n = z > 1e8 ? 0 : std::max(1, static_cast<int>(len / 0.01));
@@ -146,7 +149,7 @@ double worst_gouge(const std::vector<test::Canon>& commands, const toolpath::Dro
             double sweep = t1 - t0;
             if (rot > 0) { while (sweep <= 1e-12) sweep += 2 * std::numbers::pi; }
             else { while (sweep >= -1e-12) sweep -= 2 * std::numbers::pi; }
-            const int n = std::max(1, static_cast<int>(std::fabs(sweep) * r / 0.01));
+            const int n = z > 1e8 ? 0 : std::max(1, static_cast<int>(std::fabs(sweep) * r / 0.01));
             for (int k = 1; k <= n; ++k) {
                 const double t = static_cast<double>(k) / n;
                 const double a = ca + r * std::cos(t0 + t * sweep), b = cb + r * std::sin(t0 + t * sweep);

@@ -13,6 +13,8 @@
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace basso::toolpath {
@@ -42,11 +44,30 @@ public:
     const tool::Cutter& cutter() const noexcept { return m_cutter; }
     /// Lowest relief height (mm): the floor.
     double floor_z() const noexcept { return m_floor; }
+    /// Squared reach (mm^2): a cell counts when its squared XY distance from
+    /// the axis is <= this (radius + margin, with the footprint's rim slack).
+    double reach2() const noexcept { return m_r2; }
+    /// The (grown) cutter's height t (mm) over a cell at squared XY distance
+    /// d2 <= reach2(): the same arithmetic at() uses, so a caller scanning
+    /// cells itself gets bit-identical drop heights.
+    double lift_at(double d2) const noexcept { return lift(d2, m_cutter.radius()); }
 
 private:
     const HeightField* m_relief;
     tool::Cutter m_cutter;
-    double lift(double d2, double rad) const noexcept;
+    double lift(double d2, double rad) const noexcept
+    {
+        if (m_flat)
+            return 0.0;
+        if (m_margin > 0.0) {
+            // The cutter grown by the margin: t(max(0, d - margin)).
+            const double d = std::max(0.0, std::sqrt(d2) - m_margin);
+            d2 = d * d;
+        }
+        if (m_ball)
+            return rad - std::sqrt(std::max(0.0, rad * rad - d2));
+        return m_cutter.height_at(std::min(rad, std::sqrt(d2)));
+    }
     double m_r2 = 0.0;
     double m_margin = 0.0;
     double m_floor = 0.0;

@@ -42,7 +42,22 @@ struct MillJob {
     double safe_z_mm = 5.0;
     double rapid_mm_min = 5000.0;          ///< for the time estimate only
     BoundaryParams boundary;
-    bool arcs = true;                      ///< fit arcs in the scan plane
+    bool arcs = true;                      ///< fit arcs in the scan plane (XY for contours)
+    bool splines = false;                  ///< contours: G5 splines too (the post must allow G5)
+    /// Entry ramp after a retract, degrees from horizontal ([0, 90)); 0 =
+    /// always plunge; < 0 = the default: 5 deg for roughing and for a flat
+    /// or bull finishing tool, plunge for a ball, tapered ball or V-bit.
+    double ramp_deg = -1.0;
+};
+
+/// Wall-clock seconds per planning stage (for benchmarks; not part of the result).
+struct MillTimings {
+    double setup_s = 0.0;    ///< drop-cutter and boundary construction
+    double passes_s = 0.0;   ///< finishing passes (raster profiles / contours)
+    double fit_s = 0.0;      ///< fitting lines and arcs
+    double links_s = 0.0;    ///< linking passes (stay-down checks)
+    double roughing_s = 0.0; ///< the whole roughing operation
+    double estimate_s = 0.0; ///< the time estimate
 };
 
 struct MillStats {
@@ -51,6 +66,9 @@ struct MillStats {
     double cut_length_mm = 0.0;  ///< feed moves
     double rapid_length_mm = 0.0;
     double seconds = 0.0;        ///< estimated machining time
+    double grid_mm = 0.0;        ///< the machine grid's pixel (the relief's as given)
+    double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
+    MillTimings timings;
     LinkStats links;
 };
 
@@ -73,5 +91,29 @@ double estimate_seconds(const Toolpath& path, double rapid_mm_min, MillStats* st
 /// profile and fit), above the tolerance (likewise).
 ProfileParams profile_params(double tolerance_mm, double step_mm);
 FitParams fit_params(double tolerance_mm);
+
+/// The machine grid `basso mill` (and `basso run`) plans on when --grid does
+/// not say (ARCHITECTURE.md). Raster lines lie on rows / columns of cell
+/// centres, line_cells cells apart, where the drop-cutter is exact and fast.
+struct MachineGrid {
+    double pixel_mm = 0.0;    ///< machine grid cell size = relief pixel / refine
+    int refine = 1;           ///< odd: every relief cell centre stays a machine cell centre
+    int line_cells = 1;       ///< raster lines every line_cells machine cells
+    double spacing_mm = 0.0;  ///< line_cells * pixel_mm: never more than the stepover
+    bool lines_on_grid = true; ///< false: no odd refinement within max_cells fits
+};
+
+/// Keeps the relief's grid (pixel p) when k = floor(stepover / p) >= 1 lines
+/// of k cells lose at most 10 % of the stepover; otherwise refines by the
+/// smallest odd n that does (p / n; Catmull-Rom resampling is exact at the
+/// old centres, so the refined CL surface is >= the original everywhere and
+/// cannot gouge the original relief). Never coarsens. The tolerance needs no
+/// finer grid: every path point is an exact drop-cutter height on any grid.
+/// When no odd n keeps rows * cols * n^2 <= max_cells, returns refine 1 and
+/// lines_on_grid false (lines evenly spread, slower). Throws InputError
+/// ("--stepover") for a non-positive stepover, InputError("--grid") for a
+/// non-positive pixel.
+MachineGrid machine_grid(double pixel_mm, int rows, int cols, double stepover_mm,
+                         double max_cells = 2.5e8);
 
 } // namespace basso::toolpath

@@ -1,0 +1,231 @@
+#include "basso/toolpath/grid_line.hpp"
+
+#include "grid_line_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace basso::toolpath {
+
+namespace detail {
+
+/// F[a] = max over k in [-w, w] of row[a + k] - lift[k + w] (cells a + k of
+/// the row only), A[a] = the largest such k, in float: twice the vector
+/// width of double. The caller pads F into an upper bound and widens the
+/// ranges around A (float_pad, float_ties). Built for every vector width the
+/// processor has: this scan is most of the work of a grid line.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)
+{
+    for (int a = 0; a < n; ++a) {
+        F[a] = -std::numeric_limits<float>::infinity();
+        A[a] = 0.0f;
+    }
+    for (int k = -w; k <= w; ++k) {
+        const float t = lift[k + w];
+        const float kf = static_cast<float>(k);
+        const int lo = std::max(0, -k), hi = std::min(n, n - k);
+        const float* src = row + k;
+        for (int a = lo; a < hi; ++a) {
+            const float v = src[a] - t;
+            const bool win = v >= F[a]; // NaN never wins; >=: the largest k among ties
+            F[a] = win ? v : F[a];
+            A[a] = win ? kf : A[a];
+        }
+    }
+}
+
+} // namespace detail
+
+namespace {
+constexpr double minus_inf = GridLineScan::minus_inf;
+// The offset tables may be off by a rounding step from at()'s arithmetic:
+// taking t a little low and the rim a little wide keeps the row maxima upper
+// bounds, which is all the pruning needs.
+constexpr double table_slack = 1e-12;
+} // namespace
+
+GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_axis(axis)
+{
+    const HeightField& f = drop.relief();
+    m_px = f.pixel();
+    if (axis == GridAxis::x) {
+        m_along_n = f.cols();
+        m_perp_n = f.rows();
+        m_data = f.heights().data();
+    } else {
+        m_along_n = f.rows();
+        m_perp_n = f.cols();
+        m_transposed.resize(f.size());
+        for (int r = 0; r < f.rows(); ++r)
+            for (int c = 0; c < f.cols(); ++c)
+                m_transposed[static_cast<std::size_t>(c) * m_along_n + (f.rows() - 1 - r)] = f.at(r, c);
+        m_data = m_transposed.data();
+    }
+    const double r2 = drop.reach2();
+    auto inside = [&](int k, int j) {
+        const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
+        return d2 * (1.0 - table_slack) <= r2;
+    };
+    for (int j = 0; inside(0, j); ++j) {
+        int w = 0;
+        while (inside(w + 1, j))
+            ++w;
+        std::vector<float> lift(static_cast<std::size_t>(2 * w + 1));
+        for (int k = -w; k <= w; ++k) {
+            const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
+            const double t = drop.lift_at(d2 * (1.0 - table_slack));
+            float tf = static_cast<float>(t);
+            if (tf > t)
+                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
+            lift[static_cast<std::size_t>(k + w)] = tf;
+        }
+        m_half.push_back(w);
+        m_lift.push_back(std::move(lift));
+    }
+    m_reach = static_cast<int>(m_half.size()) - 1;
+    // A float row maximum h - t is off by at most half an ulp of its
+    // magnitude (t is rounded down): pad by a few ulps of the largest one.
+    double largest = drop.cutter().radius() + 1.0;
+    for (float h : f.heights())
+        if (std::isfinite(h))
+            largest = std::max(largest, std::fabs(static_cast<double>(h)) + drop.cutter().radius());
+    m_pad = 4.0 * std::numeric_limits<float>::epsilon() * largest;
+}
+
+double GridRaster::perp_of(int i) const noexcept
+{
+    // The very expressions DropCutter::at uses for a cell's centre.
+    return m_axis == GridAxis::x ? (m_perp_n - i - 0.5) * m_px : (i + 0.5) * m_px;
+}
+
+double GridRaster::line_coord(int i) const noexcept { return perp_of(i); }
+
+} // namespace basso::toolpath
+
+namespace basso::toolpath {
+
+GridLineScan::GridLineScan(const GridRaster& g, int line) : m_g(g), m_line(line)
+{
+    const int n = g.m_along_n, J = g.m_reach;
+    m_rows = 2 * J + 1;
+    m_F.assign(static_cast<std::size_t>(m_rows) * n, -std::numeric_limits<float>::infinity());
+    m_A.assign(m_F.size(), 0.0f);
+    m_valid.assign(static_cast<std::size_t>(m_rows), false);
+    m_dperp.assign(static_cast<std::size_t>(m_rows), 0.0);
+    for (int j = -J; j <= J; ++j) {
+        const int p = line + j;
+        if (p < 0 || p >= g.m_perp_n)
+            continue;
+        const std::size_t jj = static_cast<std::size_t>(j + J);
+        m_valid[jj] = true;
+        m_dperp[jj] = g.perp_of(p) - g.perp_of(line);
+        const std::size_t aj = static_cast<std::size_t>(std::abs(j));
+        detail::row_maxima(g.m_data + static_cast<std::size_t>(p) * n, n, g.m_lift[aj].data(),
+                           g.m_half[aj], m_F.data() + jj * n, m_A.data() + jj * n);
+    }
+    bracket_bounds();
+}
+
+void GridLineScan::bracket_bounds()
+{
+    // Every contribution is monotone inside a bracket, so a row's best there
+    // is at one of its ends (beyond the first / last centre: at that centre).
+    const int n = m_g.m_along_n;
+    m_B.assign(static_cast<std::size_t>(n + 1) * m_rows, minus_inf);
+    m_top.assign(static_cast<std::size_t>(n + 1), -1);
+    for (int b = 0; b <= n; ++b) {
+        double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
+        double top = minus_inf;
+        for (int jj = 0; jj < m_rows; ++jj) {
+            if (!m_valid[static_cast<std::size_t>(jj)])
+                continue;
+            bound[jj] = std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) +
+                        m_g.m_pad;
+            if (bound[jj] > top) {
+                top = bound[jj];
+                m_top[static_cast<std::size_t>(b)] = jj;
+            }
+        }
+    }
+}
+
+int GridLineScan::bracket_of(double s) const
+{
+    const double a = std::floor(s / m_g.m_px - 0.5);
+    return static_cast<int>(std::clamp(a, -1.0, static_cast<double>(m_g.m_along_n - 1))) + 1;
+}
+
+void GridLineScan::row_range(int jj, int b, int& lo, int& hi) const
+{
+    // The row's winner moves monotonically with s: inside the bracket it lies
+    // between the winners at its ends (two extra cells each side absorb ties
+    // the float scan decided by rounding); a missing end leaves that side open.
+    const int n = m_g.m_along_n;
+    const int w = m_g.m_half[static_cast<std::size_t>(std::abs(jj - m_g.m_reach))];
+    const int a0 = b - 1, a1 = b;
+    lo = a0 >= 0 ? (std::isfinite(F(jj, a0)) ? a0 + A(jj, a0) - 2 : a0 - w - 1) : 0;
+    hi = a1 < n ? (std::isfinite(F(jj, a1)) ? a1 + A(jj, a1) + 2 : a1 + w + 1) : n - 1;
+    lo = std::max(lo, 0);
+    hi = std::min(hi, n - 1);
+}
+
+GridLineScan::Hit GridLineScan::at(double s) const
+{
+    const int b = bracket_of(s);
+    const int first = m_top[static_cast<std::size_t>(b)];
+    Hit best;
+    if (first >= 0)
+        scan_row(first, b, s, best);
+    const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
+    for (int jj = 0; jj < m_rows; ++jj)
+        if (bound[jj] > best.z && jj != first) // invalid rows hold -inf
+            scan_row(jj, b, s, best);
+    if (!std::isfinite(best.z))
+        return {m_g.m_drop.floor_z(), -1, -1};
+    return best;
+}
+
+void GridLineScan::scan_row(int jj, int b, double s, Hit& best) const
+{
+    int lo = 0, hi = 0;
+    row_range(jj, b, lo, hi);
+    const int p = m_line + jj - m_g.m_reach;
+    const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
+    const double dp = m_dperp[static_cast<std::size_t>(jj)];
+    const double r2 = m_g.m_drop.reach2();
+    for (int a = lo; a <= hi; ++a) {
+        const double h = row[a];
+        if (!(h > best.z))
+            continue;
+        // The very arithmetic of DropCutter::at.
+        const double da = along(a) - s;
+        const double d2 = da * da + dp * dp;
+        if (d2 > r2)
+            continue;
+        const double v = h - m_g.m_drop.lift_at(d2);
+        if (v > best.z)
+            best = {v, p, a};
+    }
+}
+
+double GridLineScan::contribution(int p, int a, double s) const
+{
+    if (p < 0)
+        return m_g.m_drop.floor_z();
+    const double h = m_g.m_data[static_cast<std::size_t>(p) * m_g.m_along_n + a];
+    const double da = along(a) - s, dp = m_g.perp_of(p) - m_g.perp_of(m_line);
+    const double d2 = da * da + dp * dp;
+    if (!(h > minus_inf) || d2 > m_g.m_drop.reach2())
+        return minus_inf;
+    return h - m_g.m_drop.lift_at(d2);
+}
+
+Vec3 GridLineScan::point(double s, double z) const
+{
+    const double c = m_g.perp_of(m_line);
+    return m_g.m_axis == GridAxis::x ? Vec3{s, c, z} : Vec3{c, s, z};
+}
+
+} // namespace basso::toolpath

@@ -1,0 +1,62 @@
+#pragma once
+// Internal to toolpath: one grid line's row maxima and winners at every cell
+// centre (see grid_line.hpp), the exact drop-cutter anywhere on the line, and
+// rigorous bounds of how far a chord between two samples can leave it.
+#include "basso/toolpath/grid_line.hpp"
+
+#include <limits>
+#include <vector>
+
+namespace basso::toolpath {
+
+class GridLineScan {
+public:
+    static constexpr double minus_inf = -std::numeric_limits<double>::infinity();
+
+    /// An exact drop-cutter height and the cell that gives it (p = line
+    /// index, a = along index); p = -1: no cell within reach, z is the floor.
+    struct Hit {
+        double z = minus_inf;
+        int p = -1, a = -1;
+    };
+
+    GridLineScan(const GridRaster& g, int line);
+
+    /// Along-coordinate (mm) of along index a.
+    double along(int a) const { return (a + 0.5) * m_g.m_px; }
+    /// Bracket b: the stretch between along(b - 1) and along(b) (b = 0 and
+    /// b = n: beyond the first / last centre). No cell's column lies inside.
+    int bracket_of(double s) const;
+    /// The exact drop-cutter at s (equal to DropCutter::at at that point).
+    Hit at(double s) const;
+    /// A cell's contribution h - t at s; -inf out of reach (p = -1: the floor).
+    double contribution(int p, int a, double s) const;
+    /// An upper bound of max over [s0, s1] (one bracket) of drop - chord.
+    double dip_bound(double s0, const Hit& h0, double s1, const Hit& h1, double prune) const;
+    /// An upper bound of max over [s0, s1] of chord - drop.
+    double rise_bound(double s0, const Hit& h0, double s1, const Hit& h1) const;
+    Vec3 point(double s, double z) const;
+
+private:
+    const GridRaster& m_g;
+    int m_line;
+    int m_rows = 0;              // 2 * reach + 1 row offsets
+    std::vector<float> m_F, m_A; // per row offset and centre: max (float) and winner offset
+    std::vector<bool> m_valid;
+    std::vector<double> m_dperp;
+    std::vector<double> m_B; // per bracket (n + 1) and row: upper bound of the row there (padded)
+    std::vector<int> m_top;  // per bracket: the row with the highest bound
+
+    double F(int jj, int a) const { return m_F[static_cast<std::size_t>(jj) * m_g.m_along_n + a]; }
+    // (F + m_g.m_pad is an upper bound of the row's exact maximum.)
+    int A(int jj, int a) const
+    {
+        return static_cast<int>(m_A[static_cast<std::size_t>(jj) * m_g.m_along_n + a]);
+    }
+    void bracket_bounds();
+    void row_range(int jj, int b, int& lo, int& hi) const;
+    void scan_row(int jj, int b, double s, Hit& best) const;
+    double cell_dip(int p, int a, double s0, double s1, double z0, double slope) const;
+};
+
+} // namespace basso::toolpath

@@ -1,0 +1,214 @@
+// Grid-line profiles: samples at every cell centre, bisected until a
+// rigorous bound (not a spot check) shows each chord within the bounds.
+#include "basso/toolpath/grid_line.hpp"
+
+#include "grid_line_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace basso::toolpath {
+
+namespace {
+
+constexpr double minus_inf = GridLineScan::minus_inf;
+constexpr double plus_inf = -minus_inf;
+/// Secant length (mm) standing in for a tangent: rounding adds ~1e-14 mm / 1e-6 mm
+/// = 1e-8 to a slope, ~1e-9 mm over a bracket.
+constexpr double secant_mm = 1e-6;
+
+/// max over [0, len] of min over the lines (value at 0, slope) minus the
+/// chord (value c0 at 0, slope cs): concave and piecewise linear, so at an
+/// end or where two lines cross.
+double min_lines_minus_chord(const double* v, const double* k, int count, double len, double c0,
+                             double cs)
+{
+    auto g = [&](double x) {
+        double m = plus_inf;
+        for (int i = 0; i < count; ++i)
+            m = std::min(m, v[i] + k[i] * x);
+        return m - (c0 + cs * x);
+    };
+    double best = std::max(g(0.0), g(len));
+    for (int i = 0; i < count; ++i)
+        for (int j = i + 1; j < count; ++j)
+            if (k[i] != k[j]) {
+                const double x = (v[j] - v[i]) / (k[i] - k[j]);
+                if (x > 0.0 && x < len)
+                    best = std::max(best, g(x));
+            }
+    return best;
+}
+
+} // namespace
+
+double GridLineScan::cell_dip(int p, int a, double s0, double s1, double z0, double slope) const
+{
+    // The cell's contribution f is concave and monotone on [s0, s1]: below
+    // max(f(s0), f(s1)), and below the secants just outside either end
+    // extended inwards (a concave function lies under its secants outside them).
+    const double f0 = contribution(p, a, s0), f1 = contribution(p, a, s1);
+    const double len = s1 - s0;
+    double v[3], k[3];
+    int count = 0;
+    v[count] = std::max(f0, f1);
+    k[count++] = 0.0;
+    if (f0 > minus_inf) {
+        const double fm = contribution(p, a, s0 - secant_mm);
+        if (fm > minus_inf) {
+            v[count] = f0;
+            k[count++] = (f0 - fm) / secant_mm;
+        }
+    }
+    if (f1 > minus_inf) {
+        const double fp = contribution(p, a, s1 + secant_mm);
+        if (fp > minus_inf) {
+            const double kk = (fp - f1) / secant_mm;
+            v[count] = f1 - kk * len;
+            k[count++] = kk;
+        }
+    }
+    return min_lines_minus_chord(v, k, count, len, z0, slope);
+}
+
+double GridLineScan::dip_bound(double s0, const Hit& h0, double s1, const Hit& h1,
+                               double prune) const
+{
+    // drop - chord over [s0, s1]: only rows and cells that can get more than
+    // `prune` above the chord's lower end are bounded one by one.
+    // Every contribution is monotone here, so no point is above max(z0, z1):
+    // a chord whose ends are close cannot dip further than their difference.
+    if (std::fabs(h1.z - h0.z) <= prune)
+        return std::fabs(h1.z - h0.z);
+    const int b = bracket_of(0.5 * (s0 + s1));
+    const double slope = (h1.z - h0.z) / (s1 - s0);
+    // The cells winning at the ends bulge above the chord most often: a
+    // failing chord is usually found by them alone.
+    for (const Hit* h : {&h0, &h1})
+        if (h->p >= 0) {
+            const double d = cell_dip(h->p, h->a, s0, s1, h0.z, slope);
+            if (d > prune)
+                return d;
+        }
+    const double floor_level = std::min(h0.z, h1.z) + prune;
+    const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
+    double worst = 0.0;
+    for (int jj = 0; jj < m_rows; ++jj) {
+        if (!(bound[jj] > floor_level))
+            continue;
+        int lo = 0, hi = 0;
+        row_range(jj, b, lo, hi);
+        const int p = m_line + jj - m_g.m_reach;
+        const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
+        // A cell falls from its own column on: one behind the chord's low
+        // end (a column at or beyond it) stays under that end, hence under
+        // the chord. One ahead stays under its value at the high end.
+        const bool rising = slope >= 0.0;
+        const double s_high = rising ? s1 : s0;
+        for (int a = lo; a <= hi; ++a) {
+            if (!(row[a] > floor_level)) // t >= 0: the cell is never above its height
+                continue;
+            if (rising ? along(a) <= s0 : along(a) >= s1)
+                continue;
+            if (!(contribution(p, a, s_high) > floor_level))
+                continue;
+            worst = std::max(worst, cell_dip(p, a, s0, s1, h0.z, slope));
+            if (worst > prune)
+                return worst;
+        }
+    }
+    return worst;
+}
+
+double GridLineScan::rise_bound(double s0, const Hit& h0, double s1, const Hit& h1) const
+{
+    // drop >= each end's winning cell, which is concave: above the line
+    // through its values at s0 and s1. chord - that line is linear: 0 at its
+    // own end, alpha (beta) at the other; the lower of the two peaks where
+    // they cross, at alpha * beta / (alpha + beta).
+    const double f01 = contribution(h0.p, h0.a, s1); // cell winning at s0, seen at s1
+    const double f10 = contribution(h1.p, h1.a, s0);
+    const double alpha = f01 > minus_inf ? std::max(0.0, h1.z - f01) : plus_inf;
+    const double beta = f10 > minus_inf ? std::max(0.0, h0.z - f10) : plus_inf;
+    if (alpha == plus_inf)
+        return beta;
+    if (beta == plus_inf)
+        return alpha;
+    return alpha + beta > 0.0 ? alpha * beta / (alpha + beta) : 0.0;
+}
+
+namespace {
+
+/// Bisection of one line's sample intervals until each chord provably stays
+/// within below_mm under and above_mm over the drop-cutter.
+struct GridRefiner {
+    const GridLineScan& line;
+    const ProfileParams& p;
+    std::vector<Vec3>& out;
+
+    using Hit = GridLineScan::Hit;
+
+    bool fits(double s0, const Hit& h0, double s1, const Hit& h1) const
+    {
+        return line.rise_bound(s0, h0, s1, h1) <= p.above_mm &&
+               line.dip_bound(s0, h0, s1, h1, p.below_mm) <= p.below_mm;
+    }
+
+    void refine(double s0, const Hit& h0, double s1, const Hit& h1, int depth)
+    {
+        if (fits(s0, h0, s1, h1)) {
+            out.push_back(line.point(s1, h1.z));
+            return;
+        }
+        const double z0 = h0.z, z1 = h1.z;
+        if (s1 - s0 <= p.min_step_mm || depth > 40) {
+            // A jump the bisection could not resolve: go vertical on the low
+            // side (the drop-cutter here is <= max(z0, z1): no cell peaks inside).
+            if (z1 > z0 + p.below_mm)
+                out.push_back(line.point(s0, z1));
+            else if (z0 > z1 + p.below_mm)
+                out.push_back(line.point(s1, z0));
+            out.push_back(line.point(s1, z1));
+            return;
+        }
+        const double sm = 0.5 * (s0 + s1);
+        const Hit hm = line.at(sm);
+        refine(s0, h0, sm, hm, depth + 1);
+        refine(sm, hm, s1, h1, depth + 1);
+    }
+};
+
+} // namespace
+
+std::vector<Vec3> GridRaster::profile(int i, double s_from, double s_to,
+                                      const ProfileParams& params) const
+{
+    const GridLineScan line(*this, i);
+    const bool reverse = s_to < s_from;
+    const double s_lo = std::min(s_from, s_to), s_hi = std::max(s_from, s_to);
+    std::vector<Vec3> out;
+    GridRefiner refiner{line, params, out};
+    GridLineScan::Hit h0 = line.at(s_lo);
+    out.push_back(line.point(s_lo, h0.z));
+    if (s_hi > s_lo) {
+        // Base samples: every cell centre strictly inside, then the far end,
+        // so that no interval has a cell's column inside it.
+        const int a_first = std::max(0, static_cast<int>(std::floor(s_lo / m_px - 0.5)) + 1);
+        double s0 = s_lo;
+        for (int a = a_first; a < m_along_n && line.along(a) < s_hi; ++a) {
+            const double s1 = line.along(a);
+            if (!(s1 > s0))
+                continue;
+            const GridLineScan::Hit h1 = line.at(s1);
+            refiner.refine(s0, h0, s1, h1, 0);
+            s0 = s1;
+            h0 = h1;
+        }
+        refiner.refine(s0, h0, s_hi, line.at(s_hi), 0);
+    }
+    if (reverse)
+        std::reverse(out.begin(), out.end());
+    return out;
+}
+
+} // namespace basso::toolpath

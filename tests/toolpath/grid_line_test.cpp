@@ -1,0 +1,230 @@
+// The fast grid-line raster (GridRaster) against the brute-force drop-cutter:
+// every emitted point is exact (on or above DropCutter::at), dense samples of
+// the fitted moves stay within the tolerance rule, on random reliefs with
+// steep walls and steps for every cutter shape; and machine_grid's contract.
+#include "toolpath_fixtures.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/morph/resample.hpp"
+#include "basso/toolpath/fit.hpp"
+#include "basso/toolpath/grid_line.hpp"
+#include "basso/toolpath/plan.hpp"
+#include "basso/toolpath/raster.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace basso;
+using namespace basso::toolpath;
+
+namespace {
+
+/// Random smooth-ish heights plus vertical steps, walls and a narrow spike,
+/// in machine Z (<= 0).
+HeightField rough_relief(int rows, int cols, double pixel, std::uint32_t seed)
+{
+    HeightField f(rows, cols, pixel, 0.0f);
+    f.set_pixel_known(true);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double fx = 0.5 + u(rng), fy = 0.5 + u(rng), step_c = cols * u(rng), wall_r = rows * u(rng);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            double z = 0.6 * std::sin(fx * c * pixel) * std::cos(fy * r * pixel) + 0.05 * u(rng);
+            if (c > step_c)
+                z += 0.8; // a step across the rows
+            if (std::abs(r - wall_r) < 1.5)
+                z += 1.5; // a thin wall across the columns
+            f.at(r, c) = static_cast<float>(z);
+        }
+    f.at(rows / 2, cols / 3) += 2.0f; // a one-cell spike
+    float top = -1e30f;
+    for (float v : f.heights())
+        top = std::max(top, v);
+    for (float& v : f.heights())
+        v -= top;
+    return f;
+}
+
+/// The highest drop-cutter within 3 um of (x, y): a vertical move at a jump
+/// lies within the profile's 2 um bisection limit of it.
+double nearby_max(const DropCutter& drop, double x, double y)
+{
+    double best = drop.at(x, y);
+    for (double dx : {-0.003, 0.0, 0.003})
+        for (double dy : {-0.003, 0.0, 0.003})
+            best = std::max(best, drop.at(x + dx, y + dy));
+    return best;
+}
+
+} // namespace
+
+TEST_CASE("grid raster points are exact drop-cutter heights and fitted moves keep the rule")
+{
+    const double tol = 0.01;
+    const auto cutter = GENERATE(tool::Cutter::ball(1.5), tool::Cutter::flat(1.2),
+                                 tool::Cutter::bull(1.6, 0.3), tool::Cutter::vbit(1.5, 90.0),
+                                 tool::Cutter::tapered_ball(0.5, 10.0, 2.0));
+    const double margin = GENERATE(0.0, 0.001);
+    const std::uint32_t seed = GENERATE(1u, 2u);
+    const int rows = seed == 1 ? 23 : 31, cols = seed == 1 ? 37 : 19;
+    const HeightField relief = rough_relief(rows, cols, 0.17, seed);
+    const DropCutter drop(relief, cutter, margin);
+    const Boundary boundary(relief, {});
+    const double angle = GENERATE(0.0, 90.0, 180.0, 270.0);
+    INFO(cutter.describe() << " margin " << margin << " seed " << seed << " angle " << angle);
+    RasterParams r;
+    r.angle_deg = angle;
+    r.stepover_mm = 0.5;
+    r.on_grid = true;
+    r.profile = profile_params(tol, relief.pixel());
+    const std::vector<Pass> passes = raster_passes(drop, boundary, r);
+    REQUIRE(!passes.empty());
+    std::size_t points = 0;
+    for (const Pass& pass : passes)
+        for (const Vec3& p : pass.points) {
+            const double exact = drop.at(p.x, p.y);
+            REQUIRE(p.z >= exact - 1e-9);
+            REQUIRE(p.z <= nearby_max(drop, p.x, p.y) + tol);
+            ++points;
+        }
+    FitParams fit = fit_params(tol);
+    double below = 0.0, above = 0.0;
+    for (const Pass& pass : passes) {
+        const FittedPass fitted = fit_pass(pass, fit);
+        // At least 8 samples per move: sample_pass's step from the longest move.
+        double longest = 0.0;
+        Vec3 at = fitted.start;
+        for (const Move& m : fitted.moves)
+            if (const Vec3* e = motion_end(m)) {
+                longest = std::max(longest, std::hypot(e->x - at.x, e->y - at.y));
+                at = *e;
+            }
+        test::sample_pass(fitted, std::min(0.005, std::max(longest, 1e-3) / 8), [&](const Vec3& p) {
+            const double z = drop.at(p.x, p.y);
+            below = std::max(below, z - p.z);
+            if (p.z - z > 0)
+                above = std::max(above, p.z - nearby_max(drop, p.x, p.y));
+        });
+    }
+    INFO(points << " points, below " << below << " above " << above);
+    CHECK(below <= 0.1 * tol);
+    CHECK(above <= tol);
+}
+
+TEST_CASE("grid raster profiles equal the exact profile's points at every cell centre")
+{
+    // A line on a row sampled at cell centres: both profiles start from the
+    // same exact heights; the grid one has a point at every centre.
+    const HeightField relief = rough_relief(21, 29, 0.2, 7);
+    const DropCutter drop(relief, tool::Cutter::ball(2.0), 0.001);
+    const GridRaster rows(drop, GridAxis::x), cols(drop, GridAxis::y);
+    REQUIRE(rows.lines() == 21);
+    REQUIRE(cols.lines() == 29);
+    const ProfileParams params = profile_params(0.01, relief.pixel());
+    for (int i : {0, 5, 20}) {
+        const auto line = rows.profile(i, relief.width_mm(), 0.0, params);
+        REQUIRE(line.front().x == Approx(relief.width_mm()));
+        REQUIRE(line.back().x == Approx(0.0).margin(1e-12));
+        for (int c = 0; c < relief.cols(); ++c) {
+            const double x = relief.x_of(c), y = relief.y_of(i);
+            bool found = false;
+            for (const Vec3& p : line)
+                if (p.x == x) {
+                    found = true;
+                    CHECK(p.y == y);
+                    CHECK(p.z == drop.at(x, y)); // bit-identical arithmetic
+                }
+            CHECK(found);
+        }
+    }
+    const auto column = cols.profile(3, 0.3, 3.9, params);
+    for (const Vec3& p : column) {
+        CHECK(p.x == relief.x_of(3));
+        CHECK(p.z >= drop.at(p.x, p.y) - 1e-12);
+    }
+}
+
+TEST_CASE("grid raster lines lie on cell-centre rows, at most the stepover apart")
+{
+    const HeightField relief = test::analytic_relief(41, 50, 0.2); // 10 x 8.2 mm
+    const Boundary boundary(relief, {});
+    const DropCutter drop(relief, tool::Cutter::ball(2.0));
+    RasterParams r;
+    r.stepover_mm = 0.7; // 3 cells (0.6 mm)
+    r.on_grid = true;
+    const auto zig = raster_passes(drop, boundary, r);
+    REQUIRE(zig.size() == 15); // rows 40, 37, ..., 1 and the last row 0
+    CHECK(zig.front().points.front().y == relief.y_of(40));
+    CHECK(zig.back().points.front().y == relief.y_of(0));
+    for (std::size_t k = 0; k + 1 < zig.size(); ++k) {
+        const double gap = zig[k + 1].points.front().y - zig[k].points.front().y;
+        CHECK(gap > 0);
+        CHECK(gap <= 0.7);
+    }
+    CHECK(zig[0].points.front().x < zig[0].points.back().x);
+    CHECK(zig[1].points.front().x > zig[1].points.back().x);
+    CHECK(raster_line_spacing(relief, boundary, r) == Approx(0.6));
+    r.pattern = RasterPattern::cross;
+    const auto cross = raster_passes(drop, boundary, r);
+    REQUIRE(cross.size() == 15 + 18); // columns 49, 46, ..., 1, 0
+    CHECK(cross.back().plane == PassPlane::vertical_yz);
+    CHECK(cross.back().points.front().x == relief.x_of(0)); // +90 deg: lines advance to -X
+}
+
+TEST_CASE("machine_grid keeps or refines the relief grid by odd factors, never above the stepover")
+{
+    const MachineGrid same = machine_grid(0.125, 820, 640, 0.5);
+    CHECK(same.refine == 1);
+    CHECK(same.line_cells == 4);
+    CHECK(same.spacing_mm == Approx(0.5));
+    CHECK(same.lines_on_grid);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 200; ++k) {
+        const double pixel = 0.02 + 0.5 * u(rng), stepover = 0.02 + 1.5 * u(rng);
+        const MachineGrid g = machine_grid(pixel, 300, 200, stepover);
+        INFO("pixel " << pixel << " stepover " << stepover);
+        REQUIRE(g.lines_on_grid);
+        CHECK(g.refine % 2 == 1);
+        CHECK(g.pixel_mm == Approx(pixel / g.refine));
+        CHECK(g.line_cells >= 1);
+        CHECK(g.spacing_mm <= stepover * (1 + 1e-9));
+        CHECK(g.spacing_mm >= 0.9 * stepover);
+        if (g.refine > 1) // the smallest odd refinement that fits
+            CHECK(machine_grid(pixel, 300, 200, stepover, 300.0 * 200 * (g.refine - 2) * (g.refine - 2)).lines_on_grid == false);
+    }
+    const MachineGrid capped = machine_grid(1.0, 1000, 1000, 0.1, 1e6);
+    CHECK_FALSE(capped.lines_on_grid);
+    CHECK(capped.refine == 1);
+    CHECK_THROWS_AS(machine_grid(0.1, 10, 10, 0.0), InputError);
+    CHECK_THROWS_AS(machine_grid(0.0, 10, 10, 0.3), InputError);
+}
+
+TEST_CASE("odd refinement keeps every original cell centre and never lowers the CL surface")
+{
+    HeightField relief = rough_relief(15, 13, 0.3, 5);
+    const double stepover = GENERATE(0.2, 0.25, 0.08);
+    const MachineGrid g = machine_grid(relief.pixel(), relief.rows(), relief.cols(), stepover);
+    const int n = g.refine;
+    INFO("stepover " << stepover << " refine " << n);
+    REQUIRE(n > 1);
+    const HeightField fine = morph::resample(relief, g.pixel_mm);
+    REQUIRE(fine.rows() == n * relief.rows());
+    REQUIRE(fine.cols() == n * relief.cols());
+    const int mid = (n - 1) / 2;
+    for (int r = 0; r < relief.rows(); ++r)
+        for (int c = 0; c < relief.cols(); ++c) {
+            REQUIRE(fine.x_of(n * c + mid) == Approx(relief.x_of(c)).margin(1e-12));
+            REQUIRE(fine.y_of(n * r + mid) == Approx(relief.y_of(r)).margin(1e-12));
+            REQUIRE(fine.at(n * r + mid, n * c + mid) == relief.at(r, c));
+        }
+    const DropCutter coarse_drop(relief, tool::Cutter::ball(1.0)), fine_drop(fine, tool::Cutter::ball(1.0));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(0.0, relief.width_mm()), uy(0.0, relief.height_mm());
+    for (int k = 0; k < 500; ++k) {
+        const double x = ux(rng), y = uy(rng);
+        REQUIRE(fine_drop.at(x, y) >= coarse_drop.at(x, y) - 1e-9);
+    }
+}
