@@ -1,5 +1,7 @@
 #include "basso/sim/simulate.hpp"
 
+#include "basso/core/error.hpp"
+
 #include "basso/sim/sweep.hpp"
 #include "sim_internal.hpp"
 
@@ -145,6 +147,14 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     result.stats.segments = segments.size();
 
     result.cut = make_stock_map(stock);
+    double removed_before = 0.0;
+    if (options.start) {
+        if (options.start->rows() != result.cut.rows() || options.start->cols() != result.cut.cols())
+            throw InputError("--stock", "the start surface does not match the stock grid");
+        result.cut.heights() = options.start->heights();
+        for (const float h : result.cut.heights())
+            removed_before += -static_cast<double>(h);
+    }
     result.owner.assign(result.cut.size(), -1);
     std::vector<MotionMarks> marks(1, MotionMarks(program.motions.size()));
     const double bottom = -stock.thickness;
@@ -155,7 +165,7 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
         h = std::max(h, static_cast<float>(bottom));
         removed += -static_cast<double>(h);
     }
-    result.stats.removed_mm3 = removed * stock.pixel * stock.pixel;
+    result.stats.removed_mm3 = (removed - removed_before) * stock.pixel * stock.pixel;
     collect_warnings(program, cutter, MotionMarks::merge(marks), options, result);
     return result;
 }

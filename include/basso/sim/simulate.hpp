@@ -21,6 +21,11 @@ struct SimOptions {
     double cut_threshold = 0.001; ///< mm: removal deeper than this counts as cutting (warnings)
     TimeOptions time;
     int max_listed_warnings = 50; ///< per kind; the rest are counted
+    /// The stock surface to start from (e.g. the cut a previous operation left,
+    /// same grid as the stock map); nullptr = a fresh stock. Warnings then see
+    /// the material that is really there, and removed_mm3 counts only what
+    /// this program removes.
+    const HeightField* start = nullptr;
 };
 
 enum class WarningKind {
