@@ -2,8 +2,13 @@
 // work and licence-clean:
 //   examples/models/medallion.stl  a spiral sea shell with growth ribs and
 //                                  spiral cords, 77 x 68 mm, 35 mm high
+//   examples/models/rosette.png    a depth image (16-bit grey, 0 = background):
+//                                  a twelve-petal rosette in a beaded rim,
+//                                  for the depth-image example job
 // Usage: make_example_models [OUTPUT_FOLDER]   (default examples/models)
+#include "basso/core/height_field.hpp"
 #include "basso/io/mesh.hpp"
+#include "basso/io/png.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -83,6 +88,41 @@ double signed_volume(const Mesh& mesh)
     return volume;
 }
 
+/// Height (arbitrary units, > 0) of the rosette at (x, y) in [-1, 1]^2, or
+/// -1 outside its disk (background).
+double rosette_height(double x, double y)
+{
+    const double r = std::hypot(x, y), a = std::atan2(y, x);
+    if (r > 0.98)
+        return -1;
+    // A beaded rim: a torus ring with 48 beads on it.
+    const double rim_d = (r - 0.90) / 0.07;
+    const double beads = 0.5 + 0.5 * std::cos(48 * a);
+    const double rim = rim_d * rim_d < 1 ? (0.25 + 0.1 * beads) * std::sqrt(1 - rim_d * rim_d) : 0;
+    // Twelve petals that curl slightly with the radius, over a low dome.
+    const double dome = 0.15 * std::sqrt(std::max(0.0, 1 - r * r));
+    const double phase = 12 * a + 3 * r;
+    const double petal = std::pow(std::max(0.0, std::cos(phase / 2)), 4) * std::sin(pi * std::min(1.0, r / 0.82));
+    const double vein = 0.02 * std::cos(40 * r) * petal;
+    const double centre = r < 0.16 ? 0.3 * std::sqrt(1 - (r / 0.16) * (r / 0.16)) : 0;
+    return 0.05 + dome + std::max(0.0, 0.45 * petal + vein) + std::max(rim, centre);
+}
+
+void write_rosette(const std::filesystem::path& path, int size)
+{
+    basso::HeightField field(size, size, 1.0, 0.0f);
+    double top = 0;
+    for (int r = 0; r < size; ++r)
+        for (int c = 0; c < size; ++c) {
+            const double h = rosette_height(2.0 * (c + 0.5) / size - 1, 1 - 2.0 * (r + 0.5) / size);
+            field.at(r, c) = static_cast<float>(std::max(0.0, h));
+            field.set_foreground(r, c, h >= 0);
+            top = std::max(top, h);
+        }
+    basso::io::write_png16(path, field, 0.0, top);
+    std::printf("{\"model\":\"%s\",\"pixels\":%d}\n", path.string().c_str(), size * size);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -98,6 +138,7 @@ int main(int argc, char** argv)
         basso::io::write_mesh_stl(path, shell);
         std::printf("{\"model\":\"%s\",\"triangles\":%zu,\"volume_mm3\":%.1f}\n",
                     path.string().c_str(), shell.triangles.size(), signed_volume(shell));
+        write_rosette(folder / "rosette.png", 480);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make_example_models: %s\n", e.what());
         return 1;

@@ -74,6 +74,15 @@ void rescale_to_depth(HeightField& field, double depth_mm)
             heights[i] = static_cast<float>(range.min + (heights[i] - range.min) * scale);
 }
 
+io::PreviewOptions relief_preview_options(const HeightField& relief)
+{
+    io::PreviewOptions options;
+    const double span = relief.foreground_range().span();
+    if (span > 0.0)
+        options.vertical_exaggeration = std::max(1.0, 0.08 * relief.width_mm() / span);
+    return options;
+}
+
 std::string format_seconds(double seconds)
 {
     char text[32];

@@ -2,6 +2,7 @@
 /// Pieces the subcommands share: checking output paths before any work is
 /// done, giving a grid its physical size, rescaling heights to a depth.
 #include "basso/core/height_field.hpp"
+#include "basso/io/preview.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +35,10 @@ struct GridSizeOptions {
 /// minimum stays where it was. Throws InputError("--depth", ...) for a
 /// non-positive depth or a flat field.
 void rescale_to_depth(HeightField& field, double depth_mm);
+
+/// Shading for a relief preview: shallow reliefs look flat in true
+/// proportion, so the depth is exaggerated to read as ~8 % of the width.
+io::PreviewOptions relief_preview_options(const HeightField& relief);
 
 /// A "12.3 ms"/"1.23 s" style duration for humans.
 std::string format_seconds(double seconds);

@@ -106,21 +106,10 @@ void check_outputs(const ReliefOptions& o)
         throw InputError("--stl-base", "must be a thickness of 0 mm or more");
 }
 
-/// Shallow reliefs look flat in true proportion: exaggerate so the relief's
-/// depth reads as ~8 % of its width.
-io::PreviewOptions preview_options(const HeightField& relief)
-{
-    io::PreviewOptions options;
-    const double span = relief.foreground_range().span();
-    if (span > 0.0)
-        options.vertical_exaggeration = std::max(1.0, 0.08 * relief.width_mm() / span);
-    return options;
-}
-
 void write_previews(const ReliefOptions& o, const HeightField& input, const HeightField& result,
                     const relief::ReliefParams& params)
 {
-    const io::PreviewOptions look = preview_options(result);
+    const io::PreviewOptions look = relief_preview_options(result);
     io::Image image = io::render_shaded(result, look);
     if (o.preview_compare) {
         relief::ReliefParams linear = params;

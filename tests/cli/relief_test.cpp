@@ -124,13 +124,6 @@ TEST_CASE("bad relief inputs and outputs exit 2 naming the file")
     CHECK(no_folder.err.find("does not exist") != std::string::npos);
 }
 
-TEST_CASE("commands that are not implemented yet exit 1 with one line")
-{
-    const auto result = run_basso("run job.toml");
-    CHECK(result.exit_code == 1);
-    CHECK(result.err.find("not available yet") != std::string::npos);
-}
-
 TEST_CASE("usage errors exit 2")
 {
     CHECK(run_basso("").exit_code == 2);

@@ -1,0 +1,192 @@
+#include "job_outputs.hpp"
+
+#include "common.hpp"
+#include "job_stl.hpp"
+#include "mill_support.hpp"
+
+#include "basso/core/output_file.hpp"
+#include "basso/io/depth_image.hpp"
+#include "basso/io/exr.hpp"
+#include "basso/io/png.hpp"
+#include "basso/io/preview.hpp"
+#include "basso/sim/report.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace basso::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, const fs::path& folder,
+                                           const Progress& progress)
+{
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::string> names;
+    auto out = [&](const std::string& name) {
+        names.push_back(name);
+        progress.update("run: writing " + name, 0.0);
+        return folder / name;
+    };
+    io::write_height_field(out("relief.exr"), r.relief);
+    io::write_image_png(out("relief.png"),
+                        io::render_shaded(r.relief, relief_preview_options(r.relief)));
+    if (job.write_stl)
+        write_relief_stl(out("relief.stl"), r.relief, job.stl_base_mm, job.stl_max_cells);
+    for (std::size_t i = 0; i < r.gcode.size(); ++i)
+        write_text_file(out(r.gcode_names[i]), r.gcode[i].text);
+    io::write_exr(out("cut.exr"), r.cut);
+    io::write_image_png(out("cut.png"),
+                        io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
+    io::write_rgb_png(out("deviation.png"), r.deviation.gouge.cols(), r.deviation.gouge.rows(),
+                      sim::heat_map_rgb(r.deviation));
+    write_toolpath_png(out("toolpath.png").string(), r.relief_z, r.planned.program);
+    names.push_back("report.json");
+    r.steps.push_back(
+        {"write outputs",
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    write_text_file(folder / "report.json", job_report_json(job, r, names));
+    progress.done("run: writing outputs");
+    return names;
+}
+
+namespace {
+
+std::string num(double value)
+{
+    if (!std::isfinite(value))
+        return "null";
+    char text[40];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+}
+
+std::string quoted(const std::string& text)
+{
+    return "\"" + sim::json_escape(text) + "\"";
+}
+
+std::string deviation_json(const DeviationSummary& d)
+{
+    return "{\"max_gouge_mm\":" + num(d.max_gouge) +
+           ",\"gouged_cells\":" + std::to_string(d.gouged_cells) +
+           ",\"max_leftover_mm\":" + num(d.max_leftover) +
+           ",\"mean_leftover_mm\":" + num(d.mean_leftover) +
+           ",\"leftover_cells\":" + std::to_string(d.leftover_cells) +
+           ",\"cells_inside_boundary\":" + std::to_string(d.cells) + "}";
+}
+
+std::string files_json(const std::vector<std::string>& files)
+{
+    std::string out = "[";
+    for (std::size_t i = 0; i < files.size(); ++i)
+        out += (i ? "," : "") + quoted(files[i]);
+    return out + "]";
+}
+
+void operations_json(std::ostringstream& o, const JobSpec& job, const JobResult& r)
+{
+    o << "\"operations\":[";
+    for (std::size_t k = 0; k < r.operations.size(); ++k) {
+        const JobOperation& op = job.operations[k];
+        const OperationResult& res = r.operations[k];
+        const sim::TimeEstimate& t = res.sim.time;
+        o << (k ? "," : "") << "{\"name\":" << quoted(op.label()) << ",\"type\":\""
+          << (op.kind == OperationKind::roughing ? "roughing" : "finishing")
+          << "\",\"tool\":" << quoted(op.tool.name)
+          << ",\"cutter\":" << quoted(op.tool.cutter.spec())
+          << ",\"tool_number\":" << r.planned.tool_numbers[k]
+          << ",\"files\":" << files_json(res.files) << ",\"moves\":" << res.plan.moves
+          << ",\"cut_length_mm\":" << num(res.plan.cut_length_mm)
+          << ",\"rapid_length_mm\":" << num(res.plan.rapid_length_mm)
+          << ",\"estimated_s\":" << num(res.plan.seconds)
+          << ",\"simulated\":{\"feed_s\":" << num(t.feed_s) << ",\"rapid_s\":" << num(t.rapid_s)
+          << ",\"total_s\":" << num(t.total_s) << ",\"accelerated_s\":" << num(t.accelerated_s)
+          << ",\"removed_mm3\":" << num(res.sim.removed_mm3)
+          << ",\"lowest_z_mm\":" << num(res.sim.lowest_z) << ",\"warnings\":" << res.warnings
+          << "},\"after\":" << deviation_json(res.after) << "}";
+    }
+    o << "],";
+}
+
+} // namespace
+
+std::string job_report_json(const JobSpec& job, const JobResult& r,
+                            const std::vector<std::string>& outputs)
+{
+    std::ostringstream o;
+    const HeightField& g = r.relief_z;
+    o << "{\"job\":" << quoted(job.file.string()) << ",\"name\":" << quoted(job.name)
+      << ",\"post\":" << quoted(job.post.name) << ",\"tolerance_mm\":" << num(job.tolerance_mm)
+      << ",\"die\":" << (job.die ? "true" : "false") << ",\"relief\":{\"method\":\""
+      << relief::method_name(job.relief.method) << "\",\"cols\":" << r.relief.cols()
+      << ",\"rows\":" << r.relief.rows() << ",\"pixel_mm\":" << num(r.relief.pixel())
+      << ",\"depth_mm\":" << num(r.relief_stats.output_range)
+      << ",\"tau\":" << num(r.relief_stats.tau)
+      << ",\"solver_iterations\":" << r.relief_stats.solver_iterations
+      << "},\"machine_grid\":{\"cols\":" << g.cols() << ",\"rows\":" << g.rows()
+      << ",\"pixel_mm\":" << num(g.pixel()) << "},\"stock\":{\"width_mm\":" << num(r.stock.width)
+      << ",\"height_mm\":" << num(r.stock.height) << ",\"thickness_mm\":" << num(r.stock.thickness)
+      << ",\"sim_pixel_mm\":" << num(r.stock.pixel) << "},";
+    operations_json(o, job, r);
+    o << "\"gcode\":[";
+    for (std::size_t i = 0; i < r.gcode.size(); ++i)
+        o << (i ? "," : "") << "{\"file\":" << quoted(r.gcode_names[i])
+          << ",\"bytes\":" << r.gcode[i].text.size() << ",\"lines\":" << r.gcode[i].lines << "}";
+    double estimated = 0.0, simulated = 0.0, length = 0.0;
+    for (const OperationResult& op : r.operations) {
+        estimated += op.plan.seconds;
+        simulated += op.sim.time.accelerated_s;
+        length += op.plan.cut_length_mm;
+    }
+    o << "],\"deviation\":" << deviation_json(r.final_deviation)
+      << ",\"total\":{\"estimated_s\":" << num(estimated)
+      << ",\"simulated_accelerated_s\":" << num(simulated) << ",\"cut_length_mm\":" << num(length)
+      << "},\"steps\":[";
+    for (std::size_t i = 0; i < r.steps.size(); ++i)
+        o << (i ? "," : "") << "{\"name\":" << quoted(r.steps[i].name)
+          << ",\"seconds\":" << num(r.steps[i].seconds) << "}";
+    o << "],\"outputs\":" << files_json(outputs) << "}\n";
+    return o.str();
+}
+
+void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& folder)
+{
+    std::printf("run %s: relief %d x %d cells of %.4g mm (%.1f x %.1f mm, %.3g mm deep), "
+                "post %s\n",
+                job.name.c_str(), r.relief.cols(), r.relief.rows(), r.relief.pixel(),
+                r.relief.width_mm(), r.relief.height_mm(), r.relief_stats.output_range,
+                job.post.name.c_str());
+    for (std::size_t k = 0; k < r.operations.size(); ++k) {
+        const OperationResult& op = r.operations[k];
+        std::size_t bytes = 0;
+        for (std::size_t i = 0; i < r.gcode.size(); ++i)
+            for (const std::string& f : op.files)
+                bytes += f == r.gcode_names[i] ? r.gcode[i].text.size() : 0;
+        std::printf("  %zu. %-34s T%d  est. %5.1f min (sim. %5.1f min), cut %.2f m, %s %.0f kB; "
+                    "gouge %.4f mm, leftover max %.3f mean %.3f mm\n",
+                    k + 1, job.operations[k].label().c_str(), r.planned.tool_numbers[k],
+                    op.plan.seconds / 60.0, op.sim.time.accelerated_s / 60.0,
+                    op.plan.cut_length_mm / 1000.0,
+                    op.files.empty() ? "-" : op.files.front().c_str(), bytes / 1000.0,
+                    op.after.max_gouge, op.after.max_leftover, op.after.mean_leftover);
+    }
+    const DeviationSummary& d = r.final_deviation;
+    std::printf("  deviation: max gouge %.4f mm (%zu cells beyond %.3g mm), leftover max %.3f mm, "
+                "%.1f %% of the cells inside the boundary keep more than %.3g mm\n",
+                d.max_gouge, d.gouged_cells, job.tolerance_mm, d.max_leftover,
+                d.cells ? 100.0 * double(d.leftover_cells) / double(d.cells) : 0.0,
+                job.tolerance_mm);
+    std::string steps;
+    double total = 0.0;
+    for (const StepTime& s : r.steps) {
+        steps += (steps.empty() ? "" : ", ") + s.name + " " + format_seconds(s.seconds);
+        total += s.seconds;
+    }
+    std::printf("  time: %s (%s) -> %s/\n", format_seconds(total).c_str(), steps.c_str(),
+                folder.string().c_str());
+}
+
+} // namespace basso::cli

@@ -1,0 +1,190 @@
+#include "job_pipeline.hpp"
+
+#include "mill_support.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/gcode/parser.hpp"
+#include "basso/morph/resample.hpp"
+#include "basso/toolpath/boundary.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace basso::cli {
+
+namespace {
+
+/// Times the steps of a run for the summary ("where time goes").
+class StepClock {
+public:
+    explicit StepClock(std::vector<StepTime>& steps) : m_steps(steps) {}
+    void lap(const std::string& name)
+    {
+        const auto now = std::chrono::steady_clock::now();
+        m_steps.push_back({name, std::chrono::duration<double>(now - m_start).count()});
+        m_start = now;
+    }
+
+private:
+    std::vector<StepTime>& m_steps;
+    std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+};
+
+/// The input loader and the relief solver name command-line options; a job
+/// names its keys.
+[[noreturn]] void rethrow_for_job(const InputError& e, const JobSpec& job)
+{
+    static const std::map<std::string, std::string> keys = {{"--view", "input.view"},
+                                                            {"--width-px", "input.width_px"},
+                                                            {"--pixel", "input.pixel_mm"},
+                                                            {"--size-mm", "relief.width_mm"},
+                                                            {"--background", "input.background"},
+                                                            {"--depth", "relief.depth_mm"},
+                                                            {"input", "input"}};
+    const auto found = keys.find(e.source());
+    if (found == keys.end())
+        throw e;
+    if (e.source() == "input") // the solver's complaints are about the input file
+        throw InputError(job.input.path.string(), e.location(), e.problem());
+    throw InputError(job.file.string(), "", "key '" + found->second + "': " + e.problem());
+}
+
+HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats)
+{
+    try {
+        HeightField input = load_relief_input(job.input, progress);
+        if (!input.pixel_known())
+            throw InputError(
+                job.file.string(), "",
+                "key 'relief.width_mm': " + job.input.path.string() +
+                    " does not say its pixel size: give relief.width_mm or input.pixel_mm");
+        return relief::compress(input, job.relief, progress, &stats);
+    } catch (const InputError& e) {
+        rethrow_for_job(e, job);
+    }
+}
+
+/// The relief in machine Z on the machine grid, centred on a stock that may
+/// be larger than the relief (padding is background: the relief's floor, or
+/// the stock top for a die), lowered by the material above its top.
+HeightField machine_relief(const JobSpec& job, const HeightField& relief)
+{
+    const HeightField grid = job.grid_mm ? morph::resample(relief, *job.grid_mm) : relief;
+    const HeightField placed = place_relief(grid, job.die);
+    const double pixel = placed.pixel();
+    auto cells = [&](double stock_mm, int own, const char* key) {
+        if (stock_mm <= 0)
+            return own;
+        const int n = static_cast<int>(std::lround(stock_mm / pixel));
+        if (n < own)
+            throw InputError(job.file.string(), "",
+                             std::string("key '") + key +
+                                 "': the stock is smaller than the relief (" +
+                                 std::to_string(own * pixel) + " mm)");
+        return n;
+    };
+    const int cols = cells(job.stock_width_mm, placed.cols(), "stock.width_mm");
+    const int rows = cells(job.stock_height_mm, placed.rows(), "stock.height_mm");
+    const float floor = job.die ? 0.0f : static_cast<float>(-job.depth_mm);
+    HeightField out(rows, cols, pixel, floor);
+    out.set_pixel_known(true);
+    const int r0 = (rows - placed.rows()) / 2, c0 = (cols - placed.cols()) / 2;
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const int pr = r - r0, pc = c - c0;
+            const bool inside = pr >= 0 && pc >= 0 && pr < placed.rows() && pc < placed.cols();
+            const float z = inside ? placed.at(pr, pc) : floor;
+            out.at(r, c) = static_cast<float>(z - job.top_mm);
+            out.set_foreground(r, c, inside && placed.foreground(pr, pc));
+        }
+    return out;
+}
+
+DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& boundary)
+{
+    DeviationSummary s;
+    s.max_gouge = d.max_gouge;
+    s.gouged_cells = d.gouged_cells;
+    double sum = 0.0;
+    for (int r = 0; r < d.leftover.rows(); ++r)
+        for (int c = 0; c < d.leftover.cols(); ++c) {
+            if (!boundary.inside(d.leftover.x_of(c), d.leftover.y_of(r)))
+                continue;
+            const double left = d.leftover.at(r, c);
+            ++s.cells;
+            sum += left;
+            s.max_leftover = std::max(s.max_leftover, left);
+            s.leftover_cells += left > d.tolerance ? 1 : 0;
+        }
+    s.mean_leftover = s.cells ? sum / s.cells : 0.0;
+    return s;
+}
+
+std::vector<std::string> files_of(const JobResult& r, int tool)
+{
+    if (r.gcode.size() == 1)
+        return r.gcode_names;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < r.gcode.size(); ++i)
+        if (r.gcode[i].tool == tool)
+            names.push_back(r.gcode_names[i]);
+    return names;
+}
+
+/// Simulates every operation in order, each on the stock the previous one left.
+void simulate_all(const JobSpec& job, JobResult& r, const Progress& progress)
+{
+    const toolpath::Boundary boundary(r.relief_z, job.boundary);
+    sim::SimOptions options;
+    for (std::size_t k = 0; k < r.planned.program.operations.size(); ++k) {
+        const std::string name = job.name + " operation " + std::to_string(k + 1);
+        const auto text = gcode::write_gcode(single_operation(r.planned, k), job.post);
+        const gcode::Program program = gcode::parse_program(text.front().text, name);
+        options.start = k > 0 ? &r.cut : nullptr;
+        const tool::Cutter& cutter = job.operations[k].tool.cutter;
+        sim::SimResult result = sim::simulate(program, cutter, r.stock, options, progress);
+        r.deviation = sim::compare_with_target(result, program, r.relief_z, job.tolerance_mm);
+        OperationResult& op = r.operations.at(k);
+        op.sim = result.stats;
+        op.warnings = result.warnings.size();
+        op.after = summarize(r.deviation, boundary);
+        r.cut = std::move(result.cut);
+    }
+    r.final_deviation = r.operations.back().after;
+}
+
+} // namespace
+
+JobResult compute_job(const JobSpec& job, const Progress& progress)
+{
+    JobResult r;
+    StepClock clock(r.steps);
+    progress.update("run: relief", 0.0);
+    r.relief = make_relief(job, progress, r.relief_stats);
+    clock.lap("relief");
+    r.relief_z = machine_relief(job, r.relief);
+    const double thickness =
+        job.stock_thickness_mm > 0 ? job.stock_thickness_mm : job.depth_mm + job.top_mm + 3.0;
+    r.stock = {r.relief_z.width_mm(), r.relief_z.height_mm(), thickness,
+               job.sim_pixel_mm.value_or(r.relief_z.pixel())};
+    sim::check_stock(r.stock, "output.sim_pixel_mm");
+    progress.update("run: toolpaths", 0.0);
+    r.planned = plan_job(job, r.relief_z, thickness, progress);
+    clock.lap("toolpaths");
+    r.gcode = gcode::write_gcode(r.planned.program, job.post);
+    for (const auto& path : gcode::gcode_file_paths(job.name + "." + job.post.extension, r.gcode))
+        r.gcode_names.push_back(path.filename().string());
+    r.operations.resize(r.planned.program.operations.size());
+    for (std::size_t k = 0; k < r.operations.size(); ++k) {
+        r.operations[k].plan = r.planned.stats[k];
+        r.operations[k].files = files_of(r, r.planned.tool_numbers[k]);
+    }
+    clock.lap("G-code");
+    progress.update("run: simulation", 0.0);
+    simulate_all(job, r, progress);
+    clock.lap("simulation");
+    return r;
+}
+
+} // namespace basso::cli

@@ -1,0 +1,63 @@
+#pragma once
+// The computing half of `basso run`: relief, machine grid, toolpaths, G-code
+// text and the simulation of every operation in order. Nothing is written
+// here; job_outputs writes the files.
+#include "job_plan.hpp"
+#include "job_spec.hpp"
+
+#include "basso/core/height_field.hpp"
+#include "basso/core/progress.hpp"
+#include "basso/gcode/writer.hpp"
+#include "basso/relief/compress.hpp"
+#include "basso/sim/deviation.hpp"
+#include "basso/sim/simulate.hpp"
+
+#include <string>
+#include <vector>
+
+namespace basso::cli {
+
+/// Gouge and leftover of a cut against the target (mm). Gouges count over
+/// every cell; leftover only inside the boundary, where the job cuts.
+struct DeviationSummary {
+    double max_gouge = 0.0;
+    std::size_t gouged_cells = 0; ///< gouge > tolerance
+    double max_leftover = 0.0;
+    double mean_leftover = 0.0;
+    std::size_t leftover_cells = 0; ///< leftover > tolerance, inside the boundary
+    std::size_t cells = 0;          ///< cells inside the boundary
+};
+
+struct OperationResult {
+    toolpath::MillStats plan; ///< moves, path lengths, time estimate
+    sim::SimStats sim;        ///< what the simulator measured
+    std::size_t warnings = 0;
+    DeviationSummary after;         ///< the cut after this operation
+    std::vector<std::string> files; ///< G-code files that carry it
+};
+
+struct StepTime {
+    std::string name;
+    double seconds = 0.0;
+};
+
+struct JobResult {
+    HeightField relief; ///< heights in mm (background 0) on the relief grid
+    relief::ReliefStats relief_stats;
+    HeightField relief_z; ///< machine Z on the machine grid (padded to the stock)
+    sim::StockSpec stock;
+    PlannedJob planned;
+    std::vector<gcode::GcodeFile> gcode;
+    std::vector<std::string> gcode_names; ///< file names (no folder)
+    HeightField cut;                      ///< the stock after every operation
+    sim::Deviation deviation;             ///< final cut against relief_z
+    DeviationSummary final_deviation;
+    std::vector<OperationResult> operations;
+    std::vector<StepTime> steps;
+};
+
+/// Runs the whole job in memory. Throws InputError (naming the job file and
+/// key where it can), JobError, NumericalError.
+JobResult compute_job(const JobSpec& job, const Progress& progress);
+
+} // namespace basso::cli

@@ -1,0 +1,33 @@
+#pragma once
+// The operations of a job planned as one toolpath::Program: each finishing
+// operation (with the roughing just before it) is one plan_mill call, the
+// pieces are joined in order, tools numbered T1, T2, ... by tool change.
+#include "job_spec.hpp"
+
+#include "basso/core/height_field.hpp"
+#include "basso/core/progress.hpp"
+#include "basso/toolpath/plan.hpp"
+
+#include <vector>
+
+namespace basso::cli {
+
+struct PlannedJob {
+    /// operations[k] is the job's operation k.
+    toolpath::Program program;
+    std::vector<int> tool_numbers;          ///< T number of each operation
+    std::vector<toolpath::MillStats> stats; ///< per operation: moves, lengths, seconds
+};
+
+/// Plans every operation of `job` over `relief_z` (machine Z on the machine
+/// grid). stock_thickness_mm goes into the program header. Throws
+/// InputError(job file, ...) naming the operation's key for bad parameters,
+/// JobError when there is nothing to cut.
+PlannedJob plan_job(const JobSpec& job, const HeightField& relief_z, double stock_thickness_mm,
+                    const Progress& progress);
+
+/// A program with operation k of `planned` only (and its tool): what the
+/// simulator runs for that operation.
+toolpath::Program single_operation(const PlannedJob& planned, std::size_t k);
+
+} // namespace basso::cli

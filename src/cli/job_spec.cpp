@@ -1,0 +1,346 @@
+#include "job_spec.hpp"
+
+#include "job_reader.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/core/units.hpp"
+#include "basso/io/depth_image.hpp"
+#include "basso/io/rasterize.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace basso::cli {
+
+namespace fs = std::filesystem;
+
+std::string JobOperation::label() const
+{
+    std::string text = (kind == OperationKind::roughing ? "roughing " : "finishing ") + tool.name;
+    if (kind == OperationKind::finishing && pattern != toolpath::FinishPattern::contour &&
+        angle_deg != 0.0) {
+        char angle[32];
+        std::snprintf(angle, sizeof angle, " at %g deg", angle_deg);
+        text += angle;
+    }
+    return text;
+}
+
+namespace {
+
+/// Reads the whole job; one method per table keeps each piece short.
+class JobLoader {
+public:
+    explicit JobLoader(const fs::path& file)
+        : m_file(file.string()), m_folder(file.parent_path()), m_root(parse_job_toml(m_file))
+    {
+    }
+    JobSpec load();
+
+private:
+    fs::path resolve(const std::string& path) const
+    {
+        const fs::path p(path);
+        return p.is_absolute() || m_folder.empty() ? p : m_folder / p;
+    }
+    fs::path existing_file(JobTable& t, std::string_view key, const std::string& path) const
+    {
+        const fs::path resolved = resolve(path);
+        std::error_code ec;
+        if (!fs::is_regular_file(resolved, ec))
+            t.fail(key, "file " + resolved.string() + " does not exist");
+        return resolved;
+    }
+    /// A required sub-table, checked for unknown keys by `read`.
+    template <typename Read>
+    void section(JobTable& root, std::string_view key, bool required, Read read)
+    {
+        const toml::table* table = root.table(key);
+        if (!table) {
+            if (required)
+                root.fail("", "the table [" + std::string(key) + "] is missing");
+            return;
+        }
+        JobTable t(*table, m_file, std::string(key));
+        read(t);
+        t.check_unknown();
+    }
+    void read_input(JobTable& t);
+    void read_relief(JobTable& t);
+    void read_stock(JobTable& t);
+    void read_boundary(JobTable& t);
+    void read_output(JobTable& t);
+    void read_root(JobTable& t);
+    void read_operations(JobTable& root);
+    JobOperation read_operation(JobTable& t, const tool::ToolLibrary* library);
+    /// Feeds and speeds, and the flute length against the depth.
+    void read_cutting_data(JobTable& t, JobOperation& op) const;
+
+    std::string m_file;
+    fs::path m_folder;
+    toml::table m_root;
+    JobSpec m_job;
+    std::optional<tool::ToolLibrary> m_library;
+};
+
+void JobLoader::read_input(JobTable& t)
+{
+    const auto mesh = t.text("mesh");
+    const auto image = t.text("image");
+    if (mesh.has_value() == image.has_value())
+        t.fail(mesh ? "image" : "",
+               "give exactly one of 'mesh' (a 3D model) or 'image' (a depth image)");
+    const std::string_view key = mesh ? "mesh" : "image";
+    m_job.input.path = existing_file(t, key, mesh ? *mesh : *image);
+    if (io::is_depth_image(m_job.input.path) != image.has_value())
+        t.fail(key, mesh ? "is a depth image: use 'image'"
+                         : "is not a depth image (.exr .png .pfm): use 'mesh'");
+    if (const auto view = t.text("view")) {
+        if (image)
+            t.fail("view", "applies to meshes; a depth image has its own view");
+        try {
+            io::parse_view(*view, "view");
+        } catch (const InputError& e) {
+            t.fail("view", e.problem());
+        }
+        m_job.input.view = *view;
+    }
+    m_job.input.width_px = t.integer("width_px", 2, 30000);
+    if (const auto background = t.number("background")) {
+        if (mesh)
+            t.fail("background", "applies to depth images, not to meshes");
+        m_job.input.background = static_cast<float>(*background);
+    }
+    m_job.input.grid.pixel_mm = t.positive("pixel_mm");
+    if (m_job.input.grid.pixel_mm && mesh && m_job.input.width_px)
+        t.fail("pixel_mm", "give 'width_px' or 'pixel_mm', not both");
+}
+
+void JobLoader::read_relief(JobTable& t)
+{
+    relief::ReliefParams& p = m_job.relief;
+    if (const auto method = t.text("method")) {
+        if (*method != "gradient" && *method != "laplacian" && *method != "linear")
+            t.fail("method", "'" + *method + "' is not gradient, laplacian or linear");
+        p.method = relief::parse_method(*method);
+    }
+    const auto depth = t.positive("depth_mm");
+    if (!depth)
+        t.fail("", "key 'relief.depth_mm' (the relief depth in mm) is missing");
+    m_job.depth_mm = *depth;
+    p.depth_mm = *depth;
+    if (const auto width = t.positive("width_mm")) {
+        if (m_job.input.grid.pixel_mm)
+            t.fail("width_mm", "give relief.width_mm or input.pixel_mm, not both");
+        m_job.input.grid.size_mm = *width;
+    }
+    if (const auto tau = t.text_or_number("tau")) {
+        if (*tau == "inf")
+            p.tau = std::numeric_limits<double>::infinity();
+        else if (*tau != "auto")
+            p.tau = parse_number(*tau, "tau");
+    }
+    p.alpha = t.positive("alpha");
+    p.sigma1 = t.positive("sigma1").value_or(p.sigma1);
+    p.sigma2 = t.positive("sigma2", true).value_or(p.sigma2);
+    p.b = t.positive("b").value_or(p.b);
+    p.a_frac = t.positive("a_frac").value_or(p.a_frac);
+    try {
+        relief::validate(p);
+    } catch (const InputError& e) {
+        t.fail(e.source().rfind("--", 0) == 0 ? e.source().substr(2) : "", e.problem());
+    }
+}
+
+void JobLoader::read_stock(JobTable& t)
+{
+    m_job.stock_width_mm = t.positive("width_mm").value_or(0.0);
+    m_job.stock_height_mm = t.positive("height_mm").value_or(0.0);
+    m_job.top_mm = t.positive("top_mm", true).value_or(0.0);
+    m_job.stock_thickness_mm = t.positive("thickness_mm").value_or(0.0);
+    if (m_job.stock_thickness_mm > 0 && m_job.stock_thickness_mm < m_job.depth_mm + m_job.top_mm)
+        t.fail("thickness_mm", "is thinner than the relief depth plus top_mm");
+}
+
+void JobLoader::read_boundary(JobTable& t)
+{
+    toolpath::BoundaryParams& b = m_job.boundary;
+    if (const auto shape = t.text("shape")) {
+        if (*shape == "stock")
+            b.kind = toolpath::BoundaryKind::stock;
+        else if (*shape == "silhouette")
+            b.kind = toolpath::BoundaryKind::silhouette;
+        else if (*shape == "circle")
+            b.kind = toolpath::BoundaryKind::circle;
+        else
+            t.fail("shape", "'" + *shape + "' is not stock, silhouette or circle");
+    }
+    b.circle_diameter_mm = t.positive("diameter_mm").value_or(0.0);
+    if (b.circle_diameter_mm > 0 && b.kind != toolpath::BoundaryKind::circle)
+        t.fail("diameter_mm", "only means something with shape = \"circle\"");
+    b.margin_mm = t.number("margin_mm").value_or(0.0);
+}
+
+void JobLoader::read_output(JobTable& t)
+{
+    m_job.write_stl = t.boolean("stl").value_or(true);
+    m_job.stl_base_mm = t.positive("stl_base_mm").value_or(2.0);
+    m_job.stl_max_cells = t.integer("stl_max_cells", 100, 100000000).value_or(m_job.stl_max_cells);
+    m_job.sim_pixel_mm = t.positive("sim_pixel_mm");
+}
+
+void JobLoader::read_root(JobTable& t)
+{
+    m_job.name = t.text("name").value_or(fs::path(m_file).stem().string());
+    if (m_job.name.empty() || m_job.name.find_first_of("/\\") != std::string::npos)
+        t.fail("name", "must be a plain file name (no folders)");
+    const auto post = t.text("post");
+    if (!post)
+        t.fail("", "key 'post' (the post-processor: a name such as \"linuxcnc\", or FILE.toml) is "
+                   "missing");
+    const bool is_path =
+        post->find('/') != std::string::npos || fs::path(*post).extension() == ".toml";
+    try {
+        m_job.post = gcode::load_post(is_path ? resolve(*post).string() : *post,
+                                      {BASSO_POST_DIR, BASSO_INSTALLED_POST_DIR});
+    } catch (const InputError& e) {
+        t.fail("post", e.what());
+    }
+    if (const auto tools = t.text("tools")) {
+        const fs::path path = existing_file(t, "tools", *tools);
+        try {
+            m_library = tool::load_tool_library(path);
+        } catch (const InputError& e) {
+            t.fail("tools", e.what());
+        }
+    }
+    m_job.tolerance_mm = t.positive("tolerance_mm").value_or(m_job.tolerance_mm);
+    m_job.safe_z_mm = t.positive("safe_z_mm").value_or(m_job.safe_z_mm);
+    m_job.grid_mm = t.positive("grid_mm");
+    m_job.die = t.boolean("die").value_or(false);
+    m_job.arcs = t.boolean("arcs").value_or(true);
+}
+
+/// The cutting data the job gives, else the tool library's, else basso's defaults.
+double cutting_value(JobTable& t, std::string_view key, double from_library, double fallback)
+{
+    const auto given = t.positive(key);
+    return given ? *given : (from_library > 0 ? from_library : fallback);
+}
+
+void JobLoader::read_cutting_data(JobTable& t, JobOperation& op) const
+{
+    op.feed = cutting_value(t, "feed", op.tool.feed, 1000.0);
+    op.plunge = cutting_value(t, "plunge", op.tool.plunge, 300.0);
+    op.rpm = cutting_value(t, "rpm", op.tool.rpm, 18000.0);
+    const double flute = op.tool.cutter.flute_length();
+    const double deep = m_job.depth_mm + m_job.top_mm;
+    if (!t.boolean("force").value_or(false) && flute > 0 && deep > flute)
+        t.fail("tool", "the relief is " + std::to_string(deep) +
+                           " mm deep, deeper than the flute length " + std::to_string(flute) +
+                           " mm (force = true to cut anyway)");
+}
+
+JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* library)
+{
+    JobOperation op;
+    op.key = t.prefix();
+    const auto type = t.text("type");
+    if (!type || (*type != "roughing" && *type != "finishing"))
+        t.fail("type", "must be \"roughing\" or \"finishing\"");
+    op.kind = *type == "roughing" ? OperationKind::roughing : OperationKind::finishing;
+    const auto tool = t.text("tool");
+    if (!tool)
+        t.fail("", "key '" + t.full_key("tool") +
+                       "' (a name from the tool library or a SPEC) is missing");
+    try {
+        op.tool = tool::resolve_tool(*tool, library, "tool");
+    } catch (const InputError& e) {
+        t.fail("tool", e.problem());
+    }
+    const double diameter = op.tool.cutter.diameter();
+    const bool rough = op.kind == OperationKind::roughing;
+    const auto shape = op.tool.cutter.shape();
+    if (rough && shape != tool::Shape::flat && shape != tool::Shape::ball)
+        t.fail("tool", "roughing needs a flat or ball end mill, not " + op.tool.cutter.describe());
+    if (const auto strategy = t.text("strategy")) {
+        if (rough)
+            t.fail("strategy", "roughing cuts constant-Z layers; the strategy is for finishing");
+        try {
+            op.pattern = toolpath::parse_pattern(*strategy);
+        } catch (const InputError& e) {
+            t.fail("strategy", e.problem());
+        }
+    }
+    op.angle_deg = t.number("angle_deg").value_or(0.0);
+    if (const auto direction = t.text("direction")) {
+        if (*direction != "climb" && *direction != "conventional")
+            t.fail("direction", "must be \"climb\" or \"conventional\"");
+        op.climb = *direction == "climb";
+    }
+    const std::string stepover = t.text_or_number("stepover").value_or(rough ? "40%" : "10%");
+    try {
+        op.stepover_mm = parse_length_or_percent(stepover, "stepover").resolve(diameter);
+    } catch (const InputError& e) {
+        t.fail("stepover", e.problem());
+    }
+    if (!(op.stepover_mm > 0) || op.stepover_mm > diameter)
+        t.fail("stepover",
+               "must be > 0 and at most the tool diameter (" + std::to_string(diameter) + " mm)");
+    op.stepdown_mm = t.positive("stepdown_mm").value_or(0.0);
+    if (const auto allowance = t.positive("allowance_mm", true)) {
+        if (!rough)
+            t.fail("allowance_mm", "only roughing leaves an allowance");
+        op.allowance_mm = *allowance;
+    }
+    read_cutting_data(t, op);
+    return op;
+}
+
+void JobLoader::read_operations(JobTable& root)
+{
+    const toml::array* list = root.table_array("operation");
+    if (!list || list->empty())
+        root.fail("", "no [[operation]] given: a job needs at least one finishing operation");
+    const tool::ToolLibrary* library = m_library ? &*m_library : nullptr;
+    for (std::size_t k = 0; k < list->size(); ++k) {
+        JobTable t(*list->get(k)->as_table(), m_file, "operation[" + std::to_string(k + 1) + "]");
+        m_job.operations.push_back(read_operation(t, library));
+        t.check_unknown();
+        const JobOperation& op = m_job.operations.back();
+        const JobOperation* before = k > 0 ? &m_job.operations[k - 1] : nullptr;
+        if (before && before->kind == OperationKind::roughing && op.kind == OperationKind::roughing)
+            t.fail("type", "a roughing operation must be followed by a finishing one");
+        if (before && before->kind == OperationKind::roughing &&
+            op.pattern == toolpath::FinishPattern::contour && op.stepdown_mm != before->stepdown_mm)
+            t.fail("stepdown_mm",
+                   "contour finishing after roughing shares its stepdown_mm: give both the same");
+    }
+    if (m_job.operations.back().kind == OperationKind::roughing)
+        root.fail("operation",
+                  "the last operation is roughing: add a finishing operation after it");
+}
+
+JobSpec JobLoader::load()
+{
+    m_job.file = m_file;
+    JobTable root(m_root, m_file, "");
+    read_root(root);
+    section(root, "input", true, [&](JobTable& t) { read_input(t); });
+    section(root, "relief", true, [&](JobTable& t) { read_relief(t); });
+    section(root, "stock", false, [&](JobTable& t) { read_stock(t); });
+    section(root, "boundary", false, [&](JobTable& t) { read_boundary(t); });
+    section(root, "output", false, [&](JobTable& t) { read_output(t); });
+    read_operations(root);
+    root.check_unknown();
+    return std::move(m_job);
+}
+
+} // namespace
+
+JobSpec load_job(const fs::path& file)
+{
+    return JobLoader(file).load();
+}
+
+} // namespace basso::cli

@@ -1,0 +1,287 @@
+// Command-line runs of `basso run`: every example job (at a reduced
+// resolution) runs end to end and its simulated cut does not gouge the relief
+// beyond the tolerance; broken job files exit 2 with one line naming the file
+// and the key; a failed run leaves nothing behind.
+#include "test_support.hpp"
+
+#include "basso/gcode/parser.hpp"
+#include "basso/sim/simulate.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace basso;
+using test::run_basso;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path examples = fs::path(BASSO_SOURCE_DIR) / "examples";
+
+std::string q(const fs::path& p)
+{
+    return "'" + p.string() + "'";
+}
+
+/// The example job `name` with its relative paths made absolute and the
+/// given text replacements (smaller numbers), written into `dir`.
+fs::path reduced_job(const test::TempDir& dir, const std::string& name,
+                     const std::vector<std::pair<std::string, std::string>>& changes)
+{
+    std::string text = test::read_file(examples / name);
+    REQUIRE(!text.empty());
+    for (const auto& [from, to] : changes) {
+        const auto at = text.find(from);
+        INFO("the example " << name << " no longer has '" << from << "'");
+        REQUIRE(at != std::string::npos);
+        text.replace(at, from.size(), to);
+    }
+    for (const std::string key : {"mesh = \"", "image = \"", "tools = \""}) {
+        const auto at = text.find(key);
+        if (at != std::string::npos)
+            text.insert(at + key.size(), examples.string() + "/");
+    }
+    const fs::path job = dir / name;
+    test::write_file(job, text);
+    return job;
+}
+
+/// A number from report.json: the first `"key":value` after `after`.
+double report_number(const std::string& json, const std::string& after, const std::string& key)
+{
+    const auto from = json.find("\"" + after + "\"");
+    REQUIRE(from != std::string::npos);
+    const std::regex pattern("\"" + key + "\":(-?[0-9.eE+-]+)");
+    std::smatch match;
+    const std::string rest = json.substr(from);
+    REQUIRE(std::regex_search(rest, match, pattern));
+    return std::stod(match[1]);
+}
+
+void expect_ran(const test::RunResult& run, const fs::path& out,
+                const std::vector<std::string>& files)
+{
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    for (const std::string& f : files) {
+        INFO(f);
+        CHECK(fs::file_size(out / f) > 0);
+    }
+    // Nothing but the outputs: the staging folder is gone.
+    for (const auto& entry : fs::directory_iterator(out))
+        CHECK(entry.path().filename().string().rfind(".basso-run", 0) != 0);
+}
+
+const std::vector<std::string> common_outputs = {"relief.exr",   "relief.png", "relief.stl",
+                                                 "cut.exr",      "cut.png",    "deviation.png",
+                                                 "toolpath.png", "report.json"};
+
+} // namespace
+
+TEST_CASE("the plaque example runs and does not gouge")
+{
+    test::TempDir dir;
+    const fs::path job = reduced_job(dir, "plaque.toml",
+                                     {{"width_px = 400", "width_px = 200"},
+                                      {"stepover = 0.4", "stepover = 0.8"},
+                                      {"stepover = 0.4", "stepover = 0.8"}});
+    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    auto files = common_outputs;
+    files.push_back("plaque.ngc");
+    expect_ran(run, dir / "out", files);
+    const std::string report = test::read_file(dir / "out" / "report.json");
+    CHECK(report_number(report, "deviation", "max_gouge_mm") <= 0.01);
+    // Three operations, each with its time estimate and path length.
+    CHECK(report.find("\"finishing ball-3.175 at 90 deg\"") != std::string::npos);
+    CHECK(report_number(report, "operations", "cut_length_mm") > 0);
+    CHECK(run.out.find("roughing flat-3.175") != std::string::npos);
+    CHECK(run.out.find("deviation: max gouge") != std::string::npos);
+}
+
+TEST_CASE("the coin die example runs and does not gouge")
+{
+    test::TempDir dir;
+    const fs::path job = reduced_job(dir, "coin_die.toml",
+                                     {{"width_px = 340", "width_px = 136"},
+                                      {"stepover = 0.2", "stepover = 0.5"},
+                                      {"stepover = 0.2", "stepover = 0.5"}});
+    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    auto files = common_outputs;
+    files.push_back("coin_die.tap");
+    expect_ran(run, dir / "out", files);
+    const std::string report = test::read_file(dir / "out" / "report.json");
+    CHECK(report_number(report, "deviation", "max_gouge_mm") <= 0.01);
+    CHECK(report.find("\"die\":true") != std::string::npos);
+}
+
+TEST_CASE("the depth-image example runs, one file per tool for GRBL")
+{
+    test::TempDir dir;
+    const fs::path job =
+        reduced_job(dir, "rosette.toml",
+                    {{"width_px = 300", "width_px = 100"}, {"stepover = 0.4", "stepover = 1.2"}});
+    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    auto files = common_outputs;
+    files.push_back("rosette_T1.nc");
+    files.push_back("rosette_T2.nc");
+    expect_ran(run, dir / "out", files);
+    const std::string report = test::read_file(dir / "out" / "report.json");
+    CHECK(report_number(report, "deviation", "max_gouge_mm") <= 0.01);
+    // Each operation cuts at its own feed: the job's for finishing, the tool
+    // library's for roughing.
+    CHECK(test::read_file(dir / "out" / "rosette_T2.nc").find("F1500") != std::string::npos);
+    CHECK(test::read_file(dir / "out" / "rosette_T1.nc").find("F1200") != std::string::npos);
+    CHECK(test::read_file(dir / "out" / "rosette_T1.nc").find("F1500") == std::string::npos);
+}
+
+namespace {
+
+/// A small valid job: the rosette image at 40 px, one finishing operation.
+std::string small_job()
+{
+    return "post = \"grbl\"\n"
+           "[input]\nimage = \"" +
+           (examples / "models" / "rosette.png").string() +
+           "\"\nwidth_px = 40\n"
+           "[relief]\nwidth_mm = 20\ndepth_mm = 1\n"
+           "[[operation]]\ntype = \"finishing\"\ntool = \"ball:3\"\nstepover = 1.5\n";
+}
+
+/// Runs a broken variant of the small job: exit 2, one line naming the job
+/// file and `key`, no output folder.
+void expect_broken(const std::string& job_text, const std::string& key)
+{
+    test::TempDir dir;
+    const fs::path job = dir / "job.toml";
+    test::write_file(job, job_text);
+    const auto run = run_basso("run " + q(job) + " -o " + q(dir / "out"));
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(run.err.find(job.string()) != std::string::npos);
+    CHECK(run.err.find("'" + key + "'") != std::string::npos);
+    CHECK(!fs::exists(dir / "out"));
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+}
+
+} // namespace
+
+TEST_CASE("a missing job file exits 2 naming it")
+{
+    const auto run = run_basso("run /nonexistent/job.toml");
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find("/nonexistent/job.toml") != std::string::npos);
+}
+
+TEST_CASE("the small job runs")
+{
+    test::TempDir dir;
+    test::write_file(dir / "job.toml", small_job());
+    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    INFO(run.err);
+    CHECK(run.exit_code == 0);
+    CHECK(fs::exists(dir / "out" / "job.nc"));
+}
+
+TEST_CASE("broken job files exit 2 naming the file and the key")
+{
+    const std::string job = small_job();
+    SECTION("unknown key")
+    {
+        expect_broken(replaced(job, "depth_mm = 1", "depth_mm = 1\ndepht = 2"), "relief.depht");
+    }
+    SECTION("unknown key in an operation")
+    {
+        expect_broken(replaced(job, "stepover = 1.5", "stepover = 1.5\nspeed = 3"),
+                      "operation[1].speed");
+    }
+    SECTION("missing input")
+    {
+        expect_broken(replaced(job, "rosette.png", "nothing.png"), "input.image");
+    }
+    SECTION("bad tool")
+    {
+        expect_broken(replaced(job, "ball:3", "ball-99"), "operation[1].tool");
+    }
+    SECTION("bad number")
+    {
+        expect_broken(replaced(job, "depth_mm = 1", "depth_mm = -1"), "relief.depth_mm");
+    }
+    SECTION("wrong type")
+    {
+        expect_broken(replaced(job, "width_px = 40", "width_px = \"40\""), "input.width_px");
+    }
+    SECTION("stepover larger than the tool")
+    {
+        expect_broken(replaced(job, "stepover = 1.5", "stepover = 4"), "operation[1].stepover");
+    }
+    SECTION("unknown post")
+    {
+        expect_broken(replaced(job, "\"grbl\"", "\"nope\""), "post");
+    }
+}
+
+TEST_CASE("a job that fails on valid input leaves nothing behind")
+{
+    test::TempDir dir;
+    // A circle boundary larger than the stock is refused only when the
+    // toolpaths are planned, after the relief is made.
+    const std::string job = small_job() + "[boundary]\nshape = \"circle\"\ndiameter_mm = 500\n";
+    test::write_file(dir / "job.toml", job);
+    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find("boundary") != std::string::npos);
+    CHECK(!fs::exists(dir / "out"));
+}
+
+namespace {
+
+/// A seeded random program of `moves` feed moves over a 20 x 20 mm stock.
+std::string random_program(std::uint32_t seed, int moves)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> xy(0.0, 20.0), z(-3.0, 0.5);
+    std::string text = "G21 G90 G0 Z5\nG0 X0 Y0\nG1 Z0 F500\n";
+    for (int k = 0; k < moves; ++k)
+        text += "G1 X" + std::to_string(xy(rng)) + " Y" + std::to_string(xy(rng)) + " Z" +
+                std::to_string(z(rng)) + "\n";
+    return text + "G0 Z5\n";
+}
+
+} // namespace
+
+TEST_CASE("operations simulated in order equal one program simulated at once")
+{
+    // basso run simulates each operation on the stock the previous one left
+    // (SimOptions::start): the cut must be exactly the cut of both at once.
+    const std::string a = random_program(7, 40), b = random_program(11, 40);
+    const tool::Cutter cutter = tool::Cutter::ball(3.0);
+    sim::StockSpec stock{20.0, 20.0, 5.0, 0.25};
+    const auto first = sim::simulate(gcode::parse_program(a, "a"), cutter, stock);
+    sim::SimOptions continued;
+    continued.start = &first.cut;
+    const auto second = sim::simulate(gcode::parse_program(b, "b"), cutter, stock, continued);
+    const auto both = sim::simulate(gcode::parse_program(a + b, "ab"), cutter, stock);
+    REQUIRE(second.cut.size() == both.cut.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < both.cut.size(); ++i)
+        differ += second.cut.heights()[i] != both.cut.heights()[i] ? 1 : 0;
+    CHECK(differ == 0);
+    CHECK(first.stats.removed_mm3 + second.stats.removed_mm3 ==
+          Approx(both.stats.removed_mm3).epsilon(1e-9));
+    CHECK(second.stats.removed_mm3 > 0);
+}
