@@ -114,6 +114,24 @@ double seconds_since(std::chrono::steady_clock::time_point& t)
     return s;
 }
 
+/// Raster points ride this fraction of the tolerance above the drop-cutter.
+/// The rule allows the whole tolerance above but only 10 % below, and over a
+/// convex stretch every chord or arc lies below its end points: lifted points
+/// give the fit that room, so one move spans several times more of a hill
+/// (the 640x820 benchmark job: 505 kB -> 210 kB of G-code) while the cut
+/// stays within 0.25 + 0.3 (profile) + 0.35 (fit) = 0.9 of the tolerance above.
+constexpr double raster_lift = 0.25;
+
+/// Lifts every point of `passes` by `lift_mm` and lets the fit use the room.
+void ride_above(std::vector<Pass>& passes, double lift_mm, FitParams& fit)
+{
+    for (Pass& pass : passes)
+        for (Vec3& p : pass.points)
+            p.z += lift_mm;
+    fit.below_mm += lift_mm;
+    fit.above_mm -= lift_mm;
+}
+
 /// Finishing links: a ball, tapered ball or V-bit plunges by default (they
 /// cut at the centre), a flat or bull end mill ramps.
 LinkParams finish_link_params(const MillJob& job, const HeightField& relief)
@@ -178,6 +196,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     stats.timings.passes_s += seconds_since(clock);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;
+    if (job.pattern != FinishPattern::contour)
+        ride_above(passes, raster_lift * job.tolerance_mm, fit);
     if (job.pattern == FinishPattern::contour) { // XY curves, verified against the drop-cutter
         fit.drop = &drop;
         fit.splines = job.arcs && job.splines;
