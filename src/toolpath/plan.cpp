@@ -118,17 +118,22 @@ double seconds_since(std::chrono::steady_clock::time_point& t)
 /// The rule allows the whole tolerance above but only 10 % below, and over a
 /// convex stretch every chord or arc lies below its end points: lifted points
 /// give the fit that room, so one move spans several times more of a hill
-/// (the 640x820 benchmark job: 505 kB -> 210 kB of G-code) while the cut
+/// (the 640x820 benchmark job: 505 kB -> 218 kB of G-code) while the cut
 /// stays within 0.25 + 0.3 (profile) + 0.35 (fit) = 0.9 of the tolerance above.
 constexpr double raster_lift = 0.25;
+/// Of the room under the lifted points, this fraction of the tolerance goes to
+/// the profile's chords (fewer bisections: the 640x820 job plans in 0.08 s
+/// instead of 0.13 s) and the rest to the fit; below stays 0.03 + 0.04 = 0.07.
+constexpr double raster_lift_to_profile = 0.1;
 
-/// Lifts every point of `passes` by `lift_mm` and lets the fit use the room.
-void ride_above(std::vector<Pass>& passes, double lift_mm, FitParams& fit)
+/// Lifts every point of `passes` by `lift_mm` and lets the fit use the room,
+/// less `profile_share_mm` the profile already used.
+void ride_above(std::vector<Pass>& passes, double lift_mm, double profile_share_mm, FitParams& fit)
 {
     for (Pass& pass : passes)
         for (Vec3& p : pass.points)
             p.z += lift_mm;
-    fit.below_mm += lift_mm;
+    fit.below_mm += lift_mm - profile_share_mm;
     fit.above_mm -= lift_mm;
 }
 
@@ -188,6 +193,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                                                           : RasterPattern::zigzag;
         r.climb = job.climb;
         r.profile = profile_params(job.tolerance_mm, step);
+        r.profile.below_mm += raster_lift_to_profile * job.tolerance_mm;
         r.on_grid = true;
         r.progress = progress;
         passes = raster_passes(drop, boundary, r);
@@ -197,7 +203,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;
     if (job.pattern != FinishPattern::contour)
-        ride_above(passes, raster_lift * job.tolerance_mm, fit);
+        ride_above(passes, raster_lift * job.tolerance_mm,
+                   raster_lift_to_profile * job.tolerance_mm, fit);
     if (job.pattern == FinishPattern::contour) { // XY curves, verified against the drop-cutter
         fit.drop = &drop;
         fit.splines = job.arcs && job.splines;
