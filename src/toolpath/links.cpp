@@ -6,11 +6,33 @@
 
 namespace basso::toolpath {
 
+namespace {
+
+/// The lifted link from a to b (each + clearance) is proven above the
+/// drop-cutter + offset + half the clearance: DropCutter::segment_bound over
+/// the whole piece against its lower end, halving where that bound is too
+/// coarse. Samples alone would miss a cell entering the cutter's rim between
+/// them (on a coarse grid a flat end mill's link then cuts a wall corner).
+bool link_clears(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p,
+                 int depth)
+{
+    const double low = std::min(a.z, b.z) + p.clearance_mm;
+    if (low >= drop.segment_bound(a.x, a.y, b.x, b.y) + p.offset_mm + 0.5 * p.clearance_mm)
+        return true;
+    if (depth >= 12)
+        return false;
+    const Vec3 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
+    return link_clears(drop, a, m, p, depth + 1) && link_clears(drop, m, b, p, depth + 1);
+}
+
+} // namespace
+
 bool can_stay_down(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p)
 {
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len > p.max_stay_down_mm)
         return false;
+    // Quick rejection at samples before the proof.
     const int n = std::max(1, static_cast<int>(std::ceil(len / p.sample_mm)));
     for (int k = 0; k <= n; ++k) {
         const double t = static_cast<double>(k) / n;
@@ -19,7 +41,7 @@ bool can_stay_down(const DropCutter& drop, const Vec3& a, const Vec3& b, const L
         if (z < drop.at(x, y) + p.offset_mm + 0.5 * p.clearance_mm)
             return false;
     }
-    return true;
+    return link_clears(drop, a, b, p, 0);
 }
 
 namespace {

@@ -11,35 +11,105 @@ namespace basso::toolpath {
 namespace {
 
 /// Intervals [t0, t1] of the X line at `y` (within [x0, x1]) where the tool
-/// may stand at `z`: drop + allowance <= z.
-std::vector<std::pair<double, double>> free_spans(const DropCutter& drop, double y, double x0,
-                                                  double x1, double z, const RoughParams& p)
-{
-    auto free = [&](double x) { return drop.at(x, y) + p.allowance_mm <= z; };
-    auto edge = [&](double lo, double hi, bool lo_free) {
+/// may stand at `z`: drop + allowance <= z all along, not only at samples —
+/// a cell entering the cutter's rim between two samples (a narrow peak, a
+/// wall corner) would otherwise be cut through.
+class SpanScan {
+public:
+    SpanScan(const DropCutter& drop, double y, double z, const RoughParams& p)
+        : m_drop(drop), m_y(y), m_z(z), m_p(p)
+    {
+    }
+
+    std::vector<std::pair<double, double>> run(double x0, double x1)
+    {
+        const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / m_p.sample_mm)));
+        bool was = free(x0);
+        if (was)
+            open(x0);
+        double prev = x0;
+        for (int k = 1; k <= n; ++k) {
+            const double x = k == n ? x1 : x0 + (x1 - x0) * k / n;
+            const bool now = free(x);
+            if (was && now) {
+                free_run(prev, x, 0);
+            } else if (now) {
+                const double e = edge(prev, x, false);
+                open(e);
+                free_run(e, x, 0);
+            } else if (was) {
+                const double e = edge(prev, x, true);
+                free_run(prev, e, 0);
+                close(e);
+            }
+            was = now;
+            prev = x;
+        }
+        close(x1);
+        return std::move(m_out);
+    }
+
+private:
+    bool free(double x) const { return m_drop.at(x, m_y) + m_p.allowance_mm <= m_z; }
+
+    /// The transition between lo and hi (one free, one not) by bisection; returns the free side.
+    double edge(double lo, double hi, bool lo_free) const
+    {
         for (int k = 0; k < 40 && hi - lo > 1e-4; ++k) {
             const double mid = 0.5 * (lo + hi);
             (free(mid) == lo_free ? lo : hi) = mid;
         }
-        return lo_free ? lo : hi; // the free side
-    };
-    std::vector<std::pair<double, double>> out;
-    const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / p.sample_mm)));
-    bool was = free(x0);
-    double start = x0, prev = x0;
-    for (int k = 1; k <= n; ++k) {
-        const double x = k == n ? x1 : x0 + (x1 - x0) * k / n;
-        const bool now = free(x);
-        if (now && !was)
-            start = edge(prev, x, false);
-        if (!now && was && edge(prev, x, true) > start)
-            out.emplace_back(start, edge(prev, x, true));
-        was = now;
-        prev = x;
+        return lo_free ? lo : hi;
     }
-    if (was && x1 > start)
-        out.emplace_back(start, x1);
-    return out;
+
+    /// a and b are free and the span is open: proves the tool free between
+    /// (DropCutter::segment_bound) or splits and closes around what blocks it.
+    void free_run(double a, double b, int depth)
+    {
+        if (m_drop.segment_bound(a, m_y, b, m_y) + m_p.allowance_mm <= m_z)
+            return;
+        if (b - a <= 1e-4 || depth > 40) { // a sliver that cannot be proven free: skip it
+            close(a);
+            open(b);
+            return;
+        }
+        const double m = 0.5 * (a + b);
+        if (free(m)) {
+            free_run(a, m, depth + 1);
+            free_run(m, b, depth + 1);
+            return;
+        }
+        const double e1 = edge(a, m, true), e2 = edge(m, b, false);
+        free_run(a, e1, depth + 1);
+        close(e1);
+        open(e2);
+        free_run(e2, b, depth + 1);
+    }
+
+    void open(double x)
+    {
+        m_start = x;
+        m_open = true;
+    }
+    void close(double x)
+    {
+        if (m_open && x > m_start)
+            m_out.emplace_back(m_start, x);
+        m_open = false;
+    }
+
+    const DropCutter& m_drop;
+    double m_y, m_z;
+    const RoughParams& m_p;
+    std::vector<std::pair<double, double>> m_out;
+    double m_start = 0.0;
+    bool m_open = false;
+};
+
+std::vector<std::pair<double, double>> free_spans(const DropCutter& drop, double y, double x0,
+                                                  double x1, double z, const RoughParams& p)
+{
+    return SpanScan(drop, y, z, p).run(x0, x1);
 }
 
 /// Passes of one layer, unordered.

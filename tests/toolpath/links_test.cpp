@@ -59,6 +59,48 @@ TEST_CASE("stay-down links never pass below the CL surface plus half the clearan
     CHECK(down > 50);
 }
 
+TEST_CASE("stay-down links are proven clear between their samples on a coarse grid")
+{
+    // 0.5 mm cells, a flat end mill and samples a cell apart: a cell entering
+    // the cutter's rim between two samples must still stop the link.
+    const HeightField relief = test::noisy_relief(41, 43, 0.5, 2.0f, 17);
+    const DropCutter drop(relief, tool::Cutter::flat(3.175));
+    LinkParams p;
+    p.clearance_mm = 0.5;
+    p.offset_mm = 0.2;
+    p.sample_mm = 0.5;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(2.0, 19.0), d(-1.5, 1.5);
+    int down = 0;
+    for (int k = 0; k < 1000; ++k) {
+        const double ax = u(rng), ay = u(rng), bx = ax + d(rng), by = ay + d(rng);
+        // Both ends at a level the tool may stand at, as roughing layers are.
+        const double z = std::max(drop.at(ax, ay), drop.at(bx, by)) + p.offset_mm;
+        const Vec3 a{ax, ay, z}, b{bx, by, z};
+        if (!can_stay_down(drop, a, b, p))
+            continue;
+        ++down;
+        for (int j = 0; j <= 500; ++j) {
+            const double t = j / 500.0;
+            const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
+            REQUIRE(z + p.clearance_mm >= drop.at(x, y) + p.offset_mm + 0.5 * p.clearance_mm - 1e-9);
+        }
+    }
+    CHECK(down > 30);
+
+    // The case samples miss for certain: one tall cell just inside the rim of
+    // the link's midpoint, outside the rim at both ends (the only samples).
+    HeightField spike(21, 21, 0.5, -2.0f);
+    spike.at(10, 10) = 0.0f;
+    const DropCutter spike_drop(spike, tool::Cutter::flat(3.175));
+    const double cx = spike.x_of(10), cy = spike.y_of(10);
+    const double y = cy - (3.175 / 2 - 0.01);
+    const Vec3 a{cx - 0.25, y, -2.0 + p.offset_mm}, b{cx + 0.25, y, -2.0 + p.offset_mm};
+    REQUIRE(spike_drop.at(a.x, a.y) == -2.0);
+    REQUIRE(spike_drop.at(b.x, b.y) == -2.0);
+    CHECK_FALSE(can_stay_down(spike_drop, a, b, p));
+}
+
 TEST_CASE("a milling plan: spindle first, links safe, everything inside the stock")
 {
     const HeightField relief = test::analytic_relief(50, 60, 0.2); // 12 x 10 mm
