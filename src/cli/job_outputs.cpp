@@ -4,6 +4,7 @@
 #include "job_stl.hpp"
 #include "mill_support.hpp"
 
+#include "basso/core/json.hpp"
 #include "basso/core/output_file.hpp"
 #include "basso/io/depth_image.hpp"
 #include "basso/io/exr.hpp"
@@ -54,19 +55,9 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
 
 namespace {
 
-std::string num(double value)
-{
-    if (!std::isfinite(value))
-        return "null";
-    char text[40];
-    std::snprintf(text, sizeof text, "%.6g", value);
-    return text;
-}
+std::string num(double value) { return json_number(value, 6); }
 
-std::string quoted(const std::string& text)
-{
-    return "\"" + sim::json_escape(text) + "\"";
-}
+std::string quoted(const std::string& text) { return json_string(text); }
 
 std::string deviation_json(const DeviationSummary& d)
 {

@@ -1,5 +1,7 @@
 #include "basso/sim/report.hpp"
 
+#include "basso/core/json.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -8,16 +10,9 @@ namespace basso::sim {
 
 namespace {
 
-std::string number(double v)
-{
-    if (!std::isfinite(v))
-        return "null";
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.9g", v);
-    return buffer;
-}
+std::string number(double v) { return json_number(v, 9); }
 
-std::string quoted(const std::string& s) { return "\"" + json_escape(s) + "\""; }
+std::string quoted(const std::string& s) { return json_string(s); }
 
 void write_time(std::ostringstream& out, const SimResult& r, const SimOptions& o)
 {
@@ -66,25 +61,6 @@ void write_deviation(std::ostringstream& out, const Deviation& d, std::size_t ma
 }
 
 } // namespace
-
-std::string json_escape(const std::string& text)
-{
-    std::string out;
-    for (const char ch : text) {
-        const auto c = static_cast<unsigned char>(ch);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += ch;
-        } else if (c < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        } else {
-            out += ch;
-        }
-    }
-    return out;
-}
 
 std::string report_json(const ReportInput& in)
 {

@@ -22,7 +22,4 @@ struct ReportInput {
 /// in mm, times in s, volumes in mm^3, rates in mm/min and mm/s^2).
 std::string report_json(const ReportInput& input);
 
-/// Escapes a string for a JSON string literal (without the quotes).
-std::string json_escape(const std::string& text);
-
 } // namespace basso::sim
