@@ -1,5 +1,7 @@
 #include "mill_support.hpp"
 
+#include "common.hpp"
+
 #include "basso/io/preview.hpp"
 #include "basso/morph/resample.hpp"
 #include "basso/toolpath/plan.hpp"
@@ -75,11 +77,7 @@ void write_toolpath_png(const std::string& path, const HeightField& relief_z,
                         const toolpath::Program& program)
 {
     using namespace toolpath;
-    io::PreviewOptions look;
-    const double span = relief_z.foreground_range().span();
-    if (span > 0.0)
-        look.vertical_exaggeration = std::max(1.0, 0.08 * relief_z.width_mm() / span);
-    io::Image img = io::render_shaded(relief_z, look);
+    io::Image img = io::render_shaded(relief_z, relief_preview_options(relief_z));
     const double px = relief_z.pixel();
     const int rows = relief_z.rows();
     auto ix = [&](const Vec3& p) { return p.x / px; };
