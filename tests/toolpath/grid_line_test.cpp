@@ -39,12 +39,7 @@ HeightField rough_relief(int rows, int cols, double pixel, std::uint32_t seed)
             f.at(r, c) = static_cast<float>(z);
         }
     f.at(rows / 2, cols / 3) += 2.0f; // a one-cell spike
-    float top = -1e30f;
-    for (float v : f.heights())
-        top = std::max(top, v);
-    for (float& v : f.heights())
-        v -= top;
-    return f;
+    return test::lowered_to_z0(std::move(f));
 }
 
 /// The highest drop-cutter within 3 um of (x, y): a vertical move at a jump

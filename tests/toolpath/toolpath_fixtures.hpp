@@ -4,11 +4,24 @@
 #include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/pass.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
+#include <utility>
 
 namespace basso::test {
+
+/// `f` moved down so that its highest cell is at Z0 (machine Z, <= 0).
+inline HeightField lowered_to_z0(HeightField f)
+{
+    float top = -1e30f;
+    for (float v : f.heights())
+        top = std::max(top, v);
+    for (float& v : f.heights())
+        v -= top;
+    return f;
+}
 
 /// Smooth bumps, a sharp ridge and a vertical step, in machine Z (<= 0).
 inline HeightField analytic_relief(int rows, int cols, double pixel)
@@ -27,12 +40,7 @@ inline HeightField analytic_relief(int rows, int cols, double pixel)
             z += 0.2 * std::sin(x * 1.3) * std::cos(y * 0.9);
             f.at(r, c) = static_cast<float>(z);
         }
-    float top = -1e30f;
-    for (float v : f.heights())
-        top = std::max(top, v);
-    for (float& v : f.heights())
-        v -= top;
-    return f;
+    return lowered_to_z0(std::move(f));
 }
 
 /// Random heights in [-d, 0].
