@@ -12,8 +12,9 @@ namespace detail {
 
 /// F[a] = max over k in [-w, w] of row[a + k] - lift[k + w] (cells a + k of
 /// the row only), A[a] = the largest such k, in float: twice the vector
-/// width of double. The caller pads F into an upper bound and widens the
-/// ranges around A (float_pad, float_ties). Built for every vector width the
+/// width of double. The caller pads F into an upper bound (GridRaster's
+/// m_pad) and widens the row ranges around A by two cells for ties the float
+/// scan decided by rounding (GridLineScan::row_range). Built for every vector width the
 /// processor has: this scan is most of the work of a grid line.
 __attribute__((target_clones("avx512f", "avx2", "default")))
 void row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)

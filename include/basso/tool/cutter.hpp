@@ -1,7 +1,9 @@
 #pragma once
-/// Cutter: a rotating tool described only by its radial profile (the
-/// OpenCAMLib model). Generic code (CL surface, opening, simulation) needs
-/// nothing else.
+/// Cutter: a rotating tool described by its radial profile (the OpenCAMLib
+/// model). The CL surface, the opening and the drop-cutter need nothing
+/// else. The simulator's sweeps (sim/sweep.cpp) also ask for the shape, to
+/// split the profile into flat, sphere, torus and cone pieces whose swept
+/// volumes have closed forms.
 ///
 /// profile t(r): height of the cutting surface above the tool tip at distance
 /// r (mm) from the axis, for 0 <= r <= radius(); t(0) = 0, t is
