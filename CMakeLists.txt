@@ -13,6 +13,7 @@ endif()
 option(BASSO_BUILD_TESTS "Build the Catch2 test executables" ON)
 option(BASSO_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(BASSO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BASSO_WERROR "Treat compiler warnings as errors (the ci preset)" OFF)
 
 # Every dependency comes from Debian's packages (scripts/setup installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,6 +32,14 @@ if(BASSO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# basso_warnings(TARGET): the one set of warnings for basso's own code
+# (libraries, the executable, tests, benchmarks), set per target, never
+# globally; errors with BASSO_WERROR.
+function(basso_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                         $<$<BOOL:${BASSO_WERROR}>:-Werror>)
+endfunction()
+
 # basso_module(NAME [DEPS ...]): the library target basso_NAME (alias
 # basso::NAME) built from src/NAME/*.cpp, public headers in include/.
 # Warnings are set per target, never globally.
@@ -47,9 +56,11 @@ function(basso_module name)
   endif()
   add_library(basso_${name} STATIC ${sources})
   add_library(basso::${name} ALIAS basso_${name})
+  set_target_properties(basso_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY BASSO_LIBRARY_TARGETS basso_${name})
   target_include_directories(basso_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-  target_compile_options(basso_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  basso_warnings(basso_${name})
   target_link_libraries(basso_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 
@@ -66,3 +77,20 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS basso RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY postprocessors/ DESTINATION ${CMAKE_INSTALL_DATADIR}/basso/postprocessors)
+
+# basso as a library: find_package(basso) gives basso::core, basso::relief,
+# basso::toolpath, basso::gcode, basso::sim, ... (examples/library uses it).
+include(CMakePackageConfigHelpers)
+get_property(basso_library_targets GLOBAL PROPERTY BASSO_LIBRARY_TARGETS)
+install(TARGETS ${basso_library_targets} basso_io_mesh EXPORT basso-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/basso DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(basso_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/basso)
+install(EXPORT basso-targets NAMESPACE basso:: DESTINATION ${basso_cmake_dir})
+configure_package_config_file(src/basso-config.cmake.in ${PROJECT_BINARY_DIR}/basso-config.cmake
+                              INSTALL_DESTINATION ${basso_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/basso-config-version.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/basso-config.cmake ${PROJECT_BINARY_DIR}/basso-config-version.cmake
+        DESTINATION ${basso_cmake_dir})

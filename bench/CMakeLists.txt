@@ -4,7 +4,12 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
-  target_link_libraries(${name} PRIVATE basso_cli OpenMP::OpenMP_CXX)
+  basso_warnings(${name})
+  # Public headers only: the library modules, and the basso executable for
+  # benchmarks that time the whole command.
+  target_link_libraries(${name} PRIVATE basso::io basso::relief basso::morph basso::toolpath
+                                        basso::gcode basso::sim OpenMP::OpenMP_CXX)
+  target_compile_definitions(${name} PRIVATE BASSO_EXE="$<TARGET_FILE:basso>")
+  add_dependencies(${name} basso)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -1,10 +1,8 @@
 // Simulator benchmark: raster finishing programs swept with a ball nose.
 // Prints one JSON line per measurement on stdout:
 //   {"bench":"sim","case":...,"moves":...,"cells":...,"parse_s":...,"sim_s":...,"whole_s":...}
-// "whole_s" runs `basso simulate` in-process (read program, parse, simulate,
-// write the EXR and the report), as the command line does.
-#include "app.hpp"
-
+// "whole_s" runs the `basso simulate` process (read program, parse, simulate,
+// write the EXR and the report), as a user does.
 #include "basso/gcode/parser.hpp"
 #include "basso/sim/simulate.hpp"
 
@@ -16,7 +14,12 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace {
 
@@ -87,21 +90,25 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
                                      out,       "--report", report};
     if (!progress)
         args.push_back("--quiet");
+    args.front() = BASSO_EXE;
     std::vector<char*> argv;
     for (std::string& a : args)
         argv.push_back(a.data());
-    // The command's own summary would break the JSON lines: send it to /dev/null.
-    std::fflush(stdout);
-    const int saved = dup(1);
-    std::FILE* null = std::fopen("/dev/null", "w");
-    dup2(fileno(null), 1);
+    argv.push_back(nullptr);
+    // The command's own summary would break the JSON lines: its stdout goes to /dev/null.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     start = clock_type::now();
-    const int code = basso::cli::run(static_cast<int>(argv.size()), argv.data());
+    pid_t pid = 0;
+    int code = posix_spawn(&pid, BASSO_EXE, &actions, nullptr, argv.data(), environ);
+    if (code == 0) {
+        int status = 0;
+        waitpid(pid, &status, 0);
+        code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    }
     const double whole_s = seconds_since(start);
-    std::fflush(stdout);
-    dup2(saved, 1);
-    close(saved);
-    std::fclose(null);
+    posix_spawn_file_actions_destroy(&actions);
     std::printf("{\"bench\":\"sim\",\"case\":\"%s\",\"moves\":%zu,\"segments\":%zu,\"cols\":%d,"
                 "\"rows\":%d,\"tool\":\"ball:3\",\"parse_s\":%.3f,\"sim_s\":%.3f,\"whole_s\":%.3f,"
                 "\"exit\":%d}\n",

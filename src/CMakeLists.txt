@@ -1,14 +1,14 @@
 # Module targets and their one-way dependencies (ARCHITECTURE.md).
-basso_module(core PRIVATE_DEPS OpenMP::OpenMP_CXX)
+basso_module(core)
 
 # CGAL stays inside io's mesh code: a separate static library that io links
 # privately, so no other target ever sees a CGAL header.
 file(GLOB basso_mesh_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh/*.cpp)
 if(basso_mesh_sources)
   add_library(basso_io_mesh STATIC ${basso_mesh_sources})
-  target_include_directories(basso_io_mesh PUBLIC ${PROJECT_SOURCE_DIR}/include
+  target_include_directories(basso_io_mesh PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
-  target_compile_options(basso_io_mesh PRIVATE -Wall -Wextra)
+  basso_warnings(basso_io_mesh)
   target_link_libraries(basso_io_mesh PUBLIC basso::core PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
 else()
   add_library(basso_io_mesh INTERFACE)
@@ -16,7 +16,7 @@ endif()
 
 basso_module(io DEPS basso::core
              PRIVATE_DEPS basso_io_mesh OpenEXR::OpenEXR PNG::PNG OpenMP::OpenMP_CXX)
-basso_module(relief DEPS basso::core PRIVATE_DEPS Eigen3::Eigen OpenMP::OpenMP_CXX)
+basso_module(relief DEPS basso::core PRIVATE_DEPS OpenMP::OpenMP_CXX)
 basso_module(tool DEPS basso::core PRIVATE_DEPS tomlplusplus::tomlplusplus)
 basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX)
 basso_module(toolpath DEPS basso::core basso::tool basso::morph PRIVATE_DEPS OpenMP::OpenMP_CXX)
@@ -29,7 +29,7 @@ list(FILTER basso_cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(basso_cli STATIC ${basso_cli_sources})
 target_include_directories(basso_cli PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_compile_options(basso_cli PRIVATE -Wall -Wextra -Wpedantic)
+basso_warnings(basso_cli)
 target_compile_definitions(basso_cli PRIVATE
   BASSO_VERSION="${PROJECT_VERSION}"
   BASSO_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
@@ -38,6 +38,6 @@ target_link_libraries(basso_cli PUBLIC basso::core basso::io basso::relief basso
   basso::morph basso::toolpath basso::gcode basso::sim CLI11::CLI11 tomlplusplus::tomlplusplus)
 
 add_executable(basso cli/main.cpp)
-target_compile_options(basso PRIVATE -Wall -Wextra -Wpedantic)
+basso_warnings(basso)
 target_link_libraries(basso PRIVATE basso_cli)
 set_target_properties(basso PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -31,7 +31,7 @@ function(basso_module_tests module)
     return()
   endif()
   add_executable(test_${module} ${sources})
-  target_compile_options(test_${module} PRIVATE -Wall -Wextra)
+  basso_warnings(test_${module})
   target_link_libraries(test_${module} PRIVATE basso_test_support ${ARGN})
   if(module STREQUAL "cli")
     add_dependencies(test_${module} basso) # the CLI tests run the executable
@@ -49,3 +49,12 @@ basso_module_tests(toolpath basso::toolpath basso::morph basso::tool basso::io)
 basso_module_tests(gcode basso::gcode basso::toolpath)
 basso_module_tests(sim basso::sim basso::gcode basso::tool basso::io)
 basso_module_tests(cli basso_cli)
+
+# basso as a library: the installed package builds and runs examples/library.
+# Not under the sanitizers: the installed static libraries would need the
+# consumer to link their runtime too.
+if(NOT BASSO_SANITIZE)
+  add_test(NAME install/library_example
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/library_example.cmake)
+endif()
