@@ -83,6 +83,21 @@ io::PreviewOptions relief_preview_options(const HeightField& relief)
     return options;
 }
 
+void rethrow_named(const InputError& e, const SettingNames& names)
+{
+    const auto found = names.find(e.source());
+    if (found == names.end())
+        throw e;
+    throw InputError(found->second, e.location(), e.problem());
+}
+
+std::string number_text(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
 std::string format_seconds(double seconds)
 {
     char text[32];

@@ -1,12 +1,15 @@
 #pragma once
 /// Pieces the subcommands share: checking output paths before any work is
 /// done, giving a grid its physical size, rescaling heights to a depth.
+#include "basso/core/error.hpp"
 #include "basso/core/height_field.hpp"
 #include "basso/io/preview.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -39,6 +42,30 @@ void rescale_to_depth(HeightField& field, double depth_mm);
 /// Shading for a relief preview: shallow reliefs look flat in true
 /// proportion, so the depth is exaggerated to read as ~8 % of the width.
 io::PreviewOptions relief_preview_options(const HeightField& relief);
+
+/// The library names a bad setting in neutral words (InputError("stepover",
+/// ...)); each command says it its own way: one table per command, from the
+/// library's setting to the command's name for it ({"stepover", "--stepover"}).
+using SettingNames = std::map<std::string, std::string, std::less<>>;
+
+/// `e` again, its source renamed by `names` when it is one of their settings.
+[[noreturn]] void rethrow_named(const InputError& e, const SettingNames& names);
+
+/// Calls f(); an InputError it throws is rethrown with the setting renamed
+/// by `names` (rethrow_named). Wrap only library calls, so that a file that
+/// happens to be called like a setting keeps its name.
+template <typename F>
+decltype(auto) naming_settings(const SettingNames& names, F&& f)
+{
+    try {
+        return std::forward<F>(f)();
+    } catch (const InputError& e) {
+        rethrow_named(e, names);
+    }
+}
+
+/// A number in its shortest form ("1000", "0.01"), for help texts of defaults.
+std::string number_text(double value);
 
 /// A "12.3 ms"/"1.23 s" style duration for humans.
 std::string format_seconds(double seconds);

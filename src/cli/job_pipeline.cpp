@@ -35,12 +35,14 @@ private:
 /// names its keys.
 [[noreturn]] void rethrow_for_job(const InputError& e, const JobSpec& job)
 {
-    static const std::map<std::string, std::string> keys = {{"--view", "input.view"},
-                                                            {"--width-px", "input.width_px"},
+    static const std::map<std::string, std::string> keys = {{"view", "input.view"},
+                                                            {"width", "input.width_px"},
+                                                            {"pixel", "input.pixel_mm"},
                                                             {"--pixel", "input.pixel_mm"},
+                                                            {"size", "relief.width_mm"},
                                                             {"--size-mm", "relief.width_mm"},
-                                                            {"--background", "input.background"},
-                                                            {"--depth", "relief.depth_mm"},
+                                                            {"background", "input.background"},
+                                                            {"depth", "relief.depth_mm"},
                                                             {"input", "input"}};
     const auto found = keys.find(e.source());
     if (found == keys.end())

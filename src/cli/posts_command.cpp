@@ -1,6 +1,7 @@
 // basso posts: list the shipped post-processors, or show one resolved post
 // (every key, `inherits` merged) so users can start their own from it.
 #include "app.hpp"
+#include "common.hpp"
 
 #include "basso/gcode/post.hpp"
 
@@ -47,7 +48,8 @@ Command add_posts_command(CLI::App& parent, const GlobalOptions&)
                 const std::filesystem::path dir = post_dir();
                 if (show->empty())
                     return list(dir);
-                const gcode::Post post = gcode::load_post(*show, {dir});
+                const gcode::Post post = naming_settings(
+                    {{"post", "--show"}}, [&] { return gcode::load_post(*show, {dir}); });
                 std::fputs(gcode::describe_post(post).c_str(), stdout);
                 return 0;
             }};

@@ -36,6 +36,15 @@ struct ReliefOptions {
     double stl_base = 2.0;
 };
 
+/// What the relief solver and the input loader name -> this command's options.
+const SettingNames relief_flags = {
+    {"method", "--method"},   {"ratio", "--ratio"},     {"depth", "--depth"},
+    {"tau", "--tau"},         {"alpha", "--alpha"},     {"sigma1", "--sigma1"},
+    {"sigma2", "--sigma2"},   {"b", "--b"},             {"a frac", "--a-frac"},
+    {"view", "--view"},       {"background", "--background"}, {"width", "--width-px"},
+    {"pixel", "--pixel"},     {"size", "--size-mm"},
+};
+
 void add_options(CLI::App& app, ReliefOptions& o)
 {
     app.add_option("INPUT", o.input.path,
@@ -124,17 +133,18 @@ void write_previews(const ReliefOptions& o, const HeightField& input, const Heig
 int run_relief(const ReliefOptions& o, const GlobalOptions& global)
 {
     const auto start = std::chrono::steady_clock::now();
-    const relief::ReliefParams params = make_params(o);
+    const relief::ReliefParams params = naming_settings(relief_flags, [&] { return make_params(o); });
     check_outputs(o);
     const Progress progress = console_progress(global.quiet);
-    HeightField input = load_relief_input(o.input, progress);
+    HeightField input =
+        naming_settings(relief_flags, [&] { return load_relief_input(o.input, progress); });
     relief::ReliefStats stats;
     HeightField result;
     try {
         result = relief::compress(input, params, progress, &stats);
     } catch (const InputError& e) {
         if (e.source() != "input")
-            throw;
+            rethrow_named(e, relief_flags);
         throw InputError(o.input.path.string(), e.location(), e.problem());
     }
 

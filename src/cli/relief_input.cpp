@@ -18,17 +18,17 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
     progress.done("reading mesh");
     io::RasterOptions raster;
     if (options.background)
-        throw InputError("--background", "applies to depth images, not to meshes");
-    raster.view = io::parse_view(options.view.value_or("+z"), "--view");
+        throw InputError("background", "applies to depth images, not to meshes");
+    raster.view = io::parse_view(options.view.value_or("+z"), "view");
     raster.width_px = options.width_px.value_or(default_mesh_width_px);
     if (options.grid.pixel_mm)
-        raster.pixel_mm = require_positive(*options.grid.pixel_mm, "--pixel");
+        raster.pixel_mm = require_positive(*options.grid.pixel_mm, "pixel");
     progress.update("rasterizing", 0.0);
     HeightField field = io::rasterize(mesh, raster);
     progress.done("rasterizing");
     if (options.grid.size_mm) {
         // A physical width for a mesh scales the whole model, heights too.
-        const double scale = require_positive(*options.grid.size_mm, "--size-mm") /
+        const double scale = require_positive(*options.grid.size_mm, "size") /
                              (field.cols() * field.pixel());
         for (float& h : field.heights())
             h = static_cast<float>(h * scale);
@@ -40,12 +40,12 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
 HeightField load_image(const ReliefInputOptions& options)
 {
     if (options.view)
-        throw InputError("--view", "applies to meshes; a depth image has its own view");
+        throw InputError("view", "applies to meshes; a depth image has its own view");
     HeightField field = io::read_depth_image(options.path, options.background);
     options.grid.apply(field);
     if (options.width_px && *options.width_px != field.cols()) {
         if (*options.width_px < 2)
-            throw InputError("--width-px", "must be at least 2");
+            throw InputError("width", "must be at least 2");
         const double pixel = field.pixel() * field.cols() / *options.width_px;
         const bool known = field.pixel_known();
         field = morph::resample(field, pixel);
@@ -59,7 +59,7 @@ HeightField load_image(const ReliefInputOptions& options)
 HeightField load_relief_input(const ReliefInputOptions& options, const Progress& progress)
 {
     if (options.width_px && *options.width_px < 1)
-        throw InputError("--width-px", "must be a positive number of pixels");
+        throw InputError("width", "must be a positive number of pixels");
     if (io::is_depth_image(options.path))
         return load_image(options);
     return load_mesh(options, progress);

@@ -24,7 +24,10 @@ constexpr int default_mesh_width_px = 800;
 /// Reads a depth image (.exr .png .pfm) or rasterizes a mesh (.stl .obj .off
 /// .ply). Meshes: --pixel is the raster cell in model units (mm), --size-mm
 /// scales the model uniformly so the grid is that wide. Images keep their grid
-/// unless --width-px resamples it (bicubic). Throws InputError.
+/// unless --width-px resamples it (bicubic). Throws InputError naming the
+/// setting in neutral words ("view", "background", "width", "pixel", "size";
+/// GridSizeOptions::apply says "--pixel" / "--size-mm"), for the relief
+/// command and a job to name their own way.
 HeightField load_relief_input(const ReliefInputOptions& options, const Progress& progress);
 
 } // namespace basso::cli

@@ -127,7 +127,8 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     std::optional<HeightField> target;
     if (!o.target.empty()) {
         const HeightField relief = io::read_exr(o.target);
-        target = sim::place_target(relief, *o.depth);
+        target = naming_settings({{"depth", "--depth"}, {"target", "--target"}},
+                                 [&] { return sim::place_target(relief, *o.depth); });
         if (!relief.pixel_known() && !o.pixel)
             throw InputError(o.target, "has no pixel size: give --pixel MM");
         if (!relief.pixel_known())
@@ -139,8 +140,9 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
 
     sim::SimOptions options;
     options.time = o.time;
-    const sim::SimResult result =
-        sim::simulate(program, cutter, stock, options, console_progress(global.quiet));
+    const sim::SimResult result = naming_settings({{"stock", "--stock"}}, [&] {
+        return sim::simulate(program, cutter, stock, options, console_progress(global.quiet));
+    });
     std::unique_ptr<sim::Deviation> deviation;
     if (target)
         deviation = std::make_unique<sim::Deviation>(

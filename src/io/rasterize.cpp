@@ -44,9 +44,9 @@ std::int64_t ceil_count(double x)
 void check_options(const RasterOptions& options)
 {
     if (!std::isfinite(options.pixel_mm) || options.pixel_mm < 0.0)
-        throw InputError("--pixel", "pixel size must be a positive number of mm");
+        throw InputError("pixel", "pixel size must be a positive number of mm");
     if (options.pixel_mm == 0.0 && (options.width_px < 1 || options.width_px > max_grid_side))
-        throw InputError("--width-px", "width must be 1 to " + std::to_string(max_grid_side) +
+        throw InputError("width", "width must be 1 to " + std::to_string(max_grid_side) +
                                            " pixels, not " + std::to_string(options.width_px));
     if (options.margin_px < 0 || options.margin_px > max_grid_side)
         throw InputError("margin", "margin must be 0 to " + std::to_string(max_grid_side) +

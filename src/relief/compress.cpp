@@ -220,7 +220,7 @@ Method parse_method(const std::string& name)
         return Method::laplacian;
     if (name == "linear")
         return Method::linear;
-    throw InputError("--method", "unknown method '" + name + "' (gradient, laplacian, linear)");
+    throw InputError("method", "unknown method '" + name + "' (gradient, laplacian, linear)");
 }
 
 const char* method_name(Method method) noexcept
@@ -236,24 +236,24 @@ const char* method_name(Method method) noexcept
 void validate(const ReliefParams& params)
 {
     if (params.ratio && params.depth_mm)
-        throw InputError("--ratio", "give either --ratio or --depth, not both");
+        throw InputError("ratio", "give either a ratio or a depth, not both");
     if (params.ratio)
-        require(*params.ratio > 0.0 && *params.ratio <= 1.0, "--ratio", "must be in (0, 1]",
+        require(*params.ratio > 0.0 && *params.ratio <= 1.0, "ratio", "must be in (0, 1]",
                 *params.ratio);
     if (params.depth_mm)
-        require(std::isfinite(*params.depth_mm) && *params.depth_mm > 0.0, "--depth",
+        require(std::isfinite(*params.depth_mm) && *params.depth_mm > 0.0, "depth",
                 "must be a positive depth in mm", *params.depth_mm);
     if (params.tau)
-        require(*params.tau > 0.0, "--tau", "must be > 0 (inf = no threshold)", *params.tau);
+        require(*params.tau > 0.0, "tau", "must be > 0 (inf = no threshold)", *params.tau);
     if (params.alpha)
-        require(std::isfinite(*params.alpha) && *params.alpha > 0.0, "--alpha", "must be > 0",
+        require(std::isfinite(*params.alpha) && *params.alpha > 0.0, "alpha", "must be > 0",
                 *params.alpha);
-    require(std::isfinite(params.sigma1) && params.sigma1 > 0.0, "--sigma1", "must be > 0",
+    require(std::isfinite(params.sigma1) && params.sigma1 > 0.0, "sigma1", "must be > 0",
             params.sigma1);
-    require(std::isfinite(params.sigma2) && params.sigma2 >= 0.0, "--sigma2",
+    require(std::isfinite(params.sigma2) && params.sigma2 >= 0.0, "sigma2",
             "must be >= 0 (0 disables it)", params.sigma2);
-    require(params.b > 0.0 && params.b <= 1.0, "--b", "must be in (0, 1]", params.b);
-    require(std::isfinite(params.a_frac) && params.a_frac > 0.0, "--a-frac", "must be > 0",
+    require(params.b > 0.0 && params.b <= 1.0, "b", "must be in (0, 1]", params.b);
+    require(std::isfinite(params.a_frac) && params.a_frac > 0.0, "a frac", "must be > 0",
             params.a_frac);
     require(std::isfinite(params.sigma_reference_px) && params.sigma_reference_px >= 0.0,
             "sigma_reference_px", "must be >= 0", params.sigma_reference_px);

@@ -11,9 +11,9 @@ namespace basso::sim {
 
 HeightField place_target(const HeightField& relief, double depth_mm)
 {
-    require_positive(depth_mm, "--depth");
+    require_positive(depth_mm, "depth");
     if (relief.empty())
-        throw InputError("--target", "the target relief is empty");
+        throw InputError("target", "the target relief is empty");
     const HeightField::Range range = relief.foreground_range();
     HeightField placed(relief.rows(), relief.cols(), relief.pixel(), static_cast<float>(-depth_mm));
     placed.set_pixel_known(relief.pixel_known());

@@ -138,7 +138,7 @@ void sweep_all(const std::vector<Segment>& segments, const Sweeper& sweeper, Hei
 SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
                    const StockSpec& stock, const SimOptions& options, const Progress& progress)
 {
-    check_stock(stock, "--stock");
+    check_stock(stock, "stock");
     SimResult result;
     result.stats.time = estimate_time(program, options.time);
     const std::vector<Segment> segments =
@@ -150,7 +150,7 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     double removed_before = 0.0;
     if (options.start) {
         if (options.start->rows() != result.cut.rows() || options.start->cols() != result.cut.cols())
-            throw InputError("--stock", "the start surface does not match the stock grid");
+            throw InputError("stock", "the start surface does not match the stock grid");
         result.cut.heights() = options.start->heights();
         for (const float h : result.cut.heights())
             removed_before += -static_cast<double>(h);

@@ -148,7 +148,8 @@ struct Post {
 /// post in the same folder as the file, then in `search_dirs`, or a path
 /// relative to the file. Throws InputError(file, key, problem) for a missing
 /// file, bad TOML, an unknown key, a wrong type or value, an unknown
-/// placeholder or a cyclic `inherits`.
+/// placeholder or a cyclic `inherits`; InputError("post", ...) for a name no
+/// folder has.
 Post load_post(const std::string& name_or_path,
                const std::vector<std::filesystem::path>& search_dirs);
 

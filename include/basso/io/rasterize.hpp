@@ -32,7 +32,7 @@ enum class View { pos_z, neg_z, pos_x, neg_x, pos_y, neg_y };
 
 /// Parses "+z", "-z", "+x", "-x", "+y", "-y" (also "z" for "+z", any case).
 /// Throws InputError(source, ...) for anything else.
-View parse_view(std::string_view text, const std::string& source = "--view");
+View parse_view(std::string_view text, const std::string& source = "view");
 /// "+z", "-z", ... (the form parse_view reads).
 std::string to_string(View view);
 
@@ -68,7 +68,7 @@ struct RasterOptions {
 /// Triangles seen edge-on cover nothing.
 ///
 /// Runs on all OpenMP threads. Throws InputError("mesh", ...) for an invalid
-/// mesh (see validate_mesh), InputError("--width-px" / "--pixel" / "margin")
+/// mesh (see validate_mesh), InputError("width" / "pixel" / "margin")
 /// for bad options, a mesh with no extent across the view, or a grid beyond
 /// check_grid_size.
 HeightField rasterize(const Mesh& mesh, const RasterOptions& options = {});

@@ -26,7 +26,7 @@ namespace basso::relief {
 
 enum class Method { gradient, laplacian, linear };
 
-/// "gradient" | "laplacian" | "linear"; throws InputError("--method", ...) otherwise.
+/// "gradient" | "laplacian" | "linear"; throws InputError("method", ...) otherwise.
 Method parse_method(const std::string& name);
 const char* method_name(Method method) noexcept;
 
@@ -79,8 +79,8 @@ struct ReliefStats {
 /// Result: foreground minimum 0, foreground range = ratio * input range (or
 /// depth_mm), background exactly 0. A flat input (or a flat reconstruction)
 /// gives 0 everywhere.
-/// Throws InputError naming the parameter ("--ratio", "--depth", "--tau",
-/// "--alpha", "--sigma1", "--sigma2", "--b", "--a-frac", "input" for an
+/// Throws InputError naming the parameter in neutral words ("ratio",
+/// "depth", "tau", "alpha", "sigma1", "sigma2", "b", "a frac"; "input" for an
 /// all-background input); NumericalError if the solver fails.
 HeightField compress(const HeightField& input, const ReliefParams& params = {},
                      const Progress& progress = {}, ReliefStats* stats = nullptr);

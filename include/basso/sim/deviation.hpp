@@ -12,8 +12,8 @@ namespace basso::sim {
 /// The relief placed as `basso mill` places it: its highest foreground point
 /// at Z = 0, its lowest foreground point and its background at Z = -depth_mm
 /// (foreground heights scaled linearly in between; a flat relief sits at 0).
-/// Same grid and pixel as `relief`. Throws InputError("--depth", ...) unless
-/// depth_mm is finite and > 0, InputError("--target", ...) if relief is empty.
+/// Same grid and pixel as `relief`. Throws InputError("depth", ...) unless
+/// depth_mm is finite and > 0, InputError("target", ...) if relief is empty.
 HeightField place_target(const HeightField& relief, double depth_mm);
 
 struct GougeLine {

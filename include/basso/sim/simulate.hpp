@@ -69,7 +69,7 @@ struct SimResult {
 /// thread: the stock is split into bands of rows and each thread sweeps all
 /// motions, in program order, over its bands, so warnings that depend on
 /// the order (a rapid that cuts) are exact. Reports progress as "simulate".
-/// Throws InputError("--stock", ...) for a bad stock (check_stock) and
+/// Throws InputError("stock", ...) for a bad stock (check_stock) and
 /// InputError("--accel"/"--rapid", ...) for bad time options.
 SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
                    const StockSpec& stock, const SimOptions& options = {},

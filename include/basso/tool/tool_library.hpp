@@ -67,6 +67,6 @@ ToolLibrary load_tool_library(const std::filesystem::path& path);
 /// named by the SPEC. Throws InputError(source, ...) for a bad SPEC or an
 /// unknown name.
 ToolEntry resolve_tool(const std::string& spec_or_name, const ToolLibrary* library,
-                       const std::string& source = "--tool");
+                       const std::string& source = "tool");
 
 } // namespace basso::tool
