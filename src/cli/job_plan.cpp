@@ -9,66 +9,19 @@ namespace basso::cli {
 
 namespace {
 
-// plan_mill takes one set of cutting data for roughing and finishing; the
-// job gives each operation its own. Plan with these marker values, then
-// replace them per operation (every FeedRate is one or the other).
-constexpr double marker_feed = 1000.0;
-constexpr double marker_plunge = 300.0;
-constexpr double marker_rpm = 18000.0;
-
-toolpath::MillJob make_mill_job(const JobSpec& spec, const JobOperation& finish,
-                                const JobOperation* rough, double thickness)
+/// The roughing operation planned with finishing operation k, if any.
+const JobOperation* rough_before(const JobSpec& spec, std::size_t k)
 {
-    toolpath::MillJob job;
-    job.name = spec.name;
-    job.finish_tool = finish.tool.cutter;
-    job.stock_depth_mm = thickness;
-    job.stepover_mm = finish.stepover_mm;
-    job.angle_deg = finish.angle_deg;
-    job.pattern = finish.pattern;
-    job.climb = finish.climb;
-    job.tolerance_mm = spec.tolerance_mm;
-    job.feed_mm_min = marker_feed;
-    job.plunge_mm_min = marker_plunge;
-    job.rpm = marker_rpm;
-    job.safe_z_mm = spec.safe_z_mm;
-    job.boundary = spec.boundary;
-    job.arcs = spec.arcs;
-    job.splines = spec.arcs && spec.post.splines.mode == gcode::SplineMode::g5;
-    job.stepdown_mm = finish.stepdown_mm > 0 ? finish.stepdown_mm : 0.5 * finish.stepover_mm;
-    if (rough) {
-        job.rough_tool = rough->tool.cutter;
-        job.rough_stepover_mm = rough->stepover_mm;
-        job.allowance_mm = rough->allowance_mm;
-        job.stepdown_mm =
-            rough->stepdown_mm > 0 ? rough->stepdown_mm : 0.4 * rough->tool.cutter.diameter();
-    }
-    return job;
+    return k > 0 && spec.operations[k - 1].kind == OperationKind::roughing
+               ? &spec.operations[k - 1]
+               : nullptr;
 }
 
-void apply_cutting_data(toolpath::Toolpath& path, const JobOperation& op)
+/// plan_mill names its settings; a job names its keys.
+[[noreturn]] void rethrow_for_job(const InputError& e, const JobSpec& spec, std::size_t k)
 {
-    for (toolpath::Move& m : path.moves) {
-        if (auto* f = std::get_if<toolpath::FeedRate>(&m))
-            f->mm_per_min = f->mm_per_min == marker_plunge ? op.plunge : op.feed;
-        else if (auto* s = std::get_if<toolpath::SpindleChange>(&m); s && s->rpm == marker_rpm)
-            s->rpm = op.rpm;
-    }
-}
-
-/// plan_mill names command-line options; a job names its keys.
-[[noreturn]] void rethrow_for_job(const InputError& e, const JobSpec& spec, const JobOperation& op)
-{
-    const std::map<std::string, std::string> keys = {{"--stepover", op.key + ".stepover"},
-                                                     {"--stepdown", op.key + ".stepdown_mm"},
-                                                     {"--angle", op.key + ".angle_deg"},
-                                                     {"--tolerance", "tolerance_mm"},
-                                                     {"--safe-z", "safe_z_mm"},
-                                                     {"--boundary", "boundary.shape"},
-                                                     {"--margin", "boundary.margin_mm"},
-                                                     {"--pattern", op.key + ".strategy"}};
-    const auto found = keys.find(e.source());
-    const std::string key = found != keys.end() ? found->second : op.key;
+    const std::string setting = job_key(e.source(), spec, k);
+    const std::string key = setting.empty() ? spec.operations[k].key : setting;
     throw InputError(spec.file.string(), "", "key '" + key + "': " + e.problem());
 }
 
@@ -99,7 +52,6 @@ void append(PlannedJob& planned, const JobSpec& spec, std::size_t k, toolpath::O
                 change->number = number;
             break;
         }
-    apply_cutting_data(op.path, job_op);
     op.name = job_op.label();
     toolpath::MillStats stats;
     stats.seconds = toolpath::estimate_seconds(op.path, toolpath::MillJob{}.rapid_mm_min, &stats);
@@ -128,6 +80,66 @@ const HeightField& machine_grid_for(const JobSpec& spec, const JobOperation& op,
 
 } // namespace
 
+toolpath::MillJob mill_job(const JobSpec& spec, std::size_t k, double thickness)
+{
+    const JobOperation& finish = spec.operations.at(k);
+    const JobOperation* rough = rough_before(spec, k);
+    toolpath::MillJob job;
+    job.name = spec.name;
+    job.finish_tool = finish.tool.cutter;
+    job.stock_depth_mm = thickness;
+    job.stepover_mm = finish.stepover_mm;
+    job.angle_deg = finish.angle_deg;
+    job.pattern = finish.pattern;
+    job.climb = finish.climb;
+    job.tolerance_mm = spec.tolerance_mm;
+    job.finish_cutting = finish.cutting;
+    job.safe_z_mm = spec.safe_z_mm;
+    job.boundary = spec.boundary;
+    job.arcs = spec.arcs;
+    job.splines = spec.arcs && spec.post.splines.mode == gcode::SplineMode::g5;
+    job.stepdown_mm = finish.stepdown_mm;
+    if (rough) {
+        job.rough_tool = rough->tool.cutter;
+        job.rough_stepover_mm = rough->stepover_mm;
+        job.rough_cutting = rough->cutting;
+        job.allowance_mm = rough->allowance_mm;
+        job.stepdown_mm = rough->stepdown_mm;
+    }
+    return job;
+}
+
+std::string job_key(const std::string& setting, const JobSpec& spec, std::size_t k)
+{
+    const std::string& finish = spec.operations.at(k).key;
+    const JobOperation* rough_op = rough_before(spec, k);
+    const std::string& rough = rough_op ? rough_op->key : finish;
+    const std::map<std::string, std::string, std::less<>> keys = {
+        {"stepover", finish + ".stepover"},
+        {"finish tool", finish + ".tool"},
+        {"angle", finish + ".angle_deg"},
+        {"pattern", finish + ".strategy"},
+        {"feed", finish + ".feed"},
+        {"plunge", finish + ".plunge"},
+        {"rpm", finish + ".rpm"},
+        {"ramp", finish},
+        {"stepdown", rough + ".stepdown_mm"},
+        {"rough stepover", rough + ".stepover"},
+        {"rough tool", rough + ".tool"},
+        {"rough feed", rough + ".feed"},
+        {"rough plunge", rough + ".plunge"},
+        {"rough rpm", rough + ".rpm"},
+        {"allowance", rough + ".allowance_mm"},
+        {"tolerance", "tolerance_mm"},
+        {"safe z", "safe_z_mm"},
+        {"grid", "grid_mm"},
+        {"boundary", "boundary.shape"},
+        {"margin", "boundary.margin_mm"},
+    };
+    const auto found = keys.find(setting);
+    return found != keys.end() ? found->second : "";
+}
+
 PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thickness,
                     const Progress& progress)
 {
@@ -140,15 +152,13 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         const JobOperation& op = spec.operations[k];
         if (op.kind == OperationKind::roughing)
             continue; // planned with the finishing operation that follows it
-        const JobOperation* rough = k > 0 && spec.operations[k - 1].kind == OperationKind::roughing
-                                        ? &spec.operations[k - 1]
-                                        : nullptr;
+        const JobOperation* rough = rough_before(spec, k);
         toolpath::MillPlan plan;
         try {
             const HeightField& grid = machine_grid_for(spec, op, relief_z, grids);
-            plan = toolpath::plan_mill(grid, make_mill_job(spec, op, rough, thickness), progress);
+            plan = toolpath::plan_mill(grid, mill_job(spec, k, thickness), progress);
         } catch (const InputError& e) {
-            rethrow_for_job(e, spec, op);
+            rethrow_for_job(e, spec, k);
         }
         auto& ops = plan.program.operations;
         if (rough)

@@ -26,6 +26,15 @@ struct PlannedJob {
 PlannedJob plan_job(const JobSpec& job, const HeightField& relief_z, double stock_thickness_mm,
                     const Progress& progress);
 
+/// The plan_mill job of finishing operation k of `job` (with the roughing
+/// just before it, if any), its real feeds and speeds.
+toolpath::MillJob mill_job(const JobSpec& job, std::size_t k, double stock_thickness_mm);
+
+/// The key of `job` that a setting plan_mill names (InputError::source) of
+/// finishing operation k stands for: "operation[2].stepover", "tolerance_mm",
+/// "boundary.margin_mm", ...; "" for a name that is not a setting.
+std::string job_key(const std::string& setting, const JobSpec& job, std::size_t k);
+
 /// A program with operation k of `planned` only (and its tool): what the
 /// simulator runs for that operation.
 toolpath::Program single_operation(const PlannedJob& planned, std::size_t k);

@@ -1,5 +1,6 @@
 #include "job_spec.hpp"
 
+#include "job_plan.hpp"
 #include "job_reader.hpp"
 
 #include "basso/core/error.hpp"
@@ -75,6 +76,8 @@ private:
     JobOperation read_operation(JobTable& t, const tool::ToolLibrary* library);
     /// Feeds and speeds, and the flute length against the depth.
     void read_cutting_data(JobTable& t, JobOperation& op) const;
+    /// JobTable::fail for a key given in full ("operation[2].stepover").
+    [[noreturn]] void fail_at(const std::string& full_key, const std::string& problem) const;
 
     std::string m_file;
     fs::path m_folder;
@@ -148,7 +151,13 @@ void JobLoader::read_relief(JobTable& t)
     try {
         relief::validate(p);
     } catch (const InputError& e) {
-        t.fail(e.source().rfind("--", 0) == 0 ? e.source().substr(2) : "", e.problem());
+        // relief::validate's settings -> keys of [relief]
+        static const SettingNames keys = {{"depth", "depth_mm"}, {"tau", "tau"},
+                                          {"alpha", "alpha"},    {"sigma1", "sigma1"},
+                                          {"sigma2", "sigma2"},  {"b", "b"},
+                                          {"a frac", "a_frac"},  {"method", "method"}};
+        const auto found = keys.find(e.source());
+        t.fail(found != keys.end() ? found->second : "", e.problem());
     }
 }
 
@@ -204,7 +213,7 @@ void JobLoader::read_root(JobTable& t)
         m_job.post = gcode::load_post(is_path ? resolve(*post).string() : *post,
                                       {BASSO_POST_DIR, BASSO_INSTALLED_POST_DIR});
     } catch (const InputError& e) {
-        t.fail("post", e.what());
+        t.fail("post", e.source() == "post" ? e.problem() : e.what()); // a file says where
     }
     if (const auto tools = t.text("tools")) {
         const fs::path path = existing_file(t, "tools", *tools);
@@ -221,18 +230,11 @@ void JobLoader::read_root(JobTable& t)
     m_job.arcs = t.boolean("arcs").value_or(true);
 }
 
-/// The cutting data the job gives, else the tool library's, else basso's defaults.
-double cutting_value(JobTable& t, std::string_view key, double from_library, double fallback)
-{
-    const auto given = t.positive(key);
-    return given ? *given : (from_library > 0 ? from_library : fallback);
-}
-
 void JobLoader::read_cutting_data(JobTable& t, JobOperation& op) const
 {
-    op.feed = cutting_value(t, "feed", op.tool.feed, 1000.0);
-    op.plunge = cutting_value(t, "plunge", op.tool.plunge, 300.0);
-    op.rpm = cutting_value(t, "rpm", op.tool.rpm, 18000.0);
+    // The job's, else the tool library's, else basso's defaults.
+    op.cutting = toolpath::cutting_data({t.positive("feed"), t.positive("plunge"), t.positive("rpm")},
+                                        op.tool);
     const double flute = op.tool.cutter.flute_length();
     const double deep = m_job.depth_mm + m_job.top_mm;
     if (!t.boolean("force").value_or(false) && flute > 0 && deep > flute)
@@ -258,11 +260,7 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
     } catch (const InputError& e) {
         t.fail("tool", e.problem());
     }
-    const double diameter = op.tool.cutter.diameter();
     const bool rough = op.kind == OperationKind::roughing;
-    const auto shape = op.tool.cutter.shape();
-    if (rough && shape != tool::Shape::flat && shape != tool::Shape::ball)
-        t.fail("tool", "roughing needs a flat or ball end mill, not " + op.tool.cutter.describe());
     if (const auto strategy = t.text("strategy")) {
         if (rough)
             t.fail("strategy", "roughing cuts constant-Z layers; the strategy is for finishing");
@@ -278,16 +276,17 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
             t.fail("direction", "must be \"climb\" or \"conventional\"");
         op.climb = *direction == "climb";
     }
-    const std::string stepover = t.text_or_number("stepover").value_or(rough ? "40%" : "10%");
+    const double percent = rough ? toolpath::default_rough_stepover_percent
+                                 : toolpath::default_stepover_percent;
+    const std::string stepover =
+        t.text_or_number("stepover").value_or(number_text(percent) + "%");
     try {
-        op.stepover_mm = parse_length_or_percent(stepover, "stepover").resolve(diameter);
+        op.stepover_mm =
+            parse_length_or_percent(stepover, "stepover").resolve(op.tool.cutter.diameter());
     } catch (const InputError& e) {
         t.fail("stepover", e.problem());
     }
-    if (!(op.stepover_mm > 0) || op.stepover_mm > diameter)
-        t.fail("stepover",
-               "must be > 0 and at most the tool diameter (" + std::to_string(diameter) + " mm)");
-    op.stepdown_mm = t.positive("stepdown_mm").value_or(0.0);
+    op.stepdown_mm = t.positive("stepdown_mm");
     if (const auto allowance = t.positive("allowance_mm", true)) {
         if (!rough)
             t.fail("allowance_mm", "only roughing leaves an allowance");
@@ -319,6 +318,40 @@ void JobLoader::read_operations(JobTable& root)
     if (m_job.operations.back().kind == OperationKind::roughing)
         root.fail("operation",
                   "the last operation is roughing: add a finishing operation after it");
+    // The rules of plan_mill, now, before any work starts.
+    for (std::size_t k = 0; k < m_job.operations.size(); ++k) {
+        if (m_job.operations[k].kind == OperationKind::roughing)
+            continue;
+        try {
+            toolpath::validate_mill_job(mill_job(m_job, k, 0.0));
+        } catch (const InputError& e) {
+            const std::string key = job_key(e.source(), m_job, k);
+            fail_at(key.empty() ? m_job.operations[k].key : key, e.problem());
+        }
+    }
+}
+
+void JobLoader::fail_at(const std::string& full_key, const std::string& problem) const
+{
+    // "operation[2].stepover", "boundary.margin_mm", "tolerance_mm", "operation[1]"
+    const auto dot = full_key.rfind('.');
+    const bool whole_operation = full_key.rfind("operation[", 0) == 0 && dot == std::string::npos;
+    const std::string prefix = whole_operation ? full_key
+                               : dot == std::string::npos ? std::string()
+                                                          : full_key.substr(0, dot);
+    const std::string key = whole_operation || dot == std::string::npos
+                                ? (whole_operation ? std::string() : full_key)
+                                : full_key.substr(dot + 1);
+    const toml::table* table = &m_root;
+    if (prefix.rfind("operation[", 0) == 0) {
+        const std::size_t n = std::stoul(prefix.substr(10));
+        table = m_root["operation"][n - 1].as_table();
+    } else if (!prefix.empty()) {
+        table = m_root[prefix].as_table();
+    }
+    if (!table) // a default the job does not spell out (e.g. no [boundary])
+        throw InputError(m_file, "", "key '" + full_key + "': " + problem);
+    JobTable(*table, m_file, prefix).fail(key, problem);
 }
 
 JobSpec JobLoader::load()

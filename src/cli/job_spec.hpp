@@ -29,9 +29,9 @@ struct JobOperation {
     double angle_deg = 0.0;
     bool climb = true;
     double stepover_mm = 0.0;  ///< resolved (percent of the tool diameter allowed)
-    double stepdown_mm = 0.0;  ///< 0 = default (roughing 40 % D, contour stepover / 2)
-    double allowance_mm = 0.2; ///< roughing
-    double feed = 1000.0, plunge = 300.0, rpm = 18000.0; ///< mm/min, mm/min, rev/min
+    std::optional<double> stepdown_mm; ///< none: plan_mill's default (MillJob::stepdown_mm)
+    double allowance_mm = toolpath::default_allowance_mm; ///< roughing
+    toolpath::CuttingData cutting;     ///< resolved (job, else tool library, else default)
     /// A readable name: "roughing flat-6", "finishing ball-3.175 at 90 deg".
     std::string label() const;
 };
@@ -49,8 +49,8 @@ struct JobSpec {
     toolpath::BoundaryParams boundary;
     bool die = false;
     gcode::Post post; ///< loaded and checked
-    double tolerance_mm = 0.01;
-    double safe_z_mm = 5.0;
+    double tolerance_mm = toolpath::default_tolerance_mm;
+    double safe_z_mm = toolpath::default_safe_z_mm;
     std::optional<double> grid_mm; ///< machine grid (default: the relief's)
     bool arcs = true;
     std::vector<JobOperation> operations;
@@ -62,7 +62,8 @@ struct JobSpec {
 
 /// Reads and checks a job file. Relative paths resolve from the job file's
 /// folder. Throws InputError(job file, line, "key 'x.y': problem") for unknown
-/// keys, wrong types, bad numbers, missing files and unknown tools.
+/// keys, wrong types, bad numbers, missing files and unknown tools, and for
+/// every operation what toolpath::validate_mill_job refuses.
 JobSpec load_job(const std::filesystem::path& file);
 
 } // namespace basso::cli

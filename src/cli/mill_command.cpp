@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 namespace basso::cli {
@@ -26,15 +27,36 @@ struct MillOptions {
     std::string input, output, post, tool, tools, rough_tool;
     GridSizeOptions grid;
     std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm, ramp;
-    std::string stepover = "10%";
-    double angle = 0.0, tolerance = 0.01, margin = 0.0;
+    std::string stepover = number_text(toolpath::default_stepover_percent) + "%";
+    double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
     std::string pattern = "zigzag", boundary = "stock", direction = "climb";
     std::string toolpath_png;
     bool die = false, force = false, no_arcs = false;
 };
 
+/// What plan_mill and the other library calls name -> this command's options.
+const SettingNames mill_flags = {
+    {"stepover", "--stepover"},     {"rough stepover", "--rough-tool"},
+    {"rough tool", "--rough-tool"}, {"finish tool", "--tool"},
+    {"stepdown", "--stepdown"},     {"allowance", "--allowance"},
+    {"tolerance", "--tolerance"},   {"feed", "--feed"},
+    {"plunge", "--plunge"},         {"rpm", "--rpm"},
+    {"rough feed", "--feed"},       {"rough plunge", "--plunge"},
+    {"rough rpm", "--rpm"},         {"safe z", "--safe-z"},
+    {"angle", "--angle"},           {"ramp", "--ramp"},
+    {"pattern", "--pattern"},       {"boundary", "--boundary"},
+    {"margin", "--margin"},         {"grid", "--grid"},
+    {"post", "--post"},
+};
+
+std::string with_default(const std::string& text, double value, const std::string& more = "")
+{
+    return text + " (default " + number_text(value) + more + ")";
+}
+
 void add_options(CLI::App& app, MillOptions& o)
 {
+    using namespace toolpath;
     app.add_option("RELIEF", o.input, "relief height field, heights in mm (.exr .pfm .png)")->required();
     app.add_option("-o,--output", o.output, "G-code program (one file per tool if the post cannot change tools)")->required();
     app.add_option("--post", o.post, "post-processor: a name (see basso posts) or FILE.toml")->required();
@@ -43,20 +65,20 @@ void add_options(CLI::App& app, MillOptions& o)
     app.add_option("--rough-tool", o.rough_tool, "roughing cutter (flat or ball): constant-Z layers before finishing");
     o.grid.add_to(app);
     app.add_option("--depth", o.depth, "rescale the relief to this depth in mm");
-    app.add_option("--stepover", o.stepover, "finishing stepover in mm or N% of the tool diameter (default 10%)");
-    app.add_option("--stepdown", o.stepdown, "roughing layer depth in mm (default 40% of the roughing tool diameter); contour pattern: Z spacing (default stepover/2)");
-    app.add_option("--allowance", o.allowance, "material roughing leaves above the relief, mm (default 0.2)");
+    app.add_option("--stepover", o.stepover, with_default("finishing stepover in mm or N% of the tool diameter", default_stepover_percent, "%"));
+    app.add_option("--stepdown", o.stepdown, "roughing layer depth in mm (default " + number_text(100 * default_rough_stepdown_fraction) + "% of the roughing tool diameter); contour pattern: Z spacing (default " + number_text(100 * default_contour_stepdown_fraction) + "% of the stepover)");
+    app.add_option("--allowance", o.allowance, with_default("material roughing leaves above the relief, mm", default_allowance_mm));
     app.add_option("--angle", o.angle, "raster direction in degrees from +X (default 0)");
     app.add_option("--pattern", o.pattern, "zigzag (default) | oneway | cross | contour")
         ->check(CLI::IsMember({"zigzag", "oneway", "cross", "contour"}));
     app.add_option("--direction", o.direction, "one-way passes: climb (default) | conventional (M3 spindle)")
         ->check(CLI::IsMember({"climb", "conventional"}));
-    app.add_option("--tolerance", o.tolerance, "mm the path may rise above the surface (10% of it below; default 0.01)");
-    app.add_option("--feed", o.feed, "cutting feed, mm/min (default 1000, or the tool library's)");
-    app.add_option("--plunge", o.plunge, "plunge feed, mm/min (default 300)");
-    app.add_option("--rpm", o.rpm, "spindle speed, rev/min (default 18000)");
+    app.add_option("--tolerance", o.tolerance, "mm the path may rise above the surface (10% of it below; default " + number_text(default_tolerance_mm) + ")");
+    app.add_option("--feed", o.feed, with_default("cutting feed, mm/min", default_feed_mm_min, ", or each tool's from the library"));
+    app.add_option("--plunge", o.plunge, with_default("plunge feed, mm/min", default_plunge_mm_min, ", or each tool's from the library"));
+    app.add_option("--rpm", o.rpm, with_default("spindle speed, rev/min", default_rpm, ", or each tool's from the library"));
     app.add_option("--ramp", o.ramp, "entry ramp after a retract, degrees from horizontal along the next pass (0 = plunge; default 5 for roughing and flat/bull finishing, plunge for ball/taper/vbit)");
-    app.add_option("--safe-z", o.safe_z, "retract height above the stock top, mm (default 5)");
+    app.add_option("--safe-z", o.safe_z, with_default("retract height above the stock top, mm", default_safe_z_mm));
     app.add_option("--boundary", o.boundary, "stock (default) | silhouette | circle | circle:D (mm)");
     app.add_option("--margin", o.margin, "mm: stock boundary inset; silhouette / circle grown outward (default 0)");
     app.add_flag("--die", o.die, "cut the negative of the relief, mirrored in X (a striking die)");
@@ -82,16 +104,12 @@ Tools resolve_tools(const MillOptions& o)
     if (!o.tools.empty())
         library = tool::load_tool_library(o.tools);
     Tools t{tool::resolve_tool(o.tool, library ? &*library : nullptr, "--tool"), std::nullopt};
-    if (!o.rough_tool.empty()) {
+    if (!o.rough_tool.empty())
         t.rough = tool::resolve_tool(o.rough_tool, library ? &*library : nullptr, "--rough-tool");
-        const auto shape = t.rough->cutter.shape();
-        if (shape != tool::Shape::flat && shape != tool::Shape::ball)
-            throw InputError("--rough-tool", "roughing needs a flat or ball end mill");
-    }
     return t;
 }
 
-HeightField load_relief(const MillOptions& o, const Tools& t, bool quiet)
+HeightField load_relief(const MillOptions& o, const toolpath::MillJob& job, bool quiet)
 {
     HeightField field = io::read_depth_image(o.input);
     o.grid.apply(field);
@@ -102,23 +120,19 @@ HeightField load_relief(const MillOptions& o, const Tools& t, bool quiet)
     if (o.grid_mm) {
         field = morph::resample(field, require_positive(*o.grid_mm, "--grid"));
     } else {
-        const double stepover = parse_length_or_percent(o.stepover, "--stepover")
-                                    .resolve(t.finish.cutter.diameter());
-        field = to_machine_grid(field, stepover, o.pattern != "contour", o.angle, quiet);
+        field = naming_settings(mill_flags, [&] {
+            return to_machine_grid(field, job.stepover_mm, o.pattern != "contour", o.angle, quiet);
+        });
     }
     return place_relief(field, o.die);
 }
 
-void check_job(const MillOptions& o, const Tools& t, const HeightField& relief, double depth)
+void check_flutes(const MillOptions& o, const Tools& t, double depth)
 {
     for (const tool::ToolEntry* e : {&t.finish, t.rough ? &*t.rough : nullptr}) {
         if (!e)
             continue;
         const char* opt = e == &t.finish ? "--tool" : "--rough-tool";
-        if (e->cutter.diameter() > std::min(relief.width_mm(), relief.height_mm()))
-            throw InputError(opt, e->cutter.describe() + " is larger than the stock (" +
-                                      std::to_string(relief.width_mm()) + " x " +
-                                      std::to_string(relief.height_mm()) + " mm)");
         const double flute = e->cutter.flute_length();
         if (flute > 0 && depth > flute && !o.force)
             throw InputError(opt, "the relief is " + std::to_string(depth) +
@@ -127,51 +141,35 @@ void check_job(const MillOptions& o, const Tools& t, const HeightField& relief, 
     }
 }
 
-double default_or(const std::optional<double>& given, double from_library, double fallback)
-{
-    return given ? *given : (from_library > 0 ? from_library : fallback);
-}
-
-toolpath::MillJob make_job(const MillOptions& o, const Tools& t, double depth)
+/// The job as the options give it; plan_mill validates it (validate_mill_job).
+toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
 {
     toolpath::MillJob job;
     job.name = std::filesystem::path(o.input).stem().string();
     job.finish_tool = t.finish.cutter;
     job.finish_description = t.finish.cutter.describe();
-    const double diameter = t.finish.cutter.diameter();
-    const double stepover = parse_length_or_percent(o.stepover, "--stepover").resolve(diameter);
-    if (!(stepover > 0) || stepover > diameter)
-        throw InputError("--stepover", "must be > 0 and at most the tool diameter (" +
-                                           std::to_string(diameter) + " mm)");
-    job.stepover_mm = stepover;
-    job.tolerance_mm = require_positive(o.tolerance, "--tolerance");
-    job.angle_deg = require_finite(o.angle, "--angle");
-    job.pattern = toolpath::parse_pattern(o.pattern);
+    job.stepover_mm =
+        parse_length_or_percent(o.stepover, "--stepover").resolve(t.finish.cutter.diameter());
+    job.tolerance_mm = o.tolerance;
+    job.angle_deg = o.angle;
+    job.pattern = naming_settings(mill_flags, [&] { return toolpath::parse_pattern(o.pattern); });
     job.climb = o.direction == "climb";
-    job.feed_mm_min = require_positive(default_or(o.feed, t.finish.feed, 1000.0), "--feed");
-    job.plunge_mm_min = require_positive(default_or(o.plunge, t.finish.plunge, 300.0), "--plunge");
-    job.rpm = require_positive(default_or(o.rpm, t.finish.rpm, 18000.0), "--rpm");
-    job.safe_z_mm = require_positive(o.safe_z.value_or(5.0), "--safe-z");
-    job.allowance_mm = o.allowance.value_or(0.2);
-    if (!(job.allowance_mm >= 0) || !std::isfinite(job.allowance_mm))
-        throw InputError("--allowance", "must be 0 mm or more");
-    job.boundary = toolpath::parse_boundary(o.boundary);
-    job.boundary.margin_mm = require_finite(o.margin, "--margin");
+    const toolpath::GivenCuttingData given{o.feed, o.plunge, o.rpm};
+    job.finish_cutting = toolpath::cutting_data(given, t.finish);
+    job.safe_z_mm = o.safe_z.value_or(toolpath::default_safe_z_mm);
+    job.allowance_mm = o.allowance.value_or(toolpath::default_allowance_mm);
+    job.boundary = naming_settings(mill_flags, [&] { return toolpath::parse_boundary(o.boundary); });
+    job.boundary.margin_mm = o.margin;
     job.arcs = !o.no_arcs;
-    if (o.ramp) {
-        job.ramp_deg = *o.ramp;
-        if (!(job.ramp_deg >= 0 && job.ramp_deg < 90))
-            throw InputError("--ramp", "must be an angle from horizontal in [0, 90) degrees");
-    }
-    job.stock_depth_mm = depth;
+    if (o.ramp) // negative means "the default" to plan_mill, not to --ramp
+        job.ramp_deg = *o.ramp < 0 ? std::numeric_limits<double>::quiet_NaN() : *o.ramp;
+    job.stepdown_mm = o.stepdown;
     if (t.rough) {
         job.rough_tool = t.rough->cutter;
         job.rough_description = t.rough->cutter.describe();
-        job.stepdown_mm = o.stepdown.value_or(0.4 * t.rough->cutter.diameter());
-    } else {
-        job.stepdown_mm = o.stepdown.value_or(0.5 * stepover);
+        job.rough_cutting = toolpath::cutting_data(given, *t.rough);
     }
-    require_positive(job.stepdown_mm, "--stepdown");
+    naming_settings(mill_flags, [&] { toolpath::validate_mill_job(job); });
     return job;
 }
 
@@ -195,15 +193,18 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     check_output(o.output);
     if (!o.toolpath_png.empty())
         check_output(o.toolpath_png, {".png"});
-    const gcode::Post post = gcode::load_post(o.post, post_dirs());
+    const gcode::Post post =
+        naming_settings(mill_flags, [&] { return gcode::load_post(o.post, post_dirs()); });
     const Tools tools = resolve_tools(o);
-    const HeightField relief = load_relief(o, tools, global.quiet);
+    toolpath::MillJob job = make_job(o, tools); // checked before the relief is loaded
+    job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
+    const HeightField relief = load_relief(o, job, global.quiet);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
-    check_job(o, tools, relief, depth);
-    toolpath::MillJob job = make_job(o, tools, depth);
-    job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
-    const toolpath::MillPlan plan = toolpath::plan_mill(relief, job, console_progress(global.quiet));
+    check_flutes(o, tools, depth);
+    job.stock_depth_mm = depth;
+    const toolpath::MillPlan plan = naming_settings(
+        mill_flags, [&] { return toolpath::plan_mill(relief, job, console_progress(global.quiet)); });
     std::size_t file_count = 0;
     const std::size_t bytes = write_programs(o, plan.program, post, file_count);
     if (!o.toolpath_png.empty())

@@ -19,10 +19,10 @@ BoundaryParams parse_boundary(const std::string& text)
         p.kind = BoundaryKind::circle;
     else if (text.rfind("circle:", 0) == 0) {
         p.kind = BoundaryKind::circle;
-        p.circle_diameter_mm = require_positive(parse_number(text.substr(7), "--boundary"),
-                                                "--boundary");
+        p.circle_diameter_mm = require_positive(parse_number(text.substr(7), "boundary"),
+                                                "boundary");
     } else
-        throw InputError("--boundary", "'" + text + "' is not stock, silhouette, circle or circle:D");
+        throw InputError("boundary", "'" + text + "' is not stock, silhouette, circle or circle:D");
     return p;
 }
 
@@ -64,7 +64,7 @@ std::vector<unsigned char> grow_mask(const HeightField& f, double margin)
 
 Boundary::Boundary(const HeightField& relief, const BoundaryParams& params) : m_params(params)
 {
-    require_finite(params.margin_mm, "--margin");
+    require_finite(params.margin_mm, "margin");
     m_width = relief.width_mm();
     m_height = relief.height_mm();
     m_x0 = 0.0;
@@ -78,11 +78,11 @@ Boundary::Boundary(const HeightField& relief, const BoundaryParams& params) : m_
         m_x1 -= inset;
         m_y1 -= inset;
         if (!(m_x1 > m_x0) || !(m_y1 > m_y0))
-            throw InputError("--margin", "an inset this large leaves no stock to cut");
+            throw InputError("margin", "an inset this large leaves no stock to cut");
     } else if (params.kind == BoundaryKind::circle) {
         const double d = params.circle_diameter_mm > 0 ? params.circle_diameter_mm : m_width;
         if (d > std::min(m_width, m_height) + 1e-9)
-            throw InputError("--boundary", "circle of diameter " + std::to_string(d) +
+            throw InputError("boundary", "circle of diameter " + std::to_string(d) +
                                                " mm is larger than the stock (" +
                                                std::to_string(m_width) + " x " +
                                                std::to_string(m_height) + " mm)");
@@ -90,7 +90,7 @@ Boundary::Boundary(const HeightField& relief, const BoundaryParams& params) : m_
         m_cy = m_height / 2;
         m_radius = d / 2 + params.margin_mm;
         if (!(m_radius > 0))
-            throw InputError("--margin", "a negative margin this large leaves no circle to cut");
+            throw InputError("margin", "a negative margin this large leaves no circle to cut");
     } else {
         m_rows = relief.rows();
         m_cols = relief.cols();

@@ -190,7 +190,7 @@ std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundar
                                  const ContourParams& params)
 {
     if (!(params.z_step_mm > 0) || !std::isfinite(params.z_step_mm))
-        throw InputError("--stepdown", "contour spacing must be > 0 mm");
+        throw InputError("stepdown", "contour spacing must be > 0 mm");
     const HeightField cl = morph::cl_surface(drop.relief(), drop.cutter());
     const DropCutter level(drop.relief(), drop.cutter(), params.level_margin_mm);
     const auto range = std::minmax_element(cl.heights().begin(), cl.heights().end());

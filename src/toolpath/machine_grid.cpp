@@ -30,9 +30,9 @@ bool good(const MachineGrid& g, double stepover_mm)
 MachineGrid machine_grid(double pixel_mm, int rows, int cols, double stepover_mm, double max_cells)
 {
     if (!(pixel_mm > 0) || !std::isfinite(pixel_mm))
-        throw InputError("--grid", "the relief's pixel must be a length > 0");
+        throw InputError("grid", "the relief's pixel must be a length > 0");
     if (!(stepover_mm > 0) || !std::isfinite(stepover_mm))
-        throw InputError("--stepover", "must be a length > 0");
+        throw InputError("stepover", "must be a length > 0");
     const double cells = static_cast<double>(rows) * cols;
     for (int n = 1; cells * n * n <= max_cells; n += 2) {
         const MachineGrid g = grid_for(pixel_mm, n, stepover_mm);

@@ -12,13 +12,42 @@
 
 namespace basso::toolpath {
 
+namespace {
+
+void require_cutting_data(const CuttingData& data, const std::string& prefix)
+{
+    require_positive(data.feed_mm_min, prefix + "feed");
+    require_positive(data.plunge_mm_min, prefix + "plunge");
+    require_positive(data.rpm, prefix + "rpm");
+}
+
+/// > 0 and at most the diameter of `cutter`.
+void require_stepover(double stepover_mm, const tool::Cutter& cutter, const char* setting)
+{
+    const double d = cutter.diameter();
+    if (!(stepover_mm > 0) || !std::isfinite(stepover_mm) || stepover_mm > d)
+        throw InputError(setting, "must be > 0 and at most the tool diameter (" +
+                                      std::to_string(d) + " mm)");
+}
+
+/// A tool wider than the stock cannot cut inside it.
+void require_fits(const tool::Cutter& cutter, const HeightField& relief, const char* setting)
+{
+    if (cutter.diameter() > std::min(relief.width_mm(), relief.height_mm()))
+        throw InputError(setting, cutter.describe() + " is larger than the stock (" +
+                                      std::to_string(relief.width_mm()) + " x " +
+                                      std::to_string(relief.height_mm()) + " mm)");
+}
+
+} // namespace
+
 FinishPattern parse_pattern(const std::string& text)
 {
     if (text == "zigzag") return FinishPattern::zigzag;
     if (text == "oneway") return FinishPattern::oneway;
     if (text == "cross") return FinishPattern::cross;
     if (text == "contour") return FinishPattern::contour;
-    throw InputError("--pattern", "'" + text + "' is not zigzag, oneway, cross or contour");
+    throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross or contour");
 }
 
 ProfileParams profile_params(double tolerance_mm, double step_mm)
@@ -29,6 +58,38 @@ ProfileParams profile_params(double tolerance_mm, double step_mm)
     p.above_mm = 0.3 * tolerance_mm;
     p.min_step_mm = std::min(0.002, step_mm / 4);
     return p;
+}
+
+double stepdown_of(const MillJob& job)
+{
+    if (job.stepdown_mm)
+        return *job.stepdown_mm;
+    return job.rough_tool ? default_rough_stepdown_fraction * job.rough_tool->diameter()
+                          : default_contour_stepdown_fraction * job.stepover_mm;
+}
+
+void validate_mill_job(const MillJob& job)
+{
+    require_stepover(job.stepover_mm, job.finish_tool, "stepover");
+    if (job.rough_tool) {
+        const tool::Shape shape = job.rough_tool->shape();
+        if (shape != tool::Shape::flat && shape != tool::Shape::ball)
+            throw InputError("rough tool", "roughing needs a flat or ball end mill, not " +
+                                               job.rough_tool->describe());
+        if (job.rough_stepover_mm != 0.0)
+            require_stepover(job.rough_stepover_mm, *job.rough_tool, "rough stepover");
+        require_cutting_data(job.rough_cutting, "rough ");
+    }
+    if (!(job.allowance_mm >= 0) || !std::isfinite(job.allowance_mm))
+        throw InputError("allowance", "must be 0 mm or more");
+    require_positive(stepdown_of(job), "stepdown");
+    require_positive(job.tolerance_mm, "tolerance");
+    require_cutting_data(job.finish_cutting, "");
+    require_positive(job.safe_z_mm, "safe z");
+    require_finite(job.angle_deg, "angle");
+    if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
+        throw InputError("ramp", "must be an angle from horizontal in [0, 90) degrees");
+    require_finite(job.boundary.margin_mm, "margin");
 }
 
 FitParams fit_params(double tolerance_mm)
@@ -44,22 +105,6 @@ namespace {
 /// Posts round to 0.001 mm: a 1 um wider footprint keeps every vertical move
 /// at a drop-cutter jump on its safe side after rounding.
 constexpr double rim_margin_mm = 0.001;
-
-void validate(const MillJob& job)
-{
-    require_positive(job.tolerance_mm, "--tolerance");
-    require_positive(job.feed_mm_min, "--feed");
-    require_positive(job.plunge_mm_min, "--plunge");
-    require_positive(job.rpm, "--rpm");
-    require_positive(job.safe_z_mm, "--safe-z");
-    require_finite(job.angle_deg, "--angle");
-    if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
-        throw InputError("--ramp", "must be an angle from horizontal in [0, 90) degrees");
-    if (!(job.stepover_mm > 0) || !std::isfinite(job.stepover_mm))
-        throw InputError("--stepover", "must be a length > 0");
-    if (job.stepover_mm > job.finish_tool.diameter())
-        throw InputError("--stepover", "is larger than the tool diameter");
-}
 
 std::vector<FittedPass> fit_all(const std::vector<Pass>& passes, const FitParams& fit)
 {
@@ -81,7 +126,8 @@ Toolpath operation_start(int tool, double rpm)
 /// What a machinist expects from a roughing end mill entering the stock.
 constexpr double default_ramp_deg = 5.0;
 
-LinkParams link_params(const MillJob& job, const HeightField& relief, double offset)
+LinkParams link_params(const MillJob& job, const CuttingData& cutting, const HeightField& relief,
+                       double offset)
 {
     LinkParams l;
     l.safe_z_mm = job.safe_z_mm;
@@ -90,8 +136,8 @@ LinkParams link_params(const MillJob& job, const HeightField& relief, double off
     l.sample_mm = std::max(relief.pixel(), 0.02);
     // Long stay-down links crawl at feed rate; beyond a few stepovers a retract is faster.
     l.max_stay_down_mm = std::max(5.0, 4.0 * job.stepover_mm);
-    l.feed_mm_min = job.feed_mm_min;
-    l.plunge_mm_min = job.plunge_mm_min;
+    l.feed_mm_min = cutting.feed_mm_min;
+    l.plunge_mm_min = cutting.plunge_mm_min;
     // Roughing, and every operation when the angle is given.
     l.ramp_deg = job.ramp_deg >= 0 ? job.ramp_deg : default_ramp_deg;
     l.below_mm = 0.07 * job.tolerance_mm;
@@ -141,7 +187,7 @@ void ride_above(std::vector<Pass>& passes, double lift_mm, double profile_share_
 /// cut at the centre), a flat or bull end mill ramps.
 LinkParams finish_link_params(const MillJob& job, const HeightField& relief)
 {
-    LinkParams l = link_params(job, relief, 0.0);
+    LinkParams l = link_params(job, job.finish_cutting, relief, 0.0);
     const tool::Shape shape = job.finish_tool.shape();
     if (job.ramp_deg < 0 && shape != tool::Shape::flat && shape != tool::Shape::bull)
         l.ramp_deg = 0.0;
@@ -154,15 +200,17 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
     const tool::Cutter& cutter = *job.rough_tool;
     const DropCutter drop(relief, cutter, rim_margin_mm);
     RoughParams r;
-    r.stepdown_mm = job.stepdown_mm;
+    r.stepdown_mm = stepdown_of(job);
     r.allowance_mm = job.allowance_mm;
-    r.stepover_mm = job.rough_stepover_mm > 0 ? job.rough_stepover_mm : 0.4 * cutter.diameter();
+    r.stepover_mm = job.rough_stepover_mm > 0
+                        ? job.rough_stepover_mm
+                        : default_rough_stepover_percent / 100.0 * cutter.diameter();
     r.sample_mm = std::max(relief.pixel(), 0.05);
     const std::vector<Pass> passes = roughing_passes(drop, boundary, r);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = false;
-    Operation op{"roughing " + cutter.describe(), operation_start(1, job.rpm)};
-    LinkParams links = link_params(job, relief, job.allowance_mm);
+    Operation op{"roughing " + cutter.describe(), operation_start(1, job.rough_cutting.rpm)};
+    LinkParams links = link_params(job, job.rough_cutting, relief, job.allowance_mm);
     links.max_stay_down_mm = std::max(5.0, 2.0 * r.stepover_mm);
     link_passes(op.path, fit_all(passes, fit), drop, links, &stats.links);
     stats.passes += passes.size();
@@ -179,7 +227,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     std::vector<Pass> passes;
     if (job.pattern == FinishPattern::contour) {
         ContourParams c;
-        c.z_step_mm = job.stepdown_mm;
+        c.z_step_mm = stepdown_of(job);
         c.tolerance_mm = job.tolerance_mm;
         // Room for the fitted curves' chords inside the level (FitParams::chord_sag_mm).
         c.level_margin_mm = rim_margin_mm + 0.05 * job.tolerance_mm;
@@ -209,7 +257,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         fit.drop = &drop;
         fit.splines = job.arcs && job.splines;
     }
-    Operation op{"finishing " + job.finish_tool.describe(), operation_start(tool, job.rpm)};
+    Operation op{"finishing " + job.finish_tool.describe(), operation_start(tool, job.finish_cutting.rpm)};
     if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
     const std::vector<FittedPass> fitted = fit_all(passes, fit);
@@ -224,7 +272,10 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
 
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progress& progress)
 {
-    validate(job);
+    validate_mill_job(job);
+    require_fits(job.finish_tool, relief_z, "finish tool");
+    if (job.rough_tool)
+        require_fits(*job.rough_tool, relief_z, "rough tool");
     MillPlan plan;
     plan.stats.grid_mm = relief_z.pixel();
     Program& program = plan.program;

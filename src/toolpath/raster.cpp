@@ -197,7 +197,7 @@ std::vector<Pass> raster_passes(const DropCutter& drop, const Boundary& boundary
                                 const RasterParams& params)
 {
     if (!(params.stepover_mm > 0) || !std::isfinite(params.stepover_mm))
-        throw InputError("--stepover", "must be a length > 0");
+        throw InputError("stepover", "must be a length > 0");
     std::vector<Pass> out = any_raster(drop, boundary, params, params.angle_deg);
     if (params.pattern == RasterPattern::cross) {
         std::vector<Pass> second = any_raster(drop, boundary, params, params.angle_deg + 90.0);

@@ -165,11 +165,11 @@ std::vector<Pass> roughing_passes(const DropCutter& drop, const Boundary& bounda
                                   const RoughParams& params)
 {
     if (!(params.stepdown_mm > 0) || !std::isfinite(params.stepdown_mm))
-        throw InputError("--stepdown", "must be a depth > 0 mm");
+        throw InputError("stepdown", "must be a depth > 0 mm");
     if (!(params.allowance_mm >= 0) || !std::isfinite(params.allowance_mm))
-        throw InputError("--allowance", "must be 0 mm or more");
+        throw InputError("allowance", "must be 0 mm or more");
     if (!(params.stepover_mm > 0))
-        throw InputError("--rough-tool", "roughing stepover must be > 0");
+        throw InputError("rough stepover", "roughing stepover must be > 0");
     const double bottom = drop.floor_z() + params.allowance_mm;
     std::vector<Pass> out;
     if (bottom >= params.top_z_mm)

@@ -285,3 +285,47 @@ TEST_CASE("operations simulated in order equal one program simulated at once")
           Approx(both.stats.removed_mm3).epsilon(1e-9));
     CHECK(second.stats.removed_mm3 > 0);
 }
+
+namespace {
+
+/// Every F word of a G-code program, in order.
+std::vector<double> feed_words(const std::string& program)
+{
+    std::vector<double> out;
+    const std::regex word("F([0-9.]+)");
+    for (auto it = std::sregex_iterator(program.begin(), program.end(), word);
+         it != std::sregex_iterator(); ++it)
+        out.push_back(std::stod((*it)[1]));
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("basso run cuts at the feeds basso mill cuts at, ramps included")
+{
+    // Roughing and finishing with flat end mills (both ramp in) at a feed
+    // high enough that the ramps are capped by the plunge rate:
+    // min(5000, 300 / sin 5 deg) = F3442. The relief is 20 mm at 0.5 mm, the
+    // finishing stepover 3 cells, so mill plans on the same grid as run.
+    test::TempDir dir;
+    const std::string job = small_job() + "feed = 5000\nplunge = 300\ntool = \"flat:2\"\n";
+    const std::string rough = "[[operation]]\ntype = \"roughing\"\ntool = \"flat:3\"\n"
+                              "stepdown_mm = 0.5\nfeed = 5000\nplunge = 300\n";
+    std::string text = replaced(job, "tool = \"ball:3\"\n", "");
+    text = replaced(text, "[[operation]]\ntype = \"finishing\"", rough + "[[operation]]\ntype = \"finishing\"");
+    text = replaced(text, "\"grbl\"", "\"linuxcnc\"");
+    test::write_file(dir / "job.toml", text);
+    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    INFO(text << "\n" << run.err);
+    REQUIRE(run.exit_code == 0);
+    const auto mill = run_basso("-q mill " + q(dir / "out" / "relief.exr") + " -o " +
+                                q(dir / "mill.ngc") +
+                                " --post linuxcnc --tool flat:2 --stepover 1.5 --rough-tool "
+                                "flat:3 --stepdown 0.5 --feed 5000 --plunge 300");
+    INFO(mill.err);
+    REQUIRE(mill.exit_code == 0);
+    const std::vector<double> from_run = feed_words(test::read_file(dir / "out" / "job.ngc"));
+    const std::vector<double> from_mill = feed_words(test::read_file(dir / "mill.ngc"));
+    CHECK(std::count(from_mill.begin(), from_mill.end(), 3442.0) > 0);
+    CHECK(from_run == from_mill);
+}

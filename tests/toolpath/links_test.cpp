@@ -3,10 +3,15 @@
 // is inside the stock plus the tool radius.
 #include "toolpath_fixtures.hpp"
 
+#include "basso/core/error.hpp"
 #include "basso/toolpath/links.hpp"
 #include "basso/toolpath/plan.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <set>
 
 using namespace basso;
 using namespace basso::toolpath;
@@ -147,16 +152,103 @@ TEST_CASE("a milling plan: spindle first, links safe, everything inside the stoc
     }
 }
 
-TEST_CASE("bad plan parameters throw InputError naming the option")
+TEST_CASE("bad plan parameters throw InputError naming the setting")
 {
     const HeightField relief = test::analytic_relief(20, 20, 0.5);
     MillJob job;
     job.finish_tool = tool::Cutter::ball(3.0);
     job.stepover_mm = 0.0;
-    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("--stepover"));
+    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("stepover"));
     job.stepover_mm = 3.5;
-    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("--stepover"));
+    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("stepover"));
     job.stepover_mm = 1.0;
     job.tolerance_mm = -1;
-    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("--tolerance"));
+    CHECK_THROWS_WITH(plan_mill(relief, job), Catch::Contains("tolerance"));
+}
+
+namespace {
+
+/// The setting validate_mill_job (or plan_mill) names for `job`; "" if none.
+std::string bad_setting(const MillJob& job, const HeightField* relief = nullptr)
+{
+    try {
+        if (relief)
+            plan_mill(*relief, job);
+        else
+            validate_mill_job(job);
+    } catch (const InputError& e) {
+        return e.source();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST_CASE("plan_mill's rules name each operation's own settings")
+{
+    const HeightField relief = test::analytic_relief(20, 20, 0.5); // 10 x 10 mm
+    MillJob job;
+    job.finish_tool = tool::Cutter::ball(3.0);
+    job.stepover_mm = 1.0;
+    CHECK(bad_setting(job).empty());
+    job.rough_tool = tool::Cutter::vbit(6.0, 60.0);
+    CHECK(bad_setting(job) == "rough tool");
+    job.rough_tool = tool::Cutter::flat(4.0);
+    CHECK(bad_setting(job).empty());
+    job.rough_stepover_mm = 4.5;
+    CHECK(bad_setting(job) == "rough stepover");
+    job.rough_stepover_mm = 0.0;
+    job.rough_cutting.plunge_mm_min = 0.0;
+    CHECK(bad_setting(job) == "rough plunge");
+    job.rough_cutting.plunge_mm_min = 300.0;
+    job.finish_cutting.rpm = -1.0;
+    CHECK(bad_setting(job) == "rpm");
+    job.finish_cutting.rpm = 18000.0;
+    job.stepdown_mm = 0.0;
+    CHECK(bad_setting(job) == "stepdown");
+    job.stepdown_mm.reset(); // the default: 40 % of the roughing tool
+    CHECK(stepdown_of(job) == Approx(1.6));
+    job.safe_z_mm = 0.0;
+    CHECK(bad_setting(job) == "safe z");
+    job.safe_z_mm = 5.0;
+    job.rough_tool = tool::Cutter::flat(12.0);
+    CHECK(bad_setting(job) == "");
+    CHECK(bad_setting(job, &relief) == "rough tool"); // larger than the stock
+    job.rough_tool.reset();
+    job.finish_tool = tool::Cutter::flat(11.0);
+    job.stepover_mm = 1.0;
+    CHECK(bad_setting(job, &relief) == "finish tool");
+}
+
+TEST_CASE("plan_mill cuts each operation at its own feeds and speeds")
+{
+    const HeightField relief = test::analytic_relief(40, 40, 0.25);
+    MillJob job;
+    job.finish_tool = tool::Cutter::flat(2.0);
+    job.stepover_mm = 0.5;
+    job.rough_tool = tool::Cutter::flat(3.0);
+    job.stepdown_mm = 1.0;
+    job.rough_cutting = {2000.0, 200.0, 12000.0};
+    job.finish_cutting = {5000.0, 300.0, 20000.0};
+    const MillPlan plan = plan_mill(relief, job);
+    REQUIRE(plan.program.operations.size() == 2);
+    const double sine = std::sin(5.0 * std::numbers::pi / 180.0); // the default ramp
+    for (int op = 0; op < 2; ++op) {
+        const CuttingData& c = op == 0 ? job.rough_cutting : job.finish_cutting;
+        const double ramp = std::min(c.feed_mm_min, c.plunge_mm_min / sine);
+        std::set<double> feeds, rpms;
+        for (const Move& m : plan.program.operations[op].path.moves) {
+            if (const auto* f = std::get_if<FeedRate>(&m))
+                feeds.insert(f->mm_per_min);
+            if (const auto* s = std::get_if<SpindleChange>(&m))
+                rpms.insert(s->rpm);
+        }
+        INFO("operation " << op);
+        CHECK(rpms == std::set<double>{c.rpm});
+        for (double f : feeds)
+            CHECK((f == c.feed_mm_min || f == c.plunge_mm_min || f == ramp));
+        if (op == 0)
+            CHECK(feeds.count(ramp) == 1); // roughing ramps in
+        CHECK(feeds.count(c.feed_mm_min) == 1);
+    }
 }

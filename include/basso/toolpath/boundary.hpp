@@ -24,14 +24,14 @@ struct BoundaryParams {
 };
 
 /// Parses "stock", "silhouette", "circle" or "circle:D" (D in mm).
-/// Throws InputError("--boundary", ...).
+/// Throws InputError("boundary", ...).
 BoundaryParams parse_boundary(const std::string& text);
 
 class Boundary {
 public:
     /// `relief` gives the stock extent (its grid) and the silhouette (its
-    /// mask). Throws InputError("--boundary", ...) for a circle larger than
-    /// the stock, InputError("--margin", ...) for a non-finite margin or one
+    /// mask). Throws InputError("boundary", ...) for a circle larger than
+    /// the stock, InputError("margin", ...) for a non-finite margin or one
     /// that leaves nothing to cut.
     Boundary(const HeightField& relief, const BoundaryParams& params);
 

@@ -31,7 +31,7 @@ struct ContourParams {
 
 /// Levels from the top of the CL surface down to its floor (the floor itself
 /// is left to a raster), each level's contours as passes (plane horizontal),
-/// clipped to the boundary. Throws InputError("--stepdown", ...) for a bad step.
+/// clipped to the boundary. Throws InputError("stepdown", ...) for a bad step.
 std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundary,
                                  const ContourParams& params);
 

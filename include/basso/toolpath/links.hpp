@@ -3,6 +3,7 @@
 /// stays down when that is safe, otherwise it retracts to the safe height,
 /// rapids over and enters again: down a ramp along the start of the next
 /// pass when ramp_deg > 0 and a safe ramp exists, else a vertical plunge.
+#include "basso/toolpath/cutting_data.hpp"
 #include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/pass.hpp"
 
@@ -11,13 +12,13 @@
 namespace basso::toolpath {
 
 struct LinkParams {
-    double safe_z_mm = 5.0;      ///< retract height (above the stock top, Z0)
+    double safe_z_mm = default_safe_z_mm; ///< retract height (above the stock top, Z0)
     double clearance_mm = 0.5;   ///< lift of a stay-down link; rapids descend to Z0 + this
     double offset_mm = 0.0;      ///< surface to clear = drop-cutter + this (roughing: allowance)
     double sample_mm = 0.1;      ///< spacing of the checks along a link
     double max_stay_down_mm = 1e9; ///< longer links always retract
-    double feed_mm_min = 1000.0;
-    double plunge_mm_min = 300.0;
+    double feed_mm_min = default_feed_mm_min;
+    double plunge_mm_min = default_plunge_mm_min;
     /// Entry ramp angle from horizontal (degrees, [0, 90)); 0 = always plunge.
     double ramp_deg = 0.0;
     /// A ramp may pass this far (mm) below drop-cutter + offset: the

@@ -7,6 +7,7 @@
 #include "basso/core/progress.hpp"
 #include "basso/tool/cutter.hpp"
 #include "basso/toolpath/boundary.hpp"
+#include "basso/toolpath/cutting_data.hpp"
 #include "basso/toolpath/fit.hpp"
 #include "basso/toolpath/links.hpp"
 #include "basso/toolpath/raster.hpp"
@@ -18,28 +19,32 @@
 namespace basso::toolpath {
 
 enum class FinishPattern { zigzag, oneway, cross, contour };
-/// Parses zigzag | oneway | cross | contour; throws InputError("--pattern", ...).
+/// Parses zigzag | oneway | cross | contour; throws InputError("pattern", ...).
 FinishPattern parse_pattern(const std::string& text);
 
+/// Every setting of a milling job. Values marked "0:" or "< 0:" take the
+/// default the comment gives.
 struct MillJob {
     std::string name = "basso";
     tool::Cutter finish_tool = tool::Cutter::ball(3.175);
     std::string finish_description;        ///< "" = the cutter's SPEC
-    std::optional<tool::Cutter> rough_tool;
+    std::optional<tool::Cutter> rough_tool; ///< flat or ball
     std::string rough_description;
     double stock_depth_mm = 0.0;           ///< 0: from the relief (-min Z)
-    double stepover_mm = 0.3175;           ///< finishing
-    double rough_stepover_mm = 0.0;        ///< 0: 40 % of the roughing tool's diameter
-    double stepdown_mm = 1.0;              ///< roughing layers; contour Z spacing
-    double allowance_mm = 0.2;             ///< roughing leaves this above the relief (vertically)
+    double stepover_mm = 0.3175;           ///< finishing; at most the finishing tool's diameter
+    double rough_stepover_mm = 0.0;        ///< 0: default_rough_stepover_percent of the roughing tool
+    /// Roughing layers; contour Z spacing. Not given: default_rough_stepdown_fraction
+    /// of the roughing tool's diameter, else default_contour_stepdown_fraction
+    /// of the stepover.
+    std::optional<double> stepdown_mm;
+    double allowance_mm = default_allowance_mm; ///< roughing leaves this above the relief (vertically)
     double angle_deg = 0.0;
     FinishPattern pattern = FinishPattern::zigzag;
     bool climb = true;
-    double tolerance_mm = 0.01;
-    double feed_mm_min = 1000.0;
-    double plunge_mm_min = 300.0;
-    double rpm = 18000.0;
-    double safe_z_mm = 5.0;
+    double tolerance_mm = default_tolerance_mm;
+    CuttingData finish_cutting;            ///< feeds and rpm of the finishing operation
+    CuttingData rough_cutting;             ///< feeds and rpm of the roughing operation
+    double safe_z_mm = default_safe_z_mm;
     double rapid_mm_min = 5000.0;          ///< for the time estimate only
     BoundaryParams boundary;
     bool arcs = true;                      ///< fit arcs in the scan plane (XY for contours)
@@ -49,6 +54,19 @@ struct MillJob {
     /// or bull finishing tool, plunge for a ball, tapered ball or V-bit.
     double ramp_deg = -1.0;
 };
+
+/// The stepdown plan_mill uses: job.stepdown_mm, or its default.
+double stepdown_of(const MillJob& job);
+
+/// Checks every setting of `job` that does not need the relief. Throws
+/// InputError naming the setting in neutral words (a front end says them its
+/// own way: `basso mill` "--stepover", a job file its key):
+///   "stepover" (> 0, at most the finishing tool's diameter), "rough stepover"
+///   (likewise for the roughing tool), "rough tool" (flat or ball), "stepdown",
+///   "allowance", "tolerance", "feed" / "plunge" / "rpm" (finishing),
+///   "rough feed" / "rough plunge" / "rough rpm", "safe z", "angle", "ramp",
+///   "margin".
+void validate_mill_job(const MillJob& job);
 
 /// Wall-clock seconds per planning stage (for benchmarks; not part of the result).
 struct MillTimings {
@@ -77,9 +95,10 @@ struct MillPlan {
     MillStats stats;
 };
 
-/// Plans the job. Throws InputError for invalid parameters (naming the
-/// option: "--stepover", "--tolerance", "--feed", ...), JobError when there is
-/// nothing to cut.
+/// Plans the job. Throws InputError for invalid settings (validate_mill_job;
+/// "boundary" / "margin" for a boundary that does not fit the stock, "finish
+/// tool" / "rough tool" for a tool larger than the stock), JobError when
+/// there is nothing to cut.
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
                    const Progress& progress = Progress());
 
@@ -92,8 +111,8 @@ double estimate_seconds(const Toolpath& path, double rapid_mm_min, MillStats* st
 ProfileParams profile_params(double tolerance_mm, double step_mm);
 FitParams fit_params(double tolerance_mm);
 
-/// The machine grid `basso mill` (and `basso run`) plans on when --grid does
-/// not say (ARCHITECTURE.md). Raster lines lie on rows / columns of cell
+/// The machine grid `basso mill` (and `basso run`) plans on when no grid is
+/// given (ARCHITECTURE.md). Raster lines lie on rows / columns of cell
 /// centres, line_cells cells apart, where the drop-cutter is exact and fast.
 struct MachineGrid {
     double pixel_mm = 0.0;    ///< machine grid cell size = relief pixel / refine
@@ -111,7 +130,7 @@ struct MachineGrid {
 /// finer grid: every path point is an exact drop-cutter height on any grid.
 /// When no odd n keeps rows * cols * n^2 <= max_cells, returns refine 1 and
 /// lines_on_grid false (lines evenly spread, slower). Throws InputError
-/// ("--stepover") for a non-positive stepover, InputError("--grid") for a
+/// ("stepover") for a non-positive stepover, InputError("grid") for a
 /// non-positive pixel.
 MachineGrid machine_grid(double pixel_mm, int rows, int cols, double stepover_mm,
                          double max_cells = 2.5e8);

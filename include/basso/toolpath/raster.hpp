@@ -39,7 +39,7 @@ struct RasterParams {
 /// angle + 90 deg. Lines run in parallel on every OpenMP thread.
 /// With on_grid (and an axis angle) the first and last lines are the edge
 /// rows / columns of cell centres instead of the extent's edges.
-/// Throws InputError("--stepover", ...) unless stepover_mm > 0.
+/// Throws InputError("stepover", ...) unless stepover_mm > 0.
 std::vector<Pass> raster_passes(const DropCutter& drop, const Boundary& boundary,
                                 const RasterParams& params);
 

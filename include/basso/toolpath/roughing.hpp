@@ -23,7 +23,8 @@ struct RoughParams {
 };
 
 /// The passes, layer by layer from the top, each layer's passes in cutting
-/// order. Throws InputError("--stepdown" / "--allowance", ...) for bad values.
+/// order. Throws InputError("stepdown" / "allowance" /
+/// "rough stepover", ...) for bad values.
 std::vector<Pass> roughing_passes(const DropCutter& drop, const Boundary& boundary,
                                   const RoughParams& params);
 
