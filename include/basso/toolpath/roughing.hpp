@@ -7,6 +7,7 @@
 /// outside the boundary). Passes of a layer are ordered greedily, nearest
 /// end first, so that most links stay down.
 #include "basso/toolpath/boundary.hpp"
+#include "basso/toolpath/cutting_data.hpp"
 #include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/pass.hpp"
 
@@ -16,7 +17,7 @@ namespace basso::toolpath {
 
 struct RoughParams {
     double stepdown_mm = 1.0;  ///< > 0
-    double allowance_mm = 0.2; ///< >= 0
+    double allowance_mm = default_allowance_mm; ///< >= 0
     double stepover_mm = 1.0;  ///< > 0, between raster lines of a layer
     double top_z_mm = 0.0;     ///< stock top
     double sample_mm = 0.1;    ///< sampling along a line; edges refined to 1e-4 mm
