@@ -334,14 +334,14 @@ void JobLoader::read_operations(JobTable& root)
 void JobLoader::fail_at(const std::string& full_key, const std::string& problem) const
 {
     // "operation[2].stepover", "boundary.margin_mm", "tolerance_mm", "operation[1]"
-    const auto dot = full_key.rfind('.');
-    const bool whole_operation = full_key.rfind("operation[", 0) == 0 && dot == std::string::npos;
-    const std::string prefix = whole_operation ? full_key
-                               : dot == std::string::npos ? std::string()
-                                                          : full_key.substr(0, dot);
-    const std::string key = whole_operation || dot == std::string::npos
-                                ? (whole_operation ? std::string() : full_key)
-                                : full_key.substr(dot + 1);
+    std::string prefix, key = full_key; // the table's key path, the key in it
+    if (const auto dot = full_key.rfind('.'); dot != std::string::npos) {
+        prefix = full_key.substr(0, dot);
+        key = full_key.substr(dot + 1);
+    } else if (full_key.rfind("operation[", 0) == 0) { // the operation as a whole
+        prefix = full_key;
+        key.clear();
+    }
     const toml::table* table = &m_root;
     if (prefix.rfind("operation[", 0) == 0) {
         const std::size_t n = std::stoul(prefix.substr(10));

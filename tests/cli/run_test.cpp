@@ -232,6 +232,14 @@ TEST_CASE("broken job files exit 2 naming the file and the key")
     {
         expect_broken(replaced(job, "\"grbl\"", "\"nope\""), "post");
     }
+    SECTION("roughing with a V-bit, and its stepover")
+    {
+        const std::string rough = "[[operation]]\ntype = \"roughing\"\ntool = \"vbit:6:60\"\n";
+        const std::string first = "[[operation]]\ntype = \"finishing\"";
+        expect_broken(replaced(job, first, rough + first), "operation[1].tool");
+        const std::string wide = "[[operation]]\ntype = \"roughing\"\ntool = \"flat:3\"\nstepover = 4\n";
+        expect_broken(replaced(job, first, wide + first), "operation[1].stepover");
+    }
 }
 
 TEST_CASE("a job that fails on valid input leaves nothing behind")
