@@ -1,5 +1,7 @@
 #include "envelope_simd.hpp"
 
+#include "basso/morph/testing.hpp"
+
 #include <immintrin.h>
 
 #include <algorithm>
@@ -17,7 +19,25 @@ namespace basso::morph::detail {
 
 namespace {
 std::atomic<bool> g_simd_allowed{true};
+std::atomic<bool> g_simd_ran{false}; // for testing::avx512_ran
+
+bool cpu_has_simd() noexcept
+{
+    static const bool available = __builtin_cpu_supports("avx512f") &&
+                                  __builtin_cpu_supports("avx512dq") &&
+                                  __builtin_cpu_supports("avx512bw") &&
+                                  __builtin_cpu_supports("avx512vl") &&
+                                  __builtin_cpu_supports("avx512vpopcntdq");
+    return available;
 }
+
+// Written once per reset only, so the threads do not fight over the line.
+void note_simd_ran() noexcept
+{
+    if (!g_simd_ran.load(std::memory_order_relaxed))
+        g_simd_ran.store(true, std::memory_order_relaxed);
+}
+} // namespace
 
 
 void set_simd_allowed(bool allowed) noexcept
@@ -27,14 +47,7 @@ void set_simd_allowed(bool allowed) noexcept
 
 bool simd_build_available() noexcept
 {
-    if (!g_simd_allowed.load(std::memory_order_relaxed))
-        return false;
-    static const bool available = __builtin_cpu_supports("avx512f") &&
-                                  __builtin_cpu_supports("avx512dq") &&
-                                  __builtin_cpu_supports("avx512bw") &&
-                                  __builtin_cpu_supports("avx512vl") &&
-                                  __builtin_cpu_supports("avx512vpopcntdq");
-    return available;
+    return g_simd_allowed.load(std::memory_order_relaxed) && cpu_has_simd();
 }
 
 namespace {
@@ -276,6 +289,7 @@ BASSO_AVX512_INLINE void raise16(const RowTarget& target, int x0, __m512 v, __m5
 
 BASSO_AVX512 void simd_sweep(const SimdSweep& in)
 {
+    note_simd_ran();
     const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __m512i one = _mm512_set1_epi32(1);
     // Bits 0..x set in lane x: the entries starting at or before x0 + x.
@@ -343,6 +357,7 @@ BASSO_AVX512 void simd_sweep(const SimdSweep& in)
 
 void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int* count)
 {
+    note_simd_ran();
     int blocks = 0;
     for (int a = 0; a < in.lane_count; ++a)
         blocks = std::max(blocks, (in.j_end[a] + prune_block - 1) / prune_block);
@@ -368,3 +383,12 @@ void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int*
 }
 
 } // namespace basso::morph::detail
+
+namespace basso::morph::testing {
+
+bool cpu_has_avx512() noexcept { return detail::cpu_has_simd(); }
+void allow_avx512(bool allowed) noexcept { detail::set_simd_allowed(allowed); }
+bool avx512_ran() noexcept { return detail::g_simd_ran.load(std::memory_order_relaxed); }
+void reset_avx512_ran() noexcept { detail::g_simd_ran.store(false, std::memory_order_relaxed); }
+
+} // namespace basso::morph::testing

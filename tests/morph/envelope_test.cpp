@@ -1,7 +1,8 @@
 // The envelope has two builds and two sweeps: scalar, and AVX-512 (16 row
 // kernels per register) where the processor has it. cl_surface_test.cpp
-// runs whichever this machine picks; here both are run and each is checked
-// against brute force, on the cases where they differ most: many row
+// runs whichever this machine picks; here each is forced in its own test
+// case (the AVX-512 one, tagged [avx512], is skipped with a warning on a
+// processor without it) and checked against brute force, on the cases where they differ most: many row
 // kernels (large R), pruned blocks (a dome on a floor), rough fields
 // (many crossings corrected by search), NaN-free background holes.
 #include "basso/morph/brute_force.hpp"
@@ -19,7 +20,6 @@ using basso::HeightField;
 using basso::tool::Cutter;
 namespace morph = basso::morph;
 using basso::test::max_difference;
-using basso::test::SimdSwitch;
 
 namespace {
 
@@ -39,9 +39,7 @@ HeightField test_field(int rows, int cols, double pixel, std::uint32_t seed)
     return field;
 }
 
-} // namespace
-
-TEST_CASE("scalar and SIMD envelopes both match brute force", "[cl_surface][envelope]")
+void check_against_brute_force()
 {
     const double pixel = 0.1;
     for (double radius_px : {1.5, 4.0, 17.0, 40.0}) {
@@ -51,14 +49,23 @@ TEST_CASE("scalar and SIMD envelopes both match brute force", "[cl_surface][enve
             const HeightField field =
                 test_field(40 + static_cast<int>(radius_px), 57, pixel,
                            static_cast<std::uint32_t>(radius_px * 10));
-            const HeightField cl_reference = morph::brute_force_cl_surface(field, cutter, 5);
-            const HeightField opened_reference = morph::brute_force_opening(field, cutter);
-            for (bool simd : {false, true}) {
-                INFO(cutter.spec() << " R=" << radius_px << " px, simd " << simd);
-                const SimdSwitch use(simd);
-                CHECK(max_difference(morph::cl_surface(field, cutter, 5), cl_reference) < 1e-5);
-                CHECK(max_difference(morph::opening(field, cutter), opened_reference) < 1e-5);
-            }
+            INFO(cutter.spec() << " R=" << radius_px << " px");
+            CHECK(max_difference(morph::cl_surface(field, cutter, 5),
+                                 morph::brute_force_cl_surface(field, cutter, 5)) < 1e-5);
+            CHECK(max_difference(morph::opening(field, cutter),
+                                 morph::brute_force_opening(field, cutter)) < 1e-5);
         }
     }
+}
+
+} // namespace
+
+TEST_CASE("scalar envelopes match brute force", "[cl_surface][envelope]")
+{
+    basso::test::on_scalar_envelopes(check_against_brute_force);
+}
+
+TEST_CASE("AVX-512 envelopes match brute force", "[cl_surface][envelope][avx512]")
+{
+    basso::test::on_avx512_envelopes(check_against_brute_force);
 }

@@ -1,9 +1,8 @@
 #pragma once
 // Fixtures shared by the morph tests: comparing two height fields, the
-// cutter shapes at one radius, and a switch for the AVX-512 code.
-#include "../../src/morph/envelope_simd.hpp"
-
+// cutter shapes at one radius, and the scalar / AVX-512 envelope paths.
 #include "basso/core/height_field.hpp"
+#include "basso/morph/testing.hpp"
 #include "basso/tool/cutter.hpp"
 
 #include <catch2/catch.hpp>
@@ -45,10 +44,35 @@ inline std::vector<tool::Cutter> cutters_of_radius(double radius_mm)
 
 /// Allows or forbids the AVX-512 code for its lifetime; allowed again after.
 struct SimdSwitch {
-    explicit SimdSwitch(bool allowed) { morph::detail::set_simd_allowed(allowed); }
-    ~SimdSwitch() { morph::detail::set_simd_allowed(true); }
+    explicit SimdSwitch(bool allowed) { morph::testing::allow_avx512(allowed); }
+    ~SimdSwitch() { morph::testing::allow_avx512(true); }
     SimdSwitch(const SimdSwitch&) = delete;
     SimdSwitch& operator=(const SimdSwitch&) = delete;
 };
+
+/// Runs `check` on the scalar envelope code and CHECKs that the AVX-512 code
+/// did not run.
+template <typename Check> void on_scalar_envelopes(Check&& check)
+{
+    const SimdSwitch scalar(false);
+    morph::testing::reset_avx512_ran();
+    check();
+    CHECK_FALSE(morph::testing::avx512_ran());
+}
+
+/// Runs `check` on the AVX-512 envelope code and CHECKs that it ran; on a
+/// processor without AVX-512 only WARNs that the case is skipped (tests
+/// tagged [avx512] pass there without testing anything).
+template <typename Check> void on_avx512_envelopes(Check&& check)
+{
+    if (!morph::testing::cpu_has_avx512()) {
+        WARN("skipped: this CPU has no AVX-512");
+        return;
+    }
+    const SimdSwitch simd(true);
+    morph::testing::reset_avx512_ran();
+    check();
+    CHECK(morph::testing::avx512_ran());
+}
 
 } // namespace basso::test

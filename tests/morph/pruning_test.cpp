@@ -4,7 +4,8 @@
 // Those shortcuts only act with R >= 16 cells and on fields where most
 // sources lose (smooth hills under a fine texture, as real reliefs): here
 // they are checked against brute force on such fields, with odd sizes and
-// several R, for the scalar and the AVX-512 code.
+// several R, for the scalar code and (in its own test case, tagged [avx512]
+// and skipped with a warning on a processor without it) the AVX-512 code.
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 
@@ -21,7 +22,6 @@ using basso::tool::Cutter;
 namespace morph = basso::morph;
 using basso::test::cutters_of_radius;
 using basso::test::max_difference;
-using basso::test::SimdSwitch;
 
 namespace {
 
@@ -54,9 +54,7 @@ HeightField with_nan_holes(HeightField field)
     return field;
 }
 
-} // namespace
-
-TEST_CASE("seeded and pruned dilation matches brute force for large R", "[cl_surface][pruning]")
+void check_pruned_against_brute_force()
 {
     const double pixel = 0.1;
     struct Case {
@@ -76,22 +74,32 @@ TEST_CASE("seeded and pruned dilation matches brute force for large R", "[cl_sur
         for (const Cutter& cutter : {all[1], other}) {
             for (int f = 0; f < 3; ++f) {
                 const HeightField& field = fields[f];
-                const HeightField cl_reference = morph::brute_force_cl_surface(field, cutter);
-                const HeightField framed_reference = morph::brute_force_cl_surface(field, cutter, 9);
-                const HeightField opened_reference = morph::brute_force_opening(field, cutter);
-                for (bool simd : {false, true}) {
-                    INFO(cutter.spec() << " on " << k.rows << "x" << k.cols << " R=" << k.radius_px
-                                       << " px, field " << f << ", simd " << simd);
-                    const SimdSwitch use(simd);
-                    CHECK(max_difference(morph::cl_surface(field, cutter), cl_reference) < 1e-5);
-                    CHECK(max_difference(morph::cl_surface(field, cutter, 9), framed_reference) < 1e-5);
-                    const morph::Machinable both = morph::machinable(field, cutter);
-                    CHECK(max_difference(both.opened, opened_reference) < 1e-5);
-                    CHECK(max_difference(both.cl, morph::cl_surface(field, cutter)) == 0.0);
-                }
+                INFO(cutter.spec() << " on " << k.rows << "x" << k.cols << " R=" << k.radius_px
+                                   << " px, field " << f);
+                CHECK(max_difference(morph::cl_surface(field, cutter),
+                                     morph::brute_force_cl_surface(field, cutter)) < 1e-5);
+                CHECK(max_difference(morph::cl_surface(field, cutter, 9),
+                                     morph::brute_force_cl_surface(field, cutter, 9)) < 1e-5);
+                const morph::Machinable both = morph::machinable(field, cutter);
+                CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) < 1e-5);
+                CHECK(max_difference(both.cl, morph::cl_surface(field, cutter)) == 0.0);
             }
         }
     }
+}
+
+} // namespace
+
+TEST_CASE("seeded and pruned dilation matches brute force for large R (scalar)",
+          "[cl_surface][pruning]")
+{
+    basso::test::on_scalar_envelopes(check_pruned_against_brute_force);
+}
+
+TEST_CASE("seeded and pruned dilation matches brute force for large R (AVX-512)",
+          "[cl_surface][pruning][avx512]")
+{
+    basso::test::on_avx512_envelopes(check_pruned_against_brute_force);
 }
 
 TEST_CASE("a NaN background height is the same floor as a stored 0", "[cl_surface][pruning]")
