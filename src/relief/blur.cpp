@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstring>
 #include "big_buffer.hpp"
+#include "row_kernels.hpp"
 
 #include <vector>
 
@@ -79,15 +80,18 @@ void weighted_sum_sse(const float* const* src, const float* w, int taps, int n, 
     weighted_sum_body<32>(src, w, taps, n, out); // 4 x 2 SSE registers
 }
 
-// AVX2 + FMA when the CPU has them (checked once; a virtual CPU may hide
-// some x86-64-v3 features, so the two are asked for by name).
+// AVX2 + FMA when the CPU has them (detail::use_avx2: checked once; a
+// virtual CPU may hide some x86-64-v3 features, so the two are asked for by
+// name) and the tests have not forbidden them.
 void weighted_sum(const float* const* src, const float* w, int taps, int n, float* out)
 {
-    static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    if (avx2)
+    if (detail::use_avx2()) {
+        detail::note_kernel_ran(detail::Kernel::blur_avx2);
         weighted_sum_avx2(src, w, taps, n, out);
-    else
+    } else {
+        detail::note_kernel_ran(detail::Kernel::blur_baseline);
         weighted_sum_sse(src, w, taps, n, out);
+    }
 }
 
 // Vertical pass: out(r, :) = sum_k w_k * in(r+k, :) (rows outside are 0); `in`

@@ -11,6 +11,14 @@ namespace basso::relief::detail {
 /// One red-black Gauss-Seidel half-sweep on columns [lo, hi) of a padded row:
 /// cells with (c & 1) == first and d != 0 get (f + sum of the 4 neighbours) / d,
 /// the others keep their value. u points at column 0 of the row, s = stride.
+/// True when the AVX2 + FMA kernels are to run: the processor has both and
+/// testing::allow_avx2_fma has not forbidden them.
+bool use_avx2() noexcept;
+
+/// Records that a dispatched kernel ran (testing::kernel_runs).
+enum class Kernel { blur_avx2, blur_baseline, relax_avx2, relax_baseline };
+void note_kernel_ran(Kernel kernel) noexcept;
+
 void relax_row(float* u, const float* f, const std::uint8_t* d, std::ptrdiff_t s, int lo, int hi,
                int first);
 

@@ -1,5 +1,6 @@
 #include "basso/relief/field_ops.hpp"
 #include "basso/relief/filters.hpp"
+#include "kernel_paths.hpp"
 #include "relief_fixtures.hpp"
 #include "test_support.hpp"
 
@@ -106,7 +107,9 @@ TEST_CASE("masked blur: constants stay, masked pixels neither give nor get", "[r
     }
 }
 
-TEST_CASE("masked blur equals the brute-force normalised convolution", "[relief]")
+namespace {
+
+void check_blur_against_brute_force()
 {
     // Widths that exercise the 64-column blocks, the 8-column tail blocks and
     // the scalar remainder of the separable kernel; a sigma whose 3-sigma
@@ -145,6 +148,22 @@ TEST_CASE("masked blur equals the brute-force normalised convolution", "[relief]
         INFO(R << "x" << C << " sigma " << sigma);
         CHECK(worst < 1e-5);
     }
+}
+
+} // namespace
+
+// The weighted sums are dispatched at run time: the baseline is forced in one
+// case, AVX2 + FMA (skipped with a warning where the CPU lacks it) in the other.
+TEST_CASE("masked blur equals the brute-force normalised convolution (baseline)", "[relief]")
+{
+    CHECK(test::relief::on_baseline(check_blur_against_brute_force).blur_baseline);
+}
+
+TEST_CASE("masked blur equals the brute-force normalised convolution (AVX2 + FMA)",
+          "[relief][avx2]")
+{
+    if (const auto runs = test::relief::on_avx2_fma(check_blur_against_brute_force))
+        CHECK(runs->blur_avx2);
 }
 
 TEST_CASE("unsharp masking with alpha 1 and sigma2 0 is the identity", "[relief]")

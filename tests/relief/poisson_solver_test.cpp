@@ -1,5 +1,6 @@
 #include "basso/relief/poisson_solver.hpp"
 #include "basso/core/error.hpp"
+#include "kernel_paths.hpp"
 #include "relief_fixtures.hpp"
 
 #include <Eigen/Sparse>
@@ -187,7 +188,9 @@ TEST_CASE("solver: iteration count is flat from 64^2 to 1024^2", "[relief][solve
     CHECK(*hi - *lo <= 4);
 }
 
-TEST_CASE("solver: agrees with Eigen's SimplicialLDLT on random masks", "[relief][solver]")
+namespace {
+
+void check_against_eigen()
 {
     for (unsigned seed = 1; seed <= 6; ++seed) {
         const int R = 17 + 5 * int(seed), C = 40 - 3 * int(seed);
@@ -209,6 +212,24 @@ TEST_CASE("solver: agrees with Eigen's SimplicialLDLT on random masks", "[relief
         CHECK(std::sqrt(num / den) < 1e-6);
         CHECK(relative_residual(m, R, C, f, u) <= 1e-8);
     }
+}
+
+} // namespace
+
+// The smoother's row kernel is dispatched at run time: the baseline is forced
+// in one case, AVX2 + FMA (skipped with a warning where the CPU lacks it) in
+// the other.
+TEST_CASE("solver: agrees with Eigen's SimplicialLDLT on random masks (baseline)",
+          "[relief][solver]")
+{
+    CHECK(basso::test::relief::on_baseline(check_against_eigen).relax_baseline);
+}
+
+TEST_CASE("solver: agrees with Eigen's SimplicialLDLT on random masks (AVX2 + FMA)",
+          "[relief][solver][avx2]")
+{
+    if (const auto runs = basso::test::relief::on_avx2_fma(check_against_eigen))
+        CHECK(runs->relax_avx2);
 }
 
 TEST_CASE("solver: single pixels, border pixels and separate regions", "[relief][solver]")
