@@ -1,7 +1,9 @@
 // The parser against a real interpreter: LinuxCNC's rs274 prints the
 // canonical machining commands of a program; every move we make must match.
+// Without rs274 the test is skipped, except under CI=true where it fails.
 #include "basso/gcode/parser.hpp"
 
+#include "rs274_support.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,10 +26,10 @@ struct Canon {
     Plane plane = Plane::xy;
 };
 
-std::vector<Canon> run_rs274(const std::filesystem::path& program)
+std::vector<Canon> run_rs274(const std::string& rs274, const std::filesystem::path& program)
 {
     std::vector<Canon> out;
-    const std::string command = "rs274 -g '" + program.string() + "' 2>&1";
+    const std::string command = rs274 + " -g '" + program.string() + "' 2>&1";
     std::FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe);
     char buffer[512];
@@ -68,7 +70,7 @@ Point3 plane_point(double u, double v, double w, Plane plane)
     }
 }
 
-void compare_with_rs274(const std::string& fixture)
+void compare_with_rs274(const std::string& rs274, const std::string& fixture)
 {
     INFO(fixture);
     const std::filesystem::path path = test::data_path("programs/" + fixture);
@@ -79,7 +81,7 @@ void compare_with_rs274(const std::string& fixture)
             moves.push_back(m);
     std::vector<Canon> canon;
     Point3 position;
-    for (const Canon& c : run_rs274(path)) {
+    for (const Canon& c : run_rs274(rs274, path)) {
         // rs274 also prints moves that go nowhere; the parser drops them.
         const Point3 end = c.name == "ARC_FEED("
                                ? plane_point(c.args[0], c.args[1], c.args[5], c.plane)
@@ -122,13 +124,12 @@ void compare_with_rs274(const std::string& fixture)
 
 } // namespace
 
-TEST_CASE("moves match LinuxCNC's rs274 interpreter")
+TEST_CASE("moves match LinuxCNC's rs274 interpreter", "[rs274]")
 {
-    if (!std::filesystem::exists("/usr/bin/rs274")) {
-        WARN("rs274 (linuxcnc-uspace) is not installed: skipped");
+    const std::string rs274 = test::find_rs274(); // FAILs under CI=true when missing
+    if (rs274.empty())
         return;
-    }
-    compare_with_rs274("all_planes.ngc");
-    compare_with_rs274("image_to_gcode_dome.ngc");
-    compare_with_rs274("vectric_profile.nc");
+    compare_with_rs274(rs274, "all_planes.ngc");
+    compare_with_rs274(rs274, "image_to_gcode_dome.ngc");
+    compare_with_rs274(rs274, "vectric_profile.nc");
 }
