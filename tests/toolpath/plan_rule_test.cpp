@@ -67,17 +67,14 @@ Deviation deviation(const Toolpath& path, const DropCutter& drop, const DropCutt
     return d;
 }
 
-} // namespace
-
-TEST_CASE("plan_mill's finishing moves keep the tolerance rule against the exact drop-cutter")
+/// The rule for one cutter on one relief at one tolerance, at three raster
+/// angles (the cases are split by cutter, relief and tolerance so that
+/// ctest -j spreads the suite's longest test over the cores).
+void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol)
 {
-    const double tol = GENERATE(0.01, 0.05);
-    const auto cutter = GENERATE(tool::Cutter::ball(3.175), tool::Cutter::flat(2.0),
-                                 tool::Cutter::bull(3.0, 0.5), tool::Cutter::tapered_ball(0.5, 10.0, 6.0));
     const double angle = GENERATE(0.0, 90.0, 30.0);
-    const bool noisy = GENERATE(false, true);
-    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy ? " noise" : ""));
-    const HeightField relief = noisy ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
+    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy_relief ? " noise" : ""));
+    const HeightField relief = noisy_relief ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
                                      : test::analytic_relief(47, 61, 0.2);
     MillJob job;
     job.finish_tool = cutter;
@@ -93,3 +90,37 @@ TEST_CASE("plan_mill's finishing moves keep the tolerance rule against the exact
     CHECK(d.below <= 0.1 * tol);
     CHECK(d.above <= tol);
 }
+
+tool::Cutter ball() { return tool::Cutter::ball(3.175); }
+tool::Cutter flat() { return tool::Cutter::flat(2.0); }
+tool::Cutter bull() { return tool::Cutter::bull(3.0, 0.5); }
+tool::Cutter tapered() { return tool::Cutter::tapered_ball(0.5, 10.0, 6.0); }
+constexpr bool analytic = false, noisy = true;
+
+} // namespace
+
+// One test case per cutter x relief x tolerance (16 ctest tests), each at
+// the three angles: the 48 combinations of one case took 200 s.
+#define BASSO_RULE_CASE(what, cutter, relief, tol)                                              \
+    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what,      \
+              "[plan][rule]")                                                                  \
+    {                                                                                          \
+        check_rule(cutter(), relief, tol);                                                     \
+    }
+
+BASSO_RULE_CASE("ball, analytic relief, tolerance 0.01", ball, analytic, 0.01)
+BASSO_RULE_CASE("ball, analytic relief, tolerance 0.05", ball, analytic, 0.05)
+BASSO_RULE_CASE("ball, noisy relief, tolerance 0.01", ball, noisy, 0.01)
+BASSO_RULE_CASE("ball, noisy relief, tolerance 0.05", ball, noisy, 0.05)
+BASSO_RULE_CASE("flat, analytic relief, tolerance 0.01", flat, analytic, 0.01)
+BASSO_RULE_CASE("flat, analytic relief, tolerance 0.05", flat, analytic, 0.05)
+BASSO_RULE_CASE("flat, noisy relief, tolerance 0.01", flat, noisy, 0.01)
+BASSO_RULE_CASE("flat, noisy relief, tolerance 0.05", flat, noisy, 0.05)
+BASSO_RULE_CASE("bull, analytic relief, tolerance 0.01", bull, analytic, 0.01)
+BASSO_RULE_CASE("bull, analytic relief, tolerance 0.05", bull, analytic, 0.05)
+BASSO_RULE_CASE("bull, noisy relief, tolerance 0.01", bull, noisy, 0.01)
+BASSO_RULE_CASE("bull, noisy relief, tolerance 0.05", bull, noisy, 0.05)
+BASSO_RULE_CASE("tapered, analytic relief, tolerance 0.01", tapered, analytic, 0.01)
+BASSO_RULE_CASE("tapered, analytic relief, tolerance 0.05", tapered, analytic, 0.05)
+BASSO_RULE_CASE("tapered, noisy relief, tolerance 0.01", tapered, noisy, 0.01)
+BASSO_RULE_CASE("tapered, noisy relief, tolerance 0.05", tapered, noisy, 0.05)
