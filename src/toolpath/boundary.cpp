@@ -72,7 +72,8 @@ Boundary::Boundary(const HeightField& relief, const BoundaryParams& params) : m_
     m_x1 = m_width;
     m_y1 = m_height;
     if (params.kind == BoundaryKind::stock) {
-        const double inset = params.margin_mm;
+        // A negative inset would reach past the stock: clipped to it, as every region.
+        const double inset = std::max(0.0, params.margin_mm);
         m_x0 += inset;
         m_y0 += inset;
         m_x1 -= inset;
