@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace basso::gcode {
 
@@ -54,30 +55,35 @@ CentreFit fit_arc_centre(const PlaneCoords& start, const PlaneCoords& end,
         return best;
     double ca = centre.a, cb = centre.b;
     project_on_bisector(start, end, ca, cb);
-    const std::int64_t qa0 = quantize(ca - start.a, decimals_a);
-    const std::int64_t qb0 = quantize(cb - start.b, decimals_b);
     // The rounded centre is off the bisector by up to half a quantum; a
     // neighbour may sit closer to it. Among the centres within tolerance take
     // the one nearest the true centre, else the one with the smallest error.
+    // Both the true centre and its projection on the rounded ends' bisector
+    // are searched around: on a short chord the rounding turns the bisector
+    // and the projection lands several quanta from the true centre.
     double best_score = INFINITY;
-    for (int i = -2; i <= 2; ++i)
-        for (int j = -2; j <= 2; ++j) {
-            const std::int64_t qa = qa0 + i, qb = qb0 + j;
-            const double oa = dequantize(qa, decimals_a), ob = dequantize(qb, decimals_b);
-            const double pa = start.a + oa, pb = start.b + ob;
-            const double r1 = std::hypot(oa, ob);
-            const double r2 = std::hypot(end.a - pa, end.b - pb);
-            const double error = std::fabs(r1 - r2);
-            const double new_sweep = sweep_around(start, end, pa, pb, sweep);
-            if (std::fabs(new_sweep - sweep) > 0.01)
-                continue;
-            const bool ok = error <= tolerance;
-            const double score = ok ? std::hypot(pa - ca, pb - cb) : error;
-            if (best.ok > ok || (best.ok == ok && score >= best_score))
-                continue;
-            best_score = score;
-            best = {ok, qa, qb, r1, error};
-        }
+    for (const auto& [base_a, base_b] : {std::pair{ca, cb}, std::pair{centre.a, centre.b}}) {
+        const std::int64_t qa0 = quantize(base_a - start.a, decimals_a);
+        const std::int64_t qb0 = quantize(base_b - start.b, decimals_b);
+        for (int i = -2; i <= 2; ++i)
+            for (int j = -2; j <= 2; ++j) {
+                const std::int64_t qa = qa0 + i, qb = qb0 + j;
+                const double oa = dequantize(qa, decimals_a), ob = dequantize(qb, decimals_b);
+                const double pa = start.a + oa, pb = start.b + ob;
+                const double r1 = std::hypot(oa, ob);
+                const double r2 = std::hypot(end.a - pa, end.b - pb);
+                const double error = std::fabs(r1 - r2);
+                const double new_sweep = sweep_around(start, end, pa, pb, sweep);
+                if (std::fabs(new_sweep - sweep) > 0.01)
+                    continue;
+                const bool ok = error <= tolerance;
+                const double score = ok ? std::hypot(pa - centre.a, pb - centre.b) : error;
+                if (best.ok > ok || (best.ok == ok && score >= best_score))
+                    continue;
+                best_score = score;
+                best = {ok, qa, qb, r1, error};
+            }
+    }
     return best;
 }
 
