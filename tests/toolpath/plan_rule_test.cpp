@@ -67,12 +67,11 @@ Deviation deviation(const Toolpath& path, const DropCutter& drop, const DropCutt
     return d;
 }
 
-/// The rule for one cutter on one relief at one tolerance, at three raster
-/// angles (the cases are split by cutter, relief and tolerance so that
-/// ctest -j spreads the suite's longest test over the cores).
-void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol)
+/// The rule for one cutter on one relief at one tolerance and raster angle
+/// (one test case each, so that ctest -j spreads the suite's longest test
+/// over the cores).
+void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol, double angle)
 {
-    const double angle = GENERATE(0.0, 90.0, 30.0);
     INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy_relief ? " noise" : ""));
     const HeightField relief = noisy_relief ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
                                      : test::analytic_relief(47, 61, 0.2);
@@ -99,28 +98,34 @@ constexpr bool analytic = false, noisy = true;
 
 } // namespace
 
-// One test case per cutter x relief x tolerance (16 ctest tests), each at
-// the three angles: the 48 combinations of one case took 200 s.
-#define BASSO_RULE_CASE(what, cutter, relief, tol)                                              \
-    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what,      \
+// One test case per cutter x relief x tolerance x angle (48 ctest tests):
+// as one case they took 200 s, the tapered ball on the analytic relief
+// alone 85 s per tolerance.
+#define BASSO_RULE_CASE(what, cutter, relief, tol, angle)                                       \
+    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what       \
+              ", angle " #angle,                                                               \
               "[plan][rule]")                                                                  \
     {                                                                                          \
-        check_rule(cutter(), relief, tol);                                                     \
+        check_rule(cutter(), relief, tol, angle);                                              \
     }
+#define BASSO_RULE_CASES(what, cutter, relief, tol)                                             \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 0)                                              \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 90)                                             \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 30)
 
-BASSO_RULE_CASE("ball, analytic relief, tolerance 0.01", ball, analytic, 0.01)
-BASSO_RULE_CASE("ball, analytic relief, tolerance 0.05", ball, analytic, 0.05)
-BASSO_RULE_CASE("ball, noisy relief, tolerance 0.01", ball, noisy, 0.01)
-BASSO_RULE_CASE("ball, noisy relief, tolerance 0.05", ball, noisy, 0.05)
-BASSO_RULE_CASE("flat, analytic relief, tolerance 0.01", flat, analytic, 0.01)
-BASSO_RULE_CASE("flat, analytic relief, tolerance 0.05", flat, analytic, 0.05)
-BASSO_RULE_CASE("flat, noisy relief, tolerance 0.01", flat, noisy, 0.01)
-BASSO_RULE_CASE("flat, noisy relief, tolerance 0.05", flat, noisy, 0.05)
-BASSO_RULE_CASE("bull, analytic relief, tolerance 0.01", bull, analytic, 0.01)
-BASSO_RULE_CASE("bull, analytic relief, tolerance 0.05", bull, analytic, 0.05)
-BASSO_RULE_CASE("bull, noisy relief, tolerance 0.01", bull, noisy, 0.01)
-BASSO_RULE_CASE("bull, noisy relief, tolerance 0.05", bull, noisy, 0.05)
-BASSO_RULE_CASE("tapered, analytic relief, tolerance 0.01", tapered, analytic, 0.01)
-BASSO_RULE_CASE("tapered, analytic relief, tolerance 0.05", tapered, analytic, 0.05)
-BASSO_RULE_CASE("tapered, noisy relief, tolerance 0.01", tapered, noisy, 0.01)
-BASSO_RULE_CASE("tapered, noisy relief, tolerance 0.05", tapered, noisy, 0.05)
+BASSO_RULE_CASES("ball, analytic relief, tolerance 0.01", ball, analytic, 0.01)
+BASSO_RULE_CASES("ball, analytic relief, tolerance 0.05", ball, analytic, 0.05)
+BASSO_RULE_CASES("ball, noisy relief, tolerance 0.01", ball, noisy, 0.01)
+BASSO_RULE_CASES("ball, noisy relief, tolerance 0.05", ball, noisy, 0.05)
+BASSO_RULE_CASES("flat, analytic relief, tolerance 0.01", flat, analytic, 0.01)
+BASSO_RULE_CASES("flat, analytic relief, tolerance 0.05", flat, analytic, 0.05)
+BASSO_RULE_CASES("flat, noisy relief, tolerance 0.01", flat, noisy, 0.01)
+BASSO_RULE_CASES("flat, noisy relief, tolerance 0.05", flat, noisy, 0.05)
+BASSO_RULE_CASES("bull, analytic relief, tolerance 0.01", bull, analytic, 0.01)
+BASSO_RULE_CASES("bull, analytic relief, tolerance 0.05", bull, analytic, 0.05)
+BASSO_RULE_CASES("bull, noisy relief, tolerance 0.01", bull, noisy, 0.01)
+BASSO_RULE_CASES("bull, noisy relief, tolerance 0.05", bull, noisy, 0.05)
+BASSO_RULE_CASES("tapered, analytic relief, tolerance 0.01", tapered, analytic, 0.01)
+BASSO_RULE_CASES("tapered, analytic relief, tolerance 0.05", tapered, analytic, 0.05)
+BASSO_RULE_CASES("tapered, noisy relief, tolerance 0.01", tapered, noisy, 0.01)
+BASSO_RULE_CASES("tapered, noisy relief, tolerance 0.05", tapered, noisy, 0.05)
