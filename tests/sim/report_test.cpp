@@ -353,7 +353,7 @@ TEST_CASE("the report is JSON holding the result's numbers, keys in a fixed orde
     for (int k = 0; k < 5; ++k) {
         INFO("kind " << k);
         CHECK(counts.members[k].first == warning_name(static_cast<WarningKind>(k)));
-        CHECK(counts.members[k].second.num() == expected_counts[k]);
+        CHECK(counts.members[k].second.num() == static_cast<double>(expected_counts[k]));
     }
     const Json& warnings = j["warnings"];
     REQUIRE(warnings.kind == Json::Kind::array);
@@ -393,7 +393,7 @@ TEST_CASE("the report's deviation holds the statistics and the deepest gouging l
         for (std::size_t i = 0; i < lines.items.size(); ++i) {
             CHECK(lines.items[i]["line"].num() == in->deviation.lines[i].line);
             CHECK(same(lines.items[i]["depth_mm"].num(), in->deviation.lines[i].depth));
-            CHECK(lines.items[i]["cells"].num() == in->deviation.lines[i].cells);
+            CHECK(lines.items[i]["cells"].num() == static_cast<double>(in->deviation.lines[i].cells));
         }
     }
 }
