@@ -67,17 +67,13 @@ Deviation deviation(const Toolpath& path, const DropCutter& drop, const DropCutt
     return d;
 }
 
-} // namespace
-
-TEST_CASE("plan_mill's finishing moves keep the tolerance rule against the exact drop-cutter")
+/// The rule for one cutter on one relief at one tolerance and raster angle
+/// (one test case each, so that ctest -j spreads the suite's longest test
+/// over the cores).
+void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol, double angle)
 {
-    const double tol = GENERATE(0.01, 0.05);
-    const auto cutter = GENERATE(tool::Cutter::ball(3.175), tool::Cutter::flat(2.0),
-                                 tool::Cutter::bull(3.0, 0.5), tool::Cutter::tapered_ball(0.5, 10.0, 6.0));
-    const double angle = GENERATE(0.0, 90.0, 30.0);
-    const bool noisy = GENERATE(false, true);
-    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy ? " noise" : ""));
-    const HeightField relief = noisy ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
+    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy_relief ? " noise" : ""));
+    const HeightField relief = noisy_relief ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
                                      : test::analytic_relief(47, 61, 0.2);
     MillJob job;
     job.finish_tool = cutter;
@@ -93,3 +89,43 @@ TEST_CASE("plan_mill's finishing moves keep the tolerance rule against the exact
     CHECK(d.below <= 0.1 * tol);
     CHECK(d.above <= tol);
 }
+
+tool::Cutter ball() { return tool::Cutter::ball(3.175); }
+tool::Cutter flat() { return tool::Cutter::flat(2.0); }
+tool::Cutter bull() { return tool::Cutter::bull(3.0, 0.5); }
+tool::Cutter tapered() { return tool::Cutter::tapered_ball(0.5, 10.0, 6.0); }
+constexpr bool analytic = false, noisy = true;
+
+} // namespace
+
+// One test case per cutter x relief x tolerance x angle (48 ctest tests):
+// as one case they took 200 s, the tapered ball on the analytic relief
+// alone 85 s per tolerance.
+#define BASSO_RULE_CASE(what, cutter, relief, tol, angle)                                       \
+    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what       \
+              ", angle " #angle,                                                               \
+              "[plan][rule]")                                                                  \
+    {                                                                                          \
+        check_rule(cutter(), relief, tol, angle);                                              \
+    }
+#define BASSO_RULE_CASES(what, cutter, relief, tol)                                             \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 0)                                              \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 90)                                             \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 30)
+
+BASSO_RULE_CASES("ball, analytic relief, tolerance 0.01", ball, analytic, 0.01)
+BASSO_RULE_CASES("ball, analytic relief, tolerance 0.05", ball, analytic, 0.05)
+BASSO_RULE_CASES("ball, noisy relief, tolerance 0.01", ball, noisy, 0.01)
+BASSO_RULE_CASES("ball, noisy relief, tolerance 0.05", ball, noisy, 0.05)
+BASSO_RULE_CASES("flat, analytic relief, tolerance 0.01", flat, analytic, 0.01)
+BASSO_RULE_CASES("flat, analytic relief, tolerance 0.05", flat, analytic, 0.05)
+BASSO_RULE_CASES("flat, noisy relief, tolerance 0.01", flat, noisy, 0.01)
+BASSO_RULE_CASES("flat, noisy relief, tolerance 0.05", flat, noisy, 0.05)
+BASSO_RULE_CASES("bull, analytic relief, tolerance 0.01", bull, analytic, 0.01)
+BASSO_RULE_CASES("bull, analytic relief, tolerance 0.05", bull, analytic, 0.05)
+BASSO_RULE_CASES("bull, noisy relief, tolerance 0.01", bull, noisy, 0.01)
+BASSO_RULE_CASES("bull, noisy relief, tolerance 0.05", bull, noisy, 0.05)
+BASSO_RULE_CASES("tapered, analytic relief, tolerance 0.01", tapered, analytic, 0.01)
+BASSO_RULE_CASES("tapered, analytic relief, tolerance 0.05", tapered, analytic, 0.05)
+BASSO_RULE_CASES("tapered, noisy relief, tolerance 0.01", tapered, noisy, 0.01)
+BASSO_RULE_CASES("tapered, noisy relief, tolerance 0.05", tapered, noisy, 0.05)
