@@ -9,11 +9,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace basso::test {
 
@@ -78,14 +82,20 @@ inline Canon parse_canon(const std::string& line)
 /// Runs `rs274 -t TOOLTABLE -g program`.
 inline Rs274Result run_rs274(const std::string& rs274, const std::filesystem::path& program)
 {
+    // Files of their own for every call: ctest runs test processes side by
+    // side, and two rs274 runs sharing one tool table (rewritten while the
+    // other reads it) died with a bus error.
+    static int calls = 0;
+    const std::string tag = std::to_string(getpid()) + "-" + std::to_string(++calls);
     const std::filesystem::path folder = program.parent_path();
+    const std::filesystem::path tools = folder / ("tools-" + tag + ".tbl");
+    const std::filesystem::path err = folder / ("rs274-" + tag + ".err");
     std::string table;
     for (int t = 0; t <= 20; ++t)
         table += "T" + std::to_string(t) + " P" + std::to_string(t) + " Z0 D3 ;\n";
-    write_file(folder / "tools.tbl", table);
-    const std::filesystem::path err = folder / "rs274.err";
-    const std::string command = rs274 + " -t '" + (folder / "tools.tbl").string() + "' -g '" +
-                                program.string() + "' 2>'" + err.string() + "' </dev/null";
+    write_file(tools, table);
+    const std::string command = rs274 + " -t '" + tools.string() + "' -g '" + program.string() +
+                                "' 2>'" + err.string() + "' </dev/null";
     Rs274Result result;
     FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe != nullptr);
@@ -104,6 +114,8 @@ inline Rs274Result run_rs274(const std::string& rs274, const std::filesystem::pa
     while (std::getline(errors, line))
         if (line != "executing" && !line.empty())
             result.errors += line + "\n";
+    std::filesystem::remove(tools);
+    std::filesystem::remove(err);
     return result;
 }
 
