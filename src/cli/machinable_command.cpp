@@ -51,7 +51,9 @@ void add_options(CLI::App& app, MachinableOptions& o)
     app.add_option("--depth", o.depth, "rescale the heights to this depth in mm (max - min)");
     app.add_option("--resample", o.resample,
                    "answer on a grid of this pixel size in mm (Catmull-Rom, clamped)");
-    app.add_option("--cl", o.cl, "write the CL surface (tool tip heights, mm) here (.exr .pfm)");
+    app.add_option("--cl", o.cl,
+                   "write the CL surface (tool tip heights, mm, on every cell; an EXR keeps the "
+                   "relief's mask in A) here (.exr .pfm)");
     app.add_option("--unreachable", o.unreachable,
                    "write a heat map of the material the tool cannot reach here (.png)");
     app.add_option("-o,--output", o.output,
@@ -129,7 +131,7 @@ int run_machinable(const MachinableOptions& o)
     }
     io::write_height_field(o.output, result.opened);
     if (!o.cl.empty())
-        io::write_height_field(o.cl, result.cl);
+        io::write_surface(o.cl, result.cl); // defined on background cells too
     if (!o.unreachable.empty())
         write_heat_map(o.unreachable, leftover, field.rows(), field.cols(), most);
 

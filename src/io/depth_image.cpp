@@ -6,6 +6,10 @@
 #include "basso/io/png.hpp"
 #include "io_util.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
 namespace basso::io {
 
 namespace fs = std::filesystem;
@@ -42,6 +46,18 @@ void write_height_field(const fs::path& path, const HeightField& field)
     }
     throw InputError(path.string(), "unknown output type '" + ext +
                                         "' (basso writes .exr, .pfm and .png)");
+}
+
+void write_surface(const fs::path& path, const HeightField& field)
+{
+    if (detail::lower_extension(path) == ".exr")
+        return write_exr(path, field, BackgroundHeights::kept);
+    HeightField everywhere = field;
+    std::fill(everywhere.mask().begin(), everywhere.mask().end(), std::uint8_t{1});
+    for (float& h : everywhere.heights())
+        if (!std::isfinite(h))
+            h = 0.0f;
+    write_height_field(path, everywhere);
 }
 
 } // namespace basso::io

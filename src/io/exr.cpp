@@ -103,7 +103,7 @@ void read_pixel_size(const Imf::Header& header, HeightField& field, const fs::pa
 }
 
 HeightField read_exr_file(const fs::path& path, std::uintmax_t file_size,
-                          std::optional<float> background)
+                          std::optional<float> background, BackgroundHeights background_heights)
 {
     limit_openexr_sizes();
     Imf::InputFile file(path.c_str());
@@ -128,15 +128,26 @@ HeightField read_exr_file(const fs::path& path, std::uintmax_t file_size,
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
 
+    std::vector<std::uint8_t> by_alpha(alpha.size(), 0);
     for (std::size_t i = 0; i < alpha.size(); ++i)
         if (!(alpha[i] >= 0.5f)) // NaN counts as background too
-            field.mask()[i] = 0;
+            by_alpha[i] = 1;
+    if (background_heights == BackgroundHeights::zeroed)
+        for (std::size_t i = 0; i < alpha.size(); ++i)
+            if (by_alpha[i])
+                field.mask()[i] = 0;
     detail::apply_background(field, background);
+    // Kept: the height was read with the cell counted as foreground (a
+    // non-finite or `background` value made it background and 0 above).
+    for (std::size_t i = 0; i < by_alpha.size(); ++i)
+        if (by_alpha[i])
+            field.mask()[i] = 0;
     read_pixel_size(header, field, path);
     return field;
 }
 
-void write_exr_file(const fs::path& temp, const HeightField& field)
+void write_exr_file(const fs::path& temp, const HeightField& field,
+                    BackgroundHeights background_heights)
 {
     const int rows = field.rows();
     const int cols = field.cols();
@@ -151,7 +162,7 @@ void write_exr_file(const fs::path& temp, const HeightField& field)
     std::vector<half> alpha(field.size());
     for (std::size_t i = 0; i < heights.size(); ++i) {
         const bool fg = field.mask()[i] != 0;
-        if (!fg)
+        if (!fg && (background_heights == BackgroundHeights::zeroed || !std::isfinite(heights[i])))
             heights[i] = 0.0f;
         alpha[i] = half(fg ? 1.0f : 0.0f);
     }
@@ -168,11 +179,12 @@ void write_exr_file(const fs::path& temp, const HeightField& field)
 
 } // namespace
 
-HeightField read_exr(const fs::path& path, std::optional<float> background)
+HeightField read_exr(const fs::path& path, std::optional<float> background,
+                     BackgroundHeights background_heights)
 {
     const std::uintmax_t file_size = detail::input_file_size(path);
     try {
-        return read_exr_file(path, file_size, background);
+        return read_exr_file(path, file_size, background, background_heights);
     } catch (const basso::Error&) {
         throw;
     } catch (const std::exception& e) {
@@ -180,12 +192,13 @@ HeightField read_exr(const fs::path& path, std::optional<float> background)
     }
 }
 
-void write_exr(const fs::path& path, const HeightField& field)
+void write_exr(const fs::path& path, const HeightField& field,
+               BackgroundHeights background_heights)
 {
     detail::require_nonempty(field, path);
     basso::OutputFile out(path);
     try {
-        write_exr_file(out.temp_path(), field);
+        write_exr_file(out.temp_path(), field, background_heights);
     } catch (const basso::Error&) {
         throw;
     } catch (const std::exception& e) {

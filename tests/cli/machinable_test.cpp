@@ -3,6 +3,7 @@
 #include "basso/io/depth_image.hpp"
 #include "basso/io/exr.hpp"
 #include "basso/io/png.hpp"
+#include "basso/morph/brute_force.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -115,4 +116,45 @@ TEST_CASE("machinable errors exit 2, name the option and leave nothing behind")
     const auto missing = run_basso("-q machinable " + in + out);
     CHECK(missing.exit_code == 2);
     CHECK_THAT(missing.err, Contains("--tool"));
+}
+
+TEST_CASE("machinable --cl writes the CL surface on every cell, background included")
+{
+    // A coin: a plateau 2 mm high with a rim, on a background floor (stored 0)
+    // that the ball rides over beside the rim's flank.
+    HeightField coin(36, 44, 0.25);
+    coin.set_pixel_known(true);
+    for (int r = 0; r < 36; ++r)
+        for (int c = 0; c < 44; ++c) {
+            const double x = (c - 22) * 0.25, y = (r - 18) * 0.25, d = std::hypot(x, y);
+            const bool fg = d < 3.5;
+            coin.set_foreground(r, c, fg);
+            coin.at(r, c) = fg ? static_cast<float>(d > 3.0 ? 2.0 : 1.2 + 0.05 * x) : 0.0f;
+        }
+    test::TempDir dir;
+    io::write_exr(dir / "in.exr", coin);
+    for (const char* name : {"cl.exr", "cl.pfm"}) {
+        const auto result = run_basso("-q machinable " + q(dir / "in.exr") + " --tool ball:3 --cl " +
+                                      q(dir / name) + " -o " + q(dir / "out.exr"));
+        INFO(name << "\n" << result.err);
+        REQUIRE(result.exit_code == 0);
+        const HeightField expected = morph::brute_force_cl_surface(coin, tool::Cutter::ball(3.0));
+        const bool exr = std::string(name) == "cl.exr";
+        const HeightField cl = exr ? io::read_exr(dir / name, std::nullopt, io::BackgroundHeights::kept)
+                                   : io::read_depth_image(dir / name);
+        REQUIRE(cl.rows() == coin.rows());
+        REQUIRE(cl.cols() == coin.cols());
+        if (exr)
+            CHECK(cl.mask() == coin.mask()); // the mask, for information
+        else
+            CHECK(cl.foreground_count() == cl.size()); // no NaN anywhere
+        int raised_background = 0;
+        for (int r = 0; r < coin.rows(); ++r)
+            for (int c = 0; c < coin.cols(); ++c) {
+                INFO(r << " " << c);
+                CHECK(cl.at(r, c) == Approx(expected.at(r, c)).margin(1e-5));
+                raised_background += !coin.foreground(r, c) && expected.at(r, c) > 0.1f;
+            }
+        CHECK(raised_background > 20); // the case the bug hid: CL > 0 off the relief
+    }
 }

@@ -26,4 +26,12 @@ HeightField read_depth_image(const std::filesystem::path& path,
 /// Throws InputError(path, ...) for an unknown extension or a write failure.
 void write_height_field(const std::filesystem::path& path, const HeightField& field);
 
+/// Writes a surface defined on every cell, background included (the CL
+/// surface): as write_height_field, but every cell's height is written.
+/// .exr: background heights in "Y" (BackgroundHeights::kept), the mask still
+/// in "A" for information; .pfm and .png, which have no mask: every cell as
+/// foreground (a PNG from 0 to the highest height), non-finite heights as 0.
+/// Throws as write_height_field.
+void write_surface(const std::filesystem::path& path, const HeightField& field);
+
 } // namespace basso::io
