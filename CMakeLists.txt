@@ -31,12 +31,17 @@ if(BASSO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# basso_module(NAME [DEPS ...]): the library target basso_NAME (alias
-# basso::NAME) built from src/NAME/*.cpp, public headers in include/.
-# Warnings are set per target, never globally.
+# basso_module(NAME [DIR FOLDER] [DEPS ...] [PRIVATE_DEPS ...]): the library
+# target basso_NAME (alias basso::NAME) built from src/NAME/*.cpp, or from
+# src/FOLDER/*.cpp for a target that is a sub-folder of a module (e.g.
+# gcode/parse); public headers in include/. Warnings are set per target,
+# never globally.
 function(basso_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  cmake_parse_arguments(ARG "" "DIR" "DEPS;PRIVATE_DEPS" ${ARGN})
+  if(NOT ARG_DIR)
+    set(ARG_DIR ${name})
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${ARG_DIR}/*.cpp)
   if(NOT sources)
     # A module whose code has not landed yet: headers only.
     add_library(basso_${name} INTERFACE)

@@ -20,8 +20,12 @@ basso_module(relief DEPS basso::core PRIVATE_DEPS Eigen3::Eigen OpenMP::OpenMP_C
 basso_module(tool DEPS basso::core PRIVATE_DEPS tomlplusplus::tomlplusplus)
 basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX)
 basso_module(toolpath DEPS basso::core basso::tool basso::morph PRIVATE_DEPS OpenMP::OpenMP_CXX)
-basso_module(gcode DEPS basso::core basso::toolpath PRIVATE_DEPS tomlplusplus::tomlplusplus)
-basso_module(sim DEPS basso::core basso::tool basso::gcode PRIVATE_DEPS OpenMP::OpenMP_CXX)
+# The G-code parser (canonical motion from any program's text) needs core
+# only, so the simulator can read G-code without the toolpath and writer.
+basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
+basso_module(gcode DEPS basso::core basso::toolpath basso::gcode_parse
+             PRIVATE_DEPS tomlplusplus::tomlplusplus)
+basso_module(sim DEPS basso::core basso::tool basso::gcode_parse PRIVATE_DEPS OpenMP::OpenMP_CXX)
 
 # The command-line tool: the only target that links CLI11.
 file(GLOB basso_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,6 +1,7 @@
 #include "emitter.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/linearize.hpp"
 #include "basso/core/units.hpp"
 #include "basso/gcode/arc_fit.hpp"
 #include "basso/gcode/number_format.hpp"
@@ -12,16 +13,13 @@
 namespace basso::gcode::detail {
 
 using toolpath::Arc;
-using toolpath::Plane;
-using toolpath::PlaneCoords;
-using toolpath::Vec3;
 
 namespace {
 
 constexpr char axis_letters[] = "XYZ";
 constexpr char offset_letters[] = "IJK";
 
-/// Axis index of the plane's (a, b, n) coordinates (see toolpath::to_plane).
+/// Axis index of the plane's (u, v, w) coordinates (see basso::to_plane).
 constexpr int plane_axes[3][3] = {{0, 1, 2}, {2, 0, 1}, {1, 2, 0}};
 
 int plane_index(Plane plane)
@@ -152,13 +150,13 @@ bool Emitter::arc_writable(const Arc& arc, double radius) const
 {
     const Arcs& a = m_post.arcs;
     const bool plane_ok = (arc.plane == Plane::xy && a.plane_xy) ||
-                          (arc.plane == Plane::xz && a.plane_xz) ||
+                          (arc.plane == Plane::zx && a.plane_xz) ||
                           (arc.plane == Plane::yz && a.plane_yz);
-    const PlaneCoords s = toolpath::to_plane(m_position, arc.plane);
-    const PlaneCoords e = toolpath::to_plane(arc.end, arc.plane);
+    const PlaneCoords s = to_plane(m_position, arc.plane);
+    const PlaneCoords e = to_plane(arc.end, arc.plane);
     const int normal_axis = plane_axes[plane_index(arc.plane)][2];
-    const bool helix = quantize(s.n * m_factor, m_decimals[normal_axis]) !=
-                       quantize(e.n * m_factor, m_decimals[normal_axis]);
+    const bool helix = quantize(s.w * m_factor, m_decimals[normal_axis]) !=
+                       quantize(e.w * m_factor, m_decimals[normal_axis]);
     return a.mode != ArcMode::none && plane_ok && (a.helical || !helix) &&
            radius <= a.max_radius_mm;
 }
@@ -166,7 +164,7 @@ bool Emitter::arc_writable(const Arc& arc, double radius) const
 void Emitter::linearize(const Arc& arc)
 {
     m_points.clear();
-    linearize_arc(m_position, arc, m_post.arcs.linearize_tolerance_mm, m_points);
+    basso::linearize(toolpath::curve(m_position, arc), m_post.arcs.linearize_tolerance_mm, m_points);
     for (const Vec3& p : m_points)
         straight(motion_line, p);
 }
@@ -174,9 +172,9 @@ void Emitter::linearize(const Arc& arc)
 void Emitter::arc(const Arc& arc)
 {
     require_start("arc");
-    const PlaneCoords s = toolpath::to_plane(m_position, arc.plane);
-    const PlaneCoords c = toolpath::to_plane(arc.centre, arc.plane);
-    const double radius = std::hypot(s.a - c.a, s.b - c.b);
+    const PlaneCoords s = to_plane(m_position, arc.plane);
+    const PlaneCoords c = to_plane(arc.centre, arc.plane);
+    const double radius = std::hypot(s.u - c.u, s.v - c.v);
     if (!std::isfinite(radius) || !std::isfinite(arc.end.x + arc.end.y + arc.end.z))
         throw NumericalError("G-code writer: an arc has a non-finite centre or end point");
     // Smaller than the controller draws as an arc, or than the post's
@@ -192,23 +190,16 @@ void Emitter::arc(const Arc& arc)
         linearize(arc);
         return;
     }
-    const double sweep = toolpath::arc_sweep(m_position, arc);
+    const ArcCurve whole = toolpath::curve(m_position, arc);
+    const double sweep = arc_sweep(whole);
     const double max_sweep = m_post.arcs.max_sweep_deg * std::numbers::pi / 180.0;
     int pieces = static_cast<int>(std::ceil(std::fabs(sweep) / max_sweep - 1e-9));
     // A whole turn in one block is ambiguous once its ends are rounded.
     pieces = std::max(pieces, std::fabs(sweep) > std::numbers::pi ? 2 : 1);
-    const double a0 = std::atan2(s.b - c.b, s.a - c.a);
-    const PlaneCoords e = toolpath::to_plane(arc.end, arc.plane);
     for (int k = 1; k <= pieces; ++k) {
         Arc piece = arc;
-        if (k < pieces) {
-            const double t = static_cast<double>(k) / pieces;
-            const double angle = a0 + sweep * t;
-            piece.end =
-                toolpath::from_plane({c.a + radius * std::cos(angle),
-                                      c.b + radius * std::sin(angle), s.n + (e.n - s.n) * t},
-                                     arc.plane);
-        }
+        if (k < pieces)
+            piece.end = arc_point(whole, static_cast<double>(k) / pieces);
         arc_piece(piece, sweep / pieces);
     }
 }
@@ -245,7 +236,7 @@ void Emitter::arc_piece(const Arc& piece, double sweep)
         m_blocks.code(m_post.codes.*planes[plane]);
         m_plane = plane;
     }
-    motion_code(piece.direction == toolpath::ArcDirection::clockwise ? motion_cw : motion_ccw);
+    motion_code(piece.direction == ArcDirection::clockwise ? motion_cw : motion_ccw);
     for (int axis = 0; axis < 3; ++axis)
         axis_word(axis, q, axis != axes[2]); // in-plane words always: GRBL requires one
     if (m_post.arcs.mode == ArcMode::ijk) {
@@ -272,7 +263,8 @@ void Emitter::spline(const toolpath::Spline& spline)
                       quantize(m_position.z * m_factor, m_decimals[2]);
     if (m_post.splines.mode != SplineMode::g5 || !flat || !m_q_valid[2]) {
         m_points.clear();
-        linearize_spline(m_position, spline, m_post.splines.linearize_tolerance_mm, m_points);
+        basso::linearize(toolpath::curve(m_position, spline), m_post.splines.linearize_tolerance_mm,
+                         m_points);
         for (const Vec3& p : m_points)
             straight(motion_line, p);
         return;

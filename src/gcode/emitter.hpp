@@ -17,9 +17,9 @@ class Emitter {
 public:
     Emitter(const Post& post, BlockWriter& blocks);
 
-    void rapid(const toolpath::Vec3& end);
+    void rapid(const Vec3& end);
     /// Throws InputError before any feed rate.
-    void line(const toolpath::Vec3& end);
+    void line(const Vec3& end);
     void arc(const toolpath::Arc& arc);
     void spline(const toolpath::Spline& spline);
     void dwell(double seconds);
@@ -40,11 +40,11 @@ private:
         motion_spline
     };
 
-    void straight(Motion motion, const toolpath::Vec3& end);
+    void straight(Motion motion, const Vec3& end);
     void arc_piece(const toolpath::Arc& piece, double sweep);
     void linearize(const toolpath::Arc& arc);
     bool arc_writable(const toolpath::Arc& arc, double radius) const;
-    void quantize_point(const toolpath::Vec3& p, std::int64_t q[3]) const;
+    void quantize_point(const Vec3& p, std::int64_t q[3]) const;
     double written(int axis) const;
     void motion_code(Motion motion);
     void axis_word(int axis, const std::int64_t q[3], bool force);
@@ -56,7 +56,7 @@ private:
     double m_factor = 1.0;
     int m_decimals[3] = {3, 3, 3};        ///< X, Y, Z
     int m_offset_decimals[3] = {3, 3, 3}; ///< I, J, K
-    toolpath::Vec3 m_position;            ///< true position, mm
+    Vec3 m_position;            ///< true position, mm
     bool m_known = false;                 ///< a first straight move happened
     std::int64_t m_q[3] = {0, 0, 0};      ///< written position, quanta
     bool m_q_valid[3] = {false, false, false};
@@ -65,7 +65,7 @@ private:
     double m_feed = 0.0;
     std::int64_t m_feed_q = 0;
     bool m_feed_valid = false;
-    std::vector<toolpath::Vec3> m_points; ///< scratch for linearization
+    std::vector<Vec3> m_points; ///< scratch for linearization
 };
 
 } // namespace basso::gcode::detail

@@ -32,8 +32,8 @@ std::vector<Segment> build_segments(const gcode::Program& program, double tolera
             lowest_z = std::min(lowest_z, m.end.z);
             continue;
         }
-        gcode::Point3 previous = m.start;
-        for (const gcode::Point3& p : gcode::linearise(m, tolerance, 1 << 20)) {
+        Vec3 previous = m.start;
+        for (const Vec3& p : gcode::linearize(m, tolerance, 1 << 20)) {
             segments.push_back({previous.x, previous.y, previous.z, p.x, p.y, p.z,
                                 static_cast<int>(i)});
             lowest_z = std::min(lowest_z, p.z);

@@ -30,15 +30,15 @@ std::vector<Piece> plan_pieces(const gcode::Program& program, double rapid_mm_s)
             continue;
         }
         const double speed = m.kind == gcode::MotionKind::rapid ? rapid_mm_s : m.feed / 60.0;
-        gcode::Point3 previous = m.start;
+        Vec3 previous = m.start;
         const bool straight =
             m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed;
         // 10 um chords: fine enough for the speed profile of arcs and splines.
-        const std::vector<gcode::Point3> points =
-            straight ? std::vector<gcode::Point3>() : gcode::linearise(m, 0.01, 1 << 16);
-        const gcode::Point3* first = straight ? &m.end : points.data();
+        const std::vector<Vec3> points =
+            straight ? std::vector<Vec3>() : gcode::linearize(m, 0.01, 1 << 16);
+        const Vec3* first = straight ? &m.end : points.data();
         const std::size_t count = straight ? 1 : points.size();
-        for (const gcode::Point3& p : std::span(first, count)) {
+        for (const Vec3& p : std::span(first, count)) {
             const double dx = p.x - previous.x, dy = p.y - previous.y, dz = p.z - previous.z;
             const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
             if (length > 1e-9)

@@ -121,7 +121,7 @@ void fit_with_arcs(const Pass& pass, const FitParams& params, FittedPass& out)
         sc.s.push_back(sign * (xz ? q.x : q.y));
         sc.z.push_back(q.z);
     }
-    const Plane plane = xz ? Plane::xz : Plane::yz;
+    const Plane plane = xz ? Plane::zx : Plane::yz;
     std::size_t i = 0;
     while (i + 1 < p.size()) {
         const std::size_t k_line = vertical_run_for_arcs(p, i, params.below_mm, params.above_mm);
@@ -134,7 +134,7 @@ void fit_with_arcs(const Pass& pass, const FitParams& params, FittedPass& out)
             const std::size_t m = (i + k_arc) / 2;
             const PlaneCoords a0 = to_plane(p[i], plane), a1 = to_plane(p[m], plane),
                               a2 = to_plane(p[k_arc], plane);
-            const double cross = (a1.a - a0.a) * (a2.b - a1.b) - (a1.b - a0.b) * (a2.a - a1.a);
+            const double cross = (a1.u - a0.u) * (a2.v - a1.v) - (a1.v - a0.v) * (a2.u - a1.u);
             out.moves.push_back(Arc{plane,
                                     cross > 0 ? ArcDirection::counterclockwise
                                               : ArcDirection::clockwise,

@@ -286,8 +286,8 @@ double estimate_seconds(const Toolpath& path, double rapid_mm_min, MillStats* st
         const Vec3 end = *moved_to;
         const bool rapid = std::holds_alternative<Rapid>(m);
         if (const auto* a = std::get_if<Arc>(&m)) {
-            const PlaneCoords s = to_plane(at, a->plane), c = to_plane(a->centre, a->plane);
-            len = std::fabs(arc_sweep(at, *a)) * std::hypot(s.a - c.a, s.b - c.b);
+            const ArcCurve arc = curve(at, *a);
+            len = std::fabs(arc_sweep(arc)) * arc_radius(arc);
         }
         if (len == 0.0 && known)
             len = std::hypot(end.x - at.x, end.y - at.y, end.z - at.z);

@@ -5,6 +5,8 @@
 // drop-cutter because a raster pass may climb faster than the ramp descends.
 #include "basso/toolpath/links.hpp"
 
+#include "basso/core/linearize.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -19,22 +21,10 @@ double xy_distance(const Vec3& a, const Vec3& b) { return std::hypot(b.x - a.x, 
 void move_points(const Vec3& at, const Move& m, std::vector<Vec3>& out)
 {
     if (const auto* a = std::get_if<Arc>(&m)) {
-        const double sweep = arc_sweep(at, *a);
-        const PlaneCoords s = to_plane(at, a->plane), c = to_plane(a->centre, a->plane),
-                          e = to_plane(a->end, a->plane);
-        const double r = std::hypot(s.a - c.a, s.b - c.b), a0 = std::atan2(s.b - c.b, s.a - c.a);
         // Chords within 0.1 um of the arc: the end of the ramp runs just above the pass.
-        const double half = r > 1e-4 ? std::acos(1.0 - 1e-4 / r) : 1.0;
-        const int n = std::clamp(static_cast<int>(std::ceil(std::fabs(sweep) / (2 * half))), 1, 100000);
-        for (int k = 1; k <= n; ++k) {
-            const double t = static_cast<double>(k) / n;
-            out.push_back(from_plane({c.a + r * std::cos(a0 + t * sweep),
-                                      c.b + r * std::sin(a0 + t * sweep), s.n + t * (e.n - s.n)},
-                                     a->plane));
-        }
+        linearize(curve(at, *a), 1e-4, out, 100000);
     } else if (const auto* s = std::get_if<Spline>(&m)) {
-        for (int k = 1; k <= 256; ++k)
-            out.push_back(spline_point(at, *s, k / 256.0));
+        linearize(curve(at, *s), 1e-4, out, 4096);
     } else if (const Vec3* end = motion_end(m)) {
         out.push_back(*end);
     }

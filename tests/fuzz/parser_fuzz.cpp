@@ -1,6 +1,6 @@
 // libFuzzer target for the G-code parser (tests/fuzz/run_parser_fuzz.sh).
 // Any input must either parse or throw InputError; never crash, hang or
-// blow up memory. Parsed motions are also linearised and measured, since
+// blow up memory. Parsed motions are also linearized and measured, since
 // absurd arcs and splines are where a hang would hide.
 #include "basso/core/error.hpp"
 #include "basso/gcode/parser.hpp"
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const basso::gcode::Program program = basso::gcode::parse_program(text, "fuzz.nc");
         for (const basso::gcode::Motion& motion : program.motions) {
-            (void)basso::gcode::linearise(motion, 0.001, 1 << 12);
+            (void)basso::gcode::linearize(motion, 0.001, 1 << 12);
             (void)basso::gcode::path_length(motion);
         }
     } catch (const basso::InputError&) {

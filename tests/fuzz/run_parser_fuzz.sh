@@ -12,7 +12,7 @@ mkdir -p "$work/corpus"
 
 clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -I"$root/include" \
-    "$here/parser_fuzz.cpp" "$root"/src/gcode/parser*.cpp "$root"/src/core/*.cpp \
+    "$here/parser_fuzz.cpp" "$root"/src/gcode/parse/*.cpp "$root"/src/core/*.cpp \
     -o "$work/parser_fuzz"
 
 cd "$work"

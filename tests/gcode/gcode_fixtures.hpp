@@ -73,7 +73,7 @@ inline toolpath::Program golden_program()
         .rapid({60, 20, 5})
         .feed_rate(800)
         .line({60, 20, -0.5})
-        .arc(Plane::xz, ArcDirection::clockwise, {65, 0, -0.5}, {70, 20, -0.5})
+        .arc(Plane::zx, ArcDirection::clockwise, {65, 0, -0.5}, {70, 20, -0.5})
         .arc(Plane::yz, ArcDirection::counterclockwise, {0, 25, -0.5}, {70, 30, -0.5})
         .line({70, 30, -1})
         .spline({90, 40, -1}, {5, 0, 0}, {0, -5, 0})
@@ -116,10 +116,10 @@ inline Program random_program(std::uint32_t seed, int moves)
             const double a0 = u(rng) * 2 * std::numbers::pi;
             const double sweep = (u(rng) - 0.5) * 4 * std::numbers::pi;
             const PlaneCoords s = to_plane(pos, plane);
-            const PlaneCoords c{s.a - r * std::cos(a0), s.b - r * std::sin(a0), 0};
+            const PlaneCoords c{s.u - r * std::cos(a0), s.v - r * std::sin(a0), 0};
             const double dn = u(rng) < 0.5 ? 0.0 : (u(rng) - 0.5) * 2.0;
-            const PlaneCoords e{c.a + r * std::cos(a0 + sweep), c.b + r * std::sin(a0 + sweep),
-                                s.n + dn};
+            const PlaneCoords e{c.u + r * std::cos(a0 + sweep), c.v + r * std::sin(a0 + sweep),
+                                s.w + dn};
             pos = from_plane(e, plane);
             p.arc(plane, sweep > 0 ? ArcDirection::counterclockwise : ArcDirection::clockwise,
                   from_plane(c, plane), pos);

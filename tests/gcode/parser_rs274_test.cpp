@@ -59,7 +59,7 @@ std::vector<Canon> run_rs274(const std::filesystem::path& program)
     return out;
 }
 
-Point3 plane_point(double u, double v, double w, Plane plane)
+Vec3 plane_point(double u, double v, double w, Plane plane)
 {
     switch (plane) {
     case Plane::zx: return {v, w, u};
@@ -78,12 +78,12 @@ void compare_with_rs274(const std::string& fixture)
         if (m.kind != MotionKind::dwell)
             moves.push_back(m);
     std::vector<Canon> canon;
-    Point3 position;
+    Vec3 position;
     for (const Canon& c : run_rs274(path)) {
         // rs274 also prints moves that go nowhere; the parser drops them.
-        const Point3 end = c.name == "ARC_FEED("
+        const Vec3 end = c.name == "ARC_FEED("
                                ? plane_point(c.args[0], c.args[1], c.args[5], c.plane)
-                               : Point3{c.args[0], c.args[1], c.args[2]};
+                               : Vec3{c.args[0], c.args[1], c.args[2]};
         if (c.name != "ARC_FEED(" && end.x == position.x && end.y == position.y &&
             end.z == position.z)
             continue;
@@ -98,8 +98,8 @@ void compare_with_rs274(const std::string& fixture)
         if (c.name == "ARC_FEED(") {
             REQUIRE(m.kind == MotionKind::arc);
             CHECK(m.plane == c.plane);
-            const Point3 end = plane_point(c.args[0], c.args[1], c.args[5], c.plane);
-            const Point3 centre = plane_point(c.args[2], c.args[3], 0.0, c.plane);
+            const Vec3 end = plane_point(c.args[0], c.args[1], c.args[5], c.plane);
+            const Vec3 centre = plane_point(c.args[2], c.args[3], 0.0, c.plane);
             CHECK(m.end.x == Approx(end.x).margin(1e-4));
             CHECK(m.end.y == Approx(end.y).margin(1e-4));
             CHECK(m.end.z == Approx(end.z).margin(1e-4));

@@ -22,7 +22,7 @@ std::string error_of(const std::string& text)
     return "no error";
 }
 
-void check_point(const Point3& p, double x, double y, double z)
+void check_point(const Vec3& p, double x, double y, double z)
 {
     CHECK(p.x == Approx(x).margin(1e-9));
     CHECK(p.y == Approx(y).margin(1e-9));
@@ -69,7 +69,7 @@ TEST_CASE("arcs: IJK and R forms in every plane, directions as LinuxCNC")
     {
         const Program p = parse_program("G0 X10 Y0\nG3 X0 Y10 I-10 J0 F100\nG2 X10 Y0 R10\n", "p");
         REQUIRE(p.motions.size() == 3);
-        CHECK(arc_sweep(p.motions[1]) == Approx(std::numbers::pi / 2));
+        CHECK(std::fabs(arc_sweep(arc_curve(p.motions[1]))) == Approx(std::numbers::pi / 2));
         check_point(p.motions[1].centre, 0, 0, 0);
         CHECK(p.motions[2].clockwise);
         check_point(p.motions[2].centre, 0, 0, 0);
@@ -79,7 +79,7 @@ TEST_CASE("arcs: IJK and R forms in every plane, directions as LinuxCNC")
     {
         const Program p = parse_program("G0 X10 Y0\nG3 X0 Y10 R-10 F100\n", "p");
         check_point(p.motions[1].centre, 10, 10, 0);
-        CHECK(arc_sweep(p.motions[1]) == Approx(1.5 * std::numbers::pi));
+        CHECK(std::fabs(arc_sweep(arc_curve(p.motions[1]))) == Approx(1.5 * std::numbers::pi));
     }
     SECTION("G18 G3 turns from Z towards X; G19 G3 from Y towards Z")
     {
@@ -87,10 +87,10 @@ TEST_CASE("arcs: IJK and R forms in every plane, directions as LinuxCNC")
                                         "G19 G0 X0 Y10 Z0\nG3 Y-10 Z0 J-10 K0\n",
                                         "p");
         double lowest = 0.0, highest = 0.0;
-        for (const Point3& q : linearise(p.motions[1], 1e-3))
+        for (const Vec3& q : linearize(p.motions[1], 1e-3))
             lowest = std::min(lowest, q.z);
         CHECK(lowest == Approx(-10).margin(1e-3)); // passes below the centre
-        for (const Point3& q : linearise(p.motions[3], 1e-3))
+        for (const Vec3& q : linearize(p.motions[3], 1e-3))
             highest = std::max(highest, q.z);
         CHECK(highest == Approx(10).margin(1e-3));
     }
@@ -99,11 +99,11 @@ TEST_CASE("arcs: IJK and R forms in every plane, directions as LinuxCNC")
         const Program p = parse_program("G0 X5 Y0 Z0\nG2 X5 Y0 Z-3 I-5 J0 P3 F100\n"
                                         "G90.1 G3 X5 Y0 I0 J0\n",
                                         "p");
-        CHECK(arc_sweep(p.motions[1]) == Approx(6 * std::numbers::pi));
+        CHECK(std::fabs(arc_sweep(arc_curve(p.motions[1]))) == Approx(6 * std::numbers::pi));
         CHECK(path_length(p.motions[1]) == Approx(std::hypot(30 * std::numbers::pi, 3.0)));
-        CHECK(arc_sweep(p.motions[2]) == Approx(2 * std::numbers::pi));
-        const std::vector<Point3> pts = linearise(p.motions[1], 1e-3);
-        for (const Point3& q : pts)
+        CHECK(std::fabs(arc_sweep(arc_curve(p.motions[2]))) == Approx(2 * std::numbers::pi));
+        const std::vector<Vec3> pts = linearize(p.motions[1], 1e-3);
+        for (const Vec3& q : pts)
             CHECK(std::hypot(q.x, q.y) == Approx(5).margin(1e-9));
     }
 }
@@ -111,9 +111,9 @@ TEST_CASE("arcs: IJK and R forms in every plane, directions as LinuxCNC")
 TEST_CASE("linearised arcs stay within the tolerance")
 {
     const Program p = parse_program("G0 X20 Y0\nG3 X-20 Y0 I-20 J0 F100\n", "p");
-    const std::vector<Point3> pts = linearise(p.motions[1], 1e-3);
-    Point3 previous = p.motions[1].start;
-    for (const Point3& q : pts) {
+    const std::vector<Vec3> pts = linearize(p.motions[1], 1e-3);
+    Vec3 previous = p.motions[1].start;
+    for (const Vec3& q : pts) {
         const double mx = 0.5 * (previous.x + q.x), my = 0.5 * (previous.y + q.y);
         CHECK(20 - std::hypot(mx, my) <= 1e-3 + 1e-12);
         previous = q;
@@ -127,9 +127,9 @@ TEST_CASE("G5 splines: LinuxCNC control points and tangent continuation")
     check_point(p.motions[2].control1, 2, 3, 0);
     check_point(p.motions[2].control2, 8, 3, 0);
     check_point(p.motions[3].control1, 12, -3, 0); // mirrors the previous second control point
-    const std::vector<Point3> pts = linearise(p.motions[2], 1e-4);
+    const std::vector<Vec3> pts = linearize(p.motions[2], 1e-4);
     double top = 0.0;
-    for (const Point3& q : pts)
+    for (const Vec3& q : pts)
         top = std::max(top, q.y);
     CHECK(top == Approx(0.75 * 3).margin(1e-4)); // Bezier y(1/2) = 3/4 * 3
     CHECK(path_length(p.motions[2]) > 10.0);

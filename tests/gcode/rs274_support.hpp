@@ -138,7 +138,7 @@ public:
     }
 
 private:
-    using Vec3 = toolpath::Vec3;
+    using Vec3 = basso::Vec3;
 
     Vec3 out(const Vec3& p) const { return {p.x * m_scale, p.y * m_scale, p.z * m_scale}; }
     double round(double v) const { return std::round(v / m_precision) * m_precision; }
@@ -259,13 +259,13 @@ inline void MotionComparer::step(const toolpath::Arc& arc)
     const PlaneCoords c = to_plane(out(arc.centre), arc.plane);
     const PlaneCoords e = to_plane(out(arc.end), arc.plane);
     PlaneCoords p = to_plane(m_written, arc.plane);
-    const double r = std::hypot(p.a - c.a, p.b - c.b);
+    const double r = std::hypot(p.u - c.u, p.v - c.v);
     if (dropped(arc.end)) {
         // Kept only as a whole turn; an arc below the post's minimum radius
         // became a line, which rounding may have dropped.
         const Canon* k = next();
-        if (!k || k->name != "ARC_FEED" || !near(k->args[2], c.a, 3 * m_precision) ||
-            !near(k->args[3], c.b, 3 * m_precision))
+        if (!k || k->name != "ARC_FEED" || !near(k->args[2], c.u, 3 * m_precision) ||
+            !near(k->args[3], c.v, 3 * m_precision))
             return;
     }
     // Every point rs274 moves through must lie on the toolpath's circle: the
@@ -284,15 +284,15 @@ inline void MotionComparer::step(const toolpath::Arc& arc)
             if (a[4] * rotation <= 0)
                 return fail("arc direction differs");
             // Sample the written arc (a quarter turn at most, as written).
-            const double r0 = std::hypot(p.a - a[2], p.b - a[3]);
-            const double t0 = std::atan2(p.b - a[3], p.a - a[2]);
+            const double r0 = std::hypot(p.u - a[2], p.v - a[3]);
+            const double t0 = std::atan2(p.v - a[3], p.u - a[2]);
             double dt = std::atan2(a[1] - a[3], a[0] - a[2]) - t0;
             while (dt * rotation <= 0)
                 dt += rotation * 2 * M_PI;
             for (int i = 1; i <= 16; ++i) {
                 const double t = t0 + dt * i / 16.0;
                 const double d =
-                    std::hypot(a[2] + r0 * std::cos(t) - c.a, a[3] + r0 * std::sin(t) - c.b);
+                    std::hypot(a[2] + r0 * std::cos(t) - c.u, a[3] + r0 * std::sin(t) - c.v);
                 if (!near(d, r, path_tol))
                     return fail("the written arc leaves the circle by " + std::to_string(d - r));
             }
@@ -300,12 +300,12 @@ inline void MotionComparer::step(const toolpath::Arc& arc)
         } else {
             const Vec3 v{k->args[0], k->args[1], k->args[2]};
             q = to_plane(v, arc.plane);
-            if (!near(std::hypot(q.a - c.a, q.b - c.b), r, path_tol))
+            if (!near(std::hypot(q.u - c.u, q.v - c.v), r, path_tol))
                 return fail("a line of the linearized arc ends off the circle");
         }
         ++m_next;
         p = q;
-        if (near(q.a, e.a, tol) && near(q.b, e.b, tol) && near(q.n, e.n, tol)) {
+        if (near(q.u, e.u, tol) && near(q.v, e.v, tol) && near(q.w, e.w, tol)) {
             m_written = rounded(arc.end);
             return;
         }

@@ -87,8 +87,8 @@ TEST_CASE("an arc cut equals a brute-force sweep of the exact arc within 1 um")
                 if (m.kind == gcode::MotionKind::rapid)
                     continue;
                 // Dense samples of the exact path (arcs at 1e-5 mm chords).
-                const auto pts = gcode::linearise(m, 1e-6);
-                gcode::Point3 a = m.start;
+                const auto pts = gcode::linearize(m, 1e-6);
+                Vec3 a = m.start;
                 for (const auto& b : pts) {
                     for (int k = 0; k <= 4; ++k) {
                         const double t = k / 4.0;

@@ -57,13 +57,13 @@ template <typename F> void sample_move(const Vec3& at, const Move& m, double ste
         double len = 0;
         Vec3 prev = at;
         for (int k = 1; k <= 64; ++k) {
-            const Vec3 q = spline_point(at, *s, k / 64.0);
+            const Vec3 q = bezier_point(curve(at, *s), k / 64.0);
             len += std::hypot(q.x - prev.x, q.y - prev.y);
             prev = q;
         }
         const int n = std::max(8, static_cast<int>(std::ceil(len / step)));
         for (int k = 0; k <= n; ++k)
-            visit(spline_point(at, *s, static_cast<double>(k) / n));
+            visit(bezier_point(curve(at, *s), static_cast<double>(k) / n));
         return;
     }
     FittedPass one;

@@ -57,7 +57,7 @@ inline HeightField noisy_relief(int rows, int cols, double pixel, float d, std::
 /// Calls visit(point, in_move) at points at most `step` apart along every
 /// move of the pass (lines straight, arcs on their circle).
 inline void sample_pass(const toolpath::FittedPass& pass, double step,
-                        const std::function<void(const toolpath::Vec3&)>& visit)
+                        const std::function<void(const Vec3&)>& visit)
 {
     using namespace toolpath;
     Vec3 at = pass.start;
@@ -73,18 +73,11 @@ inline void sample_pass(const toolpath::FittedPass& pass, double step,
             }
             at = l->end;
         } else if (const auto* a = std::get_if<Arc>(&m)) {
-            const double sweep = arc_sweep(at, *a);
-            const PlaneCoords s = to_plane(at, a->plane), c = to_plane(a->centre, a->plane),
-                              e = to_plane(a->end, a->plane);
-            const double r = std::hypot(s.a - c.a, s.b - c.b);
-            const double a0 = std::atan2(s.b - c.b, s.a - c.a);
-            const int n = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) * r / step)));
-            for (int k = 1; k <= n; ++k) {
-                const double t = static_cast<double>(k) / n;
-                visit(from_plane({c.a + r * std::cos(a0 + t * sweep),
-                                  c.b + r * std::sin(a0 + t * sweep), s.n + t * (e.n - s.n)},
-                                 a->plane));
-            }
+            const ArcCurve arc = curve(at, *a);
+            const double len = std::fabs(arc_sweep(arc)) * arc_radius(arc);
+            const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+            for (int k = 1; k <= n; ++k)
+                visit(arc_point(arc, static_cast<double>(k) / n));
             at = a->end;
         }
     }

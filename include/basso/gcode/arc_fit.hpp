@@ -1,16 +1,16 @@
 #pragma once
-/// Arcs and splines at the boundary to text: re-fit an arc's centre after its
-/// end points were rounded so the controller's own radius check passes, and
-/// turn arcs and splines into lines where a post cannot take them.
-#include "basso/toolpath/toolpath.hpp"
+/// Arcs at the boundary to text: re-fit an arc's centre after its end points
+/// were rounded so the controller's own radius check passes. (Arcs and
+/// splines a post cannot take become lines by the one lineariser,
+/// core/linearize.hpp.)
+#include "basso/core/geometry.hpp"
 
 #include <cstdint>
-#include <vector>
 
 namespace basso::gcode {
 
 /// A centre written as offsets from the start (I J K), in quanta of the
-/// offset words' decimals, in the plane's (a, b) order (toolpath::to_plane).
+/// offset words' decimals, in the plane's (u, v) order (basso::to_plane).
 struct CentreFit {
     bool ok = false;
     std::int64_t qa = 0;
@@ -24,8 +24,8 @@ struct CentreFit {
 /// rounded; in plane coordinates, output units) have radii within
 /// `tolerance` of each other and the arc keeps its sweep (radians, signed)
 /// to within 0.01 rad. ok = false when no such centre exists (then write lines).
-CentreFit fit_arc_centre(const toolpath::PlaneCoords& start, const toolpath::PlaneCoords& end,
-                         const toolpath::PlaneCoords& centre, double sweep, int decimals_a,
+CentreFit fit_arc_centre(const PlaneCoords& start, const PlaneCoords& end,
+                         const PlaneCoords& centre, double sweep, int decimals_a,
                          int decimals_b, double tolerance);
 
 /// An R word for the rounded start and end: quanta of 10^-decimals, negative
@@ -35,16 +35,7 @@ struct RadiusFit {
     bool ok = false;
     std::int64_t q = 0;
 };
-RadiusFit fit_arc_radius(const toolpath::PlaneCoords& start, const toolpath::PlaneCoords& end,
-                         const toolpath::PlaneCoords& centre, double sweep, int decimals);
-
-/// Appends to `out` the end points (not the start, the exact end last) of
-/// lines that stay within `tolerance` mm of `arc` from `start`, helix included.
-void linearize_arc(const toolpath::Vec3& start, const toolpath::Arc& arc, double tolerance,
-                   std::vector<toolpath::Vec3>& out);
-
-/// Same for a cubic spline segment (toolpath::Spline).
-void linearize_spline(const toolpath::Vec3& start, const toolpath::Spline& spline, double tolerance,
-                      std::vector<toolpath::Vec3>& out);
+RadiusFit fit_arc_radius(const PlaneCoords& start, const PlaneCoords& end,
+                         const PlaneCoords& centre, double sweep, int decimals);
 
 } // namespace basso::gcode

@@ -6,6 +6,10 @@
 /// Coordinates are machine coordinates (X east, Y north, Z up) in mm with the
 /// origin X0 Y0 at the stock's lower-left corner and Z0 at the stock top.
 /// Feed rates are mm/min, spindle speeds rev/min, dwell times seconds.
+/// Points, planes and arc directions are the geometry kernel's
+/// (core/geometry.hpp): basso::Vec3, basso::Plane, basso::ArcDirection.
+#include "basso/core/geometry.hpp"
+
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -14,19 +18,6 @@
 
 namespace basso::toolpath {
 
-/// A point or offset in mm.
-struct Vec3 {
-    double x = 0.0;
-    double y = 0.0;
-    double z = 0.0;
-    friend bool operator==(const Vec3&, const Vec3&) = default;
-};
-
-/// Arc plane, as G17 / G18 / G19.
-enum class Plane { xy, xz, yz };
-/// Seen looking down the plane's normal axis (+Z for XY, +Y for XZ, +X for
-/// YZ), as G2 (clockwise) / G3 (counterclockwise) define it.
-enum class ArcDirection { clockwise, counterclockwise };
 enum class SpindleDirection { off, clockwise, counterclockwise };
 enum class Coolant { off, flood, mist };
 
@@ -165,26 +156,12 @@ struct Program {
     double estimated_seconds = -1.0; ///< machining time from the caller; < 0 unknown
 };
 
-/// Helpers shared by the writer, fitting and the simulator.
-
-/// Signed sweep angle in radians of `arc` starting at `start`: negative for
-/// clockwise, in (-2 pi, 0] or [0, 2 pi); a full circle (start == end in the
-/// plane) is +-2 pi.
-double arc_sweep(const Vec3& start, const Arc& arc) noexcept;
-
-/// In-plane coordinates (a, b) and normal coordinate n of p for `plane`:
-/// XY -> (x, y, z), XZ -> (z, x, y), YZ -> (y, z, x). These follow the
-/// right-hand rule so that "counterclockwise" means positive angle.
-struct PlaneCoords {
-    double a = 0.0;
-    double b = 0.0;
-    double n = 0.0;
-};
-PlaneCoords to_plane(const Vec3& p, Plane plane) noexcept;
-Vec3 from_plane(const PlaneCoords& c, Plane plane) noexcept;
-
-/// Point of the Bezier `spline` starting at `start` at parameter t in [0, 1].
-Vec3 spline_point(const Vec3& start, const Spline& spline, double t) noexcept;
+/// The arc of `arc` starting at `start`, in the geometry kernel's terms (for
+/// its sweep, points, length and linearisation: core/geometry.hpp, linearize.hpp).
+ArcCurve curve(const Vec3& start, const Arc& arc) noexcept;
+/// The Bezier curve of `spline` starting at `start`: control points start +
+/// first_control and end + second_control, both at the Z of their end point.
+Bezier curve(const Vec3& start, const Spline& spline) noexcept;
 
 /// End point of a motion (Rapid, Line, Arc, Spline); nullptr for the moves
 /// that do not move the tool (dwell, tool, spindle, feed, coolant, comment).

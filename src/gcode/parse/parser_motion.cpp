@@ -15,9 +15,9 @@ double Interpreter::length(double value) const
     return mm;
 }
 
-Point3 Interpreter::target(Block& block) const
+Vec3 Interpreter::target(Block& block) const
 {
-    Point3 p = m_pos;
+    Vec3 p = m_pos;
     double* axes[3] = {&p.x, &p.y, &p.z};
     const char letters[3] = {'X', 'Y', 'Z'};
     for (int i = 0; i < 3; ++i) {
@@ -75,14 +75,14 @@ void Interpreter::arc(Block& block, bool clockwise)
     Motion m = base_motion(MotionKind::arc);
     m.clockwise = clockwise;
     m.end = target(block);
-    const Point3 s = to_plane(m.start, m_plane), e = to_plane(m.end, m_plane);
+    const PlaneCoords s = to_plane(m.start, m_plane), e = to_plane(m.end, m_plane);
     // The offset words of the plane's u and v axes (G17: I J, G18: K I, G19: J K).
     const char plane_words[3][2] = {{'I', 'J'}, {'K', 'I'}, {'J', 'K'}};
     const char* words = plane_words[static_cast<int>(m_plane)];
     const char other = static_cast<char>('I' + 'J' + 'K' - words[0] - words[1]);
     if (block.has(other))
         fail(std::string("word ") + other + " is not an offset in this plane (" + name + ")");
-    Point3 c;
+    PlaneCoords c;
     if (block.has('R')) {
         if (block.has(words[0]) || block.has(words[1]))
             fail(name + " with both R and centre offsets");
@@ -96,9 +96,9 @@ void Interpreter::arc(Block& block, bool clockwise)
             fail(name + " needs a centre (I J K) or a radius (R)");
         const double ou = block.has(words[0]) ? length(block.take(words[0])) : 0.0;
         const double ov = block.has(words[1]) ? length(block.take(words[1])) : 0.0;
-        c = m_arc_incremental ? Point3{s.x + ou, s.y + ov, s.z} : Point3{ou, ov, s.z};
-        const double r0 = std::hypot(s.x - c.x, s.y - c.y);
-        const double r1 = std::hypot(e.x - c.x, e.y - c.y);
+        c = m_arc_incremental ? PlaneCoords{s.u + ou, s.v + ov, s.w} : PlaneCoords{ou, ov, s.w};
+        const double r0 = std::hypot(s.u - c.u, s.v - c.v);
+        const double r1 = std::hypot(e.u - c.u, e.v - c.v);
         if (r0 < 1e-6)
             fail("zero-radius arc (" + name + " centre is its start)");
         if (std::abs(r1 - r0) > std::max(0.01, 1e-3 * r0))
