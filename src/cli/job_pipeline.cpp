@@ -137,6 +137,7 @@ void simulate_all(const JobSpec& job, JobResult& r, const Progress& progress)
 {
     const toolpath::Boundary boundary(r.relief_z, job.boundary);
     sim::SimOptions options;
+    options.time = job.post.machine; // the post's [machine], the job's [machine] over it
     for (std::size_t k = 0; k < r.planned.program.operations.size(); ++k) {
         const std::string name = job.name + " operation " + std::to_string(k + 1);
         const auto text = gcode::write_gcode(single_operation(r.planned, k), job.post);

@@ -1,5 +1,7 @@
 #include "job_plan.hpp"
 
+#include "mill_support.hpp"
+
 #include "basso/core/error.hpp"
 #include "basso/morph/resample.hpp"
 
@@ -102,7 +104,7 @@ void append(PlannedJob& planned, const JobSpec& spec, std::size_t k, toolpath::O
     apply_cutting_data(op.path, job_op);
     op.name = job_op.label();
     toolpath::MillStats stats;
-    stats.seconds = toolpath::estimate_seconds(op.path, toolpath::MillJob{}.rapid_mm_min, &stats);
+    toolpath::measure_toolpath(op.path, stats); // seconds: plan_job, from the G-code
     planned.stats.push_back(stats);
     planned.tool_numbers.push_back(number);
     program.operations.push_back(std::move(op));
@@ -155,9 +157,12 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
             append(planned, spec, k - 1, std::move(ops.front()));
         append(planned, spec, k, std::move(ops.back()));
     }
+    // The one estimate, per operation on the very file the simulation reads
+    // (single_operation), so the job report and the header agree with it.
     double seconds = 0.0;
-    for (const auto& s : planned.stats)
-        seconds += s.seconds;
+    for (std::size_t k = 0; k < planned.stats.size(); ++k)
+        seconds += planned.stats[k].seconds =
+            estimate_seconds(single_operation(planned, k), spec.post);
     planned.program.estimated_seconds = seconds;
     return planned;
 }

@@ -70,6 +70,7 @@ private:
     void read_stock(JobTable& t);
     void read_boundary(JobTable& t);
     void read_output(JobTable& t);
+    void read_machine(JobTable& t);
     void read_root(JobTable& t);
     void read_operations(JobTable& root);
     JobOperation read_operation(JobTable& t, const tool::ToolLibrary* library);
@@ -187,6 +188,16 @@ void JobLoader::read_output(JobTable& t)
     m_job.stl_base_mm = t.positive("stl_base_mm").value_or(2.0);
     m_job.stl_max_cells = t.integer("stl_max_cells", 100, 100000000).value_or(m_job.stl_max_cells);
     m_job.sim_pixel_mm = t.positive("sim_pixel_mm");
+}
+
+/// [machine]: the post's machine limits for the time estimate, overridden.
+void JobLoader::read_machine(JobTable& t)
+{
+    gcode::MachineLimits& m = m_job.post.machine;
+    m.rapid_mm_min = t.positive("rapid_mm_min").value_or(m.rapid_mm_min);
+    m.acceleration_mm_s2 = t.positive("acceleration_mm_s2").value_or(m.acceleration_mm_s2);
+    m.junction_deviation_mm =
+        t.positive("junction_deviation_mm").value_or(m.junction_deviation_mm);
 }
 
 void JobLoader::read_root(JobTable& t)
@@ -331,6 +342,7 @@ JobSpec JobLoader::load()
     section(root, "stock", false, [&](JobTable& t) { read_stock(t); });
     section(root, "boundary", false, [&](JobTable& t) { read_boundary(t); });
     section(root, "output", false, [&](JobTable& t) { read_output(t); });
+    section(root, "machine", false, [&](JobTable& t) { read_machine(t); });
     read_operations(root);
     root.check_unknown();
     return std::move(m_job);

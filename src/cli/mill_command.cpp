@@ -203,7 +203,9 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     check_job(o, tools, relief, depth);
     toolpath::MillJob job = make_job(o, tools, depth);
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
-    const toolpath::MillPlan plan = toolpath::plan_mill(relief, job, console_progress(global.quiet));
+    toolpath::MillPlan plan = toolpath::plan_mill(relief, job, console_progress(global.quiet));
+    plan.stats.seconds = estimate_seconds(plan.program, post); // the one estimate, as written
+    plan.program.estimated_seconds = plan.stats.seconds;
     std::size_t file_count = 0;
     const std::size_t bytes = write_programs(o, plan.program, post, file_count);
     if (!o.toolpath_png.empty())

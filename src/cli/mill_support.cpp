@@ -2,8 +2,11 @@
 
 #include "common.hpp"
 
+#include "basso/gcode/parser.hpp"
+#include "basso/gcode/writer.hpp"
 #include "basso/io/preview.hpp"
 #include "basso/morph/resample.hpp"
+#include "basso/sim/time_estimate.hpp"
 #include "basso/toolpath/plan.hpp"
 
 #include <algorithm>
@@ -11,6 +14,15 @@
 #include <cstdio>
 
 namespace basso::cli {
+
+double estimate_seconds(const toolpath::Program& program, const gcode::Post& post)
+{
+    double seconds = 0.0;
+    for (const gcode::GcodeFile& file : gcode::write_gcode(program, post))
+        seconds += sim::estimate_time(gcode::parse_program(file.text, program.name), post.machine)
+                       .accelerated_s;
+    return seconds;
+}
 
 HeightField place_relief(const HeightField& relief, bool die)
 {

@@ -1,7 +1,9 @@
 #pragma once
 // Pieces of `basso mill` (internal to the CLI): placing the relief in
-// machine Z, choosing the sampling, and drawing the toolpath preview.
+// machine Z, choosing the sampling, the time estimate and drawing the
+// toolpath preview.
 #include "basso/core/height_field.hpp"
+#include "basso/gcode/post.hpp"
 #include "basso/tool/cutter.hpp"
 #include "basso/toolpath/toolpath.hpp"
 
@@ -21,6 +23,14 @@ HeightField place_relief(const HeightField& relief, bool die);
 /// what it chose unless `quiet`. Throws InputError("--stepover", ...).
 HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool raster,
                             double angle_deg, bool quiet);
+
+/// The machining time (s) of `program` by the one estimator
+/// (sim::estimate_time, with post.machine): the program is written with
+/// `post`, parsed back and estimated file by file (summed), so the figure is
+/// that of the G-code as written (arcs the post cannot take as lines, splines
+/// split, rounding) and equals what `basso simulate` reports for it. Emitting
+/// and parsing once more is cheaper than a second, approximate converter.
+double estimate_seconds(const toolpath::Program& program, const gcode::Post& post);
 
 /// Draws every feed move of `program` (blue) and rapid (red) over the shaded
 /// relief, one image pixel per cell, and writes it as PNG. Throws InputError.

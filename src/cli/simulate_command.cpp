@@ -59,8 +59,9 @@ void add_options(CLI::App& app, SimulateOptions& o)
     app.add_option("--gouge-map", o.gouge_map, "with --target: gouge depth per cell (.exr, mm)");
     app.add_option("--leftover-map", o.leftover_map, "with --target: material left (.exr, mm)");
     app.add_option("--tolerance", o.tolerance, "with --target: deviation counted beyond this (mm, default 0.01)");
-    app.add_option("--accel", o.time.acceleration, "acceleration for the time estimate, mm/s^2 (default 500)");
-    app.add_option("--rapid", o.time.rapid_rate, "rapid rate for the time estimates, mm/min (default 5000)");
+    app.add_option("--accel", o.time.acceleration_mm_s2, "acceleration for the time estimate, mm/s^2 (default 500, as the shipped posts' [machine])");
+    app.add_option("--rapid", o.time.rapid_mm_min, "rapid rate for the time estimates, mm/min (default 5000)");
+    app.add_option("--junction-deviation", o.time.junction_deviation_mm, "cornering for the time estimate, mm (GRBL's $11, default 0.01)");
 }
 
 void check_options(const SimulateOptions& o)
@@ -83,8 +84,9 @@ void check_options(const SimulateOptions& o)
         throw InputError("--depth", "only means something with --target");
     if (!(o.tolerance >= 0.0))
         throw InputError("--tolerance", "must be 0 mm or more");
-    require_positive(o.time.acceleration, "--accel");
-    require_positive(o.time.rapid_rate, "--rapid");
+    require_positive(o.time.acceleration_mm_s2, "--accel");
+    require_positive(o.time.rapid_mm_min, "--rapid");
+    require_positive(o.time.junction_deviation_mm, "--junction-deviation");
 }
 
 std::string read_program(const std::string& path)

@@ -153,6 +153,10 @@ void get_motion(const toml::table& t, Post& post)
         post.dwell.units =
             *units == "milliseconds" ? DwellUnits::milliseconds : DwellUnits::seconds;
     get(d["decimals"], post.dwell.decimals);
+    auto machine = t["machine"];
+    get(machine["rapid_mm_min"], post.machine.rapid_mm_min);
+    get(machine["acceleration_mm_s2"], post.machine.acceleration_mm_s2);
+    get(machine["junction_deviation_mm"], post.machine.junction_deviation_mm);
     if (t["modal"]["groups"]) {
         const auto groups = strings(t["modal"]["groups"]);
         post.modal_motion = contains(groups, "motion");

@@ -143,6 +143,9 @@ std::string describe_post(const Post& post)
         {"splines", splines},
         {"blending", blending},
         {"dwell", dwell},
+        {"machine", toml::table{{"rapid_mm_min", post.machine.rapid_mm_min},
+                                {"acceleration_mm_s2", post.machine.acceleration_mm_s2},
+                                {"junction_deviation_mm", post.machine.junction_deviation_mm}}},
     };
     std::ostringstream out;
     out << "# post '" << post.name << "' resolved from " << post.source.string();

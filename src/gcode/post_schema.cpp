@@ -92,6 +92,10 @@ const std::vector<KeySpec>& schema()
         {"dwell.letter", Kind::string},
         {"dwell.units", Kind::string, {"seconds", "milliseconds"}},
         {"dwell.decimals", Kind::integer, {}, 0, 9},
+        {"machine", Kind::table},
+        {"machine.rapid_mm_min", Kind::number, {}, tiny, 1e7},
+        {"machine.acceleration_mm_s2", Kind::number, {}, tiny, 1e7},
+        {"machine.junction_deviation_mm", Kind::number, {}, tiny, 100},
     };
     return keys;
 }

@@ -58,6 +58,7 @@ private:
     void tool_change(int number);
     void spindle(const SpindleChange& change);
     void coolant(Coolant coolant);
+    /// Writes template `name` (named in errors: "... (from its header template)").
     void emit_template(const std::string& name, const std::string& text);
     std::string value(std::string_view name) const;
     std::string header_comments() const;
@@ -190,17 +191,21 @@ std::string ProgramWriter::value(std::string_view name) const
     return ""; // placeholders were checked when the post was loaded
 }
 
-void ProgramWriter::emit_template(const std::string&, const std::string& text)
+void ProgramWriter::emit_template(const std::string& name, const std::string& text)
 {
     const std::string expanded =
         detail::expand_template(text, [this](std::string_view n) { return value(n); });
     std::size_t start = 0;
-    while (start <= expanded.size()) {
-        std::size_t end = expanded.find('\n', start);
-        if (end == std::string::npos)
-            end = expanded.size();
-        m_blocks.template_line(std::string_view(expanded).substr(start, end - start));
-        start = end + 1;
+    try {
+        while (start <= expanded.size()) {
+            std::size_t end = expanded.find('\n', start);
+            if (end == std::string::npos)
+                end = expanded.size();
+            m_blocks.template_line(std::string_view(expanded).substr(start, end - start));
+            start = end + 1;
+        }
+    } catch (const JobError& e) { // e.g. a line longer than the post allows
+        throw JobError(std::string(e.what()) + " (from its " + name + " template)");
     }
 }
 

@@ -21,9 +21,9 @@ void write_time(std::ostringstream& out, const SimResult& r, const SimOptions& o
         << number(t.rapid_s) << ", \"dwell_s\": " << number(t.dwell_s)
         << ", \"total_s\": " << number(t.total_s)
         << ", \"accelerated_s\": " << number(t.accelerated_s)
-        << ", \"rapid_rate_mm_min\": " << number(o.time.rapid_rate)
-        << ", \"acceleration_mm_s2\": " << number(o.time.acceleration)
-        << ", \"junction_deviation_mm\": " << number(o.time.junction_deviation) << "},\n";
+        << ", \"rapid_rate_mm_min\": " << number(o.time.rapid_mm_min)
+        << ", \"acceleration_mm_s2\": " << number(o.time.acceleration_mm_s2)
+        << ", \"junction_deviation_mm\": " << number(o.time.junction_deviation_mm) << "},\n";
     out << "  \"length\": {\"feed_mm\": " << number(t.feed_mm) << ", \"rapid_mm\": "
         << number(t.rapid_mm) << "},\n";
 }

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <span>
 
 namespace basso::sim {
 
@@ -30,21 +29,32 @@ std::vector<Piece> plan_pieces(const gcode::Program& program, double rapid_mm_s)
             continue;
         }
         const double speed = m.kind == gcode::MotionKind::rapid ? rapid_mm_s : m.feed / 60.0;
-        Vec3 previous = m.start;
         const bool straight =
             m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed;
-        // 10 um chords: fine enough for the speed profile of arcs and splines.
-        const std::vector<Vec3> points =
-            straight ? std::vector<Vec3>() : gcode::linearize(m, 0.01, 1 << 16);
-        const Vec3* first = straight ? &m.end : points.data();
-        const std::size_t count = straight ? 1 : points.size();
-        for (const Vec3& p : std::span(first, count)) {
+        const std::size_t first = pieces.size();
+        double chords = 0.0;
+        Vec3 previous = m.start;
+        const auto add = [&](const Vec3& p) {
             const double dx = p.x - previous.x, dy = p.y - previous.y, dz = p.z - previous.z;
             const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
-            if (length > 1e-9)
+            if (length > 1e-9) {
                 pieces.push_back({length, dx / length, dy / length, dz / length, speed, stop});
-            stop = false;
+                stop = false;
+                chords += length;
+            }
             previous = p;
+        };
+        if (straight)
+            add(m.end);
+        else // 10 um chords: fine enough for the speed profile of arcs and splines.
+            for (const Vec3& p : gcode::linearize(m, 0.01, 1 << 16))
+                add(p);
+        // The chords are a little shorter than the curve: stretch them to its
+        // true length, so the time is that of the path the machine follows.
+        if (!straight && chords > 0.0) {
+            const double scale = gcode::path_length(m) / chords;
+            for (std::size_t i = first; i < pieces.size(); ++i)
+                pieces[i].length *= scale;
         }
     }
     return pieces;
@@ -99,9 +109,9 @@ double accelerated_time(const std::vector<Piece>& pieces, double accel, double d
 
 TimeEstimate estimate_time(const gcode::Program& program, const TimeOptions& options)
 {
-    require_positive(options.rapid_rate, "--rapid");
-    require_positive(options.acceleration, "--accel");
-    require_positive(options.junction_deviation, "junction deviation");
+    require_positive(options.rapid_mm_min, "rapid rate");
+    require_positive(options.acceleration_mm_s2, "acceleration");
+    require_positive(options.junction_deviation_mm, "junction deviation");
     TimeEstimate t;
     for (const gcode::Motion& m : program.motions) {
         const double length = gcode::path_length(m);
@@ -109,16 +119,17 @@ TimeEstimate estimate_time(const gcode::Program& program, const TimeOptions& opt
             t.dwell_s += m.dwell_s;
         } else if (m.kind == gcode::MotionKind::rapid) {
             t.rapid_mm += length;
-            t.rapid_s += length / options.rapid_rate * 60.0;
+            t.rapid_s += length / options.rapid_mm_min * 60.0;
         } else {
             t.feed_mm += length;
             t.feed_s += length / m.feed * 60.0;
         }
     }
     t.total_s = t.feed_s + t.rapid_s + t.dwell_s;
-    const std::vector<Piece> pieces = plan_pieces(program, options.rapid_rate / 60.0);
+    const std::vector<Piece> pieces = plan_pieces(program, options.rapid_mm_min / 60.0);
     t.accelerated_s =
-        accelerated_time(pieces, options.acceleration, options.junction_deviation) + t.dwell_s;
+        accelerated_time(pieces, options.acceleration_mm_s2, options.junction_deviation_mm) +
+        t.dwell_s;
     return t;
 }
 

@@ -1,6 +1,7 @@
 #include "basso/toolpath/plan.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/linearize.hpp"
 #include "basso/core/units.hpp"
 #include "basso/toolpath/contour.hpp"
 #include "basso/toolpath/roughing.hpp"
@@ -258,48 +259,34 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
                                            progress.part(job.rough_tool ? 0.5 : 0.0, 0.9)));
     progress.done("mill: finishing");
     auto clock = std::chrono::steady_clock::now();
-    double seconds = 0.0;
     for (const Operation& op : program.operations)
-        seconds += estimate_seconds(op.path, job.rapid_mm_min, &plan.stats);
-    plan.stats.seconds = seconds;
+        measure_toolpath(op.path, plan.stats);
     plan.stats.timings.estimate_s = seconds_since(clock);
-    program.estimated_seconds = seconds;
     if (plan.stats.cut_length_mm <= 0)
         throw JobError("mill: nothing to cut inside the boundary");
     return plan;
 }
 
-double estimate_seconds(const Toolpath& path, double rapid_mm_min, MillStats* stats)
+void measure_toolpath(const Toolpath& path, MillStats& stats)
 {
-    double seconds = 0.0, feed = 1000.0;
     Vec3 at{0, 0, 0};
     bool known = false;
     for (const Move& m : path.moves) {
-        double len = 0.0;
-        if (const auto* f = std::get_if<FeedRate>(&m)) {
-            feed = f->mm_per_min;
-            continue;
-        }
         const Vec3* moved_to = motion_end(m);
         if (!moved_to)
             continue;
-        const Vec3 end = *moved_to;
-        const bool rapid = std::holds_alternative<Rapid>(m);
-        if (const auto* a = std::get_if<Arc>(&m)) {
-            const ArcCurve arc = curve(at, *a);
-            len = std::fabs(arc_sweep(arc)) * arc_radius(arc);
-        }
-        if (len == 0.0 && known)
-            len = std::hypot(end.x - at.x, end.y - at.y, end.z - at.z);
-        seconds += 60.0 * len / (rapid ? rapid_mm_min : feed);
-        if (stats) {
-            ++stats->moves;
-            (rapid ? stats->rapid_length_mm : stats->cut_length_mm) += len;
-        }
-        at = end;
+        double len = 0.0;
+        if (const auto* a = std::get_if<Arc>(&m))
+            len = known ? path_length(curve(at, *a)) : 0.0;
+        else if (const auto* s = std::get_if<Spline>(&m))
+            len = known ? path_length(curve(at, *s)) : 0.0;
+        else if (known)
+            len = distance(at, *moved_to);
+        ++stats.moves;
+        (std::holds_alternative<Rapid>(m) ? stats.rapid_length_mm : stats.cut_length_mm) += len;
+        at = *moved_to;
         known = true;
     }
-    return seconds;
 }
 
 } // namespace basso::toolpath

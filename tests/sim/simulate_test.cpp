@@ -150,8 +150,8 @@ TEST_CASE("time estimates: feed rate, rapids, dwells, acceleration")
     const gcode::Program p =
         gcode::parse_program("G1 X100 F600\nG4 P2\nG0 X0\nG1 Y10 F60\n", "t");
     TimeOptions options;
-    options.rapid_rate = 6000;
-    options.acceleration = 1e9;
+    options.rapid_mm_min = 6000;
+    options.acceleration_mm_s2 = 1e9;
     TimeEstimate t = estimate_time(p, options);
     CHECK(t.feed_s == Approx(10 + 10));
     CHECK(t.rapid_s == Approx(1));
@@ -159,10 +159,10 @@ TEST_CASE("time estimates: feed rate, rapids, dwells, acceleration")
     CHECK(t.total_s == Approx(23));
     CHECK(t.accelerated_s == Approx(23).epsilon(1e-3));
     CHECK(t.feed_mm == Approx(110));
-    options.acceleration = 100; // 10 mm/s from rest takes 0.1 s over 0.5 mm
+    options.acceleration_mm_s2 = 100; // 10 mm/s from rest takes 0.1 s over 0.5 mm
     t = estimate_time(p, options);
     CHECK(t.accelerated_s > t.total_s);
     CHECK(t.accelerated_s < t.total_s + 3);
-    options.acceleration = 0;
+    options.acceleration_mm_s2 = 0;
     CHECK_THROWS_AS(estimate_time(p, options), InputError);
 }

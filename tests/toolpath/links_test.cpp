@@ -113,7 +113,7 @@ TEST_CASE("a milling plan: spindle first, links safe, everything inside the stoc
     const MillPlan plan = plan_mill(relief, job);
     REQUIRE(plan.program.operations.size() == 2);
     REQUIRE(plan.program.tools.size() == 2);
-    CHECK(plan.stats.seconds > 0);
+    CHECK(plan.stats.cut_length_mm > 0);
     CHECK(plan.stats.links.stay_down > plan.stats.links.retracts);
     const Stock& s = plan.program.stock;
     CHECK(s.x_mm == Approx(12.0));

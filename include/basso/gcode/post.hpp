@@ -2,6 +2,8 @@
 /// Post: a G-code dialect, read from a TOML file in postprocessors/ (or any
 /// path). postprocessors/README.md documents every key; the defaults below are
 /// what a key takes when no file in the `inherits` chain sets it.
+#include "basso/gcode/machine.hpp"
+
 #include <array>
 #include <filesystem>
 #include <map>
@@ -133,6 +135,7 @@ struct Post {
     Splines splines;
     Blending blending;
     Dwell dwell;
+    MachineLimits machine; ///< [machine]: for the time estimate only (machine.hpp)
     std::string program_end = "M30";
     int program_number = 1;
     int max_line_length = 0;  ///< 0 = unlimited

@@ -70,7 +70,8 @@ struct SimResult {
 /// motions, in program order, over its bands, so warnings that depend on
 /// the order (a rapid that cuts) are exact. Reports progress as "simulate".
 /// Throws InputError("--stock", ...) for a bad stock (check_stock) and
-/// InputError("--accel"/"--rapid", ...) for bad time options.
+/// InputError("rapid rate" / "acceleration" / "junction deviation", ...) for
+/// bad time options.
 SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
                    const StockSpec& stock, const SimOptions& options = {},
                    const Progress& progress = {});

@@ -40,7 +40,6 @@ struct MillJob {
     double plunge_mm_min = 300.0;
     double rpm = 18000.0;
     double safe_z_mm = 5.0;
-    double rapid_mm_min = 5000.0;          ///< for the time estimate only
     BoundaryParams boundary;
     bool arcs = true;                      ///< fit arcs in the scan plane (XY for contours)
     bool splines = false;                  ///< contours: G5 splines too (the post must allow G5)
@@ -57,7 +56,7 @@ struct MillTimings {
     double fit_s = 0.0;      ///< fitting lines and arcs
     double links_s = 0.0;    ///< linking passes (stay-down checks)
     double roughing_s = 0.0; ///< the whole roughing operation
-    double estimate_s = 0.0; ///< the time estimate
+    double estimate_s = 0.0; ///< measuring the toolpath (measure_toolpath)
 };
 
 struct MillStats {
@@ -65,7 +64,8 @@ struct MillStats {
     std::size_t moves = 0;       ///< Line / Arc / Spline / Rapid moves
     double cut_length_mm = 0.0;  ///< feed moves
     double rapid_length_mm = 0.0;
-    double seconds = 0.0;        ///< estimated machining time
+    double seconds = 0.0;        ///< machining time: 0 from plan_mill; the caller sets it
+                                 ///< from the one estimate (sim::estimate_time)
     double grid_mm = 0.0;        ///< the machine grid's pixel (the relief's as given)
     double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
     MillTimings timings;
@@ -83,9 +83,12 @@ struct MillPlan {
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
                    const Progress& progress = Progress());
 
-/// The machining time (s) of a toolpath: feed moves at their feed rate,
-/// rapids at `rapid_mm_min`; arcs by their true length.
-double estimate_seconds(const Toolpath& path, double rapid_mm_min, MillStats* stats = nullptr);
+/// Adds the toolpath's motions to stats.moves and their true path lengths
+/// (helices with their Z travel, splines along the curve: core/linearize.hpp)
+/// to stats.cut_length_mm / rapid_length_mm. The machining time is not
+/// estimated here: the one estimator (sim::estimate_time) works on the
+/// G-code as written, which the CLI parses back.
+void measure_toolpath(const Toolpath& path, MillStats& stats);
 
 /// Sampling and fitting bounds for `tolerance_mm`: below 10 % (split between
 /// profile and fit), above the tolerance (likewise).
