@@ -120,7 +120,7 @@ void measure_mill(const std::string& name, const HeightField& relief, const Cutt
     const basso::toolpath::MillPlan plan = basso::toolpath::plan_mill(z, job);
     std::vector<std::array<double, 3>> points;
     for (const basso::toolpath::Operation& op : plan.program.operations) {
-        basso::toolpath::Vec3 at{0.0, 0.0, job.safe_z_mm};
+        basso::Vec3 at{0.0, 0.0, job.safe_z_mm};
         for (const basso::toolpath::Move& m : op.path.moves) {
             if (const auto* line = std::get_if<basso::toolpath::Line>(&m)) {
                 for (int k = 0; k <= 4; ++k) {
@@ -129,7 +129,7 @@ void measure_mill(const std::string& name, const HeightField& relief, const Cutt
                                       at.z + u * (line->end.z - at.z)});
                 }
             }
-            if (const basso::toolpath::Vec3* end = basso::toolpath::motion_end(m))
+            if (const basso::Vec3* end = basso::toolpath::motion_end(m))
                 at = *end;
         }
     }

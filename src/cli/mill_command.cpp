@@ -203,8 +203,10 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_flutes(o, tools, depth);
     job.stock_depth_mm = depth;
-    const toolpath::MillPlan plan = naming_settings(
+    toolpath::MillPlan plan = naming_settings(
         mill_flags, [&] { return toolpath::plan_mill(relief, job, console_progress(global.quiet)); });
+    plan.stats.seconds = estimate_seconds(plan.program, post); // the one estimate, as written
+    plan.program.estimated_seconds = plan.stats.seconds;
     std::size_t file_count = 0;
     const std::size_t bytes = write_programs(o, plan.program, post, file_count);
     if (!o.toolpath_png.empty())

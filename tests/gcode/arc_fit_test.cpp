@@ -16,7 +16,7 @@
 
 using namespace basso;
 using namespace basso::gcode;
-using toolpath::PlaneCoords;
+using basso::PlaneCoords;
 
 namespace {
 
@@ -28,7 +28,7 @@ double grid(double v, int decimals) { return std::round(v / quantum(decimals)) *
 /// The sweep from s to e around (ca, cb), in the direction of `intended`'s sign.
 double sweep_of(const PlaneCoords& s, const PlaneCoords& e, double ca, double cb, double intended)
 {
-    double d = std::atan2(e.b - cb, e.a - ca) - std::atan2(s.b - cb, s.a - ca);
+    double d = std::atan2(e.v - cb, e.u - ca) - std::atan2(s.v - cb, s.u - ca);
     while (intended > 0 && d <= 0)
         d += 2 * pi;
     while (intended < 0 && d >= 0)
@@ -54,10 +54,10 @@ RandomArc random_arc(std::mt19937& rng, int decimals)
     a.centre = {where(rng), where(rng), 0.0};
     const double r = radius(rng), a0 = angle(rng);
     a.sweep = clockwise(rng) ? -sweep(rng) : sweep(rng);
-    a.start = {grid(a.centre.a + r * std::cos(a0), decimals),
-               grid(a.centre.b + r * std::sin(a0), decimals), 0.0};
-    a.end = {grid(a.centre.a + r * std::cos(a0 + a.sweep), decimals),
-             grid(a.centre.b + r * std::sin(a0 + a.sweep), decimals), 0.0};
+    a.start = {grid(a.centre.u + r * std::cos(a0), decimals),
+               grid(a.centre.v + r * std::sin(a0), decimals), 0.0};
+    a.end = {grid(a.centre.u + r * std::cos(a0 + a.sweep), decimals),
+             grid(a.centre.v + r * std::sin(a0 + a.sweep), decimals), 0.0};
     return a;
 }
 
@@ -71,8 +71,8 @@ Candidate judge(const RandomArc& a, std::int64_t qa, std::int64_t qb, int decima
                 double tolerance, double* radius = nullptr, double* error = nullptr)
 {
     const double oa = dequantize(qa, decimals), ob = dequantize(qb, decimals);
-    const double pa = a.start.a + oa, pb = a.start.b + ob;
-    const double r1 = std::hypot(oa, ob), r2 = std::hypot(a.end.a - pa, a.end.b - pb);
+    const double pa = a.start.u + oa, pb = a.start.v + ob;
+    const double r1 = std::hypot(oa, ob), r2 = std::hypot(a.end.u - pa, a.end.v - pb);
     if (radius)
         *radius = r1;
     if (error)
@@ -80,7 +80,7 @@ Candidate judge(const RandomArc& a, std::int64_t qa, std::int64_t qb, int decima
     Candidate c;
     c.valid = std::fabs(r1 - r2) <= tolerance &&
               std::fabs(sweep_of(a.start, a.end, pa, pb, a.sweep) - a.sweep) <= 0.01;
-    c.distance = std::hypot(pa - a.centre.a, pb - a.centre.b);
+    c.distance = std::hypot(pa - a.centre.u, pb - a.centre.v);
     return c;
 }
 
@@ -93,14 +93,14 @@ TEST_CASE("fit_arc_centre picks the accepted grid centre nearest the true one", 
     for (int trial = 0; trial < 3000; ++trial) {
         const int decimals = trial % 3 == 0 ? 4 : 3;
         const RandomArc a = random_arc(rng, decimals);
-        if (a.start.a == a.end.a && a.start.b == a.end.b)
+        if (a.start.u == a.end.u && a.start.v == a.end.v)
             continue;
         const double tolerance = quantum(decimals) * (0.5 + trial % 4);
         const CentreFit fit =
             fit_arc_centre(a.start, a.end, a.centre, a.sweep, decimals, decimals, tolerance);
         // Every grid centre within 8 quanta of the true one.
-        const std::int64_t qa0 = quantize(a.centre.a - a.start.a, decimals);
-        const std::int64_t qb0 = quantize(a.centre.b - a.start.b, decimals);
+        const std::int64_t qa0 = quantize(a.centre.u - a.start.u, decimals);
+        const std::int64_t qb0 = quantize(a.centre.v - a.start.v, decimals);
         Candidate best;
         bool near_one = false; // an accepted centre within one quantum of the true offsets
         for (std::int64_t i = -8; i <= 8; ++i)
@@ -110,8 +110,8 @@ TEST_CASE("fit_arc_centre picks the accepted grid centre nearest the true one", 
                     best = c;
                 near_one = near_one || (c.valid && std::abs(i) <= 1 && std::abs(j) <= 1);
             }
-        INFO("trial " << trial << " start " << a.start.a << " " << a.start.b << " end " << a.end.a
-                      << " " << a.end.b << " centre " << a.centre.a << " " << a.centre.b
+        INFO("trial " << trial << " start " << a.start.u << " " << a.start.v << " end " << a.end.u
+                      << " " << a.end.v << " centre " << a.centre.u << " " << a.centre.v
                       << " sweep " << a.sweep << " tolerance " << tolerance);
         // It searches a few quanta around the true centre only: an accepted
         // centre next to it is always found, one further along the bisector
@@ -163,7 +163,7 @@ TEST_CASE("fit_arc_radius writes the nearest R the controller can use", "[arc_fi
     for (int trial = 0; trial < 3000; ++trial) {
         const int decimals = trial % 2 == 0 ? 3 : 4;
         const RandomArc a = random_arc(rng, decimals);
-        const double chord = std::hypot(a.end.a - a.start.a, a.end.b - a.start.b);
+        const double chord = std::hypot(a.end.u - a.start.u, a.end.v - a.start.v);
         const RadiusFit fit = fit_arc_radius(a.start, a.end, a.centre, a.sweep, decimals);
         INFO("trial " << trial << " chord " << chord << " sweep " << a.sweep);
         if (chord == 0) {
@@ -175,7 +175,7 @@ TEST_CASE("fit_arc_radius writes the nearest R the controller can use", "[arc_fi
         REQUIRE((fit.q < 0) == (std::fabs(a.sweep) > pi));
         const double written = dequantize(fit.q < 0 ? -fit.q : fit.q, decimals);
         REQUIRE(written >= 0.5 * chord);
-        const double r = std::max(std::hypot(a.centre.a - a.start.a, a.centre.b - a.start.b),
+        const double r = std::max(std::hypot(a.centre.u - a.start.u, a.centre.v - a.start.v),
                                   0.5 * chord);
         // The nearest grid value to the radius, or, where that is below half
         // the chord, the smallest grid value above it.

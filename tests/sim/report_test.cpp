@@ -283,9 +283,9 @@ std::unique_ptr<Inputs> make_inputs()
     s.warning_counts[4] = 2;
     in->result.warnings = {{WarningKind::rapid_cut, 17, 0.375, "G0 cuts \"0.375 mm\" deep"},
                            {WarningKind::tool_change, 0, 0.0, "tab\tand back\\slash"}};
-    in->options.time.rapid_rate = 4321.5;
-    in->options.time.acceleration = 275.25;
-    in->options.time.junction_deviation = 0.0125;
+    in->options.time.rapid_mm_min = 4321.5;
+    in->options.time.acceleration_mm_s2 = 275.25;
+    in->options.time.junction_deviation_mm = 0.0125;
     Deviation& d = in->deviation;
     d.tolerance = 0.02;
     d.cells = 437635;
