@@ -235,12 +235,13 @@ void JobLoader::read_cutting_data(JobTable& t, JobOperation& op) const
     // The job's, else the tool library's, else basso's defaults.
     op.cutting = toolpath::cutting_data({t.positive("feed"), t.positive("plunge"), t.positive("rpm")},
                                         op.tool);
-    const double flute = op.tool.cutter.flute_length();
-    const double deep = m_job.depth_mm + m_job.top_mm;
-    if (!t.boolean("force").value_or(false) && flute > 0 && deep > flute)
-        t.fail("tool", "the relief is " + std::to_string(deep) +
-                           " mm deep, deeper than the flute length " + std::to_string(flute) +
-                           " mm (force = true to cut anyway)");
+    const bool force = t.boolean("force").value_or(false);
+    try {
+        if (!force)
+            toolpath::require_flute_reach(op.tool.cutter, m_job.depth_mm + m_job.top_mm, "tool");
+    } catch (const InputError& e) {
+        t.fail("tool", e.problem() + " (force = true to cut anyway)");
+    }
 }
 
 JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* library)

@@ -133,11 +133,12 @@ void check_flutes(const MillOptions& o, const Tools& t, double depth)
         if (!e)
             continue;
         const char* opt = e == &t.finish ? "--tool" : "--rough-tool";
-        const double flute = e->cutter.flute_length();
-        if (flute > 0 && depth > flute && !o.force)
-            throw InputError(opt, "the relief is " + std::to_string(depth) +
-                                      " mm deep, deeper than the flute length " +
-                                      std::to_string(flute) + " mm (--force to cut anyway)");
+        try {
+            if (!o.force)
+                toolpath::require_flute_reach(e->cutter, depth, opt);
+        } catch (const InputError& error) {
+            throw InputError(error.source(), error.problem() + " (--force to cut anyway)");
+        }
     }
 }
 

@@ -92,6 +92,15 @@ void validate_mill_job(const MillJob& job)
     require_finite(job.boundary.margin_mm, "margin");
 }
 
+void require_flute_reach(const tool::Cutter& cutter, double depth_mm, const std::string& setting)
+{
+    const double flute = cutter.flute_length();
+    if (flute > 0 && depth_mm > flute)
+        throw InputError(setting, "the relief is " + std::to_string(depth_mm) +
+                                      " mm deep, deeper than the flute length " +
+                                      std::to_string(flute) + " mm");
+}
+
 FitParams fit_params(double tolerance_mm)
 {
     FitParams f;

@@ -95,6 +95,12 @@ struct MillPlan {
     MillStats stats;
 };
 
+/// The rule for a cutter with a flute length (tool::Cutter::flute_length > 0):
+/// the relief, `depth_mm` deep, must not be deeper. Throws InputError(setting,
+/// "the relief is D mm deep, deeper than the flute length F mm"); a front end
+/// that lets the user cut anyway says how in its own words.
+void require_flute_reach(const tool::Cutter& cutter, double depth_mm, const std::string& setting);
+
 /// Plans the job. Throws InputError for invalid settings (validate_mill_job;
 /// "boundary" / "margin" for a boundary that does not fit the stock, "finish
 /// tool" / "rough tool" for a tool larger than the stock), JobError when
