@@ -141,9 +141,9 @@ TEST_CASE("place_target rejects a bad depth and an empty relief", "[deviation]")
     for (double depth : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
                          std::numeric_limits<double>::infinity()}) {
         INFO("depth " << depth);
-        CHECK(error_source([&] { place_target(relief, depth); }) == "--depth");
+        CHECK(error_source([&] { place_target(relief, depth); }) == "depth");
     }
-    CHECK(error_source([] { place_target(HeightField(), 1.0); }) == "--target");
+    CHECK(error_source([] { place_target(HeightField(), 1.0); }) == "target");
 }
 
 TEST_CASE("compare_with_target matches a brute-force comparison cell by cell", "[deviation]")

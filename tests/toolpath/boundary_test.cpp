@@ -148,7 +148,7 @@ TEST_CASE("parse_boundary reads the kinds and circle diameters", "[boundary]")
     for (const char* bad : {"", "square", "Stock", "circle:", "circle:0", "circle:-3",
                             "circle:abc", "circle:nan", "circle:inf", "circle 5"}) {
         INFO("'" << bad << "'");
-        CHECK(error_source([&] { parse_boundary(bad); }) == "--boundary");
+        CHECK(error_source([&] { parse_boundary(bad); }) == "boundary");
     }
 }
 
@@ -207,12 +207,12 @@ TEST_CASE("circle boundary: a disk on the stock centre, grown by the margin, cli
     }
     // The default diameter is the stock width: too large for a 15 x 10 stock.
     CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, 0.0)); }) ==
-          "--boundary");
+          "boundary");
     CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, 0.0, 10.5)); }) ==
-          "--boundary");
+          "boundary");
     CHECK_NOTHROW(Boundary(relief, params(BoundaryKind::circle, 0.0, 10.0)));
     CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, -5.0, 10.0)); }) ==
-          "--margin");
+          "margin");
     // A square stock takes the default: a disk touching all four sides.
     const HeightField square(20, 20, 0.5, 0.0f);
     const Boundary disk(square, params(BoundaryKind::circle, 0.0));
@@ -253,9 +253,9 @@ TEST_CASE("boundary margins that are not finite or leave nothing are errors", "[
     for (BoundaryKind kind : {BoundaryKind::stock, BoundaryKind::silhouette, BoundaryKind::circle})
         for (double margin : {nan, inf, -inf}) {
             INFO(static_cast<int>(kind) << " margin " << margin);
-            CHECK(error_source([&] { Boundary(relief, params(kind, margin, 4.0)); }) == "--margin");
+            CHECK(error_source([&] { Boundary(relief, params(kind, margin, 4.0)); }) == "margin");
         }
-    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::stock, 2.5)); }) == "--margin");
-    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::stock, 3.0)); }) == "--margin");
+    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::stock, 2.5)); }) == "margin");
+    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::stock, 3.0)); }) == "margin");
     CHECK_NOTHROW(Boundary(relief, params(BoundaryKind::stock, 2.4)));
 }
