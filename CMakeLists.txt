@@ -36,7 +36,7 @@ endif()
 # (libraries, the executable, tests, benchmarks), set per target, never
 # globally; errors with BASSO_WERROR.
 function(basso_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          $<$<BOOL:${BASSO_WERROR}>:-Werror>)
 endfunction()
 

@@ -73,7 +73,7 @@ int main(int argc, char** argv)
                 bytes += f.text.size();
             best = std::min(best, seconds);
         }
-        const double mb = bytes / 1e6;
+        const double mb = static_cast<double>(bytes) / 1e6;
         std::printf("{\"bench\":\"emit\",\"post\":\"%s\",\"moves\":%d,\"megabytes\":%.3f,"
                     "\"seconds\":%.4f,\"mb_per_s\":%.1f}\n",
                     name, moves, mb, best, mb / best);

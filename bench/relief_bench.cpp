@@ -108,9 +108,10 @@ void run(int n, basso::relief::Method method, int repeat, long baseline_kb)
                 "\"solver_iterations\":%d,\"solver_residual\":%.2e,\"achieved_ratio\":%.6f,"
                 "\"peak_rss_mb\":%.1f,\"bytes_per_pixel\":%.1f,\"prepare_s\":%.4f,"
                 "\"filter_s\":%.4f,\"setup_s\":%.4f,\"solve_s\":%.4f,\"finish_s\":%.4f,\"cpu_s\":%.4f,\"page_faults\":%ld}\n",
-                basso::relief::method_name(method), n, n, input.foreground_count() / pixels,
+                basso::relief::method_name(method), n, n, static_cast<double>(input.foreground_count()) / pixels,
                 omp_get_max_threads(), seconds, stats.solver_iterations, stats.solver_residual,
-                stats.achieved_ratio, peak_kb / 1024.0, (peak_kb - baseline_kb) * 1024.0 / pixels,
+                stats.achieved_ratio, static_cast<double>(peak_kb) / 1024.0,
+                static_cast<double>(peak_kb - baseline_kb) * 1024.0 / pixels,
                 stats.seconds_prepare, stats.seconds_filter, stats.seconds_setup,
                 stats.seconds_solve, stats.seconds_finish, cpu, faults);
     std::fflush(stdout);

@@ -17,6 +17,7 @@ file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/
 add_library(basso_test_support STATIC ${support_sources})
 target_include_directories(basso_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(basso_test_support PUBLIC Catch2::Catch2 basso::core)
+basso_warnings(basso_test_support)
 target_compile_definitions(basso_test_support PUBLIC
   BASSO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BASSO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -161,7 +161,7 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     k + 1, job.operations[k].label().c_str(), r.planned.tool_numbers[k],
                     op.plan.seconds / 60.0, op.sim.time.accelerated_s / 60.0,
                     op.plan.cut_length_mm / 1000.0,
-                    op.files.empty() ? "-" : op.files.front().c_str(), bytes / 1000.0,
+                    op.files.empty() ? "-" : op.files.front().c_str(), static_cast<double>(bytes) / 1000.0,
                     op.after.max_gouge, op.after.max_leftover, op.after.mean_leftover);
     }
     const DeviationSummary& d = r.final_deviation;

@@ -119,7 +119,7 @@ DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& bo
             s.max_leftover = std::max(s.max_leftover, left);
             s.leftover_cells += left > d.tolerance ? 1 : 0;
         }
-    s.mean_leftover = s.cells ? sum / s.cells : 0.0;
+    s.mean_leftover = s.cells ? sum / static_cast<double>(s.cells) : 0.0;
     return s;
 }
 

@@ -218,7 +218,7 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                 "%zu file%s %.1f kB (%s) -> %s\n",
                 plan.stats.passes, plan.stats.moves, plan.stats.cut_length_mm / 1000.0,
                 plan.stats.links.retracts, plan.stats.seconds / 60.0, file_count,
-                file_count == 1 ? "" : "s", bytes / 1000.0, format_seconds(seconds).c_str(),
+                file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0, format_seconds(seconds).c_str(),
                 o.output.c_str());
     return 0;
 }

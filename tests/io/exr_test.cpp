@@ -19,7 +19,7 @@ std::vector<float> ramp(int width, int height, float offset = 0.0f)
     std::vector<float> v;
     for (int r = 0; r < height; ++r)
         for (int c = 0; c < width; ++c)
-            v.push_back(offset + 10.0f * r + c);
+            v.push_back(offset + 10.0f * static_cast<float>(r) + static_cast<float>(c));
     return v;
 }
 } // namespace

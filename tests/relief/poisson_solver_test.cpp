@@ -264,7 +264,7 @@ TEST_CASE("solver: Neumann problem when there is no background", "[relief][solve
     CHECK(rep.neumann);
     double mean_f = 0, mean_u = 0;
     for (std::size_t k = 0; k < f.size(); ++k)
-        mean_f += f[k] / f.size(), mean_u += u[k] / u.size();
+        mean_f += f[k] / static_cast<double>(f.size()), mean_u += u[k] / static_cast<double>(u.size());
     CHECK(std::fabs(mean_u) < 1e-9);
     for (auto& v : f)
         v -= mean_f; // the compatible part is what was solved

@@ -70,7 +70,7 @@ inline double band_rms(const HeightField& h, int k1, int k2)
             acc += d * d;
             ++n;
         }
-    return n && range > 0 ? std::sqrt(acc / n) / range : 0.0;
+    return n && range > 0 ? std::sqrt(acc / static_cast<double>(n)) / range : 0.0;
 }
 
 /// Fine detail: band_rms(h, 0, k), the height minus its box mean of radius k.
