@@ -83,8 +83,16 @@ int main(int argc, char** argv)
                     "lowest Z %.3f mm\n",
                     relief.rows(), relief.cols(), text.size(), parsed.motions.size(),
                     cut.stats.removed_mm3, cut.stats.lowest_z);
-        // The relief's lowest point is Z -2: the cut may go below it by the tolerance at most.
-        return cut.stats.removed_mm3 > 0 && cut.stats.lowest_z >= -2.0 - job.tolerance_mm ? 0 : 1;
+        // The relief's lowest point is Z -2 (the background floor). The plan keeps 10 % of the
+        // tolerance to the exact drop-cutter of the cell centres, and that drop-cutter dips
+        // t(pixel / 2) = R - sqrt(R^2 - (pixel / 2)^2) between two centres of a flat floor
+        // (5.2 um for this 3 mm ball on 0.25 mm cells), and GRBL's 3 decimals round by 0.5 um:
+        // the floor pass runs at about -2.003 between centres and -1.9975 over them, in
+        // scan-plane arcs (README, Limitations).
+        const double rad = job.finish_tool.radius(), half = 0.5 * relief.pixel();
+        const double dip = rad - std::sqrt(rad * rad - half * half);
+        const double lowest_allowed = -2.0 - dip - 0.1 * job.tolerance_mm - 0.0005;
+        return cut.stats.removed_mm3 > 0 && cut.stats.lowest_z >= lowest_allowed ? 0 : 1;
     } catch (const basso::Error& e) {
         std::fprintf(stderr, "carve_dome: %s\n", e.what());
         return 2;
