@@ -32,7 +32,28 @@ double arc_slope(double rc, double x)
 /// maximisations the contacts need.
 class Profile {
 public:
-    explicit Profile(const tool::Cutter& cutter) : m_cutter(cutter), m_r(cutter.radius()) {}
+    explicit Profile(const tool::Cutter& cutter) : m_cutter(cutter), m_r(cutter.radius())
+    {
+        switch (cutter.shape()) {
+        case tool::Shape::bull:
+            m_arc = cutter.corner_radius();
+            m_flat = m_r - m_arc;
+            break;
+        case tool::Shape::vbit:
+            m_flat = cutter.tip_radius();
+            m_cone = 1.0 / std::tan(cutter.angle() * pi / 360.0);
+            break;
+        case tool::Shape::tapered_ball: {
+            const double a = cutter.angle() * pi / 180.0;
+            m_arc = cutter.tip_radius();
+            m_tangent = m_arc * std::cos(a);
+            m_cone = 1.0 / std::tan(a);
+            break;
+        }
+        default:
+            break;
+        }
+    }
 
     double radius() const { return m_r; }
     /// t(r), r clamped to [0, R] (rounding at the rim).
@@ -46,17 +67,12 @@ public:
             return 0.0;
         case tool::Shape::ball:
             return arc_slope(m_r, r);
-        case tool::Shape::bull: {
-            const double flat = m_r - m_cutter.corner_radius();
-            return r < flat ? 0.0 : arc_slope(m_cutter.corner_radius(), r - flat);
-        }
+        case tool::Shape::bull:
+            return r < m_flat ? 0.0 : arc_slope(m_arc, r - m_flat);
         case tool::Shape::vbit:
-            return r < m_cutter.tip_radius() ? 0.0 : 1.0 / std::tan(m_cutter.angle() * pi / 360.0);
-        case tool::Shape::tapered_ball: {
-            const double a = m_cutter.angle() * pi / 180.0;
-            const double rb = m_cutter.tip_radius();
-            return r < rb * std::cos(a) ? arc_slope(rb, r) : 1.0 / std::tan(a);
-        }
+            return r < m_flat ? 0.0 : m_cone;
+        case tool::Shape::tapered_ball:
+            return r < m_tangent ? arc_slope(m_arc, r) : m_cone;
         }
         return 0.0;
     }
@@ -73,8 +89,8 @@ public:
             // The ball cut by the line is a circle of radius w.
             return m * w / std::sqrt(1.0 + m * m);
         case tool::Shape::vbit:
-            if (m_cutter.tip_radius() == 0.0) {
-                const double k = slope(1.0), q = m / k;
+            if (m_flat == 0.0) {
+                const double q = m / m_cone;
                 if (std::abs(q) >= 1.0)
                     return q > 0.0 ? w : -w;
                 return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
@@ -87,7 +103,7 @@ public:
         // for where it meets m.
         double lo = -w, hi = w;
         for (int i = 0; i < 40; ++i) {
-            const double mid = 0.5 * (lo + hi), rho = std::hypot(mid, p);
+            const double mid = 0.5 * (lo + hi), rho = std::sqrt(mid * mid + p * p);
             const double d = rho > 0.0 ? slope(rho) * (mid / rho) : 0.0;
             (d < m ? lo : hi) = mid;
         }
@@ -113,6 +129,10 @@ public:
 private:
     tool::Cutter m_cutter;
     double m_r;
+    double m_flat = 0.0;    // bull, vbit: radius of the flat tip
+    double m_arc = 0.0;     // bull: corner radius; tapered: ball radius
+    double m_tangent = 0.0; // tapered: radius where the cone starts
+    double m_cone = 0.0;    // vbit, tapered: slope of the cone
 };
 
 /// Scatters candidate tool-tip heights into one thread's buffer.
