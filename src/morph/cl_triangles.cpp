@@ -180,7 +180,7 @@ public:
                 const double at = std::clamp(std::clamp(s, s0, s0 + len_mm), -w, w);
                 const double u = std::clamp((at - s0) / len_mm, 0.0, 1.0);
                 offer(pc + j * nc + k * dc, pr + j * nr + k * dr,
-                      z0 + u * (z1 - z0) - m_profile.t(std::hypot(at, p)));
+                      z0 + u * (z1 - z0) - m_profile.t(std::sqrt(at * at + p * p)));
             }
         }
     }
