@@ -22,15 +22,15 @@ namespace {
 const double pi = std::acos(-1.0);
 
 struct ShellShape {
-    double turns = 3.5;        // whorls from apex to aperture
-    double growth = 0.12;      // log-spiral rate: R(u) = r0 exp(growth u)
-    double outer_radius = 34;  // centreline radius at the aperture (mm)
-    double tube = 0.40;        // tube radius / centreline radius
-    double spire = 24;         // apex height above the last whorl (mm)
-    int ribs_per_turn = 14;    // growth ribs across the tube
-    int cords = 7;             // spiral cords along the tube
-    int samples_u = 420;       // along the spiral
-    int samples_v = 44;        // around the tube
+    double turns = 3.5;       // whorls from apex to aperture
+    double growth = 0.12;     // log-spiral rate: R(u) = r0 exp(growth u)
+    double outer_radius = 34; // centreline radius at the aperture (mm)
+    double tube = 0.40;       // tube radius / centreline radius
+    double spire = 24;        // apex height above the last whorl (mm)
+    int ribs_per_turn = 14;   // growth ribs across the tube
+    int cords = 7;            // spiral cords along the tube
+    int samples_u = 420;      // along the spiral
+    int samples_v = 44;       // around the tube
 };
 
 /// Point on the shell surface: u along the spiral (radians), v around the tube.
@@ -83,7 +83,8 @@ double signed_volume(const Mesh& mesh)
         const auto& b = mesh.vertices[t[1]];
         const auto& c = mesh.vertices[t[2]];
         volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                   a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+                   a[2] * (b[0] * c[1] - b[1] * c[0])) /
+                  6.0;
     }
     return volume;
 }
@@ -102,7 +103,8 @@ double rosette_height(double x, double y)
     // Twelve petals that curl slightly with the radius, over a low dome.
     const double dome = 0.15 * std::sqrt(std::max(0.0, 1 - r * r));
     const double phase = 12 * a + 3 * r;
-    const double petal = std::pow(std::max(0.0, std::cos(phase / 2)), 4) * std::sin(pi * std::min(1.0, r / 0.82));
+    const double petal =
+        std::pow(std::max(0.0, std::cos(phase / 2)), 4) * std::sin(pi * std::min(1.0, r / 0.82));
     const double vein = 0.02 * std::cos(40 * r) * petal;
     const double centre = r < 0.16 ? 0.3 * std::sqrt(1 - (r / 0.16) * (r / 0.16)) : 0;
     return 0.05 + dome + std::max(0.0, 0.45 * petal + vein) + std::max(rim, centre);

@@ -20,7 +20,8 @@ namespace {
 
 double now()
 {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 HeightField synthetic(int rows, int cols, double pixel)
@@ -43,7 +44,9 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
     const auto exr = dir / "basso_mill_bench.exr";
     io::write_exr(exr, synthetic(rows, cols, pixel));
-    const gcode::Post post = gcode::load_post("linuxcnc", {std::filesystem::path(__FILE__).parent_path().parent_path() / "postprocessors"});
+    const gcode::Post post =
+        gcode::load_post("linuxcnc", {std::filesystem::path(__FILE__).parent_path().parent_path() /
+                                      "postprocessors"});
     const double t0 = now();
     HeightField f = io::read_exr(exr);
     float top = 0;
@@ -52,7 +55,8 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
     for (float& v : f.heights())
         v -= top;
     const double t1 = now();
-    const std::clock_t cpu1 = std::clock(); // CPU of all threads: less sensitive to a loaded machine
+    const std::clock_t cpu1 =
+        std::clock(); // CPU of all threads: less sensitive to a loaded machine
     toolpath::MillJob job;
     job.finish_tool = tool::Cutter::ball(3.175);
     job.stepover_mm = 0.5;
@@ -67,14 +71,15 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
     std::fclose(out);
     const double t3 = now();
     const toolpath::MillTimings& tm = plan.stats.timings;
-    std::printf("{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
-                "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
-                "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
-                "\"estimate_s\":%.4f,\"line_spacing_mm\":%g,"
-                "\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
-                name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
-                tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, plan.stats.line_spacing_mm,
-                plan.stats.moves, files[0].text.size(), files[0].lines);
+    std::printf(
+        "{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
+        "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
+        "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
+        "\"estimate_s\":%.4f,\"line_spacing_mm\":%g,"
+        "\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
+        name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
+        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, plan.stats.line_spacing_mm,
+        plan.stats.moves, files[0].text.size(), files[0].lines);
     std::filesystem::remove(exr);
 }
 

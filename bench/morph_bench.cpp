@@ -10,10 +10,10 @@
 #include <omp.h>
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 
@@ -54,13 +54,13 @@ double g_cpu_seconds = 0.0; // CPU time of the last measurement, all threads
 
 /// Wall-clock seconds of f(); the CPU seconds go to g_cpu_seconds (on a
 /// shared, loaded machine the wall time overstates the cost, CPU time not).
-template <class F>
-double seconds(F&& f)
+template <class F> double seconds(F&& f)
 {
     const double cpu_start = cpu_now();
     const auto start = std::chrono::steady_clock::now();
     f();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     g_cpu_seconds = cpu_now() - cpu_start;
     return wall;
 }
@@ -91,8 +91,8 @@ int main(int argc, char** argv)
     report("machinable", ball, field, 50, seconds([&] { morph::machinable(field, ball); }));
     const HeightField rough = relief(1000, 1000, pixel, 0.05f);
     report("machinable_rough", ball, rough, 50, seconds([&] { morph::machinable(rough, ball); }));
-    for (const Cutter& other : {Cutter::flat(10.0), Cutter::bull(10.0, 2.0), Cutter::vbit(10.0, 60.0),
-                                Cutter::tapered_ball(1.0, 10.0, 10.0)})
+    for (const Cutter& other : {Cutter::flat(10.0), Cutter::bull(10.0, 2.0),
+                                Cutter::vbit(10.0, 60.0), Cutter::tapered_ball(1.0, 10.0, 10.0)})
         report("machinable", other, field, 50, seconds([&] { morph::machinable(field, other); }));
 
     // Brute force, O(pixels x R^2), on a 250 x 250 crop (1/16 of the pixels).

@@ -46,8 +46,8 @@ Mesh terrain(int n)
     std::uniform_real_distribution<double> noise(-0.2, 0.2);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-            mesh.vertices.push_back({j * 0.1, i * 0.1,
-                                     std::sin(i * 0.05) * std::cos(j * 0.03) * 5 + noise(rng)});
+            mesh.vertices.push_back(
+                {j * 0.1, i * 0.1, std::sin(i * 0.05) * std::cos(j * 0.03) * 5 + noise(rng)});
     auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * n + j); };
     for (int i = 0; i + 1 < n; ++i)
         for (int j = 0; j + 1 < n; ++j) {
@@ -75,8 +75,8 @@ void run(const std::string& model, const Mesh& mesh, int width_px)
     }
     std::printf("{\"bench\":\"rasterize\",\"model\":\"%s\",\"triangles\":%zu,\"width_px\":%d,"
                 "\"threads\":%d,\"foreground\":%zu,\"seconds\":%.4f,\"cpu_seconds\":%.4f}\n",
-                model.c_str(), mesh.triangles.size(), width_px, omp_get_max_threads(),
-                foreground, best, best_cpu);
+                model.c_str(), mesh.triangles.size(), width_px, omp_get_max_threads(), foreground,
+                best, best_cpu);
     std::fflush(stdout);
 }
 

@@ -14,9 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <string>
-#include <ctime>
 #include <vector>
 
 #include <omp.h>
@@ -107,13 +107,15 @@ void run(int n, basso::relief::Method method, int repeat, long baseline_kb)
                 "\"fg_fraction\":%.3f,\"threads\":%d,\"seconds\":%.4f,"
                 "\"solver_iterations\":%d,\"solver_residual\":%.2e,\"achieved_ratio\":%.6f,"
                 "\"peak_rss_mb\":%.1f,\"bytes_per_pixel\":%.1f,\"prepare_s\":%.4f,"
-                "\"filter_s\":%.4f,\"setup_s\":%.4f,\"solve_s\":%.4f,\"finish_s\":%.4f,\"cpu_s\":%.4f,\"page_faults\":%ld}\n",
-                basso::relief::method_name(method), n, n, static_cast<double>(input.foreground_count()) / pixels,
-                omp_get_max_threads(), seconds, stats.solver_iterations, stats.solver_residual,
-                stats.achieved_ratio, static_cast<double>(peak_kb) / 1024.0,
-                static_cast<double>(peak_kb - baseline_kb) * 1024.0 / pixels,
-                stats.seconds_prepare, stats.seconds_filter, stats.seconds_setup,
-                stats.seconds_solve, stats.seconds_finish, cpu, faults);
+                "\"filter_s\":%.4f,\"setup_s\":%.4f,\"solve_s\":%.4f,\"finish_s\":%.4f,\"cpu_s\":%."
+                "4f,\"page_faults\":%ld}\n",
+                basso::relief::method_name(method), n, n,
+                static_cast<double>(input.foreground_count()) / pixels, omp_get_max_threads(),
+                seconds, stats.solver_iterations, stats.solver_residual, stats.achieved_ratio,
+                static_cast<double>(peak_kb) / 1024.0,
+                static_cast<double>(peak_kb - baseline_kb) * 1024.0 / pixels, stats.seconds_prepare,
+                stats.seconds_filter, stats.seconds_setup, stats.seconds_solve,
+                stats.seconds_finish, cpu, faults);
     std::fflush(stdout);
 }
 

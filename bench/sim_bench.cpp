@@ -85,7 +85,7 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     std::snprintf(pixel_arg, sizeof pixel_arg, "%.6f", pixel);
     const std::string out = (dir / (std::string(name) + ".exr")).string();
     const std::string report = (dir / (std::string(name) + ".json")).string();
-    std::vector<std::string> args = {"basso",   "simulate", program_path, "--tool", "ball:3",
+    std::vector<std::string> args = {"basso",   "simulate", program_path, "--tool",  "ball:3",
                                      "--stock", stock_arg,  "--pixel",    pixel_arg, "-o",
                                      out,       "--report", report};
     if (!progress)

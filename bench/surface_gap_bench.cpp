@@ -68,8 +68,9 @@ Stats stats_of(std::vector<double> gaps)
     s.max = gaps.back();
     s.p99 = gaps[static_cast<std::size_t>(0.99 * double(gaps.size() - 1))];
     s.p50 = gaps[gaps.size() / 2];
-    s.over_1um = double(std::count_if(gaps.begin(), gaps.end(), [](double g) { return g > 1e-3; })) /
-                 double(gaps.size());
+    s.over_1um =
+        double(std::count_if(gaps.begin(), gaps.end(), [](double g) { return g > 1e-3; })) /
+        double(gaps.size());
     return s;
 }
 
@@ -95,13 +96,14 @@ void measure(const std::string& name, const HeightField& f, const Cutter& cutter
     const Stats a = stats_of(centre), b = stats_of(mid);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("{\"bench\":\"surface_gap\",\"relief\":\"%s\",\"rows\":%d,\"cols\":%d,"
-                "\"pixel_mm\":%g,\"tool\":\"%s\",\"radius_px\":%.1f,\"queries\":%zu,"
-                "\"centre\":{\"max_mm\":%.6f,\"p99_mm\":%.6f,\"p50_mm\":%.6f,\"share_over_0.001\":%.5f},"
-                "\"mid\":{\"max_mm\":%.6f,\"p99_mm\":%.6f,\"p50_mm\":%.6f,\"share_over_0.001\":%.5f},"
-                "\"seconds\":%.2f}\n",
-                name.c_str(), f.rows(), f.cols(), px, cutter.spec().c_str(), cutter.radius() / px,
-                a.n, a.max, a.p99, a.p50, a.over_1um, b.max, b.p99, b.p50, b.over_1um, seconds);
+    std::printf(
+        "{\"bench\":\"surface_gap\",\"relief\":\"%s\",\"rows\":%d,\"cols\":%d,"
+        "\"pixel_mm\":%g,\"tool\":\"%s\",\"radius_px\":%.1f,\"queries\":%zu,"
+        "\"centre\":{\"max_mm\":%.6f,\"p99_mm\":%.6f,\"p50_mm\":%.6f,\"share_over_0.001\":%.5f},"
+        "\"mid\":{\"max_mm\":%.6f,\"p99_mm\":%.6f,\"p50_mm\":%.6f,\"share_over_0.001\":%.5f},"
+        "\"seconds\":%.2f}\n",
+        name.c_str(), f.rows(), f.cols(), px, cutter.spec().c_str(), cutter.radius() / px, a.n,
+        a.max, a.p99, a.p50, a.over_1um, b.max, b.p99, b.p50, b.over_1um, seconds);
     std::fflush(stdout);
 }
 
@@ -125,7 +127,8 @@ void measure_mill(const std::string& name, const HeightField& relief, const Cutt
             if (const auto* line = std::get_if<basso::toolpath::Line>(&m)) {
                 for (int k = 0; k <= 4; ++k) {
                     const double u = k / 4.0;
-                    points.push_back({at.x + u * (line->end.x - at.x), at.y + u * (line->end.y - at.y),
+                    points.push_back({at.x + u * (line->end.x - at.x),
+                                      at.y + u * (line->end.y - at.y),
                                       at.z + u * (line->end.z - at.z)});
                 }
             }
@@ -136,8 +139,9 @@ void measure_mill(const std::string& name, const HeightField& relief, const Cutt
     std::vector<double> below(points.size());
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < points.size(); ++i)
-        below[i] = basso::morph::brute_force_triangle_drop(z, cutter, points[i][0], points[i][1]).z -
-                   points[i][2];
+        below[i] =
+            basso::morph::brute_force_triangle_drop(z, cutter, points[i][0], points[i][1]).z -
+            points[i][2];
     const Stats s = stats_of(below);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -145,8 +149,8 @@ void measure_mill(const std::string& name, const HeightField& relief, const Cutt
                 "\"pixel_mm\":%g,\"tool\":\"%s\",\"tolerance_mm\":0.01,\"points\":%zu,"
                 "\"below_tri_max_mm\":%.6f,\"below_tri_p99_mm\":%.6f,\"below_tri_p50_mm\":%.6f,"
                 "\"share_below_0.001\":%.5f,\"seconds\":%.2f}\n",
-                name.c_str(), z.rows(), z.cols(), z.pixel(), cutter.spec().c_str(), s.n, s.max, s.p99,
-                s.p50, s.over_1um, seconds);
+                name.c_str(), z.rows(), z.cols(), z.pixel(), cutter.spec().c_str(), s.n, s.max,
+                s.p99, s.p50, s.over_1um, seconds);
     std::fflush(stdout);
 }
 
@@ -173,8 +177,7 @@ int main(int argc, char** argv)
     }
     const double d = 3.175;
     const std::vector<Cutter> cutters = {Cutter::flat(d), Cutter::ball(d), Cutter::bull(d, 0.5),
-                                         Cutter::vbit(d, 60.0),
-                                         Cutter::tapered_ball(0.5, 10.0, d)};
+                                         Cutter::vbit(d, 60.0), Cutter::tapered_ball(0.5, 10.0, d)};
     if (pixels.empty())
         pixels = quick ? std::vector<double>{0.2} : std::vector<double>{0.2, 0.1, 0.05};
     if (mill) {

@@ -54,8 +54,7 @@ using SettingNames = std::map<std::string, std::string, std::less<>>;
 /// Calls f(); an InputError it throws is rethrown with the setting renamed
 /// by `names` (rethrow_named). Wrap only library calls, so that a file that
 /// happens to be called like a setting keeps its name.
-template <typename F>
-decltype(auto) naming_settings(const SettingNames& names, F&& f)
+template <typename F> decltype(auto) naming_settings(const SettingNames& names, F&& f)
 {
     try {
         return std::forward<F>(f)();

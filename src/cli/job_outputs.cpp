@@ -55,9 +55,15 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
 
 namespace {
 
-std::string num(double value) { return json_number(value, 6); }
+std::string num(double value)
+{
+    return json_number(value, 6);
+}
 
-std::string quoted(const std::string& text) { return json_string(text); }
+std::string quoted(const std::string& text)
+{
+    return json_string(text);
+}
 
 std::string deviation_json(const DeviationSummary& d)
 {
@@ -161,8 +167,9 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     k + 1, job.operations[k].label().c_str(), r.planned.tool_numbers[k],
                     op.plan.seconds / 60.0, op.sim.time.accelerated_s / 60.0,
                     op.plan.cut_length_mm / 1000.0,
-                    op.files.empty() ? "-" : op.files.front().c_str(), static_cast<double>(bytes) / 1000.0,
-                    op.after.max_gouge, op.after.max_leftover, op.after.mean_leftover);
+                    op.files.empty() ? "-" : op.files.front().c_str(),
+                    static_cast<double>(bytes) / 1000.0, op.after.max_gouge, op.after.max_leftover,
+                    op.after.mean_leftover);
     }
     const DeviationSummary& d = r.final_deviation;
     std::printf("  deviation: max gouge %.4f mm (%zu cells beyond %.3g mm), leftover max %.3f mm, "

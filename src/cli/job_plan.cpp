@@ -14,9 +14,8 @@ namespace {
 /// The roughing operation planned with finishing operation k, if any.
 const JobOperation* rough_before(const JobSpec& spec, std::size_t k)
 {
-    return k > 0 && spec.operations[k - 1].kind == OperationKind::roughing
-               ? &spec.operations[k - 1]
-               : nullptr;
+    return k > 0 && spec.operations[k - 1].kind == OperationKind::roughing ? &spec.operations[k - 1]
+                                                                           : nullptr;
 }
 
 /// plan_mill names its settings; a job names its keys.

@@ -153,10 +153,9 @@ void JobLoader::read_relief(JobTable& t)
         relief::validate(p);
     } catch (const InputError& e) {
         // relief::validate's settings -> keys of [relief]
-        static const SettingNames keys = {{"depth", "depth_mm"}, {"tau", "tau"},
-                                          {"alpha", "alpha"},    {"sigma1", "sigma1"},
-                                          {"sigma2", "sigma2"},  {"b", "b"},
-                                          {"a frac", "a_frac"},  {"method", "method"}};
+        static const SettingNames keys = {
+            {"depth", "depth_mm"}, {"tau", "tau"}, {"alpha", "alpha"},   {"sigma1", "sigma1"},
+            {"sigma2", "sigma2"},  {"b", "b"},     {"a frac", "a_frac"}, {"method", "method"}};
         const auto found = keys.find(e.source());
         t.fail(found != keys.end() ? found->second : "", e.problem());
     }
@@ -205,8 +204,7 @@ void JobLoader::read_machine(JobTable& t)
     gcode::MachineLimits& m = m_job.post.machine;
     m.rapid_mm_min = t.positive("rapid_mm_min").value_or(m.rapid_mm_min);
     m.acceleration_mm_s2 = t.positive("acceleration_mm_s2").value_or(m.acceleration_mm_s2);
-    m.junction_deviation_mm =
-        t.positive("junction_deviation_mm").value_or(m.junction_deviation_mm);
+    m.junction_deviation_mm = t.positive("junction_deviation_mm").value_or(m.junction_deviation_mm);
 }
 
 void JobLoader::read_root(JobTable& t)
@@ -244,8 +242,8 @@ void JobLoader::read_root(JobTable& t)
 void JobLoader::read_cutting_data(JobTable& t, JobOperation& op) const
 {
     // The job's, else the tool library's, else basso's defaults.
-    op.cutting = toolpath::cutting_data({t.positive("feed"), t.positive("plunge"), t.positive("rpm")},
-                                        op.tool);
+    op.cutting = toolpath::cutting_data(
+        {t.positive("feed"), t.positive("plunge"), t.positive("rpm")}, op.tool);
     const bool force = t.boolean("force").value_or(false);
     try {
         if (!force)
@@ -288,10 +286,9 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
             t.fail("direction", "must be \"climb\" or \"conventional\"");
         op.climb = *direction == "climb";
     }
-    const double percent = rough ? toolpath::default_rough_stepover_percent
-                                 : toolpath::default_stepover_percent;
-    const std::string stepover =
-        t.text_or_number("stepover").value_or(number_text(percent) + "%");
+    const double percent =
+        rough ? toolpath::default_rough_stepover_percent : toolpath::default_stepover_percent;
+    const std::string stepover = t.text_or_number("stepover").value_or(number_text(percent) + "%");
     try {
         op.stepover_mm =
             parse_length_or_percent(stepover, "stepover").resolve(op.tool.cutter.diameter());

@@ -28,10 +28,10 @@ struct JobOperation {
     toolpath::FinishPattern pattern = toolpath::FinishPattern::zigzag;
     double angle_deg = 0.0;
     bool climb = true;
-    double stepover_mm = 0.0;  ///< resolved (percent of the tool diameter allowed)
+    double stepover_mm = 0.0;          ///< resolved (percent of the tool diameter allowed)
     std::optional<double> stepdown_mm; ///< none: plan_mill's default (MillJob::stepdown_mm)
     double allowance_mm = toolpath::default_allowance_mm; ///< roughing
-    toolpath::CuttingData cutting;     ///< resolved (job, else tool library, else default)
+    toolpath::CuttingData cutting; ///< resolved (job, else tool library, else default)
     /// A readable name: "roughing flat-6", "finishing ball-3.175 at 90 deg".
     std::string label() const;
 };

@@ -86,12 +86,13 @@ HeightField load_input(const MachinableOptions& o)
 
 /// black (nothing left) -> red -> yellow -> white (the most left), on a
 /// square-root scale so that thin leftovers show beside deep ones.
-void write_heat_map(const std::string& path, const std::vector<float>& leftover, int rows,
-                    int cols, double scale_mm)
+void write_heat_map(const std::string& path, const std::vector<float>& leftover, int rows, int cols,
+                    double scale_mm)
 {
     std::vector<std::uint8_t> rgb(leftover.size() * 3);
     for (std::size_t i = 0; i < leftover.size(); ++i) {
-        const double t = scale_mm > 0.0 ? std::sqrt(std::clamp(leftover[i] / scale_mm, 0.0, 1.0)) : 0.0;
+        const double t =
+            scale_mm > 0.0 ? std::sqrt(std::clamp(leftover[i] / scale_mm, 0.0, 1.0)) : 0.0;
         for (int channel = 0; channel < 3; ++channel) {
             const double level = std::clamp(3.0 * t - channel, 0.0, 1.0);
             rgb[3 * i + channel] = static_cast<std::uint8_t>(level * 255.0 + 0.5);

@@ -36,16 +36,26 @@ struct MillOptions {
 
 /// What plan_mill and the other library calls name -> this command's options.
 const SettingNames mill_flags = {
-    {"stepover", "--stepover"},     {"rough stepover", "--rough-tool"},
-    {"rough tool", "--rough-tool"}, {"finish tool", "--tool"},
-    {"stepdown", "--stepdown"},     {"allowance", "--allowance"},
-    {"tolerance", "--tolerance"},   {"feed", "--feed"},
-    {"plunge", "--plunge"},         {"rpm", "--rpm"},
-    {"rough feed", "--feed"},       {"rough plunge", "--plunge"},
-    {"rough rpm", "--rpm"},         {"safe z", "--safe-z"},
-    {"angle", "--angle"},           {"ramp", "--ramp"},
-    {"pattern", "--pattern"},       {"boundary", "--boundary"},
-    {"margin", "--margin"},         {"grid", "--grid"},
+    {"stepover", "--stepover"},
+    {"rough stepover", "--rough-tool"},
+    {"rough tool", "--rough-tool"},
+    {"finish tool", "--tool"},
+    {"stepdown", "--stepdown"},
+    {"allowance", "--allowance"},
+    {"tolerance", "--tolerance"},
+    {"feed", "--feed"},
+    {"plunge", "--plunge"},
+    {"rpm", "--rpm"},
+    {"rough feed", "--feed"},
+    {"rough plunge", "--plunge"},
+    {"rough rpm", "--rpm"},
+    {"safe z", "--safe-z"},
+    {"angle", "--angle"},
+    {"ramp", "--ramp"},
+    {"pattern", "--pattern"},
+    {"boundary", "--boundary"},
+    {"margin", "--margin"},
+    {"grid", "--grid"},
     {"post", "--post"},
 };
 
@@ -57,33 +67,68 @@ std::string with_default(const std::string& text, double value, const std::strin
 void add_options(CLI::App& app, MillOptions& o)
 {
     using namespace toolpath;
-    app.add_option("RELIEF", o.input, "relief height field, heights in mm (.exr .pfm .png)")->required();
-    app.add_option("-o,--output", o.output, "G-code program (one file per tool if the post cannot change tools)")->required();
-    app.add_option("--post", o.post, "post-processor: a name (see basso posts) or FILE.toml")->required();
-    app.add_option("--tool", o.tool, "finishing cutter SPEC (flat:D ball:D bull:D:r vbit:D:ANGLE taper:TIPD:ANGLE[:SHANKD], mm/deg) or a name from --tools")->required();
+    app.add_option("RELIEF", o.input, "relief height field, heights in mm (.exr .pfm .png)")
+        ->required();
+    app.add_option("-o,--output", o.output,
+                   "G-code program (one file per tool if the post cannot change tools)")
+        ->required();
+    app.add_option("--post", o.post, "post-processor: a name (see basso posts) or FILE.toml")
+        ->required();
+    app.add_option("--tool", o.tool,
+                   "finishing cutter SPEC (flat:D ball:D bull:D:r vbit:D:ANGLE "
+                   "taper:TIPD:ANGLE[:SHANKD], mm/deg) or a name from --tools")
+        ->required();
     app.add_option("--tools", o.tools, "tool library (TOML)");
-    app.add_option("--rough-tool", o.rough_tool, "roughing cutter (flat or ball): constant-Z layers before finishing");
+    app.add_option("--rough-tool", o.rough_tool,
+                   "roughing cutter (flat or ball): constant-Z layers before finishing");
     o.grid.add_to(app);
     app.add_option("--depth", o.depth, "rescale the relief to this depth in mm");
-    app.add_option("--stepover", o.stepover, with_default("finishing stepover in mm or N% of the tool diameter", default_stepover_percent, "%"));
-    app.add_option("--stepdown", o.stepdown, "roughing layer depth in mm (default " + number_text(100 * default_rough_stepdown_fraction) + "% of the roughing tool diameter); contour pattern: Z spacing (default " + number_text(100 * default_contour_stepdown_fraction) + "% of the stepover)");
-    app.add_option("--allowance", o.allowance, with_default("material roughing leaves above the relief, mm", default_allowance_mm));
+    app.add_option("--stepover", o.stepover,
+                   with_default("finishing stepover in mm or N% of the tool diameter",
+                                default_stepover_percent, "%"));
+    app.add_option("--stepdown", o.stepdown,
+                   "roughing layer depth in mm (default " +
+                       number_text(100 * default_rough_stepdown_fraction) +
+                       "% of the roughing tool diameter); contour pattern: Z spacing (default " +
+                       number_text(100 * default_contour_stepdown_fraction) + "% of the stepover)");
+    app.add_option(
+        "--allowance", o.allowance,
+        with_default("material roughing leaves above the relief, mm", default_allowance_mm));
     app.add_option("--angle", o.angle, "raster direction in degrees from +X (default 0)");
     app.add_option("--pattern", o.pattern, "zigzag (default) | oneway | cross | contour")
         ->check(CLI::IsMember({"zigzag", "oneway", "cross", "contour"}));
-    app.add_option("--direction", o.direction, "one-way passes: climb (default) | conventional (M3 spindle)")
+    app.add_option("--direction", o.direction,
+                   "one-way passes: climb (default) | conventional (M3 spindle)")
         ->check(CLI::IsMember({"climb", "conventional"}));
-    app.add_option("--tolerance", o.tolerance, "mm the path may rise above the surface (10% of it below; default " + number_text(default_tolerance_mm) + ")");
-    app.add_option("--feed", o.feed, with_default("cutting feed, mm/min", default_feed_mm_min, ", or each tool's from the library"));
-    app.add_option("--plunge", o.plunge, with_default("plunge feed, mm/min", default_plunge_mm_min, ", or each tool's from the library"));
-    app.add_option("--rpm", o.rpm, with_default("spindle speed, rev/min", default_rpm, ", or each tool's from the library"));
-    app.add_option("--ramp", o.ramp, "entry ramp after a retract, degrees from horizontal along the next pass (0 = plunge; default 5 for roughing and flat/bull finishing, plunge for ball/taper/vbit)");
-    app.add_option("--safe-z", o.safe_z, with_default("retract height above the stock top, mm", default_safe_z_mm));
-    app.add_option("--boundary", o.boundary, "stock (default) | silhouette | circle | circle:D (mm)");
-    app.add_option("--margin", o.margin, "mm: stock boundary inset; silhouette / circle grown outward (default 0)");
+    app.add_option("--tolerance", o.tolerance,
+                   "mm the path may rise above the surface (10% of it below; default " +
+                       number_text(default_tolerance_mm) + ")");
+    app.add_option("--feed", o.feed,
+                   with_default("cutting feed, mm/min", default_feed_mm_min,
+                                ", or each tool's from the library"));
+    app.add_option("--plunge", o.plunge,
+                   with_default("plunge feed, mm/min", default_plunge_mm_min,
+                                ", or each tool's from the library"));
+    app.add_option(
+        "--rpm", o.rpm,
+        with_default("spindle speed, rev/min", default_rpm, ", or each tool's from the library"));
+    app.add_option(
+        "--ramp", o.ramp,
+        "entry ramp after a retract, degrees from horizontal along the next pass (0 = plunge; "
+        "default 5 for roughing and flat/bull finishing, plunge for ball/taper/vbit)");
+    app.add_option("--safe-z", o.safe_z,
+                   with_default("retract height above the stock top, mm", default_safe_z_mm));
+    app.add_option("--boundary", o.boundary,
+                   "stock (default) | silhouette | circle | circle:D (mm)");
+    app.add_option("--margin", o.margin,
+                   "mm: stock boundary inset; silhouette / circle grown outward (default 0)");
     app.add_flag("--die", o.die, "cut the negative of the relief, mirrored in X (a striking die)");
-    app.add_option("--grid", o.grid_mm, "resample the relief to this machine grid in mm (default: the relief's own grid, refined by an odd factor when raster lines k cells apart would lose > 10 % of the stepover)");
-    app.add_option("--toolpath-png", o.toolpath_png, "draw the toolpath over the shaded relief (.png)");
+    app.add_option(
+        "--grid", o.grid_mm,
+        "resample the relief to this machine grid in mm (default: the relief's own grid, refined "
+        "by an odd factor when raster lines k cells apart would lose > 10 % of the stepover)");
+    app.add_option("--toolpath-png", o.toolpath_png,
+                   "draw the toolpath over the shaded relief (.png)");
     app.add_flag("--no-arcs", o.no_arcs, "fit lines only (no G2/G3, no G5 splines on contours)");
     app.add_flag("--force", o.force, "cut even if the relief is deeper than the flute length");
 }
@@ -114,7 +159,8 @@ HeightField load_relief(const MillOptions& o, const toolpath::MillJob& job, bool
     HeightField field = io::read_depth_image(o.input);
     o.grid.apply(field);
     if (!field.pixel_known())
-        throw InputError("--pixel", o.input + " does not say its pixel size: give --pixel MM or --size-mm W");
+        throw InputError("--pixel",
+                         o.input + " does not say its pixel size: give --pixel MM or --size-mm W");
     if (o.depth)
         rescale_to_depth(field, *o.depth);
     if (o.grid_mm) {
@@ -159,7 +205,8 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
     job.finish_cutting = toolpath::cutting_data(given, t.finish);
     job.safe_z_mm = o.safe_z.value_or(toolpath::default_safe_z_mm);
     job.allowance_mm = o.allowance.value_or(toolpath::default_allowance_mm);
-    job.boundary = naming_settings(mill_flags, [&] { return toolpath::parse_boundary(o.boundary); });
+    job.boundary =
+        naming_settings(mill_flags, [&] { return toolpath::parse_boundary(o.boundary); });
     job.boundary.margin_mm = o.margin;
     job.arcs = !o.no_arcs;
     if (o.ramp) // negative means "the default" to plan_mill, not to --ramp
@@ -197,15 +244,16 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     const gcode::Post post =
         naming_settings(mill_flags, [&] { return gcode::load_post(o.post, post_dirs()); });
     const Tools tools = resolve_tools(o);
-    toolpath::MillJob job = make_job(o, tools); // checked before the relief is loaded
+    toolpath::MillJob job = make_job(o, tools);               // checked before the relief is loaded
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
     const HeightField relief = load_relief(o, job, global.quiet);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_flutes(o, tools, depth);
     job.stock_depth_mm = depth;
-    toolpath::MillPlan plan = naming_settings(
-        mill_flags, [&] { return toolpath::plan_mill(relief, job, console_progress(global.quiet)); });
+    toolpath::MillPlan plan = naming_settings(mill_flags, [&] {
+        return toolpath::plan_mill(relief, job, console_progress(global.quiet));
+    });
     plan.stats.seconds = estimate_seconds(plan.program, post); // the one estimate, as written
     plan.program.estimated_seconds = plan.stats.seconds;
     std::size_t file_count = 0;
@@ -218,8 +266,8 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                 "%zu file%s %.1f kB (%s) -> %s\n",
                 plan.stats.passes, plan.stats.moves, plan.stats.cut_length_mm / 1000.0,
                 plan.stats.links.retracts, plan.stats.seconds / 60.0, file_count,
-                file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0, format_seconds(seconds).c_str(),
-                o.output.c_str());
+                file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0,
+                format_seconds(seconds).c_str(), o.output.c_str());
     return 0;
 }
 

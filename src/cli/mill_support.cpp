@@ -54,8 +54,10 @@ HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool 
         toolpath::machine_grid(relief.pixel(), relief.rows(), relief.cols(), stepover_mm);
     if (!quiet) {
         if (!g.lines_on_grid)
-            std::fprintf(stderr, "mill: machine grid %.6g mm (the relief's); a grid fine enough "
-                                 "for lines on cell rows would be too large\n", g.pixel_mm);
+            std::fprintf(stderr,
+                         "mill: machine grid %.6g mm (the relief's); a grid fine enough "
+                         "for lines on cell rows would be too large\n",
+                         g.pixel_mm);
         else
             std::fprintf(stderr,
                          "mill: machine grid %.6g mm (the relief's / %d), raster lines %.6g mm "
@@ -70,7 +72,8 @@ namespace {
 void plot_line(io::Image& img, double x0, double y0, double x1, double y1,
                const std::array<std::uint8_t, 3>& colour)
 {
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(x1 - x0), std::fabs(y1 - y0)))));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(x1 - x0), std::fabs(y1 - y0)))));
     for (int k = 0; k <= n; ++k) {
         const double t = static_cast<double>(k) / n;
         const int x = static_cast<int>(std::floor(x0 + t * (x1 - x0)));

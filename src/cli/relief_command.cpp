@@ -38,11 +38,13 @@ struct ReliefOptions {
 
 /// What the relief solver and the input loader name -> this command's options.
 const SettingNames relief_flags = {
-    {"method", "--method"},   {"ratio", "--ratio"},     {"depth", "--depth"},
-    {"tau", "--tau"},         {"alpha", "--alpha"},     {"sigma1", "--sigma1"},
-    {"sigma2", "--sigma2"},   {"b", "--b"},             {"a frac", "--a-frac"},
-    {"view", "--view"},       {"background", "--background"}, {"width", "--width-px"},
-    {"pixel", "--pixel"},     {"size", "--size-mm"},
+    {"method", "--method"},         {"ratio", "--ratio"},
+    {"depth", "--depth"},           {"tau", "--tau"},
+    {"alpha", "--alpha"},           {"sigma1", "--sigma1"},
+    {"sigma2", "--sigma2"},         {"b", "--b"},
+    {"a frac", "--a-frac"},         {"view", "--view"},
+    {"background", "--background"}, {"width", "--width-px"},
+    {"pixel", "--pixel"},           {"size", "--size-mm"},
 };
 
 void add_options(CLI::App& app, ReliefOptions& o)
@@ -54,8 +56,8 @@ void add_options(CLI::App& app, ReliefOptions& o)
         ->required();
     app.add_option("--method", o.method, "gradient (default) | laplacian | linear")
         ->check(CLI::IsMember({"gradient", "laplacian", "linear"}));
-    auto* ratio = app.add_option("--ratio", o.ratio,
-                                 "relief range / input range, in (0, 1] (default 0.02)");
+    auto* ratio =
+        app.add_option("--ratio", o.ratio, "relief range / input range, in (0, 1] (default 0.02)");
     auto* depth = app.add_option("--depth", o.depth, "relief depth in mm (instead of --ratio)");
     ratio->excludes(depth);
     app.add_option("--tau", o.tau,
@@ -133,7 +135,8 @@ void write_previews(const ReliefOptions& o, const HeightField& input, const Heig
 int run_relief(const ReliefOptions& o, const GlobalOptions& global)
 {
     const auto start = std::chrono::steady_clock::now();
-    const relief::ReliefParams params = naming_settings(relief_flags, [&] { return make_params(o); });
+    const relief::ReliefParams params =
+        naming_settings(relief_flags, [&] { return make_params(o); });
     check_outputs(o);
     const Progress progress = console_progress(global.quiet);
     HeightField input =

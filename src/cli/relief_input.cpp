@@ -28,8 +28,8 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
     progress.done("rasterizing");
     if (options.grid.size_mm) {
         // A physical width for a mesh scales the whole model, heights too.
-        const double scale = require_positive(*options.grid.size_mm, "size") /
-                             (field.cols() * field.pixel());
+        const double scale =
+            require_positive(*options.grid.size_mm, "size") / (field.cols() * field.pixel());
         for (float& h : field.heights())
             h = static_cast<float>(h * scale);
         field.set_pixel(field.pixel() * scale);

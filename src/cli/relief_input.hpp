@@ -12,10 +12,10 @@ namespace basso::cli {
 
 struct ReliefInputOptions {
     std::filesystem::path path;
-    std::optional<std::string> view;    ///< meshes: viewing axis (default +z)
-    std::optional<int> width_px;        ///< meshes: columns; images: resample to
-    std::optional<float> background;    ///< images: background level
-    GridSizeOptions grid;               ///< physical size (--pixel / --size-mm)
+    std::optional<std::string> view; ///< meshes: viewing axis (default +z)
+    std::optional<int> width_px;     ///< meshes: columns; images: resample to
+    std::optional<float> background; ///< images: background level
+    GridSizeOptions grid;            ///< physical size (--pixel / --size-mm)
 };
 
 /// Default columns when a mesh is rasterized without --width-px or --pixel.

@@ -55,13 +55,19 @@ void add_options(CLI::App& app, SimulateOptions& o)
     app.add_option("--depth", o.depth, "relief depth in mm, placed as basso mill places it");
     app.add_option("--png", o.png, "shaded preview of the cut (.png)");
     app.add_option("--report", o.report, "report (.json): times, lengths, material, warnings");
-    app.add_option("--heatmap", o.heatmap, "with --target: deviation heat map, blue left, red gouged");
+    app.add_option("--heatmap", o.heatmap,
+                   "with --target: deviation heat map, blue left, red gouged");
     app.add_option("--gouge-map", o.gouge_map, "with --target: gouge depth per cell (.exr, mm)");
     app.add_option("--leftover-map", o.leftover_map, "with --target: material left (.exr, mm)");
-    app.add_option("--tolerance", o.tolerance, "with --target: deviation counted beyond this (mm, default 0.01)");
-    app.add_option("--accel", o.time.acceleration_mm_s2, "acceleration for the time estimate, mm/s^2 (default 500, as the shipped posts' [machine])");
-    app.add_option("--rapid", o.time.rapid_mm_min, "rapid rate for the time estimates, mm/min (default 5000)");
-    app.add_option("--junction-deviation", o.time.junction_deviation_mm, "cornering for the time estimate, mm (GRBL's $11, default 0.01)");
+    app.add_option("--tolerance", o.tolerance,
+                   "with --target: deviation counted beyond this (mm, default 0.01)");
+    app.add_option("--accel", o.time.acceleration_mm_s2,
+                   "acceleration for the time estimate, mm/s^2 (default 500, as the shipped posts' "
+                   "[machine])");
+    app.add_option("--rapid", o.time.rapid_mm_min,
+                   "rapid rate for the time estimates, mm/min (default 5000)");
+    app.add_option("--junction-deviation", o.time.junction_deviation_mm,
+                   "cornering for the time estimate, mm (GRBL's $11, default 0.01)");
 }
 
 void check_options(const SimulateOptions& o)
@@ -118,7 +124,8 @@ void print_summary(const sim::SimResult& r, const sim::Deviation* d, bool quiet)
     for (std::size_t i = 0; i < r.warnings.size() && i < 10; ++i)
         std::fprintf(stderr, "basso: warning: %s\n", r.warnings[i].message.c_str());
     if (r.warnings.size() > 10)
-        std::fprintf(stderr, "basso: warning: ... %zu more (see --report)\n", r.warnings.size() - 10);
+        std::fprintf(stderr, "basso: warning: ... %zu more (see --report)\n",
+                     r.warnings.size() - 10);
 }
 
 int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
@@ -166,8 +173,8 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
             io::write_exr(o.leftover_map, deviation->leftover);
     }
     if (!o.report.empty()) {
-        const sim::ReportInput input{o.program, &result, &cutter, &stock, &options,
-                                     deviation.get(), 200};
+        const sim::ReportInput input{o.program, &result,         &cutter, &stock,
+                                     &options,  deviation.get(), 200};
         write_text_file(o.report, sim::report_json(input));
     }
     print_summary(result, deviation.get(), global.quiet);

@@ -14,10 +14,8 @@ std::string format_input_error(const std::string& source, const std::string& loc
 } // namespace
 
 InputError::InputError(std::string source, std::string location, std::string problem)
-    : Error(format_input_error(source, location, problem)),
-      m_source(std::move(source)),
-      m_location(std::move(location)),
-      m_problem(std::move(problem))
+    : Error(format_input_error(source, location, problem)), m_source(std::move(source)),
+      m_location(std::move(location)), m_problem(std::move(problem))
 {
 }
 

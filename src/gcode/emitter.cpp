@@ -164,7 +164,8 @@ bool Emitter::arc_writable(const Arc& arc, double radius) const
 void Emitter::linearize(const Arc& arc)
 {
     m_points.clear();
-    basso::linearize(toolpath::curve(m_position, arc), m_post.arcs.linearize_tolerance_mm, m_points);
+    basso::linearize(toolpath::curve(m_position, arc), m_post.arcs.linearize_tolerance_mm,
+                     m_points);
     for (const Vec3& p : m_points)
         straight(motion_line, p);
 }

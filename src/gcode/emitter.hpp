@@ -56,7 +56,7 @@ private:
     double m_factor = 1.0;
     int m_decimals[3] = {3, 3, 3};        ///< X, Y, Z
     int m_offset_decimals[3] = {3, 3, 3}; ///< I, J, K
-    Vec3 m_position;            ///< true position, mm
+    Vec3 m_position;                      ///< true position, mm
     bool m_known = false;                 ///< a first straight move happened
     std::int64_t m_q[3] = {0, 0, 0};      ///< written position, quanta
     bool m_q_valid[3] = {false, false, false};

@@ -161,7 +161,7 @@ Post load_post(const std::string& name_or_path, const std::vector<fs::path>& sea
         file = find_named(name_or_path, search_dirs);
         if (file.empty())
             throw InputError("post", "no post named '" + name_or_path +
-                                           "' (known: " + shipped_names(search_dirs) + ")");
+                                         "' (known: " + shipped_names(search_dirs) + ")");
     }
     return parse_post(read_text(file, file.string(), ""), file, search_dirs);
 }

@@ -29,8 +29,8 @@ HeightField read_depth_image(const fs::path& path, std::optional<float> backgrou
         return read_png(path, background);
     if (ext == ".pfm")
         return read_pfm(path, background);
-    throw InputError(path.string(), "unknown depth image type '" + ext +
-                                        "' (basso reads .exr, .png and .pfm)");
+    throw InputError(path.string(),
+                     "unknown depth image type '" + ext + "' (basso reads .exr, .png and .pfm)");
 }
 
 void write_height_field(const fs::path& path, const HeightField& field)
@@ -44,8 +44,8 @@ void write_height_field(const fs::path& path, const HeightField& field)
         const float top = field.foreground_range().max;
         return write_png16(path, field, 0.0, top > 0.0f ? double(top) : 1.0);
     }
-    throw InputError(path.string(), "unknown output type '" + ext +
-                                        "' (basso writes .exr, .pfm and .png)");
+    throw InputError(path.string(),
+                     "unknown output type '" + ext + "' (basso writes .exr, .pfm and .png)");
 }
 
 void write_surface(const fs::path& path, const HeightField& field)

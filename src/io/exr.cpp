@@ -168,10 +168,10 @@ void write_exr_file(const fs::path& temp, const HeightField& field,
     }
     const std::size_t row_floats = static_cast<std::size_t>(cols);
     Imf::FrameBuffer frame;
-    frame.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(heights.data()),
-                                 sizeof(float), sizeof(float) * row_floats));
-    frame.insert("A", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()),
-                                 sizeof(half), sizeof(half) * row_floats));
+    frame.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(heights.data()), sizeof(float),
+                                 sizeof(float) * row_floats));
+    frame.insert("A", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()), sizeof(half),
+                                 sizeof(half) * row_floats));
     Imf::OutputFile file(temp.c_str(), header);
     file.setFrameBuffer(frame);
     file.writePixels(rows);
@@ -192,8 +192,7 @@ HeightField read_exr(const fs::path& path, std::optional<float> background,
     }
 }
 
-void write_exr(const fs::path& path, const HeightField& field,
-               BackgroundHeights background_heights)
+void write_exr(const fs::path& path, const HeightField& field, BackgroundHeights background_heights)
 {
     detail::require_nonempty(field, path);
     basso::OutputFile out(path);

@@ -122,10 +122,9 @@ HeightField read_pfm(const fs::path& path, std::optional<float> background)
     const std::uintmax_t need = static_cast<std::uintmax_t>(header.rows * header.cols) *
                                 static_cast<std::uintmax_t>(header.channels) * 4u;
     if (file_size - header.data_offset < need)
-        throw InputError(path.string(), "truncated: " +
-                                            std::to_string(file_size - header.data_offset) +
-                                            " bytes of pixels, " + std::to_string(need) +
-                                            " needed");
+        throw InputError(path.string(),
+                         "truncated: " + std::to_string(file_size - header.data_offset) +
+                             " bytes of pixels, " + std::to_string(need) + " needed");
     const std::string data = read_bytes(in, header.data_offset, need, path);
 
     const bool swap = header.little_endian != (std::endian::native == std::endian::little);
@@ -151,8 +150,8 @@ void write_pfm(const fs::path& path, const HeightField& field,
     detail::require_nonempty(field, path);
     const bool little = std::endian::native == std::endian::little;
     const float fill = background_value.value_or(std::numeric_limits<float>::quiet_NaN());
-    std::string bytes = "Pf\n" + std::to_string(field.cols()) + " " +
-                        std::to_string(field.rows()) + "\n" + (little ? "-1.0\n" : "1.0\n");
+    std::string bytes = "Pf\n" + std::to_string(field.cols()) + " " + std::to_string(field.rows()) +
+                        "\n" + (little ? "-1.0\n" : "1.0\n");
     const std::size_t header_size = bytes.size();
     bytes.resize(header_size + field.size() * 4);
     char* cursor = bytes.data() + header_size;

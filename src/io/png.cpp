@@ -109,8 +109,7 @@ void open_png(PngState& state, const fs::path& path)
     if (std::fread(signature, 1, 8, state.file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
         throw InputError(path.string(), "not a PNG file (bad signature)");
     std::rewind(state.file);
-    state.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error,
-                                       on_png_warning);
+    state.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
     if (state.png)
         state.info = png_create_info_struct(state.png);
     if (!state.png || !state.info)
@@ -155,11 +154,11 @@ HeightField read_png(const fs::path& path, std::optional<float> background)
     PngLayout layout;
     if (!read_png_header(state, layout))
         throw InputError(path.string(), std::string("bad PNG header: ") + state.message);
-    detail::check_claimed_size(layout.height, layout.width, layout.file_bytes_per_pixel,
-                               file_size, path);
+    detail::check_claimed_size(layout.height, layout.width, layout.file_bytes_per_pixel, file_size,
+                               path);
     if (layout.bit_depth != 8 && layout.bit_depth != 16)
-        throw InputError(path.string(), "unsupported PNG bit depth " +
-                                            std::to_string(layout.bit_depth));
+        throw InputError(path.string(),
+                         "unsupported PNG bit depth " + std::to_string(layout.bit_depth));
 
     std::vector<png_byte> image(static_cast<std::size_t>(layout.height) * layout.row_bytes);
     std::vector<png_bytep> rows(layout.height);
@@ -184,8 +183,8 @@ bool write_png_rows(PngState& state, png_uint_32 width, png_uint_32 height, int 
     if (setjmp(png_jmpbuf(state.png)))
         return false;
     png_init_io(state.png, state.file);
-    png_set_IHDR(state.png, state.info, width, height, bit_depth, colour_type,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(state.png, state.info, width, height, bit_depth, colour_type, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(state.png, state.info);
     png_write_image(state.png, rows);
     png_write_end(state.png, nullptr);
@@ -224,8 +223,8 @@ void write_png_file(const fs::path& path, int width, int height, int bit_depth, 
         state.file = std::fopen(out.temp_path().c_str(), "wb");
         if (!state.file)
             throw InputError(path.string(), std::string("cannot write: ") + std::strerror(errno));
-        state.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error,
-                                            on_png_warning);
+        state.png =
+            png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
         if (state.png)
             state.info = png_create_info_struct(state.png);
         if (!state.png || !state.info)
@@ -246,8 +245,8 @@ void write_png(const fs::path& path, const HeightField& field, int bits, double 
 {
     detail::require_nonempty(field, path);
     if (bits != 8 && bits != 16)
-        throw InputError(path.string(), "PNG depth must be 8 or 16 bits, not " +
-                                            std::to_string(bits));
+        throw InputError(path.string(),
+                         "PNG depth must be 8 or 16 bits, not " + std::to_string(bits));
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo))
         throw InputError(path.string(), "PNG height range must be finite with hi > lo, not " +
                                             std::to_string(lo) + " .. " + std::to_string(hi));

@@ -19,8 +19,8 @@ void check_options(const HeightField& field, const PreviewOptions& options)
         throw InputError("preview", "vertical exaggeration must be > 0, not " +
                                         std::to_string(options.vertical_exaggeration));
     if (!(options.ambient >= 0.0 && options.ambient <= 1.0))
-        throw InputError("preview", "ambient light must be in [0, 1], not " +
-                                        std::to_string(options.ambient));
+        throw InputError("preview",
+                         "ambient light must be in [0, 1], not " + std::to_string(options.ambient));
     if (!std::isfinite(options.light_elevation_deg))
         throw InputError("preview", "light elevation must be a finite angle");
 }
@@ -82,8 +82,7 @@ Image render_shaded(const HeightField& field, const PreviewOptions& options)
     return image;
 }
 
-Image side_by_side(const Image& left, const Image& right, int gap,
-                   std::array<std::uint8_t, 3> fill)
+Image side_by_side(const Image& left, const Image& right, int gap, std::array<std::uint8_t, 3> fill)
 {
     gap = std::max(gap, 0);
     const int offset = left.width + (left.width > 0 && right.width > 0 ? gap : 0);
@@ -95,9 +94,8 @@ Image side_by_side(const Image& left, const Image& right, int gap,
         const std::size_t row_bytes = static_cast<std::size_t>(part.width) * 3;
         for (int r = 0; r < part.height; ++r)
             std::copy_n(part.rgb.begin() + static_cast<std::ptrdiff_t>(r * row_bytes), row_bytes,
-                        out.rgb.begin() +
-                            static_cast<std::ptrdiff_t>(
-                                (static_cast<std::size_t>(r) * out.width + x0) * 3));
+                        out.rgb.begin() + static_cast<std::ptrdiff_t>(
+                                              (static_cast<std::size_t>(r) * out.width + x0) * 3));
     };
     paste(left, 0);
     paste(right, offset);

@@ -47,10 +47,10 @@ void check_options(const RasterOptions& options)
         throw InputError("pixel", "pixel size must be a positive number of mm");
     if (options.pixel_mm == 0.0 && (options.width_px < 1 || options.width_px > max_grid_side))
         throw InputError("width", "width must be 1 to " + std::to_string(max_grid_side) +
-                                           " pixels, not " + std::to_string(options.width_px));
+                                      " pixels, not " + std::to_string(options.width_px));
     if (options.margin_px < 0 || options.margin_px > max_grid_side)
-        throw InputError("margin", "margin must be 0 to " + std::to_string(max_grid_side) +
-                                       " pixels");
+        throw InputError("margin",
+                         "margin must be 0 to " + std::to_string(max_grid_side) + " pixels");
 }
 
 Grid plan_grid(const Box& box, const RasterOptions& options)
@@ -68,8 +68,8 @@ Grid plan_grid(const Box& box, const RasterOptions& options)
         cols = n > 1e12 ? std::int64_t{1000000000000} : std::max<std::int64_t>(1, ceil_count(n));
     }
     const double n = height / grid.pixel;
-    std::int64_t rows = n > 1e12 ? std::int64_t{1000000000000}
-                                 : std::max<std::int64_t>(1, ceil_count(n));
+    std::int64_t rows =
+        n > 1e12 ? std::int64_t{1000000000000} : std::max<std::int64_t>(1, ceil_count(n));
     rows += 2 * std::int64_t{options.margin_px};
     cols += 2 * std::int64_t{options.margin_px};
     check_grid_size(rows, cols, "rasterize");
@@ -143,8 +143,8 @@ struct Edge {
 };
 
 /// Writes the triangle's rows [r0, r1] into the z-buffer (keeping the max).
-void draw_triangle(const PixelVertex& a, const PixelVertex& b, const PixelVertex& c, int r0,
-                   int r1, int cols, float* zbuffer)
+void draw_triangle(const PixelVertex& a, const PixelVertex& b, const PixelVertex& c, int r0, int r1,
+                   int cols, float* zbuffer)
 {
     const double ux = b.x - a.x, uy = b.y - a.y, uh = b.h - a.h;
     const double vx = c.x - a.x, vy = c.y - a.y, vh = c.h - a.h;
@@ -242,8 +242,8 @@ HeightField rasterize(const Mesh& mesh, const RasterOptions& options)
             const std::uint32_t t = bins[k];
             const auto& tri = mesh.triangles[t];
             draw_triangle(pixels[tri[0]], pixels[tri[1]], pixels[tri[2]],
-                          std::max(spans[t].first, band_first),
-                          std::min(spans[t].last, band_last), grid.cols, zbuffer);
+                          std::max(spans[t].first, band_first), std::min(spans[t].last, band_last),
+                          grid.cols, zbuffer);
         }
     }
     std::uint8_t* mask = field.mask().data();

@@ -105,8 +105,8 @@ void write_stl(const fs::path& path, const HeightField& field, const StlOptions&
         throw InputError(path.string(),
                          "nothing to export: no 2x2 block of foreground cells in the height field");
     if (count > std::numeric_limits<std::uint32_t>::max())
-        throw InputError(path.string(), "mesh of " + std::to_string(count) +
-                                            " triangles is too large for STL");
+        throw InputError(path.string(),
+                         "mesh of " + std::to_string(count) + " triangles is too large for STL");
     basso::OutputFile out(path);
     std::FILE* file = std::fopen(out.temp_path().c_str(), options.binary ? "wb" : "w");
     if (!file)

@@ -88,7 +88,7 @@ namespace {
 
 /// For every cell, the triangles that use it (compressed rows).
 struct Incidence {
-    std::vector<std::uint32_t> start;    // cells + 1 offsets into `triangles`
+    std::vector<std::uint32_t> start; // cells + 1 offsets into `triangles`
     std::vector<std::uint32_t> triangles;
 };
 

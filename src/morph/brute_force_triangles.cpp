@@ -37,8 +37,7 @@ struct Arg {
 /// Maximum of a concave (unimodal) f on [a, b] and where, by golden-section
 /// search; the ends count too. 120 steps shrink the bracket by 1e-25: the
 /// value is exact to rounding, also at a kink.
-template <class F>
-Arg golden_max(const F& f, double a, double b)
+template <class F> Arg golden_max(const F& f, double a, double b)
 {
     Arg best;
     best.offer(f(a), a);
@@ -197,7 +196,8 @@ Best drop_at(const HeightField& f, const float* h, const Oracle& tool, double ra
     const int c_lo = std::max(0, static_cast<int>(std::floor((x - radius) / px - 0.5)));
     const int c_hi = std::min(cols - 1, static_cast<int>(std::ceil((x + radius) / px - 0.5)));
     const int r_lo = std::max(0, static_cast<int>(std::floor(rows - 0.5 - (y + radius) / px)));
-    const int r_hi = std::min(rows - 1, static_cast<int>(std::ceil(rows - 0.5 - (y - radius) / px)));
+    const int r_hi =
+        std::min(rows - 1, static_cast<int>(std::ceil(rows - 0.5 - (y - radius) / px)));
     Best best;
     // Vertices first (the point drop-cutter): a good bound for the pruning.
     for (int r = r_lo; r <= r_hi; ++r)

@@ -26,9 +26,9 @@ HeightField framed_like(const HeightField& field, int margin, float fill)
     if (margin > 0)
         std::fill(out.mask().begin(), out.mask().end(), std::uint8_t{0});
     for (int r = 0; r < field.rows(); ++r)
-        std::copy_n(field.mask().begin() + static_cast<std::ptrdiff_t>(field.index(r, 0)),
-                    field.cols(),
-                    out.mask().begin() + static_cast<std::ptrdiff_t>(out.index(r + margin, margin)));
+        std::copy_n(
+            field.mask().begin() + static_cast<std::ptrdiff_t>(field.index(r, 0)), field.cols(),
+            out.mask().begin() + static_cast<std::ptrdiff_t>(out.index(r + margin, margin)));
     return out;
 }
 
@@ -40,8 +40,8 @@ HeightField cl_with_margin(const HeightField& field, const float* heights,
     HeightField cl = framed_like(field, margin, minus_infinity);
     if (arg)
         arg->assign(cl.size(), -1);
-    detail::dilate(heights, field.rows(), field.cols(), margin, footprint,
-                   cl.heights().data(), arg ? arg->data() : nullptr, cl.rows(), cl.cols());
+    detail::dilate(heights, field.rows(), field.cols(), margin, footprint, cl.heights().data(),
+                   arg ? arg->data() : nullptr, cl.rows(), cl.cols());
     return cl;
 }
 
@@ -87,7 +87,8 @@ HeightField crop(const HeightField& extended, const HeightField& like, int margi
     for (int r = 0; r < like.rows(); ++r)
         std::copy_n(extended.heights().begin() +
                         static_cast<std::ptrdiff_t>(extended.index(r + margin, margin)),
-                    like.cols(), out.heights().begin() + static_cast<std::ptrdiff_t>(out.index(r, 0)));
+                    like.cols(),
+                    out.heights().begin() + static_cast<std::ptrdiff_t>(out.index(r, 0)));
     return out;
 }
 
@@ -115,7 +116,8 @@ Machinable machinable(const HeightField& field, const tool::Cutter& cutter)
     std::vector<int> touching;
     HeightField extended = cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
     HeightField cl = crop(extended, field, footprint.reach());
-    return Machinable{std::move(cl), open_from_extended(field, heights, extended, touching, footprint)};
+    return Machinable{std::move(cl),
+                      open_from_extended(field, heights, extended, touching, footprint)};
 }
 
 } // namespace basso::morph

@@ -55,7 +55,8 @@ struct Plan {
 
 /// The union of two sorted interval lists.
 void merge_intervals(const std::vector<std::pair<int, int>>& a,
-                     const std::vector<std::pair<int, int>>& b, std::vector<std::pair<int, int>>& out)
+                     const std::vector<std::pair<int, int>>& b,
+                     std::vector<std::pair<int, int>>& out)
 {
     out.clear();
     std::size_t i = 0, j = 0;
@@ -113,8 +114,8 @@ void chunk_minima(const Plan& plan, int y0, int y_begin, int y_end, int pad, int
 /// (c from -reach_chunks, as bounds; zero on entry) = 1 where some block
 /// fails the test.
 __attribute__((target_clones("avx512f", "default"))) void
-skip_blocks(const float* maxima, int blocks, const float* bounds, const float* lift, int reach_chunks,
-            std::uint8_t* skip, std::uint8_t* live)
+skip_blocks(const float* maxima, int blocks, const float* bounds, const float* lift,
+            int reach_chunks, std::uint8_t* skip, std::uint8_t* live)
 {
     for (int b = 0; b < blocks; ++b)
         skip[b] = 1;
@@ -152,8 +153,8 @@ public:
     BlockDilation(const Plan& plan, const std::vector<RowKernel>& kernels, int y0, int y1)
         : m_plan(plan), m_kernels(kernels), m_y0(y0), m_y1(y1),
           m_reach(static_cast<int>(kernels.size()) - 1),
-          m_blocks((plan.cols + prune_block - 1) / prune_block),
-          m_pad(m_reach / prune_block + 2), m_chunks(m_blocks + 2 * m_pad), m_maxima(m_blocks)
+          m_blocks((plan.cols + prune_block - 1) / prune_block), m_pad(m_reach / prune_block + 2),
+          m_chunks(m_blocks + 2 * m_pad), m_maxima(m_blocks)
     {
         for (int dy = 1; dy <= m_reach; ++dy)
             (dy % seed_step == 0 ? m_seeds : m_others).push_back(dy);
@@ -166,7 +167,8 @@ public:
     void run(RowEnvelopes& envelopes)
     {
         const std::vector<int> zero{0};
-        for (int r = std::max(0, m_y0 - m_plan.offset); r < std::min(m_plan.rows, m_y1 - m_plan.offset); ++r)
+        for (int r = std::max(0, m_y0 - m_plan.offset);
+             r < std::min(m_plan.rows, m_y1 - m_plan.offset); ++r)
             process_row(r, zero, false, envelopes);
         m_bounds.resize(static_cast<std::size_t>(m_y1 - m_y0) * m_chunks);
         for (const std::vector<int>* offsets : {&m_seeds, &m_others}) {
@@ -181,7 +183,8 @@ public:
                 if (r > r_begin && (r - r_begin) % refresh_rows == 0) {
                     const int y = r + m_plan.offset;
                     chunk_minima(m_plan, m_y0, std::max(m_y0, y - dy_max),
-                                 std::min(m_y1, y + dy_max + refresh_rows), m_pad, m_chunks, m_bounds);
+                                 std::min(m_y1, y + dy_max + refresh_rows), m_pad, m_chunks,
+                                 m_bounds);
                 }
                 process_row(r, *offsets, true, envelopes);
             }
@@ -227,7 +230,8 @@ void BlockDilation::set_skips(int dy, int y_first, int y_second, Lane& lane)
     const float* first = m_bounds.data() + static_cast<std::size_t>(y_first - m_y0) * m_chunks;
     const float* bounds = first;
     if (y_second >= 0) {
-        const float* second = m_bounds.data() + static_cast<std::size_t>(y_second - m_y0) * m_chunks;
+        const float* second =
+            m_bounds.data() + static_cast<std::size_t>(y_second - m_y0) * m_chunks;
         m_pair.resize(static_cast<std::size_t>(m_chunks));
         for (int c = 0; c < m_chunks; ++c)
             m_pair[c] = std::min(first[c], second[c]);
@@ -281,7 +285,8 @@ void BlockDilation::process_row(int r, const std::vector<int>& offsets, bool pru
 
 } // namespace
 
-RowIntervals intervals_of(const std::vector<std::uint8_t>& wanted, int rows, int cols, int merge_gap)
+RowIntervals intervals_of(const std::vector<std::uint8_t>& wanted, int rows, int cols,
+                          int merge_gap)
 {
     RowIntervals intervals(static_cast<std::size_t>(rows));
 #pragma omp parallel for schedule(static)

@@ -15,7 +15,8 @@ using RowIntervals = std::vector<std::vector<std::pair<int, int>>>;
 /// The wanted cells of a row-major mask (nonzero = wanted) as intervals;
 /// intervals closer than `merge_gap` columns are merged (one envelope over a
 /// short gap is cheaper than two).
-RowIntervals intervals_of(const std::vector<std::uint8_t>& wanted, int rows, int cols, int merge_gap);
+RowIntervals intervals_of(const std::vector<std::uint8_t>& wanted, int rows, int cols,
+                          int merge_gap);
 
 /// out (out_rows x out_cols, row-major) updated by max:
 ///   out(Y, X) = max(out(Y, X), src(r, c) - t(d))

@@ -11,8 +11,7 @@ namespace {
 
 /// Smallest x in [lo, hi) where `wins`, or hi: binary search on a monotone
 /// predicate.
-template <class Wins>
-int search(int lo, int hi, Wins wins)
+template <class Wins> int search(int lo, int hi, Wins wins)
 {
     while (lo < hi) {
         const int mid = lo + (hi - lo) / 2;
@@ -82,8 +81,7 @@ int arc_crossing(const Pair& p, const RowKernel& kernel, int lo, int hi)
 }
 
 /// Raises the target to v at x, recording the source when it has an arg row.
-template <bool with_arg>
-inline void raise(const RowTarget& target, int x, float v, int source)
+template <bool with_arg> inline void raise(const RowTarget& target, int x, float v, int source)
 {
     if constexpr (with_arg) {
         target.update(x, v, source);
@@ -210,8 +208,14 @@ void RowEnvelopes::accumulate(const float* f, int n, int shift, const std::vecto
         const int count = static_cast<int>(lane_count);
         const int rest = count % simd_lanes;
         scalar_from = rest < simd_min_lanes ? count - rest : count;
-        const SimdBuild in{f, shift, lanes.data(), scalar_from, m_j_begin.data(), m_j_end.data(),
-                           lanes[0].kernel->table, lanes[0].kernel->arc};
+        const SimdBuild in{f,
+                           shift,
+                           lanes.data(),
+                           scalar_from,
+                           m_j_begin.data(),
+                           m_j_end.data(),
+                           lanes[0].kernel->table,
+                           lanes[0].kernel->arc};
         simd_build(in, m_capacity, m_source.data(), m_start.data(), m_count.data());
     }
     if (scalar_from < static_cast<int>(lane_count)) {

@@ -23,11 +23,10 @@ std::atomic<bool> g_simd_ran{false}; // for testing::avx512_ran
 
 bool cpu_has_simd() noexcept
 {
-    static const bool available = __builtin_cpu_supports("avx512f") &&
-                                  __builtin_cpu_supports("avx512dq") &&
-                                  __builtin_cpu_supports("avx512bw") &&
-                                  __builtin_cpu_supports("avx512vl") &&
-                                  __builtin_cpu_supports("avx512vpopcntdq");
+    static const bool available =
+        __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("avx512vpopcntdq");
     return available;
 }
 
@@ -38,7 +37,6 @@ void note_simd_ran() noexcept
         g_simd_ran.store(true, std::memory_order_relaxed);
 }
 } // namespace
-
 
 void set_simd_allowed(bool allowed) noexcept
 {
@@ -55,12 +53,12 @@ namespace {
 /// One group of up to 16 lanes: per-lane kernel constants and the tops of
 /// the stacks (source, start, value), kept in registers.
 struct Group {
-    __m512i w, g0;   // half-width; index of g[0] in the shared table
-    __m512 rho2;     // ball: rho^2 in cells^2
-    __m512i top;     // stack top index (-1: empty)
-    __m512i ti, tz;  // top source index, where it starts to win
-    __m512 tf;       // f at the top source
-    __m512i slot;    // where the lane's stack begins: lane number * capacity
+    __m512i w, g0;  // half-width; index of g[0] in the shared table
+    __m512 rho2;    // ball: rho^2 in cells^2
+    __m512i top;    // stack top index (-1: empty)
+    __m512i ti, tz; // top source index, where it starts to win
+    __m512 tf;      // f at the top source
+    __m512i slot;   // where the lane's stack begins: lane number * capacity
 };
 
 /// The pair of one crossing: the later source j (same in every lane) and the
@@ -111,17 +109,22 @@ BASSO_AVX512_INLINE __m512i arc_guess(const Pair& p, __m512 rho2, float inv_pixe
     const __m512 rhs = _mm512_mul_ps(_mm512_mul_ps(quarter, _mm512_mul_ps(da, da)), length2);
     const __mmask16 none = _mm512_cmp_ps_mask(room, _mm512_setzero_ps(), _CMP_LT_OQ) |
                            _mm512_cmp_ps_mask(lhs, rhs, _CMP_LT_OQ);
-    const __m512 half_sum = _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_cvtepi32_ps(_mm512_add_epi32(p.xi, p.xj)));
-    const __m512 root = _mm512_sqrt_ps(_mm512_div_ps(_mm512_max_ps(room, _mm512_setzero_ps()), length2));
+    const __m512 half_sum =
+        _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_cvtepi32_ps(_mm512_add_epi32(p.xi, p.xj)));
+    const __m512 root =
+        _mm512_sqrt_ps(_mm512_div_ps(_mm512_max_ps(room, _mm512_setzero_ps()), length2));
     const __m512 xc = _mm512_sub_ps(half_sum, _mm512_mul_ps(da, root));
     // floor(xc) + 1, saturated to the clamp range first so the conversion is safe.
     const __m512 lo_f = _mm512_cvtepi32_ps(lo);
     const __m512 hi_f = _mm512_cvtepi32_ps(hi);
-    const __m512 clamped = _mm512_min_ps(_mm512_max_ps(xc, _mm512_sub_ps(lo_f, _mm512_set1_ps(1.0f))), hi_f);
-    const __m512i floor_xc = _mm512_cvt_roundps_epi32(clamped, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512 clamped =
+        _mm512_min_ps(_mm512_max_ps(xc, _mm512_sub_ps(lo_f, _mm512_set1_ps(1.0f))), hi_f);
+    const __m512i floor_xc =
+        _mm512_cvt_roundps_epi32(clamped, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     // As arc_crossing: a switch point well inside a cell (its error is
     // ~1e-4 cell) needs no check against the table.
-    const __m512 fraction = _mm512_sub_ps(xc, _mm512_roundscale_ps(xc, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+    const __m512 fraction =
+        _mm512_sub_ps(xc, _mm512_roundscale_ps(xc, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
     const __mmask16 inside = _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.01f), _CMP_GT_OQ) &
                              _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.99f), _CMP_LT_OQ);
     __m512i s = _mm512_add_epi32(floor_xc, _mm512_set1_epi32(1));
@@ -147,7 +150,8 @@ BASSO_AVX512_INLINE __m512i crossing(const float* table, const Pair& p, const Gr
         const __mmask16 inner = wins(table, p, last, m & ~at_lo);
         __m512i s = _mm512_mask_mov_epi32(hi, at_lo, lo);
         if (inner)
-            s = _mm512_mask_mov_epi32(s, inner, search(table, p, _mm512_add_epi32(lo, one), last, inner));
+            s = _mm512_mask_mov_epi32(s, inner,
+                                      search(table, p, _mm512_add_epi32(lo, one), last, inner));
         return s;
     }
     __mmask16 trusted = 0;
@@ -184,7 +188,8 @@ BASSO_AVX512 void build_group(const GroupIo& io, int* count)
     const SimdBuild& in = *io.in;
     const float* f = in.f;
     const float* table = in.table;
-    alignas(64) int w[simd_lanes] = {}, g0[simd_lanes] = {}, jb[simd_lanes] = {}, je[simd_lanes] = {};
+    alignas(64) int w[simd_lanes] = {}, g0[simd_lanes] = {}, jb[simd_lanes] = {},
+                    je[simd_lanes] = {};
     alignas(64) float rho2[simd_lanes] = {};
     int j_lo = std::numeric_limits<int>::max(), j_hi = std::numeric_limits<int>::min();
     for (int a = 0; a < io.lanes; ++a) {
@@ -204,8 +209,9 @@ BASSO_AVX512 void build_group(const GroupIo& io, int* count)
     group.top = _mm512_set1_epi32(-1);
     group.ti = group.tz = _mm512_setzero_si512();
     group.tf = _mm512_setzero_ps();
-    group.slot = _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
-                                    _mm512_set1_epi32(io.capacity));
+    group.slot =
+        _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                           _mm512_set1_epi32(io.capacity));
     const __m512i jb_v = _mm512_load_si512(jb);
     const __m512i je_v = _mm512_load_si512(je);
     const __m512i shift = _mm512_set1_epi32(in.shift);
@@ -219,7 +225,8 @@ BASSO_AVX512 void build_group(const GroupIo& io, int* count)
         if (!(fj > -std::numeric_limits<float>::infinity()))
             continue; // no material: -inf (or NaN)
         const __m512i jv = _mm512_set1_epi32(j);
-        __mmask16 act = live & _mm512_cmpge_epi32_mask(jv, jb_v) & _mm512_cmplt_epi32_mask(jv, je_v);
+        __mmask16 act =
+            live & _mm512_cmpge_epi32_mask(jv, jb_v) & _mm512_cmplt_epi32_mask(jv, je_v);
         if (io.skip_bits)
             act &= static_cast<__mmask16>(~io.skip_bits[j / prune_block]);
         if (!act)
@@ -299,7 +306,9 @@ BASSO_AVX512 void simd_sweep(const SimdSweep& in)
     const __m512i base = _mm512_set1_epi32(in.source_base);
     const __m512i never = _mm512_set1_epi32(std::numeric_limits<int>::max());
     // k: the last entry starting before the block (-1: none).
-    int k = static_cast<int>(std::lower_bound(in.start, in.start + in.count, in.x_begin) - in.start) - 1;
+    int k =
+        static_cast<int>(std::lower_bound(in.start, in.start + in.count, in.x_begin) - in.start) -
+        1;
     for (int x0 = in.x_begin; x0 < in.x_end; x0 += simd_lanes) {
         // Where the owner's reach ended before the block, the cells up to the
         // next entry are a gap (pruned sources): jump it.
@@ -334,14 +343,16 @@ BASSO_AVX512 void simd_sweep(const SimdSweep& in)
         const __m512i starts = _mm512_mask_loadu_epi32(never, loadable, in.start + k + 1);
         const __m512i at = _mm512_sub_epi32(starts, _mm512_set1_epi32(x0));
         const __mmask16 inside = _mm512_cmplt_epu32_mask(at, _mm512_set1_epi32(simd_lanes));
-        const unsigned bits = static_cast<unsigned>(
-            _mm512_reduce_or_epi32(_mm512_maskz_sllv_epi32(inside, one, at)));
+        const unsigned bits =
+            static_cast<unsigned>(_mm512_reduce_or_epi32(_mm512_maskz_sllv_epi32(inside, one, at)));
         const __m512i owner = _mm512_add_epi32(
-            _mm512_set1_epi32(k),
-            _mm512_popcnt_epi32(_mm512_and_si512(_mm512_set1_epi32(static_cast<int>(bits)), up_to)));
-        const __m512i source = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, owner, in.source, 4);
+            _mm512_set1_epi32(k), _mm512_popcnt_epi32(_mm512_and_si512(
+                                      _mm512_set1_epi32(static_cast<int>(bits)), up_to)));
+        const __m512i source =
+            _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, owner, in.source, 4);
         const __m512i x = _mm512_add_epi32(_mm512_set1_epi32(x0), iota);
-        const __m512i d = _mm512_sub_epi32(x, _mm512_add_epi32(source, _mm512_set1_epi32(in.shift)));
+        const __m512i d =
+            _mm512_sub_epi32(x, _mm512_add_epi32(source, _mm512_set1_epi32(in.shift)));
         const __mmask16 reach = _mm512_mask_cmple_epi32_mask(valid, d, w) &
                                 _mm512_cmpge_epi32_mask(d, minus_w); // else a gap
         const __m512 fv = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), reach, source, in.f, 4);
@@ -375,9 +386,16 @@ void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int*
                     for (int b = in.j_begin[first + a] / prune_block; b < blocks; ++b)
                         skip_bits[b] |= skip[b] ? static_cast<std::uint16_t>(1u << a) : 0;
         }
-        const std::size_t base = static_cast<std::size_t>(first / simd_lanes) * capacity * simd_lanes;
-        const GroupIo io{&in, first, lanes, capacity, source + base, start + base,
-                         any_skip ? skip_bits.data() : nullptr, inv_pixel};
+        const std::size_t base =
+            static_cast<std::size_t>(first / simd_lanes) * capacity * simd_lanes;
+        const GroupIo io{&in,
+                         first,
+                         lanes,
+                         capacity,
+                         source + base,
+                         start + base,
+                         any_skip ? skip_bits.data() : nullptr,
+                         inv_pixel};
         build_group(io, count);
     }
 }
@@ -386,9 +404,21 @@ void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int*
 
 namespace basso::morph::testing {
 
-bool cpu_has_avx512() noexcept { return detail::cpu_has_simd(); }
-void allow_avx512(bool allowed) noexcept { detail::set_simd_allowed(allowed); }
-bool avx512_ran() noexcept { return detail::g_simd_ran.load(std::memory_order_relaxed); }
-void reset_avx512_ran() noexcept { detail::g_simd_ran.store(false, std::memory_order_relaxed); }
+bool cpu_has_avx512() noexcept
+{
+    return detail::cpu_has_simd();
+}
+void allow_avx512(bool allowed) noexcept
+{
+    detail::set_simd_allowed(allowed);
+}
+bool avx512_ran() noexcept
+{
+    return detail::g_simd_ran.load(std::memory_order_relaxed);
+}
+void reset_avx512_ran() noexcept
+{
+    detail::g_simd_ran.store(false, std::memory_order_relaxed);
+}
 
 } // namespace basso::morph::testing

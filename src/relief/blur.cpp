@@ -1,11 +1,11 @@
 #include "basso/relief/filters.hpp"
 
+#include "big_buffer.hpp"
+#include "row_kernels.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include "big_buffer.hpp"
-#include "row_kernels.hpp"
 
 #include <vector>
 
@@ -55,9 +55,8 @@ __attribute__((always_inline)) inline int weighted_blocks(const float* const* sr
 // each tap costs one load and one multiply-add (the old row-streaming loops
 // loaded and stored the accumulator row at every tap).
 template <int block>
-__attribute__((always_inline)) inline void weighted_sum_body(const float* const* src,
-                                                             const float* w, int taps, int n,
-                                                             float* out)
+__attribute__((always_inline)) inline void
+weighted_sum_body(const float* const* src, const float* w, int taps, int n, float* out)
 {
     int c0 = weighted_blocks<block / 8>(src, w, taps, 0, n, out);
     c0 = weighted_blocks<1>(src, w, taps, c0, n, out); // the tail, still vectorised
@@ -69,8 +68,8 @@ __attribute__((always_inline)) inline void weighted_sum_body(const float* const*
     }
 }
 
-__attribute__((target("avx2,fma"))) void
-weighted_sum_avx2(const float* const* src, const float* w, int taps, int n, float* out)
+__attribute__((target("avx2,fma"))) void weighted_sum_avx2(const float* const* src, const float* w,
+                                                           int taps, int n, float* out)
 {
     weighted_sum_body<64>(src, w, taps, n, out);
 }
@@ -147,8 +146,7 @@ BigVector<float> blur_weights(std::span<const std::uint8_t> mask, int rows, int 
 }
 
 void blur_one(std::span<float> x, std::span<const std::uint8_t> mask, int rows, int cols,
-              const BigVector<float>& w, const BigVector<float>& weight,
-              BigVector<float>& tmp)
+              const BigVector<float>& w, const BigVector<float>& weight, BigVector<float>& tmp)
 {
     vertical(x.data(), rows, cols, w, tmp.data());
     horizontal(tmp.data(), rows, cols, w);

@@ -70,7 +70,10 @@ Prepared prepare(const HeightField& input, BigVector<float>& heights)
     return p;
 }
 
-double default_alpha(Method m) { return m == Method::laplacian ? 100.0 : 6.0; }
+double default_alpha(Method m)
+{
+    return m == Method::laplacian ? 100.0 : 6.0;
+}
 
 /// Everything the filters share: the resolved parameters.
 struct Resolved {
@@ -87,13 +90,14 @@ Resolved resolve(const ReliefParams& params, const Prepared& p)
 
 /// C = valid & (|x| <= tau) & (|y| <= tau); values outside C are zeroed.
 BigVector<std::uint8_t> threshold(std::span<float> x, std::span<float> y,
-                                    std::span<const std::uint8_t> valid, double tau)
+                                  std::span<const std::uint8_t> valid, double tau)
 {
     BigVector<std::uint8_t> c(valid.size());
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(valid.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
-        const bool keep = valid[k] && std::fabs(x[k]) <= tau && (y.empty() || std::fabs(y[k]) <= tau);
+        const bool keep =
+            valid[k] && std::fabs(x[k]) <= tau && (y.empty() || std::fabs(y[k]) <= tau);
         c[k] = keep ? 1 : 0;
         if (!keep) {
             x[k] = 0.0f;
@@ -126,8 +130,8 @@ std::size_t count(const BigVector<std::uint8_t>& m)
 
 /// Gradient method, steps 1-6: returns div J.
 BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
-                                const ReliefParams& params, const Resolved& res,
-                                ReliefStats& stats, const Progress& progress)
+                              const ReliefParams& params, const Resolved& res, ReliefStats& stats,
+                              const Progress& progress)
 {
     const std::size_t n = h.size();
     BigVector<float> gx(n), gy(n);
@@ -138,8 +142,8 @@ BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
     for (int r = 0; r < p.rows; ++r)
         for (int c = 0; c < p.cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * p.cols + c;
-            valid[k] = p.fg[k] && c + 1 < p.cols && p.fg[k + 1] && r + 1 < p.rows &&
-                       p.fg[k + p.cols];
+            valid[k] =
+                p.fg[k] && c + 1 < p.cols && p.fg[k + 1] && r + 1 < p.rows && p.fg[k + p.cols];
         }
     const std::span<const float> both[2] = {gx, gy};
     stats.tau = params.tau ? *params.tau : auto_tau(both, valid);
@@ -159,8 +163,8 @@ BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
 
 /// Laplacian method: returns the filtered Laplacian ΔJ.
 BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
-                                 const ReliefParams& params, const Resolved& res,
-                                 ReliefStats& stats, const Progress& progress)
+                               const ReliefParams& params, const Resolved& res, ReliefStats& stats,
+                               const Progress& progress)
 {
     const std::size_t n = h.size();
     BigVector<float> lap(n);
@@ -170,8 +174,8 @@ BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
     for (int r = 1; r < p.rows - 1; ++r)
         for (int c = 1; c < p.cols - 1; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * p.cols + c;
-            valid[k] = p.fg[k] && p.fg[k - 1] && p.fg[k + 1] && p.fg[k - p.cols] &&
-                       p.fg[k + p.cols];
+            valid[k] =
+                p.fg[k] && p.fg[k - 1] && p.fg[k + 1] && p.fg[k - p.cols] && p.fg[k + p.cols];
         }
     const std::span<const float> one[1] = {lap};
     stats.tau = params.tau ? *params.tau : auto_tau(one, valid);
@@ -196,9 +200,8 @@ HeightField finish(const HeightField& input, const BigVector<float>& u, const Pr
         if (p.fg[k])
             lo = std::min(lo, double(u[k])), hi = std::max(hi, double(u[k]));
     const double span = hi - lo;
-    const double scale = span > 1e-12 * std::max(std::fabs(hi), std::fabs(lo)) && span > 0.0
-                             ? target / span
-                             : 0.0;
+    const double scale =
+        span > 1e-12 * std::max(std::fabs(hi), std::fabs(lo)) && span > 0.0 ? target / span : 0.0;
     std::vector<float>& o = out.heights();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(u.size());
 #pragma omp parallel for schedule(static)
@@ -226,9 +229,12 @@ Method parse_method(const std::string& name)
 const char* method_name(Method method) noexcept
 {
     switch (method) {
-    case Method::gradient: return "gradient";
-    case Method::laplacian: return "laplacian";
-    case Method::linear: return "linear";
+    case Method::gradient:
+        return "gradient";
+    case Method::laplacian:
+        return "laplacian";
+    case Method::linear:
+        return "linear";
     }
     return "gradient";
 }
@@ -259,8 +265,8 @@ void validate(const ReliefParams& params)
             "sigma_reference_px", "must be >= 0", params.sigma_reference_px);
 }
 
-HeightField compress(const HeightField& input, const ReliefParams& params,
-                     const Progress& progress, ReliefStats* stats_out)
+HeightField compress(const HeightField& input, const ReliefParams& params, const Progress& progress,
+                     ReliefStats* stats_out)
 {
     validate(params);
     ReliefStats stats;
@@ -278,8 +284,9 @@ HeightField compress(const HeightField& input, const ReliefParams& params,
             const Resolved res = resolve(params, p);
             stats.alpha = res.alpha, stats.sigma1_px = res.sigma1, stats.sigma2_px = res.sigma2;
             progress.update("relief: filter", 0.0);
-            rhs = params.method == Method::gradient ? gradient_rhs(h, p, params, res, stats, progress)
-                                                    : laplacian_rhs(h, p, params, res, stats, progress);
+            rhs = params.method == Method::gradient
+                      ? gradient_rhs(h, p, params, res, stats, progress)
+                      : laplacian_rhs(h, p, params, res, stats, progress);
             progress.done("relief: filter");
         }
     }

@@ -6,7 +6,10 @@ namespace basso::relief {
 
 namespace {
 
-bool is_fg(std::span<const std::uint8_t> fg, std::size_t k) { return fg.empty() || fg[k] != 0; }
+bool is_fg(std::span<const std::uint8_t> fg, std::size_t k)
+{
+    return fg.empty() || fg[k] != 0;
+}
 
 } // namespace
 
@@ -48,8 +51,8 @@ void laplacian_5pt(std::span<const float> heights, std::span<const std::uint8_t>
             const bool inside = r > 0 && r + 1 < rows && c > 0 && c + 1 < cols;
             const bool all = inside && is_fg(fg, k) && is_fg(fg, k - 1) && is_fg(fg, k + 1) &&
                              is_fg(fg, k - cols) && is_fg(fg, k + cols);
-            out[k] = all ? heights[k - 1] + heights[k + 1] + heights[k - cols] +
-                               heights[k + cols] - 4.0f * heights[k]
+            out[k] = all ? heights[k - 1] + heights[k + 1] + heights[k - cols] + heights[k + cols] -
+                               4.0f * heights[k]
                          : 0.0f;
         }
 }

@@ -16,13 +16,19 @@ constexpr float inverse_diag[5] = {0.0f, 1.0f, 0.5f, 1.0f / 3.0f, 0.25f};
 // Grids below this many cells run on one thread: a parallel region costs more
 // than the work there, and far more when the cores are shared.
 constexpr int parallel_min_cells = 1 << 16;
-bool big(const Grid& g) { return g.rows * g.cols >= parallel_min_cells; }
+bool big(const Grid& g)
+{
+    return g.rows * g.cols >= parallel_min_cells;
+}
 
 // A level this small is solved by many sweeps instead of coarsening further.
 constexpr int coarsest_side = 4;
 constexpr int coarsest_sweeps = 16;
 
-Grid make_grid(int rows, int cols) { return Grid{rows, cols, cols + 3}; }
+Grid make_grid(int rows, int cols)
+{
+    return Grid{rows, cols, cols + 3};
+}
 
 // In-image neighbour count of (r, c): the Neumann stencil diagonal.
 std::uint8_t neighbours_in_image(const Grid& g, int r, int c)
@@ -36,7 +42,7 @@ std::uint8_t neighbours_in_image(const Grid& g, int r, int c)
 // W-cycle needs (with "any child" it diverges on thin, holey masks). Thin parts
 // vanish from the coarse grids; Gauss-Seidel alone handles them well.
 BigVector<std::uint8_t> coarse_diagonal(const Grid& fine, const BigVector<std::uint8_t>& fd,
-                                          const Grid& coarse, bool neumann)
+                                        const Grid& coarse, bool neumann)
 {
     BigVector<std::uint8_t> cd(coarse.size(), 0);
 #pragma omp parallel for schedule(static) if (big(coarse))
@@ -230,7 +236,7 @@ void remove_mean(const Level& l, BigVector<float>& v)
 } // namespace
 
 BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
-                                        bool neumann)
+                                      bool neumann)
 {
     BigVector<std::uint8_t> d(grid.size(), 0);
 #pragma omp parallel for schedule(static) if (big(grid))
@@ -253,8 +259,8 @@ Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool n
         m_levels.push_back(Level{g, std::move(d), {}, {}, {}, {}});
     }
     for (Level& l : m_levels) {
-        l.spans = make_spans(l.diag.data(), l.grid.rows, l.grid.cols, l.grid.stride,
-                             parallel_min_cells);
+        l.spans =
+            make_spans(l.diag.data(), l.grid.rows, l.grid.cols, l.grid.stride, parallel_min_cells);
         l.u.assign(l.grid.size(), 0.0f);
         l.f.assign(l.grid.size(), 0.0f);
         if (&l != &m_levels.back())

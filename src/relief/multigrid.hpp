@@ -6,18 +6,18 @@
 // stencil never need bounds checks). `diag` is the stencil diagonal of the
 // operator A = -Δ: 4 for a Dirichlet unknown, the in-image neighbour count for
 // the Neumann problem, 0 for "not an unknown" (background, border).
-#include <cstddef>
-#include <cstdint>
 #include "big_buffer.hpp"
 #include "row_spans.hpp"
+#include <cstddef>
+#include <cstdint>
 
 #include <span>
 
 namespace basso::relief::detail {
 
 struct Grid {
-    int rows = 0, cols = 0;  // interior size
-    int stride = 0;          // cols + 3
+    int rows = 0, cols = 0; // interior size
+    int stride = 0;         // cols + 3
     std::size_t size() const { return static_cast<std::size_t>(rows + 3) * stride; }
     std::size_t at(int r, int c) const
     {
@@ -36,7 +36,7 @@ struct Level {
 
 /// Builds the padded diagonal of level 0 from a row-major unpadded mask.
 BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
-                                        bool neumann);
+                                      bool neumann);
 
 class Multigrid {
 public:

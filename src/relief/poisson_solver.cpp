@@ -81,8 +81,8 @@ struct PoissonSolver::Impl {
     const BigVector<std::uint8_t>& diag() const { return multigrid.fine_diag(); }
 
     template <class T> BigVector<double> padded_rhs(std::span<const T> f, double& shift) const;
-    template <class T> SolveReport solve(std::span<const T> f, std::span<T> u,
-                                         const Progress& progress);
+    template <class T>
+    SolveReport solve(std::span<const T> f, std::span<T> u, const Progress& progress);
     template <class B>
     SolveReport conjugate_gradients(BigVector<double>& r, BigVector<double>& x,
                                     const Progress& progress, B&& b_at);
@@ -265,8 +265,17 @@ SolveReport PoissonSolver::solve(const std::vector<double>& f, std::vector<doubl
     return m_impl->solve(std::span<const double>(f), std::span<double>(u), progress);
 }
 
-int PoissonSolver::rows() const noexcept { return m_impl->grid.rows; }
-int PoissonSolver::cols() const noexcept { return m_impl->grid.cols; }
-std::size_t PoissonSolver::unknowns() const noexcept { return m_impl->unknowns; }
+int PoissonSolver::rows() const noexcept
+{
+    return m_impl->grid.rows;
+}
+int PoissonSolver::cols() const noexcept
+{
+    return m_impl->grid.cols;
+}
+std::size_t PoissonSolver::unknowns() const noexcept
+{
+    return m_impl->unknowns;
+}
 
 } // namespace basso::relief

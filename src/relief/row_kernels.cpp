@@ -22,9 +22,8 @@ __attribute__((always_inline)) inline void relax_body(float* u, const float* f,
         u[c] = (f[c] + u[c - 1] + u[c + 1] + u[c - s] + u[c + s]) * inverse_diag[d[c]];
 }
 
-__attribute__((target("avx2,fma"))) void relax_avx2(float* u, const float* f,
-                                                    const std::uint8_t* d, std::ptrdiff_t s,
-                                                    int lo, int hi, int first)
+__attribute__((target("avx2,fma"))) void relax_avx2(float* u, const float* f, const std::uint8_t* d,
+                                                    std::ptrdiff_t s, int lo, int hi, int first)
 {
     relax_body(u, f, d, s, lo, hi, first);
 }
@@ -46,7 +45,10 @@ std::atomic<bool> g_ran[4] = {false, false, false, false}; // by Kernel
 
 } // namespace
 
-bool use_avx2() noexcept { return has_avx2() && g_avx2_allowed.load(std::memory_order_relaxed); }
+bool use_avx2() noexcept
+{
+    return has_avx2() && g_avx2_allowed.load(std::memory_order_relaxed);
+}
 
 void note_kernel_ran(Kernel kernel) noexcept
 {
@@ -72,7 +74,10 @@ void relax_row(float* u, const float* f, const std::uint8_t* d, std::ptrdiff_t s
 
 namespace basso::relief::testing {
 
-bool cpu_has_avx2_fma() noexcept { return detail::has_avx2(); }
+bool cpu_has_avx2_fma() noexcept
+{
+    return detail::has_avx2();
+}
 
 void allow_avx2_fma(bool allowed) noexcept
 {

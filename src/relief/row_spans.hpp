@@ -17,9 +17,9 @@
 namespace basso::relief::detail {
 
 struct RowSpans {
-    std::vector<int> lo, hi;       // per interior row; lo == hi for a row without unknowns
-    std::vector<long> work;        // work[r] = cost of rows < r (size rows + 1)
-    bool parallel = false;         // big enough to be worth a parallel region
+    std::vector<int> lo, hi; // per interior row; lo == hi for a row without unknowns
+    std::vector<long> work;  // work[r] = cost of rows < r (size rows + 1)
+    bool parallel = false;   // big enough to be worth a parallel region
 
     int rows() const { return static_cast<int>(lo.size()); }
     /// Rows [first, last) of block t of n, balanced by work.
@@ -56,7 +56,8 @@ inline RowSpans make_spans(const std::uint8_t* diag, int rows, int cols, int str
             lo = hi = 0;
         s.lo[static_cast<std::size_t>(r)] = lo, s.hi[static_cast<std::size_t>(r)] = hi;
         // A row costs its span plus a fixed overhead (loop set-up, row buffers).
-        s.work[static_cast<std::size_t>(r) + 1] = s.work[static_cast<std::size_t>(r)] + (hi - lo) + 16;
+        s.work[static_cast<std::size_t>(r) + 1] =
+            s.work[static_cast<std::size_t>(r)] + (hi - lo) + 16;
     }
     s.parallel = s.work.back() >= parallel_min_cells;
     return s;

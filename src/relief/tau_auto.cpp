@@ -30,8 +30,9 @@ double auto_tau(std::span<const std::span<const float>> values, std::span<const 
                 samples.push_back(std::fabs(v[k]));
     if (samples.empty())
         return std::numeric_limits<double>::infinity();
-    const auto nth = samples.begin() +
-                     static_cast<std::ptrdiff_t>(auto_tau_quantile * static_cast<double>(samples.size() - 1));
+    const auto nth =
+        samples.begin() +
+        static_cast<std::ptrdiff_t>(auto_tau_quantile * static_cast<double>(samples.size() - 1));
     std::nth_element(samples.begin(), nth, samples.end());
     return auto_tau_factor * static_cast<double>(*nth);
 }

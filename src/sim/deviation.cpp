@@ -93,8 +93,7 @@ Deviation compare_with_target(const SimResult& result, const gcode::Program& pro
 
 std::vector<std::uint8_t> heat_map_rgb(const Deviation& d, double scale_mm)
 {
-    const double scale =
-        scale_mm > 0 ? scale_mm : std::max({d.max_gouge, d.max_leftover, 1e-9});
+    const double scale = scale_mm > 0 ? scale_mm : std::max({d.max_gouge, d.max_leftover, 1e-9});
     std::vector<std::uint8_t> rgb(d.gouge.size() * 3, 255);
     for (std::size_t i = 0; i < d.gouge.size(); ++i) {
         const double gouge = d.gouge.heights()[i], left = d.leftover.heights()[i];

@@ -10,22 +10,27 @@ namespace basso::sim {
 
 namespace {
 
-std::string number(double v) { return json_number(v, 9); }
+std::string number(double v)
+{
+    return json_number(v, 9);
+}
 
-std::string quoted(const std::string& s) { return json_string(s); }
+std::string quoted(const std::string& s)
+{
+    return json_string(s);
+}
 
 void write_time(std::ostringstream& out, const SimResult& r, const SimOptions& o)
 {
     const TimeEstimate& t = r.stats.time;
-    out << "  \"time\": {\"feed_s\": " << number(t.feed_s) << ", \"rapid_s\": "
-        << number(t.rapid_s) << ", \"dwell_s\": " << number(t.dwell_s)
-        << ", \"total_s\": " << number(t.total_s)
+    out << "  \"time\": {\"feed_s\": " << number(t.feed_s) << ", \"rapid_s\": " << number(t.rapid_s)
+        << ", \"dwell_s\": " << number(t.dwell_s) << ", \"total_s\": " << number(t.total_s)
         << ", \"accelerated_s\": " << number(t.accelerated_s)
         << ", \"rapid_rate_mm_min\": " << number(o.time.rapid_mm_min)
         << ", \"acceleration_mm_s2\": " << number(o.time.acceleration_mm_s2)
         << ", \"junction_deviation_mm\": " << number(o.time.junction_deviation_mm) << "},\n";
-    out << "  \"length\": {\"feed_mm\": " << number(t.feed_mm) << ", \"rapid_mm\": "
-        << number(t.rapid_mm) << "},\n";
+    out << "  \"length\": {\"feed_mm\": " << number(t.feed_mm)
+        << ", \"rapid_mm\": " << number(t.rapid_mm) << "},\n";
 }
 
 void write_warnings(std::ostringstream& out, const SimResult& r)
@@ -55,8 +60,8 @@ void write_deviation(std::ostringstream& out, const Deviation& d, std::size_t ma
         << ", \"gouging_line_count\": " << d.lines.size() << ",\n    \"gouging_lines\": [";
     for (std::size_t i = 0; i < d.lines.size() && i < max_lines; ++i)
         out << (i ? ", " : "") << "{\"line\": " << d.lines[i].line
-            << ", \"depth_mm\": " << number(d.lines[i].depth)
-            << ", \"cells\": " << d.lines[i].cells << "}";
+            << ", \"depth_mm\": " << number(d.lines[i].depth) << ", \"cells\": " << d.lines[i].cells
+            << "}";
     out << "]}";
 }
 

@@ -27,15 +27,15 @@ std::vector<Segment> build_segments(const gcode::Program& program, double tolera
             continue;
         if (m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed) {
             // Straight: no need to build a point list (a million-move program).
-            segments.push_back({m.start.x, m.start.y, m.start.z, m.end.x, m.end.y, m.end.z,
-                                static_cast<int>(i)});
+            segments.push_back(
+                {m.start.x, m.start.y, m.start.z, m.end.x, m.end.y, m.end.z, static_cast<int>(i)});
             lowest_z = std::min(lowest_z, m.end.z);
             continue;
         }
         Vec3 previous = m.start;
         for (const Vec3& p : gcode::linearize(m, tolerance, 1 << 20)) {
-            segments.push_back({previous.x, previous.y, previous.z, p.x, p.y, p.z,
-                                static_cast<int>(i)});
+            segments.push_back(
+                {previous.x, previous.y, previous.z, p.x, p.y, p.z, static_cast<int>(i)});
             lowest_z = std::min(lowest_z, p.z);
             previous = p;
         }
@@ -149,7 +149,8 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     result.cut = make_stock_map(stock);
     double removed_before = 0.0;
     if (options.start) {
-        if (options.start->rows() != result.cut.rows() || options.start->cols() != result.cut.cols())
+        if (options.start->rows() != result.cut.rows() ||
+            options.start->cols() != result.cut.cols())
             throw InputError("stock", "the start surface does not match the stock grid");
         result.cut.heights() = options.start->heights();
         for (const float h : result.cut.heights())

@@ -18,8 +18,14 @@ int cells(double size, double pixel)
 
 } // namespace
 
-int StockSpec::cols() const { return cells(width, pixel); }
-int StockSpec::rows() const { return cells(height, pixel); }
+int StockSpec::cols() const
+{
+    return cells(width, pixel);
+}
+int StockSpec::rows() const
+{
+    return cells(height, pixel);
+}
 
 StockSpec parse_stock_size(const std::string& text, const std::string& source)
 {

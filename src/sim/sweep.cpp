@@ -11,7 +11,10 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double radians(double degrees)
+{
+    return degrees * std::numbers::pi / 180.0;
+}
 
 // Interval of x where b0 <= k x + c <= b1.
 bool linear_range(double k, double c, double b0, double b1, double& lo, double& hi)
@@ -150,7 +153,8 @@ double Sweeper::lowest_tip(const Frame& f, double qx, double qy) const
     double a = 0.0; // where the tool centre is, measured from q's foot on the line
     if (f.slope != 0.0) {
         // For a ball the root of the derivative is |m| sqrt((R^2 - v^2) / (1 + m^2)).
-        const double alpha = m_ball ? f.ball_factor * w : best_offset(std::abs(v), std::abs(f.slope));
+        const double alpha =
+            m_ball ? f.ball_factor * w : best_offset(std::abs(v), std::abs(f.slope));
         a = f.slope > 0.0 ? -alpha : alpha; // lower z lies backwards on a rising move
     }
     a = std::clamp(a, lo, hi);
@@ -181,8 +185,8 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
         const double w = std::sqrt(std::max(0.0, r2 - v2));
         const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
         const double a = std::clamp(sign * w, lo, hi);
-        const double z = f.z0 + f.slope * (along + a) + m_radius -
-                         std::sqrt(std::max(0.0, r2 - a * a - v2));
+        const double z =
+            f.z0 + f.slope * (along + a) + m_radius - std::sqrt(std::max(0.0, r2 - a * a - v2));
         out[i] = (v2 > r2 || lo > hi) ? infinity : z;
     }
 }

@@ -27,11 +27,16 @@ void add(SimResult& result, const SimOptions& options, WarningKind kind, int lin
 const char* warning_name(WarningKind kind)
 {
     switch (kind) {
-    case WarningKind::rapid_cut: return "rapid_cut";
-    case WarningKind::below_stock: return "below_stock";
-    case WarningKind::spindle_off: return "spindle_off";
-    case WarningKind::tool_change: return "tool_change";
-    case WarningKind::machine_move: return "machine_move";
+    case WarningKind::rapid_cut:
+        return "rapid_cut";
+    case WarningKind::below_stock:
+        return "below_stock";
+    case WarningKind::spindle_off:
+        return "spindle_off";
+    case WarningKind::tool_change:
+        return "tool_change";
+    case WarningKind::machine_move:
+        return "machine_move";
     }
     return "unknown";
 }

@@ -16,7 +16,10 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-double radians(double degrees) { return degrees * pi / 180.0; }
+double radians(double degrees)
+{
+    return degrees * pi / 180.0;
+}
 
 /// Shortest text that reads back as the same double ("3.175", not "3.175000").
 std::string format_number(double value)
@@ -95,9 +98,10 @@ Cutter Cutter::vbit(double diameter, double included_angle, double tip_diameter)
                          "V-bit included angle must be between 0 and 180 degrees, not " +
                              format_number(included_angle));
     if (!std::isfinite(tip_diameter) || tip_diameter < 0.0 || !(tip_diameter < diameter))
-        throw InputError("tool", "tip diameter",
-                         "V-bit tip diameter must be at least 0 and smaller than the diameter, not " +
-                             format_number(tip_diameter));
+        throw InputError(
+            "tool", "tip diameter",
+            "V-bit tip diameter must be at least 0 and smaller than the diameter, not " +
+                format_number(tip_diameter));
     Cutter cutter;
     cutter.m_shape = Shape::vbit;
     cutter.m_radius = diameter / 2.0;
@@ -131,7 +135,8 @@ void Cutter::set_flute_length(double mm)
 {
     if (!std::isfinite(mm) || mm < 0.0)
         throw InputError("tool", "flute length",
-                         "flute length must be a finite number of mm >= 0, not " + format_number(mm));
+                         "flute length must be a finite number of mm >= 0, not " +
+                             format_number(mm));
     m_flute_length = mm;
 }
 
@@ -231,7 +236,8 @@ std::string Cutter::spec() const
         return "vbit:" + d + ":" + format_number(m_angle) +
                (m_tip_radius > 0.0 ? ":" + format_number(2.0 * m_tip_radius) : std::string());
     case Shape::tapered_ball:
-        return "taper:" + format_number(2.0 * m_tip_radius) + ":" + format_number(m_angle) + ":" + d;
+        return "taper:" + format_number(2.0 * m_tip_radius) + ":" + format_number(m_angle) + ":" +
+               d;
     }
     return std::string();
 }
@@ -303,9 +309,10 @@ Cutter parse_cutter_spec(const std::string& spec, const std::string& source)
 {
     const std::vector<std::string> parts = split(spec, ':');
     if (parts.size() < 2)
-        throw InputError(source, "tool '" + spec +
-                                     "' is not a SPEC (flat:D, ball:D, bull:D:r, vbit:D:ANGLE[:TIPD], "
-                                     "taper:TIPD:ANGLE[:SHANKD])");
+        throw InputError(source,
+                         "tool '" + spec +
+                             "' is not a SPEC (flat:D, ball:D, bull:D:r, vbit:D:ANGLE[:TIPD], "
+                             "taper:TIPD:ANGLE[:SHANKD])");
     std::vector<double> values;
     for (std::size_t i = 1; i < parts.size(); ++i)
         values.push_back(spec_number(parts[i], spec, source));

@@ -28,9 +28,9 @@ const ToolEntry& ToolLibrary::at(const std::string& name, const std::string& sou
     for (const ToolEntry& entry : m_entries)
         known += (known.empty() ? "" : ", ") + entry.name;
     const std::string where = m_path.empty() ? std::string("the tool library") : m_path.string();
-    throw InputError(source, "no tool named '" + name + "' in " + where +
-                                 (known.empty() ? std::string(" (it is empty)")
-                                                : " (known: " + known + ")"));
+    throw InputError(
+        source, "no tool named '" + name + "' in " + where +
+                    (known.empty() ? std::string(" (it is empty)") : " (known: " + known + ")"));
 }
 
 void ToolLibrary::add(ToolEntry entry)
@@ -43,8 +43,8 @@ void ToolLibrary::add(ToolEntry entry)
 namespace {
 
 constexpr std::array<std::string_view, 13> known_keys = {
-    "name",         "shape",  "spec",   "diameter", "corner_radius", "angle",      "tip_diameter",
-    "flute_length", "feed",   "plunge", "rpm",      "description",   "shank_diameter"};
+    "name",         "shape", "spec",   "diameter", "corner_radius", "angle",         "tip_diameter",
+    "flute_length", "feed",  "plunge", "rpm",      "description",   "shank_diameter"};
 
 /// Reads one [[tool]] table; every error names the file, the line and the key.
 class EntryReader {
@@ -83,8 +83,8 @@ std::optional<double> EntryReader::number(std::string_view key) const
         fail(*node, "tool '" + m_name + "': key '" + std::string(key) + "' must be a number");
     const double value = node->value<double>().value_or(NAN);
     if (!std::isfinite(value) || value < 0.0)
-        fail(*node, "tool '" + m_name + "': key '" + std::string(key) +
-                        "' must be a finite number >= 0");
+        fail(*node,
+             "tool '" + m_name + "': key '" + std::string(key) + "' must be a finite number >= 0");
     return value;
 }
 
@@ -111,9 +111,11 @@ Cutter EntryReader::make_cutter()
     const auto spec = text("spec");
     const auto shape = text("shape");
     if (spec && shape)
-        fail(*m_table.get("spec"), "tool '" + m_name + "': give either 'spec' or 'shape', not both");
+        fail(*m_table.get("spec"),
+             "tool '" + m_name + "': give either 'spec' or 'shape', not both");
     if (spec)
-        return parse_cutter_spec(*spec, m_file + ":" + std::to_string(line_of(*m_table.get("spec"))));
+        return parse_cutter_spec(*spec,
+                                 m_file + ":" + std::to_string(line_of(*m_table.get("spec"))));
     if (!shape)
         fail(m_table, "tool '" + m_name + "': key 'shape' (or 'spec') is missing");
     const std::string& s = *shape;
@@ -128,8 +130,8 @@ Cutter EntryReader::make_cutter()
                             number("tip_diameter").value_or(0.0));
     if (s == "taper") {
         // "diameter" is accepted as the shank for symmetry with the other shapes.
-        const double shank = number("shank_diameter")
-                                 .value_or(number("diameter").value_or(default_shank_diameter));
+        const double shank =
+            number("shank_diameter").value_or(number("diameter").value_or(default_shank_diameter));
         return Cutter::tapered_ball(required("tip_diameter", s), required("angle", s), shank);
     }
     fail(*m_table.get("shape"), "tool '" + m_name + "': key 'shape' is '" + s +
@@ -184,7 +186,8 @@ ToolLibrary load_tool_library(const std::filesystem::path& path)
     for (const auto& [key, node] : root)
         if (key.str() != "tool")
             throw InputError(file, std::to_string(node.source().begin.line),
-                             "unknown key '" + std::string(key.str()) + "' (tools are [[tool]] tables)");
+                             "unknown key '" + std::string(key.str()) +
+                                 "' (tools are [[tool]] tables)");
     const toml::node* tools = root.get("tool");
     if (!tools)
         return library;

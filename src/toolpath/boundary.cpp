@@ -19,8 +19,8 @@ BoundaryParams parse_boundary(const std::string& text)
         p.kind = BoundaryKind::circle;
     else if (text.rfind("circle:", 0) == 0) {
         p.kind = BoundaryKind::circle;
-        p.circle_diameter_mm = require_positive(parse_number(text.substr(7), "boundary"),
-                                                "boundary");
+        p.circle_diameter_mm =
+            require_positive(parse_number(text.substr(7), "boundary"), "boundary");
     } else
         throw InputError("boundary", "'" + text + "' is not stock, silhouette, circle or circle:D");
     return p;
@@ -84,9 +84,9 @@ Boundary::Boundary(const HeightField& relief, const BoundaryParams& params) : m_
         const double d = params.circle_diameter_mm > 0 ? params.circle_diameter_mm : m_width;
         if (d > std::min(m_width, m_height) + 1e-9)
             throw InputError("boundary", "circle of diameter " + std::to_string(d) +
-                                               " mm is larger than the stock (" +
-                                               std::to_string(m_width) + " x " +
-                                               std::to_string(m_height) + " mm)");
+                                             " mm is larger than the stock (" +
+                                             std::to_string(m_width) + " x " +
+                                             std::to_string(m_height) + " mm)");
         m_cx = m_width / 2;
         m_cy = m_height / 2;
         m_radius = d / 2 + params.margin_mm;
@@ -105,10 +105,12 @@ bool Boundary::inside(double x, double y) const noexcept
     if (x < m_x0 || x > m_x1 || y < m_y0 || y > m_y1)
         return false;
     switch (m_params.kind) {
-    case BoundaryKind::stock: return true;
+    case BoundaryKind::stock:
+        return true;
     case BoundaryKind::circle:
         return (x - m_cx) * (x - m_cx) + (y - m_cy) * (y - m_cy) <= m_radius * m_radius;
-    case BoundaryKind::silhouette: break;
+    case BoundaryKind::silhouette:
+        break;
     }
     const int c = std::clamp(static_cast<int>(x / m_pixel), 0, m_cols - 1);
     const int r = std::clamp(static_cast<int>(m_rows - y / m_pixel), 0, m_rows - 1);

@@ -70,10 +70,14 @@ std::vector<std::vector<long>> chains_at(const HeightField& cl, double z)
             const bool d = cl.at(r + 1, c) > z, e = cl.at(r + 1, c + 1) > z;
             // Crossed edges: top (r, c)-(r, c+1), bottom (r+1, c)-(r+1, c+1), left, right.
             std::vector<long> x;
-            if (a != b) x.push_back(id(r, c, 0));
-            if (b != e) x.push_back(id(r, c + 1, 1));
-            if (d != e) x.push_back(id(r + 1, c, 0));
-            if (a != d) x.push_back(id(r, c, 1));
+            if (a != b)
+                x.push_back(id(r, c, 0));
+            if (b != e)
+                x.push_back(id(r, c + 1, 1));
+            if (d != e)
+                x.push_back(id(r + 1, c, 0));
+            if (a != d)
+                x.push_back(id(r, c, 1));
             for (std::size_t k = 0; k + 1 < x.size(); k += 2) {
                 adj[x[k]].push_back(x[k + 1]);
                 adj[x[k + 1]].push_back(x[k]);
@@ -84,7 +88,10 @@ std::vector<std::vector<long>> chains_at(const HeightField& cl, double z)
         // Start at an open end if there is one, so open chains come out whole.
         long start = adj.begin()->first;
         for (const auto& [k, v] : adj)
-            if (v.size() == 1) { start = k; break; }
+            if (v.size() == 1) {
+                start = k;
+                break;
+            }
         std::vector<long> chain{start};
         long cur = start;
         while (true) {
@@ -93,12 +100,14 @@ std::vector<std::vector<long>> chains_at(const HeightField& cl, double z)
                 break;
             const long next = it->second.back();
             it->second.pop_back();
-            if (it->second.empty()) adj.erase(it);
+            if (it->second.empty())
+                adj.erase(it);
             auto jt = adj.find(next);
             if (jt != adj.end()) {
                 auto& v = jt->second;
                 v.erase(std::find(v.begin(), v.end(), cur));
-                if (v.empty()) adj.erase(jt);
+                if (v.empty())
+                    adj.erase(jt);
             }
             chain.push_back(next);
             cur = next;
@@ -203,7 +212,8 @@ std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundar
             for (long e : chain) {
                 Vec3 p = edge_point(level, cl, e, z);
                 if (!boundary.inside(p.x, p.y)) {
-                    if (pass.points.size() > 1) out.push_back(pass);
+                    if (pass.points.size() > 1)
+                        out.push_back(pass);
                     pass.points.clear();
                     continue;
                 }

@@ -6,8 +6,7 @@
 
 namespace basso::toolpath {
 
-DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter,
-                       double rim_margin_mm)
+DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter, double rim_margin_mm)
     : m_relief(&relief), m_cutter(cutter)
 {
     const double r = cutter.radius() + std::max(0.0, rim_margin_mm);
@@ -33,9 +32,11 @@ double DropCutter::at(double x, double y) const noexcept
     const int cols = f.cols();
     // Cell column c has centre (c + 0.5) px; row r has centre (rows - r - 0.5) px.
     const int c_lo = std::max(0, static_cast<int>(std::ceil((x - reach) / px - 0.5 - 1e-9)));
-    const int c_hi = std::min(cols - 1, static_cast<int>(std::floor((x + reach) / px - 0.5 + 1e-9)));
+    const int c_hi =
+        std::min(cols - 1, static_cast<int>(std::floor((x + reach) / px - 0.5 + 1e-9)));
     const int r_lo = std::max(0, static_cast<int>(std::ceil(rows - 0.5 - (y + reach) / px - 1e-9)));
-    const int r_hi = std::min(rows - 1, static_cast<int>(std::floor(rows - 0.5 - (y - reach) / px + 1e-9)));
+    const int r_hi =
+        std::min(rows - 1, static_cast<int>(std::floor(rows - 0.5 - (y - reach) / px + 1e-9)));
     double best = -std::numeric_limits<double>::infinity();
     const double rb = rad;
     for (int r = r_lo; r <= r_hi; ++r) {

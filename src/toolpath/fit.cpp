@@ -63,7 +63,8 @@ std::size_t planar_run(const std::vector<Vec3>& p, std::size_t i, double dist)
         for (std::size_t j = i + 1; j < k && ok; ++j) {
             const double ex = p[j].x - p[i].x, ey = p[j].y - p[i].y;
             const double along = (ex * dx + ey * dy) / len;
-            ok = std::fabs(ex * dy - ey * dx) / len <= dist && along >= -1e-9 && along <= len + 1e-9;
+            ok =
+                std::fabs(ex * dy - ey * dx) / len <= dist && along >= -1e-9 && along <= len + 1e-9;
         }
         if (!ok)
             break;
@@ -86,8 +87,7 @@ std::size_t planar_run_for_contours(const std::vector<Vec3>& p, std::size_t i, d
 }
 } // namespace detail
 
-std::vector<Vec3> fit_lines(const std::vector<Vec3>& points, const FitParams& params,
-                            bool vertical)
+std::vector<Vec3> fit_lines(const std::vector<Vec3>& points, const FitParams& params, bool vertical)
 {
     std::vector<Vec3> out;
     if (points.empty())
@@ -114,9 +114,9 @@ FittedPass fit_pass(const Pass& pass, const FitParams& params)
         return out;
     }
     const bool vertical = pass.plane != PassPlane::horizontal;
-    const bool arcs = params.arcs && (pass.plane == PassPlane::vertical_xz ||
-                                      pass.plane == PassPlane::vertical_yz ||
-                                      pass.plane == PassPlane::horizontal);
+    const bool arcs = params.arcs &&
+                      (pass.plane == PassPlane::vertical_xz ||
+                       pass.plane == PassPlane::vertical_yz || pass.plane == PassPlane::horizontal);
     if (!arcs) {
         const std::vector<Vec3> kept = fit_lines(pass.points, params, vertical);
         for (std::size_t k = 1; k < kept.size(); ++k)

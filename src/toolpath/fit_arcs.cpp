@@ -47,7 +47,10 @@ double graph(const Circle& c, double s)
     return c.upper ? c.b + std::sqrt(q) : c.b - std::sqrt(q);
 }
 
-bool within(double d, const FitParams& p) { return d >= -p.below_mm && d <= p.above_mm; }
+bool within(double d, const FitParams& p)
+{
+    return d >= -p.below_mm && d <= p.above_mm;
+}
 
 /// The circle through i, (i+k)/2, k if it fits every point and midpoint.
 Circle arc_fit(const Scan& sc, std::size_t i, std::size_t k, const FitParams& p)
@@ -114,9 +117,8 @@ void fit_with_arcs(const Pass& pass, const FitParams& params, FittedPass& out)
     }
     const bool xz = pass.plane == PassPlane::vertical_xz;
     Scan sc;
-    const double sign = p.size() > 1 && (xz ? p.back().x < p.front().x : p.back().y < p.front().y)
-                            ? -1.0
-                            : 1.0;
+    const double sign =
+        p.size() > 1 && (xz ? p.back().x < p.front().x : p.back().y < p.front().y) ? -1.0 : 1.0;
     for (const Vec3& q : p) {
         sc.s.push_back(sign * (xz ? q.x : q.y));
         sc.z.push_back(q.z);
@@ -135,10 +137,9 @@ void fit_with_arcs(const Pass& pass, const FitParams& params, FittedPass& out)
             const PlaneCoords a0 = to_plane(p[i], plane), a1 = to_plane(p[m], plane),
                               a2 = to_plane(p[k_arc], plane);
             const double cross = (a1.u - a0.u) * (a2.v - a1.v) - (a1.v - a0.v) * (a2.u - a1.u);
-            out.moves.push_back(Arc{plane,
-                                    cross > 0 ? ArcDirection::counterclockwise
-                                              : ArcDirection::clockwise,
-                                    centre, p[k_arc]});
+            out.moves.push_back(
+                Arc{plane, cross > 0 ? ArcDirection::counterclockwise : ArcDirection::clockwise,
+                    centre, p[k_arc]});
             i = k_arc;
         } else {
             out.moves.push_back(Line{p[k_line]});

@@ -130,8 +130,7 @@ ArcFit fit_arc(const ContourRun& run, std::size_t i, std::size_t k)
 /// drop-cutter (the input chords themselves are taken as they are).
 std::size_t line_end(const ContourRun& run, std::size_t i)
 {
-    std::size_t k = std::min(run.last,
-                             planar_run_for_contours(run.p, i, run.params.below_mm));
+    std::size_t k = std::min(run.last, planar_run_for_contours(run.p, i, run.params.below_mm));
     while (k > i + 1 && !chords_clear(run, {run.p[i], run.p[k]}))
         k = i + (k - i) / 2;
     return std::max(k, i + 1);
@@ -178,10 +177,11 @@ void fit_contour(const Pass& pass, const FitParams& params, FittedPass& out)
             i = k_spline;
         } else if (k_arc > k_line + 1) {
             const ArcFit c = fit_arc(run, i, k_arc);
-            out.moves.push_back(Arc{Plane::xy,
-                                    c.ccw ? ArcDirection::counterclockwise
-                                          : ArcDirection::clockwise,
-                                    {c.cx, c.cy, p[i].z}, p[k_arc]});
+            out.moves.push_back(
+                Arc{Plane::xy,
+                    c.ccw ? ArcDirection::counterclockwise : ArcDirection::clockwise,
+                    {c.cx, c.cy, p[i].z},
+                    p[k_arc]});
             i = k_arc;
         } else {
             out.moves.push_back(Line{p[k_line]});

@@ -17,19 +17,38 @@ namespace {
 struct V2 {
     double x = 0, y = 0;
 };
-V2 operator+(V2 a, V2 b) { return {a.x + b.x, a.y + b.y}; }
-V2 operator-(V2 a, V2 b) { return {a.x - b.x, a.y - b.y}; }
-V2 operator*(double s, V2 a) { return {s * a.x, s * a.y}; }
-double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
-double norm(V2 a) { return std::hypot(a.x, a.y); }
-V2 xy(const Vec3& p) { return {p.x, p.y}; }
+V2 operator+(V2 a, V2 b)
+{
+    return {a.x + b.x, a.y + b.y};
+}
+V2 operator-(V2 a, V2 b)
+{
+    return {a.x - b.x, a.y - b.y};
+}
+V2 operator*(double s, V2 a)
+{
+    return {s * a.x, s * a.y};
+}
+double dot(V2 a, V2 b)
+{
+    return a.x * b.x + a.y * b.y;
+}
+double norm(V2 a)
+{
+    return std::hypot(a.x, a.y);
+}
+V2 xy(const Vec3& p)
+{
+    return {p.x, p.y};
+}
 
 using Bezier = std::array<V2, 4>;
 
 V2 point(const Bezier& b, double t)
 {
     const double u = 1 - t;
-    return (u * u * u) * b[0] + (3 * u * u * t) * b[1] + (3 * u * t * t) * b[2] + (t * t * t) * b[3];
+    return (u * u * u) * b[0] + (3 * u * u * t) * b[1] + (3 * u * t * t) * b[2] +
+           (t * t * t) * b[3];
 }
 V2 first_derivative(const Bezier& b, double t)
 {
@@ -162,8 +181,8 @@ SplineFit fit_spline(const ContourRun& run, std::size_t i, std::size_t k, bool v
         return out;
     if (verify && !chords_clear(run, spline_chords(b, run.z(), run.params.chord_sag_mm)))
         return out;
-    out.spline = Spline{run.p[k], {b[1].x - b[0].x, b[1].y - b[0].y, 0.0},
-                        {b[2].x - b[3].x, b[2].y - b[3].y, 0.0}};
+    out.spline = Spline{
+        run.p[k], {b[1].x - b[0].x, b[1].y - b[0].y, 0.0}, {b[2].x - b[3].x, b[2].y - b[3].y, 0.0}};
     out.ok = true;
     return out;
 }

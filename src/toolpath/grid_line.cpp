@@ -16,8 +16,8 @@ namespace detail {
 /// m_pad) and widens the row ranges around A by two cells for ties the float
 /// scan decided by rounding (GridLineScan::row_range). Built for every vector width the
 /// processor has: this scan is most of the work of a grid line.
-__attribute__((target_clones("avx512f", "avx2", "default")))
-void row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
+row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)
 {
     for (int a = 0; a < n; ++a) {
         F[a] = -std::numeric_limits<float>::infinity();
@@ -61,7 +61,8 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
         m_transposed.resize(f.size());
         for (int r = 0; r < f.rows(); ++r)
             for (int c = 0; c < f.cols(); ++c)
-                m_transposed[static_cast<std::size_t>(c) * m_along_n + (f.rows() - 1 - r)] = f.at(r, c);
+                m_transposed[static_cast<std::size_t>(c) * m_along_n + (f.rows() - 1 - r)] =
+                    f.at(r, c);
         m_data = m_transposed.data();
     }
     const double r2 = drop.reach2();
@@ -101,7 +102,10 @@ double GridRaster::perp_of(int i) const noexcept
     return m_axis == GridAxis::x ? (m_perp_n - i - 0.5) * m_px : (i + 0.5) * m_px;
 }
 
-double GridRaster::line_coord(int i) const noexcept { return perp_of(i); }
+double GridRaster::line_coord(int i) const noexcept
+{
+    return perp_of(i);
+}
 
 } // namespace basso::toolpath
 

@@ -44,10 +44,14 @@ void require_fits(const tool::Cutter& cutter, const HeightField& relief, const c
 
 FinishPattern parse_pattern(const std::string& text)
 {
-    if (text == "zigzag") return FinishPattern::zigzag;
-    if (text == "oneway") return FinishPattern::oneway;
-    if (text == "cross") return FinishPattern::cross;
-    if (text == "contour") return FinishPattern::contour;
+    if (text == "zigzag")
+        return FinishPattern::zigzag;
+    if (text == "oneway")
+        return FinishPattern::oneway;
+    if (text == "cross")
+        return FinishPattern::cross;
+    if (text == "contour")
+        return FinishPattern::contour;
     throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross or contour");
 }
 
@@ -246,7 +250,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         RasterParams r;
         r.angle_deg = job.angle_deg;
         r.stepover_mm = job.stepover_mm;
-        r.pattern = job.pattern == FinishPattern::oneway ? RasterPattern::oneway
+        r.pattern = job.pattern == FinishPattern::oneway  ? RasterPattern::oneway
                     : job.pattern == FinishPattern::cross ? RasterPattern::cross
                                                           : RasterPattern::zigzag;
         r.climb = job.climb;
@@ -267,7 +271,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         fit.drop = &drop;
         fit.splines = job.arcs && job.splines;
     }
-    Operation op{"finishing " + job.finish_tool.describe(), operation_start(tool, job.finish_cutting.rpm)};
+    Operation op{"finishing " + job.finish_tool.describe(),
+                 operation_start(tool, job.finish_cutting.rpm)};
     if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
     const std::vector<FittedPass> fitted = fit_all(passes, fit);
@@ -291,30 +296,28 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
     Program& program = plan.program;
     program.name = job.name;
     program.safe_z_mm = job.safe_z_mm;
-    const double depth = job.stock_depth_mm > 0
-                             ? job.stock_depth_mm
-                             : std::max(1e-3, -static_cast<double>(
-                                                  *std::min_element(relief_z.heights().begin(),
+    const double depth =
+        job.stock_depth_mm > 0
+            ? job.stock_depth_mm
+            : std::max(1e-3, -static_cast<double>(*std::min_element(relief_z.heights().begin(),
                                                                     relief_z.heights().end())));
     program.stock = {relief_z.width_mm(), relief_z.height_mm(), depth};
     const Boundary boundary(relief_z, job.boundary);
     int tool = 1;
     if (job.rough_tool) {
         progress.update("mill: roughing", 0.0);
-        program.tools.push_back({1,
-                                 job.rough_description.empty() ? job.rough_tool->spec()
-                                                               : job.rough_description,
-                                 job.rough_tool->diameter()});
+        program.tools.push_back(
+            {1, job.rough_description.empty() ? job.rough_tool->spec() : job.rough_description,
+             job.rough_tool->diameter()});
         auto clock = std::chrono::steady_clock::now();
         program.operations.push_back(roughing(relief_z, job, boundary, plan.stats));
         plan.stats.timings.roughing_s = seconds_since(clock);
         tool = 2;
     }
     progress.update("mill: finishing", job.rough_tool ? 0.5 : 0.0);
-    program.tools.push_back({tool,
-                             job.finish_description.empty() ? job.finish_tool.spec()
-                                                            : job.finish_description,
-                             job.finish_tool.diameter()});
+    program.tools.push_back(
+        {tool, job.finish_description.empty() ? job.finish_tool.spec() : job.finish_description,
+         job.finish_tool.diameter()});
     program.operations.push_back(finishing(relief_z, job, boundary, tool, plan.stats,
                                            progress.part(job.rough_tool ? 0.5 : 0.0, 0.9)));
     progress.done("mill: finishing");

@@ -55,8 +55,8 @@ struct Sampler {
         if (fits) {
             // Something higher than both ends hidden between the samples
             // (a cell entering the cutter's rim: a narrow peak) shows here.
-            const double bound = drop.segment_bound(ax + s0 * ux, ay + s0 * uy, ax + s1 * ux,
-                                                    ay + s1 * uy);
+            const double bound =
+                drop.segment_bound(ax + s0 * ux, ay + s0 * uy, ax + s1 * ux, ay + s1 * uy);
             fits = bound <= std::max(z0, z1) + p.below_mm;
         }
         if (!fits) {

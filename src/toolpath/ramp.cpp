@@ -15,7 +15,10 @@ namespace basso::toolpath {
 
 namespace {
 
-double xy_distance(const Vec3& a, const Vec3& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+double xy_distance(const Vec3& a, const Vec3& b)
+{
+    return std::hypot(b.x - a.x, b.y - a.y);
+}
 
 /// Points (XY; Z unused) of one move from `at`, arcs and splines as short chords.
 void move_points(const Vec3& at, const Move& m, std::vector<Vec3>& out)
@@ -78,7 +81,8 @@ std::vector<bool> coarse_points(const std::vector<Vec3>& s, double sag)
         const double dx = s[k].x - s[from].x, dy = s[k].y - s[from].y;
         const double len = std::hypot(dx, dy);
         for (std::size_t j = from + 1; j < k; ++j)
-            if (len == 0 || std::fabs((s[j].x - s[from].x) * dy - (s[j].y - s[from].y) * dx) / len > sag) {
+            if (len == 0 ||
+                std::fabs((s[j].x - s[from].x) * dy - (s[j].y - s[from].y) * dx) / len > sag) {
                 keep[k - 1] = true;
                 from = k - 1;
                 break;
@@ -92,9 +96,8 @@ std::vector<bool> coarse_points(const std::vector<Vec3>& s, double sag)
 /// first), until the chords add up to `total`. Within `fine` mm (along `s`)
 /// of the pass start every point of `s` is used (the ramp is barely above
 /// the pass there), farther up only the `keep` ones.
-std::vector<std::pair<Vec3, double>> zigzag(const std::vector<Vec3>& s,
-                                            const std::vector<bool>& keep, double total,
-                                            double fine)
+std::vector<std::pair<Vec3, double>>
+zigzag(const std::vector<Vec3>& s, const std::vector<bool>& keep, double total, double fine)
 {
     std::vector<std::pair<Vec3, double>> out{{s.front(), 0.0}};
     std::size_t at = 0;

@@ -42,8 +42,10 @@ Frame frame_of(const Boundary& boundary, double angle_deg)
     f.ux = std::cos(a);
     f.uy = std::sin(a);
     // Snap axis directions so X / Y rasters are exactly in their planes.
-    if (std::fabs(f.ux) < 1e-12) f.ux = 0;
-    if (std::fabs(f.uy) < 1e-12) f.uy = 0;
+    if (std::fabs(f.ux) < 1e-12)
+        f.ux = 0;
+    if (std::fabs(f.uy) < 1e-12)
+        f.uy = 0;
     f.nx = -f.uy;
     f.ny = f.ux;
     f.t_min = f.n_min = 1e300;
@@ -189,7 +191,8 @@ double raster_line_spacing(const HeightField& relief, const Boundary& boundary,
     }
     const Frame f = frame_of(boundary, params.angle_deg);
     const double span = f.n_max - f.n_min;
-    const int lines = std::max(1, static_cast<int>(std::ceil(span / params.stepover_mm - 1e-9)) + 1);
+    const int lines =
+        std::max(1, static_cast<int>(std::ceil(span / params.stepover_mm - 1e-9)) + 1);
     return lines > 1 ? span / (lines - 1) : 0.0;
 }
 

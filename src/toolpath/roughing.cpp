@@ -149,8 +149,16 @@ void order_greedy(std::vector<Pass>& passes, Vec3 from)
             const Vec3& e = passes[j].points.back();
             const double ds = std::hypot(s.x - from.x, s.y - from.y);
             const double de = std::hypot(e.x - from.x, e.y - from.y);
-            if (ds < best_d) { best_d = ds; best = j; flip = false; }
-            if (de < best_d) { best_d = de; best = j; flip = true; }
+            if (ds < best_d) {
+                best_d = ds;
+                best = j;
+                flip = false;
+            }
+            if (de < best_d) {
+                best_d = de;
+                best = j;
+                flip = true;
+            }
         }
         std::swap(passes[i], passes[best]);
         if (flip)

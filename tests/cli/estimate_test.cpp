@@ -18,7 +18,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p)
+{
+    return "'" + p.string() + "'";
+}
 
 /// A dome, 20 x 20 mm, heights 0..2 mm.
 HeightField dome()
@@ -98,9 +101,8 @@ TEST_CASE("mill's G-code header gives the simulation's time, with the post's [ma
     test::write_file(dir / "slow.toml",
                      "inherits = \"linuxcnc\"\nname = \"slow\"\n[machine]\nrapid_mm_min = 1000\n"
                      "acceleration_mm_s2 = 20\njunction_deviation_mm = 0.002\n");
-    const auto [slow_header, slow] =
-        mill_and_simulate(dir, q(dir / "slow.toml"),
-                          " --rapid 1000 --accel 20 --junction-deviation 0.002");
+    const auto [slow_header, slow] = mill_and_simulate(
+        dir, q(dir / "slow.toml"), " --rapid 1000 --accel 20 --junction-deviation 0.002");
     CHECK(slow > simulated * 1.2);
     CHECK(slow_header == duration(slow));
 }
@@ -108,13 +110,13 @@ TEST_CASE("mill's G-code header gives the simulation's time, with the post's [ma
 TEST_CASE("run's report: each operation's estimate is its simulated time, [machine] in the job")
 {
     test::TempDir dir;
-    const std::string job = "post = \"grbl\"\n[input]\nimage = \"" +
-                            (fs::path(BASSO_SOURCE_DIR) / "examples" / "models" / "rosette.png")
-                                .string() +
-                            "\"\nwidth_px = 40\n[relief]\nwidth_mm = 20\ndepth_mm = 1\n"
-                            "[machine]\nacceleration_mm_s2 = 50\n"
-                            "[[operation]]\ntype = \"finishing\"\ntool = \"ball:3\"\n"
-                            "stepover = 1.5\n";
+    const std::string job =
+        "post = \"grbl\"\n[input]\nimage = \"" +
+        (fs::path(BASSO_SOURCE_DIR) / "examples" / "models" / "rosette.png").string() +
+        "\"\nwidth_px = 40\n[relief]\nwidth_mm = 20\ndepth_mm = 1\n"
+        "[machine]\nacceleration_mm_s2 = 50\n"
+        "[[operation]]\ntype = \"finishing\"\ntool = \"ball:3\"\n"
+        "stepover = 1.5\n";
     test::write_file(dir / "job.toml", job);
     const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
     INFO(run.err);

@@ -11,8 +11,8 @@
 #include <cmath>
 
 using namespace basso;
-using test::run_basso;
 using Catch::Matchers::Contains;
+using test::run_basso;
 
 namespace {
 
@@ -33,7 +33,10 @@ HeightField slotted_field(bool pixel_known = true)
     return field;
 }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string q(const std::filesystem::path& p)
+{
+    return "'" + p.string() + "'";
+}
 
 } // namespace
 
@@ -68,8 +71,8 @@ TEST_CASE("machinable: pixel size, depth, resample and a tool from a library")
     io::write_exr(dir / "in.exr", slotted_field(false));
     test::write_file(dir / "t.toml", "[[tool]]\nname = \"fine\"\nshape = \"taper\"\n"
                                      "tip_diameter = 0.25\nangle = 5\nshank_diameter = 3.175\n");
-    const auto result = run_basso("-q machinable " + q(dir / "in.exr") +
-                                  " --tool fine --tools " + q(dir / "t.toml") +
+    const auto result = run_basso("-q machinable " + q(dir / "in.exr") + " --tool fine --tools " +
+                                  q(dir / "t.toml") +
                                   " --size-mm 30 --depth 4 --resample 0.25 -o " + q(dir / "o.exr"));
     INFO(result.err);
     REQUIRE(result.exit_code == 0);
@@ -134,14 +137,16 @@ TEST_CASE("machinable --cl writes the CL surface on every cell, background inclu
     test::TempDir dir;
     io::write_exr(dir / "in.exr", coin);
     for (const char* name : {"cl.exr", "cl.pfm"}) {
-        const auto result = run_basso("-q machinable " + q(dir / "in.exr") + " --tool ball:3 --cl " +
-                                      q(dir / name) + " -o " + q(dir / "out.exr"));
+        const auto result =
+            run_basso("-q machinable " + q(dir / "in.exr") + " --tool ball:3 --cl " +
+                      q(dir / name) + " -o " + q(dir / "out.exr"));
         INFO(name << "\n" << result.err);
         REQUIRE(result.exit_code == 0);
         const HeightField expected = morph::brute_force_cl_surface(coin, tool::Cutter::ball(3.0));
         const bool exr = std::string(name) == "cl.exr";
-        const HeightField cl = exr ? io::read_exr(dir / name, std::nullopt, io::BackgroundHeights::kept)
-                                   : io::read_depth_image(dir / name);
+        const HeightField cl =
+            exr ? io::read_exr(dir / name, std::nullopt, io::BackgroundHeights::kept)
+                : io::read_depth_image(dir / name);
         REQUIRE(cl.rows() == coin.rows());
         REQUIRE(cl.cols() == coin.cols());
         if (exr)

@@ -29,12 +29,17 @@ HeightField medal(int n, double pixel)
             const double d2 = x * x + y * y;
             const bool in = d2 < 0.7;
             f.set_foreground(r, c, in);
-            f.at(r, c) = in ? static_cast<float>(1.0 + 2.0 * std::sqrt(1 - d2) + 0.3 * std::sin(9 * x) * std::cos(7 * y)) : 0.0f;
+            f.at(r, c) = in ? static_cast<float>(1.0 + 2.0 * std::sqrt(1 - d2) +
+                                                 0.3 * std::sin(9 * x) * std::cos(7 * y))
+                            : 0.0f;
         }
     return f;
 }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string q(const std::filesystem::path& p)
+{
+    return "'" + p.string() + "'";
+}
 
 /// One clear line on stderr, exit 2, nothing but the input in the folder.
 void expect_bad(const test::TempDir& dir, const std::string& args, const std::string& word)
@@ -90,15 +95,17 @@ TEST_CASE("mill rejects bad input with exit 2, one line and no output")
     expect_bad(dir, "--tool flat:12", "larger than the stock");
     expect_bad(dir, "--tool ball:2 --boundary circle:11", "larger than the stock");
     expect_bad(dir, "--tool ball:2 --tolerance 0", "--tolerance");
-    test::write_file(dir / "tools.toml",
-                     "[[tool]]\nname = \"short\"\nshape = \"ball\"\ndiameter = 2.0\nflute_length = 1.0\n");
-    const auto result = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
-                                  " --post linuxcnc --tools " + q(dir / "tools.toml") + " --tool short");
+    test::write_file(
+        dir / "tools.toml",
+        "[[tool]]\nname = \"short\"\nshape = \"ball\"\ndiameter = 2.0\nflute_length = 1.0\n");
+    const auto result =
+        run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
+                  " --post linuxcnc --tools " + q(dir / "tools.toml") + " --tool short");
     CHECK(result.exit_code == 2);
     CHECK(result.err.find("flute length") != std::string::npos);
-    const auto forced = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
-                                  " --post linuxcnc --tools " + q(dir / "tools.toml") +
-                                  " --tool short --force");
+    const auto forced =
+        run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
+                  " --post linuxcnc --tools " + q(dir / "tools.toml") + " --tool short --force");
     CHECK(forced.exit_code == 0);
 }
 
@@ -116,7 +123,8 @@ double worst_gouge(const std::vector<test::Canon>& commands, const toolpath::Dro
     auto check = [&](double px, double py, double pz) {
         if (pz < 0.5 && drop.at(px, py) - pz > worst) { // above the stock top nothing is cut
             worst = drop.at(px, py) - pz;
-            where = std::to_string(px) + " " + std::to_string(py) + " " + std::to_string(pz) + " in " + plane + " x " + std::to_string(x) + " z " + std::to_string(z);
+            where = std::to_string(px) + " " + std::to_string(py) + " " + std::to_string(pz) +
+                    " in " + plane + " x " + std::to_string(x) + " z " + std::to_string(z);
         }
     };
     for (const test::Canon& c : commands) {
@@ -136,9 +144,19 @@ double worst_gouge(const std::vector<test::Canon>& commands, const toolpath::Dro
         } else if (c.name == "ARC_FEED" && c.args.size() >= 6) {
             // first/second axes of the plane: XY -> (x, y), XZ -> (z, x), YZ -> (y, z)
             auto get = [&](double& a, double& b, double& n) {
-                if (plane == "CANON_PLANE_XZ") { a = z; b = x; n = y; }
-                else if (plane == "CANON_PLANE_YZ") { a = y; b = z; n = x; }
-                else { a = x; b = y; n = z; }
+                if (plane == "CANON_PLANE_XZ") {
+                    a = z;
+                    b = x;
+                    n = y;
+                } else if (plane == "CANON_PLANE_YZ") {
+                    a = y;
+                    b = z;
+                    n = x;
+                } else {
+                    a = x;
+                    b = y;
+                    n = z;
+                }
             };
             double a0, b0, n0;
             get(a0, b0, n0);
@@ -147,21 +165,40 @@ double worst_gouge(const std::vector<test::Canon>& commands, const toolpath::Dro
             const double t0 = std::atan2(b0 - cb, a0 - ca);
             double t1 = std::atan2(c.args[1] - cb, c.args[0] - ca);
             double sweep = t1 - t0;
-            if (rot > 0) { while (sweep <= 1e-12) sweep += 2 * std::numbers::pi; }
-            else { while (sweep >= -1e-12) sweep -= 2 * std::numbers::pi; }
+            if (rot > 0) {
+                while (sweep <= 1e-12)
+                    sweep += 2 * std::numbers::pi;
+            } else {
+                while (sweep >= -1e-12)
+                    sweep -= 2 * std::numbers::pi;
+            }
             const int n = z > 1e8 ? 0 : std::max(1, static_cast<int>(std::fabs(sweep) * r / 0.01));
             for (int k = 1; k <= n; ++k) {
                 const double t = static_cast<double>(k) / n;
-                const double a = ca + r * std::cos(t0 + t * sweep), b = cb + r * std::sin(t0 + t * sweep);
+                const double a = ca + r * std::cos(t0 + t * sweep),
+                             b = cb + r * std::sin(t0 + t * sweep);
                 const double nn = n0 + t * (c.args[5] - n0);
-                if (plane == "CANON_PLANE_XZ") check(b, nn, a);
-                else if (plane == "CANON_PLANE_YZ") check(nn, a, b);
-                else check(a, b, nn);
+                if (plane == "CANON_PLANE_XZ")
+                    check(b, nn, a);
+                else if (plane == "CANON_PLANE_YZ")
+                    check(nn, a, b);
+                else
+                    check(a, b, nn);
             }
             const double a = c.args[0], b = c.args[1], nn = c.args[5];
-            if (plane == "CANON_PLANE_XZ") { z = a; x = b; y = nn; }
-            else if (plane == "CANON_PLANE_YZ") { y = a; z = b; x = nn; }
-            else { x = a; y = b; z = nn; }
+            if (plane == "CANON_PLANE_XZ") {
+                z = a;
+                x = b;
+                y = nn;
+            } else if (plane == "CANON_PLANE_YZ") {
+                y = a;
+                z = b;
+                x = nn;
+            } else {
+                x = a;
+                y = b;
+                z = nn;
+            }
         }
     }
     UNSCOPED_INFO("worst gouge at " << where);
@@ -177,15 +214,17 @@ TEST_CASE("mill programs pass rs274 and never cut below the relief by more than 
         return;
     const std::string pattern = GENERATE(std::string("zigzag"), std::string("oneway --angle 30"),
                                          std::string("cross"), std::string("contour"));
-    const std::string extra = GENERATE(std::string(""), std::string(" --rough-tool flat:3 --stepdown 1.5"));
+    const std::string extra =
+        GENERATE(std::string(""), std::string(" --rough-tool flat:3 --stepdown 1.5"));
     INFO(pattern << extra);
     test::TempDir dir;
     const HeightField relief = medal(64, 0.25);
     io::write_exr(dir / "in.exr", relief);
     const double tol = 0.02;
-    const auto result = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
-                                  " --post linuxcnc --tool ball:2 --stepover 0.4 --tolerance 0.02 --pattern " +
-                                  pattern + extra);
+    const auto result =
+        run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
+                  " --post linuxcnc --tool ball:2 --stepover 0.4 --tolerance 0.02 --pattern " +
+                  pattern + extra);
     INFO(result.err);
     REQUIRE(result.exit_code == 0);
     const test::Rs274Result run = test::run_rs274(rs274, dir / "out.ngc");
@@ -195,8 +234,10 @@ TEST_CASE("mill programs pass rs274 and never cut below the relief by more than 
     // The relief in machine Z, as mill places it.
     HeightField placed = relief;
     float top = 0;
-    for (float v : placed.heights()) top = std::max(top, v);
-    for (float& v : placed.heights()) v -= top;
+    for (float v : placed.heights())
+        top = std::max(top, v);
+    for (float& v : placed.heights())
+        v -= top;
     const toolpath::DropCutter finish(placed, tool::Cutter::ball(2.0));
     const double gouge = worst_gouge(run.commands, finish);
     CHECK(gouge <= tol);
@@ -207,9 +248,10 @@ TEST_CASE("mill takes a user post file that inherits a shipped one")
     test::TempDir dir;
     io::write_exr(dir / "in.exr", medal(40, 0.25));
     // Inch output and line numbers on top of grbl: both must show in the program.
-    test::write_file(dir / "mine.toml", "inherits = \"grbl\"\nname = \"mine\"\nextension = \".gc\"\n"
-                                        "[units]\noutput = \"inch\"\n"
-                                        "[line_numbers]\nenabled = true\n");
+    test::write_file(dir / "mine.toml",
+                     "inherits = \"grbl\"\nname = \"mine\"\nextension = \".gc\"\n"
+                     "[units]\noutput = \"inch\"\n"
+                     "[line_numbers]\nenabled = true\n");
     const auto result = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.gc") +
                                   " --post " + q(dir / "mine.toml") + " --tool ball:2");
     INFO(result.err);

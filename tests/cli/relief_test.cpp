@@ -24,9 +24,9 @@ HeightField dome_field(int n)
             const double x = (c + 0.5) / n * 2 - 1, y = (r + 0.5) / n * 2 - 1;
             const double d2 = x * x + y * y;
             field.set_foreground(r, c, d2 < 0.8);
-            field.at(r, c) = d2 < 0.8 ? static_cast<float>(10 * std::sqrt(1 - d2) +
-                                                           0.3 * std::sin(20 * x))
-                                      : 0.0f;
+            field.at(r, c) =
+                d2 < 0.8 ? static_cast<float>(10 * std::sqrt(1 - d2) + 0.3 * std::sin(20 * x))
+                         : 0.0f;
         }
     return field;
 }
@@ -46,11 +46,10 @@ TEST_CASE("relief of a depth image writes every requested output")
 {
     test::TempDir dir;
     io::write_exr(dir / "in.exr", dome_field(64));
-    const auto result = run_basso("-q relief '" + (dir / "in.exr").string() + "' -o '" +
-                                  (dir / "out.exr").string() + "' --depth 3 --preview '" +
-                                  (dir / "p.png").string() + "' --preview-compare --png '" +
-                                  (dir / "r16.png").string() + "' --stl '" +
-                                  (dir / "r.stl").string() + "'");
+    const auto result = run_basso(
+        "-q relief '" + (dir / "in.exr").string() + "' -o '" + (dir / "out.exr").string() +
+        "' --depth 3 --preview '" + (dir / "p.png").string() + "' --preview-compare --png '" +
+        (dir / "r16.png").string() + "' --stl '" + (dir / "r.stl").string() + "'");
     INFO(result.err);
     REQUIRE(result.exit_code == 0);
     CHECK(result.out.find("depth 3 mm") != std::string::npos);
@@ -68,9 +67,9 @@ TEST_CASE("relief of a mesh in every format, linear method, ratio")
 {
     test::TempDir dir;
     io::write_mesh_stl(dir / "m.stl", pyramid());
-    const auto result = run_basso("-q relief '" + (dir / "m.stl").string() + "' -o '" +
-                                  (dir / "out.pfm").string() +
-                                  "' --method linear --ratio 0.5 --width-px 50");
+    const auto result =
+        run_basso("-q relief '" + (dir / "m.stl").string() + "' -o '" + (dir / "out.pfm").string() +
+                  "' --method linear --ratio 0.5 --width-px 50");
     INFO(result.err);
     REQUIRE(result.exit_code == 0);
     const HeightField relief = io::read_depth_image(dir / "out.pfm");
@@ -85,11 +84,10 @@ TEST_CASE("bad relief parameters exit 2 with one line and leave no file")
     const std::string base =
         "relief '" + (dir / "in.exr").string() + "' -o '" + (dir / "out.exr").string() + "' ";
     const std::vector<std::pair<std::string, std::string>> cases = {
-        {"--ratio 0", "--ratio"},        {"--ratio 1.5", "--ratio"},
-        {"--depth -1", "--depth"},       {"--sigma1 0", "--sigma1"},
-        {"--alpha 0", "--alpha"},        {"--alpha -2", "--alpha"},
-        {"--tau nonsense", "--tau"},     {"--method cubic", "--method"},
-        {"--b 0", "--b"},                {"--view +z", "--view"},
+        {"--ratio 0", "--ratio"},    {"--ratio 1.5", "--ratio"},     {"--depth -1", "--depth"},
+        {"--sigma1 0", "--sigma1"},  {"--alpha 0", "--alpha"},       {"--alpha -2", "--alpha"},
+        {"--tau nonsense", "--tau"}, {"--method cubic", "--method"}, {"--b 0", "--b"},
+        {"--view +z", "--view"},
     };
     for (const auto& [args, word] : cases) {
         const auto result = run_basso(base + args);

@@ -237,7 +237,8 @@ TEST_CASE("broken job files exit 2 naming the file and the key")
         const std::string rough = "[[operation]]\ntype = \"roughing\"\ntool = \"vbit:6:60\"\n";
         const std::string first = "[[operation]]\ntype = \"finishing\"";
         expect_broken(replaced(job, first, rough + first), "operation[1].tool");
-        const std::string wide = "[[operation]]\ntype = \"roughing\"\ntool = \"flat:3\"\nstepover = 4\n";
+        const std::string wide =
+            "[[operation]]\ntype = \"roughing\"\ntool = \"flat:3\"\nstepover = 4\n";
         expect_broken(replaced(job, first, wide + first), "operation[1].stepover");
     }
 }
@@ -320,16 +321,17 @@ TEST_CASE("basso run cuts at the feeds basso mill cuts at, ramps included")
     const std::string rough = "[[operation]]\ntype = \"roughing\"\ntool = \"flat:3\"\n"
                               "stepdown_mm = 0.5\nfeed = 5000\nplunge = 300\n";
     std::string text = replaced(job, "tool = \"ball:3\"\n", "");
-    text = replaced(text, "[[operation]]\ntype = \"finishing\"", rough + "[[operation]]\ntype = \"finishing\"");
+    text = replaced(text, "[[operation]]\ntype = \"finishing\"",
+                    rough + "[[operation]]\ntype = \"finishing\"");
     text = replaced(text, "\"grbl\"", "\"linuxcnc\"");
     test::write_file(dir / "job.toml", text);
     const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
     INFO(text << "\n" << run.err);
     REQUIRE(run.exit_code == 0);
-    const auto mill = run_basso("-q mill " + q(dir / "out" / "relief.exr") + " -o " +
-                                q(dir / "mill.ngc") +
-                                " --post linuxcnc --tool flat:2 --stepover 1.5 --rough-tool "
-                                "flat:3 --stepdown 0.5 --feed 5000 --plunge 300");
+    const auto mill =
+        run_basso("-q mill " + q(dir / "out" / "relief.exr") + " -o " + q(dir / "mill.ngc") +
+                  " --post linuxcnc --tool flat:2 --stepover 1.5 --rough-tool "
+                  "flat:3 --stepdown 0.5 --feed 5000 --plunge 300");
     INFO(mill.err);
     REQUIRE(mill.exit_code == 0);
     const std::vector<double> from_run = feed_words(test::read_file(dir / "out" / "job.ngc"));

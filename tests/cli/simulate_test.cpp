@@ -12,7 +12,10 @@ using basso::test::run_basso;
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const std::filesystem::path& p)
+{
+    return "'" + p.string() + "'";
+}
 
 const char* groove = "G21 G90\nG0 Z5\nS10000 M3\nG0 X2 Y5\nG1 Z-1 F300\nG1 X18\nG0 Z5\nM30\n";
 
@@ -45,9 +48,9 @@ TEST_CASE("a bad program exits 2 naming the line and the word, and writes nothin
 {
     test::TempDir dir;
     test::write_file(dir / "bad.nc", "G21\nG0 X1\nG38.2 Z-5 F10\n");
-    const auto r = run_basso("simulate " + quoted(dir / "bad.nc") +
-                             " --tool ball:3 --stock 20x10x5 -o " + quoted(dir / "cut.exr") +
-                             " --report " + quoted(dir / "r.json"));
+    const auto r =
+        run_basso("simulate " + quoted(dir / "bad.nc") + " --tool ball:3 --stock 20x10x5 -o " +
+                  quoted(dir / "cut.exr") + " --report " + quoted(dir / "r.json"));
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("line 3") != std::string::npos);
     CHECK(r.err.find("G38.2") != std::string::npos);
@@ -75,9 +78,9 @@ TEST_CASE("warnings: a rapid through the stock is reported with its line")
 {
     test::TempDir dir;
     test::write_file(dir / "crash.nc", "G0 Z-1\nG0 X10\nM30\n");
-    const auto r = run_basso("simulate " + quoted(dir / "crash.nc") +
-                             " --tool flat:2 --stock 20x10x5 -o " + quoted(dir / "c.exr") +
-                             " --report " + quoted(dir / "r.json"));
+    const auto r =
+        run_basso("simulate " + quoted(dir / "crash.nc") + " --tool flat:2 --stock 20x10x5 -o " +
+                  quoted(dir / "c.exr") + " --report " + quoted(dir / "r.json"));
     REQUIRE(r.exit_code == 0);
     CHECK(r.err.find("line 1: rapid move (G0) cuts material") != std::string::npos);
     const std::string report = test::read_file(dir / "r.json");
@@ -99,11 +102,12 @@ TEST_CASE("with a target: gouge and leftover maps, heat map, gouging lines")
     // 0.5 mm into the high left half, not deep enough on the right.
     test::write_file(dir / "p.nc", "G0 Z5\nM3 S1000\nG0 X10.5 Y-1\nG1 Z-1 F500\nG1 X21 Y-1\n"
                                    "G1 Z-0.5\nG1 X5 Y5\nG0 Z5\n");
-    const auto r = run_basso("simulate " + quoted(dir / "p.nc") + " --tool flat:1 --stock 20x10x5 -o " +
-                             quoted(dir / "cut.exr") + " --target " + quoted(dir / "target.exr") +
-                             " --depth 1 --heatmap " + quoted(dir / "heat.png") + " --gouge-map " +
-                             quoted(dir / "gouge.exr") + " --leftover-map " +
-                             quoted(dir / "left.exr") + " --report " + quoted(dir / "r.json") + " -q");
+    const auto r =
+        run_basso("simulate " + quoted(dir / "p.nc") + " --tool flat:1 --stock 20x10x5 -o " +
+                  quoted(dir / "cut.exr") + " --target " + quoted(dir / "target.exr") +
+                  " --depth 1 --heatmap " + quoted(dir / "heat.png") + " --gouge-map " +
+                  quoted(dir / "gouge.exr") + " --leftover-map " + quoted(dir / "left.exr") +
+                  " --report " + quoted(dir / "r.json") + " -q");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const std::string report = test::read_file(dir / "r.json");
@@ -120,12 +124,13 @@ TEST_CASE("with a target: gouge and leftover maps, heat map, gouging lines")
 TEST_CASE("foreign programs simulate cleanly")
 {
     test::TempDir dir;
-    for (const char* fixture : {"image_to_gcode_dome.ngc", "fusion_grbl_pocket.nc",
-                                "vectric_profile.nc"}) {
+    for (const char* fixture :
+         {"image_to_gcode_dome.ngc", "fusion_grbl_pocket.nc", "vectric_profile.nc"}) {
         INFO(fixture);
-        const auto r = run_basso("simulate " + quoted(test::data_path(std::string("programs/") + fixture)) +
-                                 " --tool ball:2 --stock 30x20x5 --pixel 0.2 -o " +
-                                 quoted(dir / "c.exr") + " --report " + quoted(dir / "r.json") + " -q");
+        const auto r =
+            run_basso("simulate " + quoted(test::data_path(std::string("programs/") + fixture)) +
+                      " --tool ball:2 --stock 30x20x5 --pixel 0.2 -o " + quoted(dir / "c.exr") +
+                      " --report " + quoted(dir / "r.json") + " -q");
         CHECK(r.exit_code == 0);
         const std::string report = test::read_file(dir / "r.json");
         CHECK(report.find("\"rapid_cut\": 0, \"below_stock\": 0, \"spindle_off\": 0") !=

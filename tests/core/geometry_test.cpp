@@ -79,8 +79,9 @@ TEST_CASE("arc sweep in all three planes: both directions, full circles, turns, 
     for (const Plane plane : planes)
         for (const double sign : {1.0, -1.0}) {
             ArcCurve full = plane_arc(plane, 1, 2, 4, 0.3, sign * 2 * pi, 0, -1);
-            full.end = from_plane({to_plane(full.start, plane).u, to_plane(full.start, plane).v, -1},
-                                  plane); // exactly the start in the plane: a whole turn
+            full.end =
+                from_plane({to_plane(full.start, plane).u, to_plane(full.start, plane).v, -1},
+                           plane); // exactly the start in the plane: a whole turn
             CHECK(arc_sweep(full) == Approx(sign * 2 * pi));
             full.extra_turns = 2;
             CHECK(arc_sweep(full) == Approx(sign * 6 * pi));

@@ -82,8 +82,8 @@ TEST_CASE("linearized arcs stay within the chord tolerance, and use it")
         linearize(arc, tolerance, pts);
         REQUIRE(!pts.empty());
         CHECK(pts.back() == arc.end);
-        const double error =
-            brute_force_error(arc.start, pts, [&](double t) { return arc_point(arc, t); }, 4000);
+        const double error = brute_force_error(
+            arc.start, pts, [&](double t) { return arc_point(arc, t); }, 4000);
         CHECK(error <= tolerance * (1 + 1e-9));
         if (pts.size() > 2) // not more points than needed: the error is near the tolerance
             CHECK(error > 0.5 * tolerance);
@@ -96,14 +96,16 @@ TEST_CASE("linearized splines stay within the chord tolerance")
     std::uniform_real_distribution<double> u(-10.0, 10.0);
     for (int i = 0; i < 60; ++i) {
         const double z = i % 2 ? 0.0 : u(rng);
-        const Bezier b{{u(rng), u(rng), z}, {u(rng), u(rng), z}, {u(rng), u(rng), z},
+        const Bezier b{{u(rng), u(rng), z},
+                       {u(rng), u(rng), z},
+                       {u(rng), u(rng), z},
                        {u(rng), u(rng), i % 4 == 1 ? z + 1 : z}};
         const double tolerance = i % 2 ? 0.01 : 0.001;
         std::vector<Vec3> pts;
         linearize(b, tolerance, pts);
         CHECK(pts.back() == b.p3);
-        const double error =
-            brute_force_error(b.p0, pts, [&](double t) { return bezier_point(b, t); }, 4000);
+        const double error = brute_force_error(
+            b.p0, pts, [&](double t) { return bezier_point(b, t); }, 4000);
         CHECK(error <= tolerance * (1 + 1e-9));
     }
 }
@@ -145,8 +147,8 @@ TEST_CASE("path length of a helix is its closed form; of a spline, its dense pol
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(-10.0, 10.0);
     for (int i = 0; i < 20; ++i) {
-        const Bezier b{{u(rng), u(rng), 0}, {u(rng), u(rng), 0}, {u(rng), u(rng), 0},
-                       {u(rng), u(rng), 0}};
+        const Bezier b{
+            {u(rng), u(rng), 0}, {u(rng), u(rng), 0}, {u(rng), u(rng), 0}, {u(rng), u(rng), 0}};
         double dense = 0;
         Vec3 a = b.p0;
         for (int k = 1; k <= 200000; ++k) {

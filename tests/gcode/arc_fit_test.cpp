@@ -22,8 +22,14 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double quantum(int decimals) { return std::pow(10.0, -decimals); }
-double grid(double v, int decimals) { return std::round(v / quantum(decimals)) * quantum(decimals); }
+double quantum(int decimals)
+{
+    return std::pow(10.0, -decimals);
+}
+double grid(double v, int decimals)
+{
+    return std::round(v / quantum(decimals)) * quantum(decimals);
+}
 
 /// The sweep from s to e around (ca, cb), in the direction of `intended`'s sign.
 double sweep_of(const PlaneCoords& s, const PlaneCoords& e, double ca, double cb, double intended)
@@ -47,8 +53,8 @@ struct RandomArc {
 
 RandomArc random_arc(std::mt19937& rng, int decimals)
 {
-    std::uniform_real_distribution<double> where(-40.0, 40.0), radius(0.05, 25.0),
-        angle(-pi, pi), sweep(0.02, 2 * pi - 0.02);
+    std::uniform_real_distribution<double> where(-40.0, 40.0), radius(0.05, 25.0), angle(-pi, pi),
+        sweep(0.02, 2 * pi - 0.02);
     std::bernoulli_distribution clockwise(0.5);
     RandomArc a;
     a.centre = {where(rng), where(rng), 0.0};
@@ -131,8 +137,10 @@ TEST_CASE("fit_arc_centre picks the accepted grid centre nearest the true one", 
         REQUIRE(fit.radius_error == Approx(error).margin(1e-12));
         REQUIRE(mine.distance <= best.distance + 1e-12);
     }
-    INFO("fitted " << fitted << " refused " << refused << ", of them with an accepted centre "
-                    "further away " << far_only);
+    INFO("fitted " << fitted << " refused " << refused
+                   << ", of them with an accepted centre "
+                      "further away "
+                   << far_only);
     CHECK(fitted > 2000);
     CHECK(refused > 0); // tight tolerances at half a quantum
 }
@@ -175,8 +183,8 @@ TEST_CASE("fit_arc_radius writes the nearest R the controller can use", "[arc_fi
         REQUIRE((fit.q < 0) == (std::fabs(a.sweep) > pi));
         const double written = dequantize(fit.q < 0 ? -fit.q : fit.q, decimals);
         REQUIRE(written >= 0.5 * chord);
-        const double r = std::max(std::hypot(a.centre.u - a.start.u, a.centre.v - a.start.v),
-                                  0.5 * chord);
+        const double r =
+            std::max(std::hypot(a.centre.u - a.start.u, a.centre.v - a.start.v), 0.5 * chord);
         // The nearest grid value to the radius, or, where that is below half
         // the chord, the smallest grid value above it.
         const double q = quantum(decimals);
@@ -196,8 +204,7 @@ TEST_CASE("fit_arc_radius writes the nearest R the controller can use", "[arc_fi
     REQUIRE(half.ok);
     CHECK(half.q == 2500);
     // 3/4 of a circle of radius 1: R -1.
-    const RadiusFit three_quarters =
-        fit_arc_radius({1, 0, 0}, {0, -1, 0}, {0, 0, 0}, 1.5 * pi, 3);
+    const RadiusFit three_quarters = fit_arc_radius({1, 0, 0}, {0, -1, 0}, {0, 0, 0}, 1.5 * pi, 3);
     CHECK(three_quarters.q == -1000);
     CHECK_FALSE(fit_arc_radius({1, 2, 0}, {1, 2, 0}, {0, 0, 0}, pi, 3).ok);
 }

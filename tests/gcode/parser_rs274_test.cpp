@@ -64,9 +64,12 @@ std::vector<Canon> run_rs274(const std::string& rs274, const std::filesystem::pa
 Vec3 plane_point(double u, double v, double w, Plane plane)
 {
     switch (plane) {
-    case Plane::zx: return {v, w, u};
-    case Plane::yz: return {w, u, v};
-    default: return {u, v, w};
+    case Plane::zx:
+        return {v, w, u};
+    case Plane::yz:
+        return {w, u, v};
+    default:
+        return {u, v, w};
     }
 }
 
@@ -84,8 +87,8 @@ void compare_with_rs274(const std::string& rs274, const std::string& fixture)
     for (const Canon& c : run_rs274(rs274, path)) {
         // rs274 also prints moves that go nowhere; the parser drops them.
         const Vec3 end = c.name == "ARC_FEED("
-                               ? plane_point(c.args[0], c.args[1], c.args[5], c.plane)
-                               : Vec3{c.args[0], c.args[1], c.args[2]};
+                             ? plane_point(c.args[0], c.args[1], c.args[5], c.plane)
+                             : Vec3{c.args[0], c.args[1], c.args[2]};
         if (c.name != "ARC_FEED(" && end.x == position.x && end.y == position.y &&
             end.z == position.z)
             continue;

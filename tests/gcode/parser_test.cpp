@@ -33,10 +33,11 @@ void check_point(const Vec3& p, double x, double y, double z)
 
 TEST_CASE("modal state: units, distance mode, feed and spindle carry over")
 {
-    const Program p = parse_program("%\nN10 G21 G90 (mm)\nG0 X1 Y2 ; rapid\nS12000 M3\n"
-                                    "G1 Z-1 F100\nX5\nG91 X1 Y-1\nG20 X1\nG90 G0 Z0.5\nM5\nG1 X0 Y0\nM30\n"
-                                    "G1 X99\n%\n",
-                                    "p.nc");
+    const Program p =
+        parse_program("%\nN10 G21 G90 (mm)\nG0 X1 Y2 ; rapid\nS12000 M3\n"
+                      "G1 Z-1 F100\nX5\nG91 X1 Y-1\nG20 X1\nG90 G0 Z0.5\nM5\nG1 X0 Y0\nM30\n"
+                      "G1 X99\n%\n",
+                      "p.nc");
     REQUIRE(p.motions.size() == 7);
     CHECK(p.motions[0].kind == MotionKind::rapid);
     CHECK_FALSE(p.motions[0].spindle_on);
@@ -49,7 +50,7 @@ TEST_CASE("modal state: units, distance mode, feed and spindle carry over")
     CHECK(p.motions[2].feed == 100);
     check_point(p.motions[3].end, 6, 1, -1);
     check_point(p.motions[4].end, 6 + 25.4, 1, -1); // G20 incremental X1
-    CHECK(p.motions[4].feed == 100); // feed is kept in mm/min
+    CHECK(p.motions[4].feed == 100);                // feed is kept in mm/min
     check_point(p.motions[5].end, 6 + 25.4, 1, 0.5 * 25.4);
     CHECK_FALSE(p.motions[6].spindle_on);
     CHECK(p.uses_inches);
@@ -122,7 +123,8 @@ TEST_CASE("linearised arcs stay within the tolerance")
 
 TEST_CASE("G5 splines: LinuxCNC control points and tangent continuation")
 {
-    const Program p = parse_program("G0 X0 Y1\nG0 Y0\nG5 X10 Y0 I2 J3 P-2 Q3 F100\nG5 X20 Y0 P-2 Q-3\n", "p");
+    const Program p =
+        parse_program("G0 X0 Y1\nG0 Y0\nG5 X10 Y0 I2 J3 P-2 Q3 F100\nG5 X20 Y0 P-2 Q-3\n", "p");
     REQUIRE(p.motions.size() == 4);
     check_point(p.motions[2].control1, 2, 3, 0);
     check_point(p.motions[2].control2, 8, 3, 0);
@@ -160,7 +162,8 @@ TEST_CASE("errors name the line and the word")
     CHECK(error_of("(unclosed\n") == "p.nc:line 1: comment '(' is not closed on this line");
     CHECK(error_of("G0 G1 X1 F1\n").find("two words of one modal group") != std::string::npos);
     CHECK(error_of("G0 X1 X2\n").find("appears twice") != std::string::npos);
-    CHECK(error_of("F100\nG2 X1 Y0 I0 J0\n") == "p.nc:line 2: zero-radius arc (G2 centre is its start)");
+    CHECK(error_of("F100\nG2 X1 Y0 I0 J0\n") ==
+          "p.nc:line 2: zero-radius arc (G2 centre is its start)");
     CHECK(error_of("F100\nG2 X1 R0\n").find("zero-radius arc") != std::string::npos);
     CHECK(error_of("F100\nG2 X10 R1\n").find("shorter than half") != std::string::npos);
     CHECK(error_of("F100\nG2 X10 I1\n").find("not on the circle") != std::string::npos);

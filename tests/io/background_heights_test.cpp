@@ -47,7 +47,8 @@ TEST_CASE("EXR with kept background heights: Y holds every cell, A the mask", "[
     CHECK(relief.at(2, 2) == field.at(2, 2));
     // The default writer still zeroes the background.
     io::write_exr(dir / "z.exr", field);
-    const HeightField zeroed = io::read_exr(dir / "z.exr", std::nullopt, io::BackgroundHeights::kept);
+    const HeightField zeroed =
+        io::read_exr(dir / "z.exr", std::nullopt, io::BackgroundHeights::kept);
     CHECK(zeroed.at(0, 3) == 0.0f);
     CHECK(zeroed.mask() == field.mask());
 }

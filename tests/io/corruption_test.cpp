@@ -59,8 +59,7 @@ void truncations_fail_cleanly(const std::string& name, const std::string& bytes)
     CHECK(errors >= int(cut_lengths(bytes.size()).size()) - 2);
 }
 
-void corruptions_do_not_crash(const std::string& name, const std::string& bytes,
-                              std::uint32_t seed)
+void corruptions_do_not_crash(const std::string& name, const std::string& bytes, std::uint32_t seed)
 {
     test::TempDir dir;
     std::mt19937 rng(seed);

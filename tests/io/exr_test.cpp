@@ -54,12 +54,10 @@ TEST_CASE("EXR reader: the first scan line is row 0 and Z wins", "[io][exr]")
 {
     test::TempDir dir;
     // Channels sorted by name; Z must be chosen over R and Y.
-    test::write_file(dir / "z.exr",
-                     make_exr(3, 2,
-                              {{"R", ramp(3, 2, 100.0f)},
-                               {"Y", ramp(3, 2, 200.0f)},
-                               {"Z", ramp(3, 2)}},
-                              0.5, -7));
+    test::write_file(
+        dir / "z.exr",
+        make_exr(3, 2, {{"R", ramp(3, 2, 100.0f)}, {"Y", ramp(3, 2, 200.0f)}, {"Z", ramp(3, 2)}},
+                 0.5, -7));
     const HeightField f = io::read_exr(dir / "z.exr");
     REQUIRE(f.rows() == 2);
     REQUIRE(f.cols() == 3);
@@ -73,18 +71,17 @@ TEST_CASE("EXR reader: the first scan line is row 0 and Z wins", "[io][exr]")
 TEST_CASE("EXR channel choice: Y, then R, then the only channel", "[io][exr]")
 {
     test::TempDir dir;
-    test::write_file(dir / "y.exr",
-                     make_exr(3, 2, {{"B", ramp(3, 2, 50)}, {"R", ramp(3, 2, 100)},
-                                     {"Y", ramp(3, 2, 200)}}));
+    test::write_file(
+        dir / "y.exr",
+        make_exr(3, 2, {{"B", ramp(3, 2, 50)}, {"R", ramp(3, 2, 100)}, {"Y", ramp(3, 2, 200)}}));
     CHECK(io::read_exr(dir / "y.exr").at(0, 0) == 200.0f);
-    test::write_file(dir / "r.exr",
-                     make_exr(3, 2, {{"B", ramp(3, 2, 50)}, {"G", ramp(3, 2, 70)},
-                                     {"R", ramp(3, 2, 100)}}));
+    test::write_file(
+        dir / "r.exr",
+        make_exr(3, 2, {{"B", ramp(3, 2, 50)}, {"G", ramp(3, 2, 70)}, {"R", ramp(3, 2, 100)}}));
     CHECK(io::read_exr(dir / "r.exr").at(1, 1) == 111.0f);
     test::write_file(dir / "depth.exr", make_exr(3, 2, {{"depth.V", ramp(3, 2, 5)}}));
     CHECK(io::read_exr(dir / "depth.exr").at(1, 2) == 17.0f);
-    test::write_file(dir / "two.exr",
-                     make_exr(3, 2, {{"G", ramp(3, 2)}, {"depth", ramp(3, 2)}}));
+    test::write_file(dir / "two.exr", make_exr(3, 2, {{"G", ramp(3, 2)}, {"depth", ramp(3, 2)}}));
     try {
         io::read_exr(dir / "two.exr");
         FAIL("expected InputError");
@@ -105,7 +102,7 @@ TEST_CASE("EXR: non-finite values, A channel and a background level", "[io][exr]
     test::write_file(dir / "m.exr", make_exr(3, 2, {{"A", alpha}, {"Z", z}}));
     const HeightField f = io::read_exr(dir / "m.exr");
     CHECK(f.mask() == std::vector<std::uint8_t>{0, 1, 0, 0, 0, 1});
-    CHECK(f.at(0, 0) == 0.0f);  // background stored as 0
+    CHECK(f.at(0, 0) == 0.0f); // background stored as 0
     CHECK(f.at(0, 2) == 0.0f);
     CHECK(f.at(1, 2) == 5.0f);
     const HeightField g = io::read_exr(dir / "m.exr", 5.0f);

@@ -71,7 +71,7 @@ inline std::string make_exr(int width, int height, const std::vector<ExrChannel>
     for (const auto& ch : channels) {
         chlist += ch.name;
         chlist.push_back('\0');
-        put_u32_le(chlist, 2u); // FLOAT
+        put_u32_le(chlist, 2u);         // FLOAT
         chlist += std::string(4, '\0'); // pLinear + reserved
         put_u32_le(chlist, 1u);
         put_u32_le(chlist, 1u);

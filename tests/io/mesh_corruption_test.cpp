@@ -80,9 +80,9 @@ TEST_CASE("truncated mesh files give InputError or a valid mesh, never a crash")
 TEST_CASE("truncated binary files are always caught")
 {
     test::TempDir dir;
-    const std::pair<std::string, std::string> binaries[] = {
-        {"b.stl", fx::binary_stl()}, {"le.ply", fx::ply_binary(false)},
-        {"be.ply", fx::ply_binary(true)}};
+    const std::pair<std::string, std::string> binaries[] = {{"b.stl", fx::binary_stl()},
+                                                            {"le.ply", fx::ply_binary(false)},
+                                                            {"be.ply", fx::ply_binary(true)}};
     for (const auto& [name, bytes] : binaries)
         for (std::size_t length = 0; length < bytes.size(); ++length) {
             INFO(name << " cut at " << length);
@@ -138,8 +138,8 @@ TEST_CASE("hostile headers and counts are refused without huge allocations")
         {"no_xyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                        "end_header\n0\n"},
         {"short.stl", std::string(83, 'x')},
-        {"wrong_size.stl", std::string(80, ' ') + std::string("\x02\0\0\0", 4) +
-                               std::string(50, '\0')},
+        {"wrong_size.stl",
+         std::string(80, ' ') + std::string("\x02\0\0\0", 4) + std::string(50, '\0')},
     };
     for (const auto& [name, bytes] : cases) {
         INFO(name);

@@ -124,8 +124,8 @@ std::string off()
     for (const auto& v : box_vertices)
         s += vertex_text(v) + "\n";
     for (const auto& q : box_quads)
-        s += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
-             std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+        s += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+             " " + std::to_string(q[3]) + "\n";
     return s;
 }
 
@@ -143,8 +143,8 @@ std::string ply_ascii()
     for (const auto& v : box_vertices)
         s += vertex_text(v) + "\n";
     for (const auto& q : box_quads)
-        s += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
-             std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+        s += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+             " " + std::to_string(q[3]) + "\n";
     return s;
 }
 
@@ -170,9 +170,9 @@ std::string ply_binary(bool big_endian)
 /// Every fixture: file name and bytes.
 std::vector<std::pair<std::string, std::string>> all_formats()
 {
-    return {{"ascii.stl", ascii_stl()},   {"binary.stl", binary_stl()},
-            {"box.obj", obj()},           {"box.off", off()},
-            {"ascii.ply", ply_ascii()},   {"le.ply", ply_binary(false)},
+    return {{"ascii.stl", ascii_stl()},  {"binary.stl", binary_stl()},
+            {"box.obj", obj()},          {"box.off", off()},
+            {"ascii.ply", ply_ascii()},  {"le.ply", ply_binary(false)},
             {"be.ply", ply_binary(true)}};
 }
 
@@ -205,8 +205,8 @@ std::vector<Triangle> canonical(const Mesh& mesh)
 {
     std::vector<std::array<int, 3>> triangles;
     for (const auto& t : mesh.triangles)
-        triangles.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]),
-                             static_cast<int>(t[2])});
+        triangles.push_back(
+            {static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
     return canonical(mesh.vertices, triangles);
 }
 

@@ -59,9 +59,8 @@ TEST_CASE("PFM reader: colour is the mean, non-finite and a level are background
     CHECK(c.at(0, 0) == 2.0f);
     CHECK_FALSE(c.foreground(0, 1));
     CHECK(c.at(0, 1) == 0.0f);
-    test::write_file(dir / "g.pfm",
-                     pfm("Pf\n2 2\n-1\n", {std::numeric_limits<float>::infinity(), 7, 3, 7},
-                         false));
+    test::write_file(dir / "g.pfm", pfm("Pf\n2 2\n-1\n",
+                                        {std::numeric_limits<float>::infinity(), 7, 3, 7}, false));
     CHECK(io::read_pfm(dir / "g.pfm").mask() == std::vector<std::uint8_t>{1, 1, 0, 1});
     CHECK(io::read_pfm(dir / "g.pfm", 7.0f).mask() == std::vector<std::uint8_t>{1, 0, 0, 0});
 }

@@ -22,10 +22,9 @@ TEST_CASE("PNG reader: 8-bit grey, first row is row 0, level 0 is background", "
     CHECK(f.mask() == std::vector<std::uint8_t>{0, 1, 1, 1, 1, 1});
     CHECK_FALSE(f.pixel_known());
     // Another background level, and none at all.
-    CHECK(io::read_png(dir / "g.png", 11.0f).mask() ==
-          std::vector<std::uint8_t>{1, 1, 1, 1, 0, 1});
-    CHECK(io::read_png(dir / "g.png", std::numeric_limits<float>::quiet_NaN())
-              .foreground_count() == 6);
+    CHECK(io::read_png(dir / "g.png", 11.0f).mask() == std::vector<std::uint8_t>{1, 1, 1, 1, 0, 1});
+    CHECK(io::read_png(dir / "g.png", std::numeric_limits<float>::quiet_NaN()).foreground_count() ==
+          6);
 }
 
 TEST_CASE("PNG reader: 16-bit grey keeps raw levels", "[io][png]")
@@ -107,15 +106,15 @@ TEST_CASE("PNG reader: absurd and broken headers are input errors", "[io][png]")
     CHECK_THROWS_WITH(io::read_png(dir / "not.png"), Catch::Contains("not a PNG"));
     // A 40000-wide IHDR: bigger than basso accepts.
     std::string wide = make_png(1, 1, 0, 8, {5});
-    const std::string ihdr = std::string("\x00\x00\x9c\x40\x00\x00\x00\x01\x08\x00\x00\x00\x00",
-                                         13);
+    const std::string ihdr =
+        std::string("\x00\x00\x9c\x40\x00\x00\x00\x01\x08\x00\x00\x00\x00", 13);
     wide = wide.substr(0, 8) + test::png_chunk("IHDR", ihdr) + wide.substr(8 + 25);
     test::write_file(dir / "wide.png", wide);
     CHECK_THROWS_AS(io::read_png(dir / "wide.png"), InputError);
     // A 20000x20000 image claimed in a file of a few dozen bytes.
     std::string huge = make_png(1, 1, 0, 8, {5});
-    const std::string ihdr2 = std::string("\x00\x00\x4e\x20\x00\x00\x4e\x20\x08\x00\x00\x00\x00",
-                                          13);
+    const std::string ihdr2 =
+        std::string("\x00\x00\x4e\x20\x00\x00\x4e\x20\x08\x00\x00\x00\x00", 13);
     huge = huge.substr(0, 8) + test::png_chunk("IHDR", ihdr2) + huge.substr(8 + 25);
     test::write_file(dir / "huge.png", huge);
     CHECK_THROWS_WITH(io::read_png(dir / "huge.png"), Catch::Contains("impossible"));

@@ -72,8 +72,8 @@ TEST_CASE("side_by_side places images next to each other", "[io][preview]")
     CHECK(both.height == 3);
     REQUIRE(both.rgb.size() == 7 * 3 * 3);
     CHECK(both.rgb[0] == 10);
-    CHECK(both.rgb[2 * 3] == 0);   // the gap
-    CHECK(both.rgb[3 * 3] == 200); // b starts after the gap
+    CHECK(both.rgb[2 * 3] == 0);       // the gap
+    CHECK(both.rgb[3 * 3] == 200);     // b starts after the gap
     CHECK(both.rgb[(7 + 3) * 3] == 0); // under b: fill
     CHECK(io::side_by_side(a, io::Image{}).width == 2);
 }

@@ -30,8 +30,8 @@ void add_box(Mesh& mesh, const Vec& lo, const Vec& hi)
 {
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     for (int i = 0; i < 8; ++i)
-        add_vertex(mesh, {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1],
-                          (i & 4) ? hi[2] : lo[2]});
+        add_vertex(mesh,
+                   {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
     const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                              {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
     for (const auto& q : quads) {
@@ -48,9 +48,9 @@ Mesh uv_sphere(const Vec& c, double r, int rings, int segments)
     for (int i = 0; i <= rings; ++i)
         for (int j = 0; j < segments; ++j) {
             const double theta = pi * i / rings, phi = 2 * pi * j / segments;
-            add_vertex(mesh, {c[0] + r * std::sin(theta) * std::cos(phi),
-                              c[1] + r * std::sin(theta) * std::sin(phi),
-                              c[2] + r * std::cos(theta)});
+            add_vertex(mesh,
+                       {c[0] + r * std::sin(theta) * std::cos(phi),
+                        c[1] + r * std::sin(theta) * std::sin(phi), c[2] + r * std::cos(theta)});
         }
     auto at = [&](int i, int j) {
         return static_cast<std::uint32_t>(i * segments + (j % segments));
@@ -88,10 +88,8 @@ Reference brute_force(const Mesh& mesh, const HeightField& field, double x0, dou
                 const double det = (b[0] - a[0]) * (d[1] - a[1]) - (d[0] - a[0]) * (b[1] - a[1]);
                 if (std::abs(det) < 1e-12)
                     continue;
-                const double l1 =
-                    ((px - a[0]) * (d[1] - a[1]) - (d[0] - a[0]) * (py - a[1])) / det;
-                const double l2 =
-                    ((b[0] - a[0]) * (py - a[1]) - (px - a[0]) * (b[1] - a[1])) / det;
+                const double l1 = ((px - a[0]) * (d[1] - a[1]) - (d[0] - a[0]) * (py - a[1])) / det;
+                const double l2 = ((b[0] - a[0]) * (py - a[1]) - (px - a[0]) * (b[1] - a[1])) / det;
                 const double l0 = 1 - l1 - l2;
                 const double lo = std::min({l0, l1, l2});
                 if (lo < -eps)
@@ -248,11 +246,11 @@ TEST_CASE("each view puts the model where its viewer sees it")
     // Written out by hand from the table in rasterize.hpp.
     const Case cases[] = {
         {View::pos_z, -1, -1, {8, 0, 1}, {0, 8, 1}, {0, 0, 9}},
-        {View::neg_z, -9, -1, {-8, 0, 1}, {0, 8, 1}, {0, 0, 1}},  // z cube hidden
+        {View::neg_z, -9, -1, {-8, 0, 1}, {0, 8, 1}, {0, 0, 1}}, // z cube hidden
         {View::pos_x, -1, -1, {0, 0, 9}, {8, 0, 1}, {0, 8, 1}},
-        {View::neg_x, -9, -1, {0, 0, 1}, {-8, 0, 1}, {0, 8, 1}},  // x cube hidden
+        {View::neg_x, -9, -1, {0, 0, 1}, {-8, 0, 1}, {0, 8, 1}}, // x cube hidden
         {View::pos_y, -9, -1, {-8, 0, 1}, {0, 0, 9}, {0, 8, 1}},
-        {View::neg_y, -1, -1, {8, 0, 1}, {0, 0, 1}, {0, 8, 1}},   // y cube hidden
+        {View::neg_y, -1, -1, {8, 0, 1}, {0, 0, 1}, {0, 8, 1}}, // y cube hidden
     };
     for (const Case& k : cases) {
         INFO(io::to_string(k.view));
@@ -263,7 +261,8 @@ TEST_CASE("each view puts the model where its viewer sees it")
         REQUIRE(field.rows() == 50);
         for (const Seen& s : {k.x_cube, k.y_cube, k.z_cube}) {
             const int col = static_cast<int>((s.east - k.east_min) / field.pixel());
-            const int row = field.rows() - 1 - static_cast<int>((s.north - k.north_min) / field.pixel());
+            const int row =
+                field.rows() - 1 - static_cast<int>((s.north - k.north_min) / field.pixel());
             INFO("east " << s.east << " north " << s.north << " -> row " << row << " col " << col);
             REQUIRE(field.foreground(row, col));
             CHECK(field.at(row, col) == s.height);
@@ -304,9 +303,12 @@ TEST_CASE("random triangle soups match a brute-force rasterizer")
     for (int trial = 0; trial < 5; ++trial) {
         Mesh mesh;
         for (int t = 0; t < 60; ++t) {
-            const std::uint32_t a = add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
-            const std::uint32_t b = add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
-            const std::uint32_t c = add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
+            const std::uint32_t a =
+                add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
+            const std::uint32_t b =
+                add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
+            const std::uint32_t c =
+                add_vertex(mesh, {coordinate(rng), coordinate(rng), coordinate(rng)});
             mesh.triangles.push_back({a, b, c});
         }
         RasterOptions options;
@@ -389,8 +391,8 @@ TEST_CASE("the armadillo reads and rasterizes from every side")
         z_lo = std::min(z_lo, v[2]);
         z_hi = std::max(z_hi, v[2]);
     }
-    for (View view : {View::pos_z, View::neg_z, View::pos_x, View::neg_x, View::pos_y,
-                      View::neg_y}) {
+    for (View view :
+         {View::pos_z, View::neg_z, View::pos_x, View::neg_x, View::pos_y, View::neg_y}) {
         INFO(io::to_string(view));
         RasterOptions options;
         options.view = view;

@@ -80,7 +80,7 @@ TEST_CASE("STL of a full grid with a base: counts, closure, volume", "[io][stl]"
             hi_y = std::max(hi_y, p[1]);
             lo_z = std::min(lo_z, p[2]);
         }
-    CHECK(lo_x == 0.25f);                       // (0 + 0.5) * pixel
+    CHECK(lo_x == 0.25f);                     // (0 + 0.5) * pixel
     CHECK(hi_y == float((rows - 0.5) * 0.5)); // row 0 is north
     CHECK(lo_z == -2.0f);
 }

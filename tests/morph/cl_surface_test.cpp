@@ -29,7 +29,8 @@ HeightField mixed_field(int rows, int cols, double pixel, std::uint32_t seed)
             const double x = c * pixel;
             const double y = r * pixel;
             float& h = field.at(r, c);
-            h += static_cast<float>(2.0 * std::sin(0.3 * x) * std::cos(0.2 * y) + (c > cols / 2 ? 1.5 : 0.0));
+            h += static_cast<float>(2.0 * std::sin(0.3 * x) * std::cos(0.2 * y) +
+                                    (c > cols / 2 ? 1.5 : 0.0));
             if ((r * 7 + c * 3) % 11 == 0)
                 field.set_foreground(r, c, false);
         }
@@ -61,14 +62,15 @@ TEST_CASE("CL surface and opening match brute force for every cutter", "[cl_surf
         int rows, cols;
         double radius_px;
     };
-    for (const Case& k : {Case{17, 23, 1.0}, Case{31, 19, 2.5}, Case{29, 37, 5.0}, Case{45, 41, 12.3},
-                          Case{33, 51, 30.0}, Case{27, 35, 80.0}}) {
+    for (const Case& k : {Case{17, 23, 1.0}, Case{31, 19, 2.5}, Case{29, 37, 5.0},
+                          Case{45, 41, 12.3}, Case{33, 51, 30.0}, Case{27, 35, 80.0}}) {
         int index = 0;
         for (const Cutter& cutter : cutters_of_radius(k.radius_px * pixel)) {
             for (int pattern = 0; pattern < 3; ++pattern) {
                 const std::uint32_t seed = 1000u * static_cast<std::uint32_t>(k.radius_px) + index;
                 const HeightField field =
-                    pattern == 0   ? basso::test::random_field(k.rows, k.cols, pixel, -2.0f, 3.0f, seed)
+                    pattern == 0
+                        ? basso::test::random_field(k.rows, k.cols, pixel, -2.0f, 3.0f, seed)
                     : pattern == 1 ? mixed_field(k.rows, k.cols, pixel, seed)
                                    : dome_on_floor(k.rows, k.cols, pixel);
                 INFO(cutter.spec() << " on " << k.rows << "x" << k.cols << " R=" << k.radius_px
@@ -78,7 +80,8 @@ TEST_CASE("CL surface and opening match brute force for every cutter", "[cl_surf
                 CHECK(max_difference(morph::cl_surface(field, cutter, 7),
                                      morph::brute_force_cl_surface(field, cutter, 7)) < 1e-5);
                 const morph::Machinable both = morph::machinable(field, cutter);
-                CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) < 1e-5);
+                CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) <
+                      1e-5);
                 CHECK(max_difference(both.cl, morph::cl_surface(field, cutter)) == 0.0);
                 CHECK(both.opened.mask() == field.mask());
             }
@@ -119,7 +122,8 @@ TEST_CASE("a plane and a sphere bigger than the ball are left as they are", "[cl
     const Cutter ball = Cutter::ball(4.0);
     CHECK(max_difference(morph::opening(plane, ball), plane) < 1e-5);
     CHECK(max_difference(morph::opening(sphere, ball), sphere) < 1e-5);
-    CHECK(max_difference(morph::opening(plane, Cutter::tapered_ball(1.0, 10.0, 3.0)), plane) < 1e-5);
+    CHECK(max_difference(morph::opening(plane, Cutter::tapered_ball(1.0, 10.0, 3.0)), plane) <
+          1e-5);
 
     // A ball on a level plane: the tip sits on the plane everywhere.
     HeightField level(25, 31, pixel, 2.5f);

@@ -22,12 +22,14 @@ HeightField stepped_relief(std::mt19937& rng, int rows, int cols, double pixel)
 {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     HeightField f(rows, cols, pixel);
-    const int r0 = static_cast<int>(u(rng) * rows * 0.6), c0 = static_cast<int>(u(rng) * cols * 0.6);
+    const int r0 = static_cast<int>(u(rng) * rows * 0.6),
+              c0 = static_cast<int>(u(rng) * cols * 0.6);
     const int r1 = static_cast<int>(u(rng) * rows), c1 = static_cast<int>(u(rng) * cols);
     const double step = 0.5 + 2.0 * u(rng), ramp = 2.0 * u(rng) - 1.0;
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
-            double h = 0.3 * std::sin(0.7 * r + 3.0 * u(rng)) + 0.1 * u(rng) + 0.5 + ramp * c * 0.05;
+            double h =
+                0.3 * std::sin(0.7 * r + 3.0 * u(rng)) + 0.1 * u(rng) + 0.5 + ramp * c * 0.05;
             if (r >= r0 && r < r0 + 4 && c >= c0 && c < c0 + 5)
                 h += step;
             if (r == r1 || c == c1)
@@ -65,7 +67,8 @@ void compare(const HeightField& f, double radius)
 
 } // namespace
 
-TEST_CASE("triangle CL surface equals the brute-force oracle on stepped reliefs, every cutter", "[morph]")
+TEST_CASE("triangle CL surface equals the brute-force oracle on stepped reliefs, every cutter",
+          "[morph]")
 {
     std::mt19937 rng(20261217);
     const int sizes[][2] = {{13, 15}, {9, 7}, {17, 21}};

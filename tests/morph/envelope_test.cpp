@@ -2,9 +2,9 @@
 // kernels per register) where the processor has it. cl_surface_test.cpp
 // runs whichever this machine picks; here each is forced in its own test
 // case (the AVX-512 one, tagged [avx512], is skipped with a warning on a
-// processor without it) and checked against brute force, on the cases where they differ most: many row
-// kernels (large R), pruned blocks (a dome on a floor), rough fields
-// (many crossings corrected by search), NaN-free background holes.
+// processor without it) and checked against brute force, on the cases where they differ most: many
+// row kernels (large R), pruned blocks (a dome on a floor), rough fields (many crossings corrected
+// by search), NaN-free background holes.
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 
@@ -44,11 +44,11 @@ void check_against_brute_force()
     const double pixel = 0.1;
     for (double radius_px : {1.5, 4.0, 17.0, 40.0}) {
         const double d = 2.0 * radius_px * pixel;
-        for (const Cutter& cutter : {Cutter::flat(d), Cutter::ball(d), Cutter::bull(d, 0.3 * d),
-                                     Cutter::vbit(d, 90.0), Cutter::tapered_ball(0.4 * d, 15.0, d)}) {
-            const HeightField field =
-                test_field(40 + static_cast<int>(radius_px), 57, pixel,
-                           static_cast<std::uint32_t>(radius_px * 10));
+        for (const Cutter& cutter :
+             {Cutter::flat(d), Cutter::ball(d), Cutter::bull(d, 0.3 * d), Cutter::vbit(d, 90.0),
+              Cutter::tapered_ball(0.4 * d, 15.0, d)}) {
+            const HeightField field = test_field(40 + static_cast<int>(radius_px), 57, pixel,
+                                                 static_cast<std::uint32_t>(radius_px * 10));
             INFO(cutter.spec() << " R=" << radius_px << " px");
             CHECK(max_difference(morph::cl_surface(field, cutter, 5),
                                  morph::brute_force_cl_surface(field, cutter, 5)) < 1e-5);

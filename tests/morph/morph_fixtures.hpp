@@ -25,7 +25,8 @@ inline double max_difference(const HeightField& a, const HeightField& b)
         const float y = b.heights()[i];
         if (x == y)
             continue;
-        worst = std::max(worst, std::isfinite(x) && std::isfinite(y) ? std::abs(double(x) - y) : 1e30);
+        worst =
+            std::max(worst, std::isfinite(x) && std::isfinite(y) ? std::abs(double(x) - y) : 1e30);
     }
     return worst;
 }

@@ -62,11 +62,13 @@ void check_pruned_against_brute_force()
         double radius_px;
     };
     int index = 0;
-    for (const Case& k : {Case{53, 71, 16.0}, Case{67, 45, 23.7}, Case{41, 59, 35.0}, Case{47, 63, 50.0}}) {
+    for (const Case& k :
+         {Case{53, 71, 16.0}, Case{67, 45, 23.7}, Case{41, 59, 35.0}, Case{47, 63, 50.0}}) {
         const std::uint32_t seed = static_cast<std::uint32_t>(10 * k.radius_px);
-        const HeightField fields[] = {textured_relief(k.rows, k.cols, pixel, 0.0f, seed),
-                                      textured_relief(k.rows, k.cols, pixel, 0.05f, seed + 1),
-                                      with_nan_holes(textured_relief(k.rows, k.cols, pixel, 0.0f, seed + 2))};
+        const HeightField fields[] = {
+            textured_relief(k.rows, k.cols, pixel, 0.0f, seed),
+            textured_relief(k.rows, k.cols, pixel, 0.05f, seed + 1),
+            with_nan_holes(textured_relief(k.rows, k.cols, pixel, 0.0f, seed + 2))};
         const std::vector<Cutter> all = cutters_of_radius(k.radius_px * pixel);
         // The ball (the closed-form crossings) always, one other shape in turn.
         const Cutter other = all[index % 2 == 0 ? 0 : 2 + index % 4];
@@ -81,7 +83,8 @@ void check_pruned_against_brute_force()
                 CHECK(max_difference(morph::cl_surface(field, cutter, 9),
                                      morph::brute_force_cl_surface(field, cutter, 9)) < 1e-5);
                 const morph::Machinable both = morph::machinable(field, cutter);
-                CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) < 1e-5);
+                CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) <
+                      1e-5);
                 CHECK(max_difference(both.cl, morph::cl_surface(field, cutter)) == 0.0);
             }
         }

@@ -124,7 +124,8 @@ TEST_CASE("triangle drop-cutter vs dense sampling on stepped reliefs, every cutt
             const HeightField tri = morph::brute_force_triangle_cl(f, cutter);
             for (int r = 0; r < f.rows(); ++r)
                 for (int c = 0; c < f.cols(); ++c)
-                    CHECK(tri.at(r, c) >= points.at(r, c) - 1e-5f); // the vertices are surface points
+                    CHECK(tri.at(r, c) >=
+                          points.at(r, c) - 1e-5f); // the vertices are surface points
             for (int q = 0; q < 25; ++q) {
                 const double x = u(rng) * f.width_mm(), y = u(rng) * f.height_mm();
                 INFO("at " << x << " " << y);
@@ -135,14 +136,16 @@ TEST_CASE("triangle drop-cutter vs dense sampling on stepped reliefs, every cutt
                 const double d = std::hypot(got.x - x, got.y - y);
                 CHECK(d <= cutter.radius() * (1.0 + 1e-9));
                 CHECK(got.h == Approx(h_lin(f, got.x, got.y)).margin(1e-9));
-                CHECK(got.z == Approx(got.h - cutter.height_at(std::min(d, cutter.radius())))
-                                   .margin(1e-9));
+                CHECK(got.z ==
+                      Approx(got.h - cutter.height_at(std::min(d, cutter.radius()))).margin(1e-9));
             }
             // At the cell centres the batch agrees with the single queries.
             for (int k = 0; k < 5; ++k) {
-                const int r = static_cast<int>(u(rng) * f.rows()), c = static_cast<int>(u(rng) * f.cols());
-                CHECK(tri.at(r, c) == static_cast<float>(
-                                          morph::brute_force_triangle_drop(f, cutter, f.x_of(c), f.y_of(r)).z));
+                const int r = static_cast<int>(u(rng) * f.rows()),
+                          c = static_cast<int>(u(rng) * f.cols());
+                CHECK(tri.at(r, c) ==
+                      static_cast<float>(
+                          morph::brute_force_triangle_drop(f, cutter, f.x_of(c), f.y_of(r)).z));
             }
         }
     }

@@ -14,7 +14,8 @@ TEST_CASE("armadillo at ratio 0.02: far more fine detail than linear rescaling",
     io::RasterOptions raster;
     raster.width_px = 640; // the thesis' scale
     raster.margin_px = 4;
-    const HeightField in = io::rasterize(io::read_mesh(test::cgal_data_path("armadillo.off")), raster);
+    const HeightField in =
+        io::rasterize(io::read_mesh(test::cgal_data_path("armadillo.off")), raster);
     relief::ReliefParams params;
     params.ratio = 0.02;
     relief::ReliefStats stats;
@@ -29,9 +30,8 @@ TEST_CASE("armadillo at ratio 0.02: far more fine detail than linear rescaling",
     // Band-pass 2..8 px at 640 px: armour plates, muscles, claws.
     const double gradient = test::relief::band_rms(relief, 2, 8);
     const double flat = test::relief::band_rms(linear, 2, 8);
-    INFO("band-pass detail: gradient " << gradient << ", linear " << flat << ", tau "
-                                        << stats.tau << ", " << stats.solver_iterations
-                                        << " solver iterations");
+    INFO("band-pass detail: gradient " << gradient << ", linear " << flat << ", tau " << stats.tau
+                                       << ", " << stats.solver_iterations << " solver iterations");
     CHECK(gradient >= 3.0 * flat);
     for (std::size_t k = 0; k < relief.size(); ++k)
         if (!relief.mask()[k])

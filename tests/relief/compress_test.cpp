@@ -1,5 +1,5 @@
-#include "basso/relief/compress.hpp"
 #include "basso/core/error.hpp"
+#include "basso/relief/compress.hpp"
 #include "relief_fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -40,10 +40,16 @@ double model(double x, double y)
     return h + 25 * std::exp(-((x + 0.35) * (x + 0.35) + (y - 0.3) * (y - 0.3)) * 60);
 }
 
-HeightField model_field(int n) { return sample(n, n, model); }
+HeightField model_field(int n)
+{
+    return sample(n, n, model);
+}
 
 // The model without its step: a dome with ripples and a blob.
-double rippled_dome(double x, double y) { return model(x, y) - (x > 0.2 ? 60 : 0); }
+double rippled_dome(double x, double y)
+{
+    return model(x, y) - (x > 0.2 ? 60 : 0);
+}
 
 // Bilinear sample of a relief divided by `range` at [-1, 1]^2 point (x, y).
 double normalised_at(const HeightField& h, double range, double x, double y)
@@ -192,8 +198,8 @@ TEST_CASE("a smaller tau removes a step", "[relief]")
     p.tau.reset(); // auto must remove it too
     relief::ReliefStats stats;
     const double automatic = step_fraction(relief::compress(in, p, {}, &stats));
-    INFO("step kept " << kept << " removed " << removed << " auto " << automatic
-                      << " (tau " << stats.tau << ")");
+    INFO("step kept " << kept << " removed " << removed << " auto " << automatic << " (tau "
+                      << stats.tau << ")");
     CHECK(kept > 0.1);
     CHECK(std::fabs(removed) < 0.2 * kept);
     CHECK(std::fabs(automatic) < 0.2 * kept);
@@ -269,9 +275,8 @@ TEST_CASE("non-finite foreground heights count as background", "[relief]")
 TEST_CASE("progress is reported", "[relief]")
 {
     std::vector<std::pair<std::string, double>> calls;
-    const Progress progress([&](std::string_view task, double f) {
-        calls.emplace_back(std::string(task), f);
-    });
+    const Progress progress(
+        [&](std::string_view task, double f) { calls.emplace_back(std::string(task), f); });
     relief::compress(model_field(100), {}, progress);
     REQUIRE_FALSE(calls.empty());
     CHECK(calls.back() == std::make_pair(std::string("relief: solve"), 1.0));

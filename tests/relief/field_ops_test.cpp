@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
-#include <limits>
 #include <vector>
 
 using namespace basso;
@@ -114,8 +114,8 @@ void check_blur_against_brute_force()
     // Widths that exercise the 64-column blocks, the 8-column tail blocks and
     // the scalar remainder of the separable kernel; a sigma whose 3-sigma
     // kernel is wider than some of the grids.
-    for (const auto& [R, C, sigma] : {std::tuple{23, 150, 2.3}, std::tuple{41, 13, 5.1},
-                                     std::tuple{64, 71, 1.0}}) {
+    for (const auto& [R, C, sigma] :
+         {std::tuple{23, 150, 2.3}, std::tuple{41, 13, 5.1}, std::tuple{64, 71, 1.0}}) {
         const auto mask = test::relief::random_mask(R, C, 0.7, unsigned(R * C));
         std::mt19937 rng(7);
         std::uniform_real_distribution<float> value(-1.0f, 1.0f);
@@ -138,8 +138,9 @@ void check_blur_against_brute_force()
                 for (int i = std::max(0, r - radius); i <= std::min(R - 1, r + radius); ++i)
                     for (int j = std::max(0, c - radius); j <= std::min(C - 1, c + radius); ++j) {
                         const std::size_t q = std::size_t(i) * C + j;
-                        const double g = std::exp(-0.5 * ((i - r) * (i - r) + 0.0) / (sigma * sigma)) *
-                                         std::exp(-0.5 * (j - c) * (j - c) / (sigma * sigma));
+                        const double g =
+                            std::exp(-0.5 * ((i - r) * (i - r) + 0.0) / (sigma * sigma)) *
+                            std::exp(-0.5 * (j - c) * (j - c) / (sigma * sigma));
                         num += mask[q] ? g * x[q] : 0.0;
                         den += mask[q] ? g : 0.0;
                     }

@@ -1,5 +1,5 @@
-#include "basso/relief/poisson_solver.hpp"
 #include "basso/core/error.hpp"
+#include "basso/relief/poisson_solver.hpp"
 #include "kernel_paths.hpp"
 #include "relief_fixtures.hpp"
 
@@ -236,9 +236,9 @@ TEST_CASE("solver: single pixels, border pixels and separate regions", "[relief]
 {
     const int R = 7, C = 9;
     Mask m(R * C, 0);
-    m[0] = 1;                       // corner pixel, alone
-    m[3 * C + 4] = 1;               // isolated interior pixel
-    for (int c = 0; c < C; ++c)     // a one-pixel-wide line along the bottom border
+    m[0] = 1;                   // corner pixel, alone
+    m[3 * C + 4] = 1;           // isolated interior pixel
+    for (int c = 0; c < C; ++c) // a one-pixel-wide line along the bottom border
         m[(R - 1) * C + c] = 1;
     std::vector<double> f(R * C, 0.0);
     for (std::size_t k = 0; k < f.size(); ++k)
@@ -246,7 +246,7 @@ TEST_CASE("solver: single pixels, border pixels and separate regions", "[relief]
     const PoissonSolver solver(m, R, C);
     std::vector<double> u;
     solver.solve(f, u);
-    CHECK(u[0] == Approx(1.0));          // 4u = 4
+    CHECK(u[0] == Approx(1.0)); // 4u = 4
     CHECK(u[3 * C + 4] == Approx(1.0));
     const auto ref = eigen_solve(m, R, C, f);
     for (std::size_t k = 0; k < u.size(); ++k)
@@ -264,7 +264,8 @@ TEST_CASE("solver: Neumann problem when there is no background", "[relief][solve
     CHECK(rep.neumann);
     double mean_f = 0, mean_u = 0;
     for (std::size_t k = 0; k < f.size(); ++k)
-        mean_f += f[k] / static_cast<double>(f.size()), mean_u += u[k] / static_cast<double>(u.size());
+        mean_f += f[k] / static_cast<double>(f.size()),
+            mean_u += u[k] / static_cast<double>(u.size());
     CHECK(std::fabs(mean_u) < 1e-9);
     for (auto& v : f)
         v -= mean_f; // the compatible part is what was solved

@@ -50,8 +50,8 @@ inline double band_rms(const HeightField& h, int k1, int k2)
     for (int r = 0; r < R; ++r)
         for (int c = 0; c < C; ++c) {
             const bool fg = h.foreground(r, c);
-            sum[at(r + 1, c + 1)] = sum[at(r, c + 1)] + sum[at(r + 1, c)] - sum[at(r, c)] +
-                                    (fg ? h.at(r, c) : 0.0);
+            sum[at(r + 1, c + 1)] =
+                sum[at(r, c + 1)] + sum[at(r + 1, c)] - sum[at(r, c)] + (fg ? h.at(r, c) : 0.0);
             cnt[at(r + 1, c + 1)] = cnt[at(r, c + 1)] + cnt[at(r + 1, c)] - cnt[at(r, c)] + fg;
         }
     const auto box = [&](const std::vector<double>& s, int r, int c, int k) {
@@ -74,6 +74,9 @@ inline double band_rms(const HeightField& h, int k1, int k2)
 }
 
 /// Fine detail: band_rms(h, 0, k), the height minus its box mean of radius k.
-inline double detail_rms(const HeightField& h, int k) { return band_rms(h, 0, k); }
+inline double detail_rms(const HeightField& h, int k)
+{
+    return band_rms(h, 0, k);
+}
 
 } // namespace basso::test::relief

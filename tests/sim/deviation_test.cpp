@@ -88,8 +88,7 @@ std::pair<double, int> sample(const SimResult& r, const HeightField& target, int
 
 } // namespace
 
-TEST_CASE("place_target puts the top at 0 and the bottom and background at -depth",
-          "[deviation]")
+TEST_CASE("place_target puts the top at 0 and the bottom and background at -depth", "[deviation]")
 {
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> h(3.0f, 11.0f);

@@ -29,8 +29,8 @@ struct Json {
     bool boolean = false;
     double number = 0.0;
     std::string text;
-    std::vector<Json> items;                               // array
-    std::vector<std::pair<std::string, Json>> members;     // object, in order
+    std::vector<Json> items;                           // array
+    std::vector<std::pair<std::string, Json>> members; // object, in order
 
     const Json& operator[](const std::string& key) const
     {
@@ -87,8 +87,8 @@ private:
     }
     void space()
     {
-        while (m_i < m_s.size() && (m_s[m_i] == ' ' || m_s[m_i] == '\n' || m_s[m_i] == '\t' ||
-                                    m_s[m_i] == '\r'))
+        while (m_i < m_s.size() &&
+               (m_s[m_i] == ' ' || m_s[m_i] == '\n' || m_s[m_i] == '\t' || m_s[m_i] == '\r'))
             ++m_i;
     }
     bool eat(char c)
@@ -131,14 +131,30 @@ private:
             }
             const char e = m_i < m_s.size() ? m_s[m_i++] : '\0';
             switch (e) {
-            case '"': out += '"'; break;
-            case '\\': out += '\\'; break;
-            case '/': out += '/'; break;
-            case 'b': out += '\b'; break;
-            case 'f': out += '\f'; break;
-            case 'n': out += '\n'; break;
-            case 'r': out += '\r'; break;
-            case 't': out += '\t'; break;
+            case '"':
+                out += '"';
+                break;
+            case '\\':
+                out += '\\';
+                break;
+            case '/':
+                out += '/';
+                break;
+            case 'b':
+                out += '\b';
+                break;
+            case 'f':
+                out += '\f';
+                break;
+            case 'n':
+                out += '\n';
+                break;
+            case 'r':
+                out += '\r';
+                break;
+            case 't':
+                out += '\t';
+                break;
             case 'u': {
                 if (m_i + 4 > m_s.size())
                     fail("short \\u escape");
@@ -149,7 +165,8 @@ private:
                 out += static_cast<char>(code);
                 break;
             }
-            default: fail("bad escape");
+            default:
+                fail("bad escape");
             }
         }
     }
@@ -366,8 +383,7 @@ TEST_CASE("the report is JSON holding the result's numbers, keys in a fixed orde
     CHECK(warnings.items[1]["message"].str() == "tab\tand back\\slash");
 }
 
-TEST_CASE("the report's deviation holds the statistics and the deepest gouging lines",
-          "[report]")
+TEST_CASE("the report's deviation holds the statistics and the deepest gouging lines", "[report]")
 {
     const auto in = make_inputs();
     ReportInput input = report_input(*in, &in->deviation);
@@ -393,7 +409,8 @@ TEST_CASE("the report's deviation holds the statistics and the deepest gouging l
         for (std::size_t i = 0; i < lines.items.size(); ++i) {
             CHECK(lines.items[i]["line"].num() == in->deviation.lines[i].line);
             CHECK(same(lines.items[i]["depth_mm"].num(), in->deviation.lines[i].depth));
-            CHECK(lines.items[i]["cells"].num() == static_cast<double>(in->deviation.lines[i].cells));
+            CHECK(lines.items[i]["cells"].num() ==
+                  static_cast<double>(in->deviation.lines[i].cells));
         }
     }
 }

@@ -61,9 +61,9 @@ TEST_CASE("a flat end mill cuts a groove of exact depth and width")
     const HeightField& h = r.cut;
     // Cell centres at Y = (rows - r - 0.5) * 0.1: row 50 is Y 4.95, inside the groove.
     CHECK(h.at(50, 50) == Approx(-1));
-    CHECK(h.at(50, 5) == 0.0f);     // X 0.55: outside (the groove starts at X 1)
+    CHECK(h.at(50, 5) == 0.0f);        // X 0.55: outside (the groove starts at X 1)
     CHECK(h.at(50, 15) == Approx(-1)); // X 1.55
-    CHECK(h.at(38, 50) == 0.0f);    // Y 6.15
+    CHECK(h.at(38, 50) == 0.0f);       // Y 6.15
     // Volume: a 6 x 2 rectangle plus two half disks of radius 1, 1 mm deep.
     CHECK(r.stats.removed_mm3 == Approx(12 + std::numbers::pi).epsilon(0.02));
     CHECK(r.stats.lowest_z == Approx(-1));
@@ -104,9 +104,11 @@ TEST_CASE("an arc cut equals a brute-force sweep of the exact arc within 1 um")
             // error across the surface (vertical error over sqrt(1 + slope^2)).
             const double gx = (h.at(row, col + 1) - h.at(row, col - 1)) / (2 * h.pixel());
             const double gy = (h.at(row + 1, col) - h.at(row - 1, col)) / (2 * h.pixel());
-            const double across = std::abs(best - h.at(row, col)) / std::sqrt(1 + gx * gx + gy * gy);
+            const double across =
+                std::abs(best - h.at(row, col)) / std::sqrt(1 + gx * gx + gy * gy);
             worst = std::max(worst, across);
-            vertical_flat = std::max(vertical_flat, std::hypot(gx, gy) < 1.0 ? std::abs(best - h.at(row, col)) : 0.0);
+            vertical_flat = std::max(
+                vertical_flat, std::hypot(gx, gy) < 1.0 ? std::abs(best - h.at(row, col)) : 0.0);
         }
     CHECK(worst <= 1e-3);
     CHECK(vertical_flat <= 1e-3); // where the surface is not steep, 1 um in Z too
@@ -147,8 +149,7 @@ TEST_CASE("the result does not depend on the number of threads")
 
 TEST_CASE("time estimates: feed rate, rapids, dwells, acceleration")
 {
-    const gcode::Program p =
-        gcode::parse_program("G1 X100 F600\nG4 P2\nG0 X0\nG1 Y10 F60\n", "t");
+    const gcode::Program p = gcode::parse_program("G1 X100 F600\nG4 P2\nG0 X0\nG1 Y10 F60\n", "t");
     TimeOptions options;
     options.rapid_mm_min = 6000;
     options.acceleration_mm_s2 = 1e9;

@@ -60,8 +60,7 @@ TEST_CASE("stock sizes parse as three positive numbers in mm", "[stock]")
     CHECK(error_source([] { parse_stock_size("1x2", "job.toml stock"); }) == "job.toml stock");
 }
 
-TEST_CASE("stock cells: whole when the size is a whole number of pixels, else one more",
-          "[stock]")
+TEST_CASE("stock cells: whole when the size is a whole number of pixels, else one more", "[stock]")
 {
     std::mt19937 rng(12);
     std::uniform_int_distribution<int> count(1, 3000);

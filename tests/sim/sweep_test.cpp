@@ -12,8 +12,7 @@ using namespace basso::sim;
 namespace {
 
 // min over s of z(s) + t(|q - xy(s)|), sampled at `samples` points.
-double brute_force(const tool::Cutter& cutter, const Segment& s, double qx, double qy,
-                   int samples)
+double brute_force(const tool::Cutter& cutter, const Segment& s, double qx, double qy, int samples)
 {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= samples; ++i) {
@@ -29,9 +28,12 @@ double brute_force(const tool::Cutter& cutter, const Segment& s, double qx, doub
 
 std::vector<tool::Cutter> all_cutters()
 {
-    return {tool::Cutter::flat(3.0),          tool::Cutter::ball(3.0),
-            tool::Cutter::bull(4.0, 1.0),     tool::Cutter::vbit(6.0, 60.0),
-            tool::Cutter::vbit(6.0, 90.0, 1.0), tool::Cutter::tapered_ball(1.0, 10.0, 6.0)};
+    return {tool::Cutter::flat(3.0),
+            tool::Cutter::ball(3.0),
+            tool::Cutter::bull(4.0, 1.0),
+            tool::Cutter::vbit(6.0, 60.0),
+            tool::Cutter::vbit(6.0, 90.0, 1.0),
+            tool::Cutter::tapered_ball(1.0, 10.0, 6.0)};
 }
 
 } // namespace

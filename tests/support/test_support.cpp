@@ -63,8 +63,7 @@ std::string TempDir::listing() const
     return text;
 }
 
-HeightField random_field(int rows, int cols, double pixel, float lo, float hi,
-                         std::uint32_t seed)
+HeightField random_field(int rows, int cols, double pixel, float lo, float hi, std::uint32_t seed)
 {
     HeightField field(rows, cols, pixel);
     std::mt19937 rng(seed);

@@ -35,8 +35,7 @@ private:
 };
 
 /// rows x cols heights uniform in [lo, hi], all foreground, fixed seed.
-HeightField random_field(int rows, int cols, double pixel, float lo, float hi,
-                         std::uint32_t seed);
+HeightField random_field(int rows, int cols, double pixel, float lo, float hi, std::uint32_t seed);
 
 /// Result of running the basso executable.
 struct RunResult {

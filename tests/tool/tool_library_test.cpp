@@ -28,7 +28,8 @@ std::string load_error(const std::string& text)
 
 TEST_CASE("the example tool library loads", "[tool_library]")
 {
-    const ToolLibrary library = load_tool_library(std::string(BASSO_SOURCE_DIR) + "/examples/tools.toml");
+    const ToolLibrary library =
+        load_tool_library(std::string(BASSO_SOURCE_DIR) + "/examples/tools.toml");
     REQUIRE(library.entries().size() >= 5);
     const ToolEntry* taper = library.find("taper-1");
     REQUIRE(taper);
@@ -46,7 +47,8 @@ TEST_CASE("the example tool library loads", "[tool_library]")
 
 TEST_CASE("resolve_tool takes a SPEC or a name", "[tool_library]")
 {
-    const ToolLibrary library = load_tool_library(std::string(BASSO_SOURCE_DIR) + "/examples/tools.toml");
+    const ToolLibrary library =
+        load_tool_library(std::string(BASSO_SOURCE_DIR) + "/examples/tools.toml");
     CHECK(resolve_tool("ball:3", nullptr).cutter.spec() == "ball:3");
     CHECK(resolve_tool("ball:3", &library).feed == 0.0);
     CHECK(resolve_tool("ball-6", &library).cutter.spec() == "ball:6");
@@ -58,8 +60,9 @@ TEST_CASE("resolve_tool takes a SPEC or a name", "[tool_library]")
 TEST_CASE("tool files: spec key and minimal entries", "[tool_library]")
 {
     TempDir dir;
-    write_file(dir / "t.toml", "[[tool]]\nname = \"a\"\nspec = \"bull:6:1\"\n"
-                               "[[tool]]\nname = \"b\"\nshape = \"vbit\"\ndiameter = 10\nangle = 90\n");
+    write_file(dir / "t.toml",
+               "[[tool]]\nname = \"a\"\nspec = \"bull:6:1\"\n"
+               "[[tool]]\nname = \"b\"\nshape = \"vbit\"\ndiameter = 10\nangle = 90\n");
     const ToolLibrary library = load_tool_library(dir / "t.toml");
     REQUIRE(library.entries().size() == 2);
     CHECK(library.find("a")->cutter.corner_radius() == 1.0);
@@ -79,13 +82,16 @@ TEST_CASE("tool file errors name the file, the line and the key", "[tool_library
                Contains("needs key 'diameter'"));
     CHECK_THAT(load_error("[[tool]]\nname = \"a\"\nshape = \"cone\"\ndiameter = 3\n"),
                Contains("'shape' is 'cone'"));
-    CHECK_THAT(load_error("[[tool]]\nname = \"a\"\nshape = \"bull\"\ndiameter = 3\ncorner_radius = 2\n"),
-               Contains("t.toml:") && Contains("corner radius"));
+    CHECK_THAT(
+        load_error("[[tool]]\nname = \"a\"\nshape = \"bull\"\ndiameter = 3\ncorner_radius = 2\n"),
+        Contains("t.toml:") && Contains("corner radius"));
     CHECK_THAT(load_error("[[tool]]\nname = \"a\"\nspec = \"ball:x\"\n"), Contains("t.toml:3"));
-    CHECK_THAT(load_error("[[tool]]\nname = \"a\"\nspec = \"ball:1\"\n[[tool]]\nname = \"a\"\nspec = \"ball:2\"\n"),
+    CHECK_THAT(load_error("[[tool]]\nname = \"a\"\nspec = \"ball:1\"\n[[tool]]\nname = \"a\"\nspec "
+                          "= \"ball:2\"\n"),
                Contains("duplicate tool name 'a'"));
     CHECK_THAT(load_error("[tools]\n"), Contains("unknown key 'tools'"));
     CHECK_THAT(load_error("tool = 3\n"), Contains("array of tables"));
     CHECK_THAT(load_error("[[tool]\nname = \"a\""), Contains("t.toml:1"));
-    CHECK_THROWS_WITH(load_tool_library("/nonexistent/tools.toml"), Contains("/nonexistent/tools.toml"));
+    CHECK_THROWS_WITH(load_tool_library("/nonexistent/tools.toml"),
+                      Contains("/nonexistent/tools.toml"));
 }

@@ -62,7 +62,8 @@ bool brute_silhouette(const HeightField& f, double margin, double x, double y)
     if (x < 0 || y < 0 || x > f.width_mm() || y > f.height_mm())
         return false;
     const int c = std::min(f.cols() - 1, static_cast<int>(std::floor(x / f.pixel())));
-    const int r = std::min(f.rows() - 1, f.rows() - 1 - static_cast<int>(std::floor(y / f.pixel())));
+    const int r =
+        std::min(f.rows() - 1, f.rows() - 1 - static_cast<int>(std::floor(y / f.pixel())));
     for (int rr = 0; rr < f.rows(); ++rr)
         for (int cc = 0; cc < f.cols(); ++cc)
             if (f.foreground(rr, cc) &&
@@ -145,8 +146,8 @@ TEST_CASE("parse_boundary reads the kinds and circle diameters", "[boundary]")
     const BoundaryParams sized = parse_boundary("circle:42.5");
     CHECK(sized.kind == BoundaryKind::circle);
     CHECK(sized.circle_diameter_mm == 42.5);
-    for (const char* bad : {"", "square", "Stock", "circle:", "circle:0", "circle:-3",
-                            "circle:abc", "circle:nan", "circle:inf", "circle 5"}) {
+    for (const char* bad : {"", "square", "Stock", "circle:", "circle:0", "circle:-3", "circle:abc",
+                            "circle:nan", "circle:inf", "circle 5"}) {
         INFO("'" << bad << "'");
         CHECK(error_source([&] { parse_boundary(bad); }) == "boundary");
     }
@@ -206,8 +207,7 @@ TEST_CASE("circle boundary: a disk on the stock centre, grown by the margin, cli
         check_clip(b, 20 + static_cast<std::uint32_t>(k.diameter), 1e-9);
     }
     // The default diameter is the stock width: too large for a 15 x 10 stock.
-    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, 0.0)); }) ==
-          "boundary");
+    CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, 0.0)); }) == "boundary");
     CHECK(error_source([&] { Boundary(relief, params(BoundaryKind::circle, 0.0, 10.5)); }) ==
           "boundary");
     CHECK_NOTHROW(Boundary(relief, params(BoundaryKind::circle, 0.0, 10.0)));

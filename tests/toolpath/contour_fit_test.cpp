@@ -22,7 +22,9 @@ HeightField bumps(int n, double pixel, std::uint32_t seed)
     f.set_pixel_known(true);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    struct Bump { double x, y, s, h; };
+    struct Bump {
+        double x, y, s, h;
+    };
     std::vector<Bump> b;
     const double w = f.width_mm();
     for (int k = 0; k < 4; ++k)
@@ -34,7 +36,8 @@ HeightField bumps(int n, double pixel, std::uint32_t seed)
         for (int c = 0; c < n; ++c) {
             double z = tilt * f.x_of(c);
             for (const Bump& q : b) {
-                const double d2 = (f.x_of(c) - q.x) * (f.x_of(c) - q.x) + (f.y_of(r) - q.y) * (f.y_of(r) - q.y);
+                const double d2 =
+                    (f.x_of(c) - q.x) * (f.x_of(c) - q.x) + (f.y_of(r) - q.y) * (f.y_of(r) - q.y);
                 z += q.h * std::exp(-d2 / (q.s * q.s));
             }
             f.at(r, c) = static_cast<float>(z);
@@ -73,8 +76,8 @@ template <typename F> void sample_move(const Vec3& at, const Move& m, double ste
 }
 
 /// Checks every fitted pass against the exact drop-cutter and the polyline.
-Counts check_fitted(const std::vector<Pass>& passes, const FitParams& fit,
-                    const DropCutter& exact, double tol)
+Counts check_fitted(const std::vector<Pass>& passes, const FitParams& fit, const DropCutter& exact,
+                    double tol)
 {
     Counts n;
     double worst_gouge = -1e9, worst_dist = 0;
@@ -104,7 +107,9 @@ Counts check_fitted(const std::vector<Pass>& passes, const FitParams& fit,
                 for (std::size_t j = i; j < k; ++j) {
                     const Vec3 &a = pass.points[j], &b = pass.points[j + 1];
                     const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-                    const double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+                    const double t =
+                        l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0)
+                               : 0.0;
                     d = std::min(d, std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy));
                 }
                 worst_dist = std::max(worst_dist, d);
@@ -123,8 +128,8 @@ Counts check_fitted(const std::vector<Pass>& passes, const FitParams& fit,
 
 TEST_CASE("fitted contour curves stay clear of the exact drop-cutter and near the polyline")
 {
-    const tool::Cutter cutter = GENERATE(tool::Cutter::ball(2.0), tool::Cutter::bull(2.0, 0.5),
-                                         tool::Cutter::flat(1.5));
+    const tool::Cutter cutter =
+        GENERATE(tool::Cutter::ball(2.0), tool::Cutter::bull(2.0, 0.5), tool::Cutter::flat(1.5));
     const bool splines = GENERATE(false, true);
     const std::uint32_t seed = GENERATE(1u, 2u);
     INFO(cutter.spec() << " splines " << splines << " seed " << seed);
@@ -144,7 +149,8 @@ TEST_CASE("fitted contour curves stay clear of the exact drop-cutter and near th
     fit.drop = &drop;
     fit.splines = splines;
     const Counts n = check_fitted(passes, fit, exact, tol);
-    INFO("points " << n.points << " lines " << n.lines << " arcs " << n.arcs << " splines " << n.splines);
+    INFO("points " << n.points << " lines " << n.lines << " arcs " << n.arcs << " splines "
+                   << n.splines);
     CHECK(n.arcs + n.splines > 0);
     CHECK(n.lines + n.arcs + n.splines < n.points / 3); // the fit really merges points
 }
@@ -159,7 +165,8 @@ TEST_CASE("a smooth bump's waterlines become arcs, and G5 splines where the post
     for (int r = 0; r < 60; ++r)
         for (int c = 0; c < 60; ++c) {
             const double dx = relief.x_of(c) - 6.0, dy = relief.y_of(r) - 6.0;
-            relief.at(r, c) = static_cast<float>(3.0 * std::exp(-(dx * dx + 2.5 * dy * dy) / 9.0) - 3.0);
+            relief.at(r, c) =
+                static_cast<float>(3.0 * std::exp(-(dx * dx + 2.5 * dy * dy) / 9.0) - 3.0);
         }
     const tool::Cutter cutter = GENERATE(tool::Cutter::ball(3.0), tool::Cutter::flat(2.0));
     const double tol = 0.04;

@@ -28,7 +28,8 @@ HeightField rough_relief(int rows, int cols, double pixel, std::uint32_t seed)
     f.set_pixel_known(true);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double fx = 0.5 + u(rng), fy = 0.5 + u(rng), step_c = cols * u(rng), wall_r = rows * u(rng);
+    const double fx = 0.5 + u(rng), fy = 0.5 + u(rng), step_c = cols * u(rng),
+                 wall_r = rows * u(rng);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             double z = 0.6 * std::sin(fx * c * pixel) * std::cos(fy * r * pixel) + 0.05 * u(rng);
@@ -58,9 +59,9 @@ double nearby_max(const DropCutter& drop, double x, double y)
 TEST_CASE("grid raster points are exact drop-cutter heights and fitted moves keep the rule")
 {
     const double tol = 0.01;
-    const auto cutter = GENERATE(tool::Cutter::ball(1.5), tool::Cutter::flat(1.2),
-                                 tool::Cutter::bull(1.6, 0.3), tool::Cutter::vbit(1.5, 90.0),
-                                 tool::Cutter::tapered_ball(0.5, 10.0, 2.0));
+    const auto cutter =
+        GENERATE(tool::Cutter::ball(1.5), tool::Cutter::flat(1.2), tool::Cutter::bull(1.6, 0.3),
+                 tool::Cutter::vbit(1.5, 90.0), tool::Cutter::tapered_ball(0.5, 10.0, 2.0));
     const double margin = GENERATE(0.0, 0.001);
     const std::uint32_t seed = GENERATE(1u, 2u);
     const int rows = seed == 1 ? 23 : 31, cols = seed == 1 ? 37 : 19;
@@ -188,7 +189,9 @@ TEST_CASE("machine_grid keeps or refines the relief grid by odd factors, never a
         CHECK(g.spacing_mm <= stepover * (1 + 1e-9));
         CHECK(g.spacing_mm >= 0.9 * stepover);
         if (g.refine > 1) // the smallest odd refinement that fits
-            CHECK(machine_grid(pixel, 300, 200, stepover, 300.0 * 200 * (g.refine - 2) * (g.refine - 2)).lines_on_grid == false);
+            CHECK(machine_grid(pixel, 300, 200, stepover,
+                               300.0 * 200 * (g.refine - 2) * (g.refine - 2))
+                      .lines_on_grid == false);
     }
     const MachineGrid capped = machine_grid(1.0, 1000, 1000, 0.1, 1e6);
     CHECK_FALSE(capped.lines_on_grid);
@@ -215,7 +218,8 @@ TEST_CASE("odd refinement keeps every original cell centre and never lowers the 
             REQUIRE(fine.y_of(n * r + mid) == Approx(relief.y_of(r)).margin(1e-12));
             REQUIRE(fine.at(n * r + mid, n * c + mid) == relief.at(r, c));
         }
-    const DropCutter coarse_drop(relief, tool::Cutter::ball(1.0)), fine_drop(fine, tool::Cutter::ball(1.0));
+    const DropCutter coarse_drop(relief, tool::Cutter::ball(1.0)),
+        fine_drop(fine, tool::Cutter::ball(1.0));
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> ux(0.0, relief.width_mm()), uy(0.0, relief.height_mm());
     for (int k = 0; k < 500; ++k) {

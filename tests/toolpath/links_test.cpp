@@ -58,7 +58,8 @@ TEST_CASE("stay-down links never pass below the CL surface plus half the clearan
         for (int j = 0; j <= 200; ++j) {
             const double t = j / 200.0;
             const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
-            REQUIRE(a.z + t * (b.z - a.z) + p.clearance_mm >= drop.at(x, y) + 0.5 * p.clearance_mm - 0.02);
+            REQUIRE(a.z + t * (b.z - a.z) + p.clearance_mm >=
+                    drop.at(x, y) + 0.5 * p.clearance_mm - 0.02);
         }
     }
     CHECK(down > 50);
@@ -88,7 +89,8 @@ TEST_CASE("stay-down links are proven clear between their samples on a coarse gr
         for (int j = 0; j <= 500; ++j) {
             const double t = j / 500.0;
             const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
-            REQUIRE(z + p.clearance_mm >= drop.at(x, y) + p.offset_mm + 0.5 * p.clearance_mm - 1e-9);
+            REQUIRE(z + p.clearance_mm >=
+                    drop.at(x, y) + p.offset_mm + 0.5 * p.clearance_mm - 1e-9);
         }
     }
     CHECK(down > 30);

@@ -18,9 +18,9 @@ using namespace basso::toolpath;
 namespace {
 
 struct Deviation {
-    double below = 0.0;      ///< deepest dip under the drop-cutter, any feed move
-    double above = 0.0;      ///< highest rise over it, moves that ride the surface
-    std::size_t riding = 0;  ///< how many moves ride the surface
+    double below = 0.0;     ///< deepest dip under the drop-cutter, any feed move
+    double above = 0.0;     ///< highest rise over it, moves that ride the surface
+    std::size_t riding = 0; ///< how many moves ride the surface
 };
 
 /// Samples every Line / Arc of `path` at most 5 um apart. A move rides the
@@ -42,8 +42,8 @@ Deviation deviation(const Toolpath& path, const DropCutter& drop, const DropCutt
         const Vec3 end = *motion_end(m);
         const auto rise = [&](const Vec3& p) { return p.z - drop.at(p.x, p.y); };
         const double dx = end.x - at.x, dy = end.y - at.y;
-        const bool along = std::hypot(dx, dy) > 1e-6 &&
-                           std::fabs(dx * uy - dy * ux) <= 1e-6 * std::hypot(dx, dy);
+        const bool along =
+            std::hypot(dx, dy) > 1e-6 && std::fabs(dx * uy - dy * ux) <= 1e-6 * std::hypot(dx, dy);
         const bool riding = along && rise(at) <= tol && rise(end) <= tol;
         d.riding += riding;
         FittedPass one{at, {m}};
@@ -72,9 +72,10 @@ Deviation deviation(const Toolpath& path, const DropCutter& drop, const DropCutt
 /// over the cores).
 void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol, double angle)
 {
-    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle << (noisy_relief ? " noise" : ""));
+    INFO(cutter.describe() << " tolerance " << tol << " angle " << angle
+                           << (noisy_relief ? " noise" : ""));
     const HeightField relief = noisy_relief ? test::noisy_relief(31, 37, 0.25, 1.5f, 11)
-                                     : test::analytic_relief(47, 61, 0.2);
+                                            : test::analytic_relief(47, 61, 0.2);
     MillJob job;
     job.finish_tool = cutter;
     job.stepover_mm = 0.6;
@@ -90,10 +91,22 @@ void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol, doubl
     CHECK(d.above <= tol);
 }
 
-tool::Cutter ball() { return tool::Cutter::ball(3.175); }
-tool::Cutter flat() { return tool::Cutter::flat(2.0); }
-tool::Cutter bull() { return tool::Cutter::bull(3.0, 0.5); }
-tool::Cutter tapered() { return tool::Cutter::tapered_ball(0.5, 10.0, 6.0); }
+tool::Cutter ball()
+{
+    return tool::Cutter::ball(3.175);
+}
+tool::Cutter flat()
+{
+    return tool::Cutter::flat(2.0);
+}
+tool::Cutter bull()
+{
+    return tool::Cutter::bull(3.0, 0.5);
+}
+tool::Cutter tapered()
+{
+    return tool::Cutter::tapered_ball(0.5, 10.0, 6.0);
+}
 constexpr bool analytic = false, noisy = true;
 
 } // namespace
@@ -101,16 +114,16 @@ constexpr bool analytic = false, noisy = true;
 // One test case per cutter x relief x tolerance x angle (48 ctest tests):
 // as one case they took 200 s, the tapered ball on the analytic relief
 // alone 85 s per tolerance.
-#define BASSO_RULE_CASE(what, cutter, relief, tol, angle)                                       \
-    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what       \
-              ", angle " #angle,                                                               \
-              "[plan][rule]")                                                                  \
-    {                                                                                          \
-        check_rule(cutter(), relief, tol, angle);                                              \
+#define BASSO_RULE_CASE(what, cutter, relief, tol, angle)                                          \
+    TEST_CASE("plan_mill keeps the tolerance rule against the exact drop-cutter: " what            \
+              ", angle " #angle,                                                                   \
+              "[plan][rule]")                                                                      \
+    {                                                                                              \
+        check_rule(cutter(), relief, tol, angle);                                                  \
     }
-#define BASSO_RULE_CASES(what, cutter, relief, tol)                                             \
-    BASSO_RULE_CASE(what, cutter, relief, tol, 0)                                              \
-    BASSO_RULE_CASE(what, cutter, relief, tol, 90)                                             \
+#define BASSO_RULE_CASES(what, cutter, relief, tol)                                                \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 0)                                                  \
+    BASSO_RULE_CASE(what, cutter, relief, tol, 90)                                                 \
     BASSO_RULE_CASE(what, cutter, relief, tol, 30)
 
 BASSO_RULE_CASES("ball, analytic relief, tolerance 0.01", ball, analytic, 0.01)

@@ -48,7 +48,8 @@ double distance_to_pass(const FittedPass& pass, const Vec3& p)
     Vec3 prev = pass.start;
     test::sample_pass(pass, 0.01, [&](const Vec3& q) {
         const double dx = q.x - prev.x, dy = q.y - prev.y, l2 = dx * dx + dy * dy;
-        const double t = l2 > 0 ? std::clamp(((p.x - prev.x) * dx + (p.y - prev.y) * dy) / l2, 0.0, 1.0) : 0.0;
+        const double t =
+            l2 > 0 ? std::clamp(((p.x - prev.x) * dx + (p.y - prev.y) * dy) / l2, 0.0, 1.0) : 0.0;
         best = std::min(best, std::hypot(p.x - prev.x - t * dx, p.y - prev.y - t * dy));
         prev = q;
     });
@@ -156,7 +157,8 @@ TEST_CASE("a short pass gets a zigzag ramp, a pass shorter than half the tool a 
     p.ramp_deg = 5.0;
     FittedPass pass;
     pass.start = {3.0, 5.0, -3.0};
-    pass.moves.push_back(Line{{6.0, 5.0, -3.0}}); // 3 mm long; the ramp needs 3.5 / tan 5 deg = 40 mm
+    pass.moves.push_back(
+        Line{{6.0, 5.0, -3.0}}); // 3 mm long; the ramp needs 3.5 / tan 5 deg = 40 mm
     const std::vector<Vec3> ramp = ramp_entry(drop, pass, 0.5, p);
     REQUIRE(!ramp.empty());
     CHECK(ramp.size() > 10); // back and forth
@@ -200,6 +202,7 @@ TEST_CASE("links ramp after a retract; the defaults ramp roughing and plunge a b
     bool ramp_feed = false;
     for (const Move& m : flat.program.operations.back().path.moves)
         if (const auto* f = std::get_if<FeedRate>(&m))
-            ramp_feed |= f->mm_per_min == Approx(std::min(1000.0, 300.0 / std::sin(5.0 * std::numbers::pi / 180.0)));
+            ramp_feed |= f->mm_per_min ==
+                         Approx(std::min(1000.0, 300.0 / std::sin(5.0 * std::numbers::pi / 180.0)));
     CHECK(ramp_feed);
 }

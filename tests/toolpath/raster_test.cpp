@@ -62,8 +62,8 @@ TEST_CASE("raster passes are on the CL surface and fitted within the tolerance r
     const double tol = 0.01;
     const HeightField relief = test::analytic_relief(60, 80, 0.2);
     const Boundary boundary(relief, {});
-    const auto cutter = GENERATE(tool::Cutter::ball(3.175), tool::Cutter::flat(2.0),
-                                 tool::Cutter::bull(3.0, 0.5));
+    const auto cutter =
+        GENERATE(tool::Cutter::ball(3.175), tool::Cutter::flat(2.0), tool::Cutter::bull(3.0, 0.5));
     const double angle = GENERATE(0.0, 90.0, 30.0);
     const bool arcs = GENERATE(true, false);
     INFO(cutter.describe() << " angle " << angle << (arcs ? " arcs" : " lines"));
@@ -144,7 +144,8 @@ TEST_CASE("raster patterns: spacing, zigzag, one-way climb and conventional, cro
     const auto cross = raster_passes(drop, boundary, r);
     REQUIRE(cross.size() == 12 + 15);
     CHECK(cross.back().plane == PassPlane::vertical_yz);
-    CHECK(cross.back().points.front().x == Approx(0.0).margin(1e-9)); // +90 deg: lines advance to -X
+    CHECK(cross.back().points.front().x ==
+          Approx(0.0).margin(1e-9)); // +90 deg: lines advance to -X
 }
 
 TEST_CASE("circle and silhouette boundaries keep the tool inside")

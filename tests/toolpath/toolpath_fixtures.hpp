@@ -32,8 +32,9 @@ inline HeightField analytic_relief(int rows, int cols, double pixel)
         for (int c = 0; c < cols; ++c) {
             const double x = f.x_of(c), y = f.y_of(r);
             const double w = f.width_mm(), h = f.height_mm();
-            double z = 2.0 * std::exp(-((x - 0.3 * w) * (x - 0.3 * w) + (y - 0.5 * h) * (y - 0.5 * h)) /
-                                      (0.02 * w * w));
+            double z =
+                2.0 * std::exp(-((x - 0.3 * w) * (x - 0.3 * w) + (y - 0.5 * h) * (y - 0.5 * h)) /
+                               (0.02 * w * w));
             z += 1.5 * std::max(0.0, 1.0 - std::fabs(x - 0.7 * w) / (0.08 * w)); // ridge
             if (y < 0.25 * h && x > 0.5 * w)
                 z += 1.0; // step

@@ -22,7 +22,9 @@ class InputError : public Error {
 public:
     InputError(std::string source, std::string location, std::string problem);
     InputError(std::string source, std::string problem)
-        : InputError(std::move(source), std::string(), std::move(problem)) {}
+        : InputError(std::move(source), std::string(), std::move(problem))
+    {
+    }
 
     const std::string& source() const noexcept { return m_source; }
     const std::string& location() const noexcept { return m_location; }

@@ -14,6 +14,9 @@ std::string json_number(double value, int significant = 9);
 std::string json_escape(const std::string& text);
 
 /// The string as a JSON string literal, quotes included.
-inline std::string json_string(const std::string& text) { return "\"" + json_escape(text) + "\""; }
+inline std::string json_string(const std::string& text)
+{
+    return "\"" + json_escape(text) + "\"";
+}
 
 } // namespace basso

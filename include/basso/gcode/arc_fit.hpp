@@ -25,8 +25,8 @@ struct CentreFit {
 /// `tolerance` of each other and the arc keeps its sweep (radians, signed)
 /// to within 0.01 rad. ok = false when no such centre exists (then write lines).
 CentreFit fit_arc_centre(const PlaneCoords& start, const PlaneCoords& end,
-                         const PlaneCoords& centre, double sweep, int decimals_a,
-                         int decimals_b, double tolerance);
+                         const PlaneCoords& centre, double sweep, int decimals_a, int decimals_b,
+                         double tolerance);
 
 /// An R word for the rounded start and end: quanta of 10^-decimals, negative
 /// for sweeps beyond 180 degrees; |R| at least half the chord so the

@@ -21,8 +21,8 @@ enum class MotionKind {
 
 struct Motion {
     MotionKind kind = MotionKind::rapid;
-    Vec3 start; ///< mm
-    Vec3 end;   ///< mm (equal to start for a dwell)
+    Vec3 start;               ///< mm
+    Vec3 end;                 ///< mm (equal to start for a dwell)
     double feed = 0.0;        ///< mm/min; > 0 for feed, arc and spline moves
     bool spindle_on = false;  ///< M3/M4 active and S not 0
     double spindle_rpm = 0.0; ///< last S word (0 if none)
@@ -32,8 +32,8 @@ struct Motion {
     // Arcs (kind == arc)
     Plane plane = Plane::xy; ///< G17 / G18 / G19 (core/geometry.hpp)
     bool clockwise = false;  ///< G2
-    Vec3 centre;          ///< mm; its coordinate along the plane's normal is unused
-    int extra_turns = 0;    ///< full turns beyond the first (G2/G3 P word minus 1)
+    Vec3 centre;             ///< mm; its coordinate along the plane's normal is unused
+    int extra_turns = 0;     ///< full turns beyond the first (G2/G3 P word minus 1)
 
     // Splines (kind == spline): Bezier control points; start, control1, control2, end.
     Vec3 control1;

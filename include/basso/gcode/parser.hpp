@@ -35,8 +35,8 @@ constexpr int max_arc_turns = 1000;
 
 struct Program {
     std::vector<Motion> motions;
-    bool uses_inches = false;      ///< the program switched to G20 at some point
-    int tool_changes = 0;          ///< M6 count
+    bool uses_inches = false;       ///< the program switched to G20 at some point
+    int tool_changes = 0;           ///< M6 count
     std::vector<int> machine_moves; ///< lines of G53/G28 moves (approximated)
 };
 

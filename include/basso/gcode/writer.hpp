@@ -13,7 +13,7 @@ namespace basso::gcode {
 
 /// One program file. A post that cannot change tools gets one file per tool.
 struct GcodeFile {
-    int tool = -1; ///< one file per tool: the tool it runs; else -1
+    int tool = -1;    ///< one file per tool: the tool it runs; else -1
     std::string text; ///< the whole program, post's end of line
     std::size_t lines = 0;
 };

@@ -32,8 +32,7 @@ HeightField read_png(const std::filesystem::path& path,
 void write_png(const std::filesystem::path& path, const HeightField& field, int bits, double lo,
                double hi);
 /// write_png with 16 bits per pixel.
-void write_png16(const std::filesystem::path& path, const HeightField& field, double lo,
-                 double hi);
+void write_png16(const std::filesystem::path& path, const HeightField& field, double lo, double hi);
 
 /// Writes an 8-bit RGB PNG: `rgb` holds width*height*3 bytes, row 0 first
 /// (the top of the image), R G B per pixel. Written through OutputFile.

@@ -25,7 +25,7 @@ struct PreviewOptions {
     /// Light from the north-west (upper left of the image), this many degrees
     /// above the horizon.
     double light_elevation_deg = 45.0;
-    std::array<std::uint8_t, 3> material{230, 222, 205}; // fully lit colour
+    std::array<std::uint8_t, 3> material{230, 222, 205};   // fully lit colour
     std::array<std::uint8_t, 3> background{110, 110, 110}; // neutral grey
 };
 

@@ -6,9 +6,9 @@
 ///
 /// Both are exact on the grid: every cell centre within the cutter's radius
 /// counts (Footprint), with the same float arithmetic a brute-force loop
-/// would use (they agree with brute_force.hpp to float rounding, ~1e-6 mm). Cells outside the grid hold no material. Every grid cell holds
-/// material at its stored height, background cells included: the relief's
-/// background (stored 0) is the flat floor the relief stands on. A
+/// would use (they agree with brute_force.hpp to float rounding, ~1e-6 mm). Cells outside the grid
+/// hold no material. Every grid cell holds material at its stored height, background cells
+/// included: the relief's background (stored 0) is the flat floor the relief stands on. A
 /// non-finite background height counts as 0.
 ///
 /// Cost O(rows * cols * R) for a footprint of R cells in radius: the disk is

@@ -57,9 +57,9 @@ struct ReliefParams {
 
 /// What compress() did, for reports and tests.
 struct ReliefStats {
-    double tau = 0.0;          ///< threshold used (+inf = none)
-    double alpha = 0.0;        ///< detail boost used
-    double sigma1_px = 0.0;    ///< blur sigmas used, in pixels of this grid
+    double tau = 0.0;       ///< threshold used (+inf = none)
+    double alpha = 0.0;     ///< detail boost used
+    double sigma1_px = 0.0; ///< blur sigmas used, in pixels of this grid
     double sigma2_px = 0.0;
     double input_range = 0.0;  ///< foreground max - min of the input
     double output_range = 0.0; ///< foreground max - min of the result
@@ -70,8 +70,8 @@ struct ReliefStats {
     /// Wall-clock seconds per stage (for benchmarks): reading the input into
     /// the working grid, the filters (steps 1-6), building the multigrid
     /// hierarchy, the solve (step 7), the finish (step 8).
-    double seconds_prepare = 0.0, seconds_filter = 0.0, seconds_setup = 0.0,
-           seconds_solve = 0.0, seconds_finish = 0.0;
+    double seconds_prepare = 0.0, seconds_filter = 0.0, seconds_setup = 0.0, seconds_solve = 0.0,
+           seconds_finish = 0.0;
 };
 
 /// Compresses `input` into a relief on the same grid (same rows, cols, pixel,

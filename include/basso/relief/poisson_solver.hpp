@@ -42,10 +42,10 @@ struct SolverOptions {
 };
 
 struct SolveReport {
-    int iterations = 0;              ///< CG iterations done
-    double relative_residual = 0.0;  ///< ||f - Δu|| / ||f||, recomputed at the end
-    int levels = 0;                  ///< multigrid levels used
-    bool neumann = false;            ///< true if the mask had no background
+    int iterations = 0;             ///< CG iterations done
+    double relative_residual = 0.0; ///< ||f - Δu|| / ||f||, recomputed at the end
+    int levels = 0;                 ///< multigrid levels used
+    bool neumann = false;           ///< true if the mask had no background
 };
 
 class PoissonSolver {

@@ -10,12 +10,12 @@ namespace basso::sim {
 
 struct ReportInput {
     std::string program_name;
-    const SimResult* result = nullptr;       ///< required
-    const tool::Cutter* cutter = nullptr;    ///< required
-    const StockSpec* stock = nullptr;        ///< required
-    const SimOptions* options = nullptr;     ///< required
-    const Deviation* deviation = nullptr;    ///< optional
-    std::size_t max_gouge_lines = 200;       ///< longest list of gouging lines written
+    const SimResult* result = nullptr;    ///< required
+    const tool::Cutter* cutter = nullptr; ///< required
+    const StockSpec* stock = nullptr;     ///< required
+    const SimOptions* options = nullptr;  ///< required
+    const Deviation* deviation = nullptr; ///< optional
+    std::size_t max_gouge_lines = 200;    ///< longest list of gouging lines written
 };
 
 /// The report as a JSON object (UTF-8 text, keys in a fixed order; lengths

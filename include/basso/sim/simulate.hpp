@@ -29,11 +29,11 @@ struct SimOptions {
 };
 
 enum class WarningKind {
-    rapid_cut,    ///< a G0 removes material: a crash on a real machine
-    below_stock,  ///< the tool goes below the stock bottom where there is stock
-    spindle_off,  ///< a feed move removes material with the spindle stopped
-    tool_change,  ///< the program changes tools; one tool is simulated
-    machine_move  ///< G53/G28 approximated as a retract
+    rapid_cut,   ///< a G0 removes material: a crash on a real machine
+    below_stock, ///< the tool goes below the stock bottom where there is stock
+    spindle_off, ///< a feed move removes material with the spindle stopped
+    tool_change, ///< the program changes tools; one tool is simulated
+    machine_move ///< G53/G28 approximated as a retract
 };
 
 struct SimWarning {

@@ -30,10 +30,10 @@ public:
     /// A segment prepared for many queries.
     struct Frame {
         double x0 = 0, y0 = 0, z0 = 0;
-        double ux = 1, uy = 0; // XY unit direction
-        double length = 0;     // XY length; 0 for a plunge
-        double slope = 0;      // dz per mm of XY travel
-        double z_low = 0;      // lower end (plunges)
+        double ux = 1, uy = 0;  // XY unit direction
+        double length = 0;      // XY length; 0 for a plunge
+        double slope = 0;       // dz per mm of XY travel
+        double z_low = 0;       // lower end (plunges)
         double ball_factor = 0; // |slope| / sqrt(1 + slope^2), for the ball's closed form
         double x1 = 0, y1 = 0;
     };

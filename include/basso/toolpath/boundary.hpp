@@ -50,7 +50,7 @@ private:
     double m_width = 0.0;
     double m_height = 0.0;
     double m_x0 = 0.0, m_x1 = 0.0, m_y0 = 0.0, m_y1 = 0.0; // clipping rectangle
-    double m_cx = 0.0, m_cy = 0.0, m_radius = 0.0;          // circle
+    double m_cx = 0.0, m_cy = 0.0, m_radius = 0.0;         // circle
     // Silhouette grown by the margin, on the relief's grid.
     int m_rows = 0, m_cols = 0;
     double m_pixel = 1.0;

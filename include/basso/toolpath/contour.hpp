@@ -19,7 +19,7 @@
 namespace basso::toolpath {
 
 struct ContourParams {
-    double z_step_mm = 0.5;    ///< spacing of the levels (> 0)
+    double z_step_mm = 0.5; ///< spacing of the levels (> 0)
     double tolerance_mm = 0.01;
     /// The points are placed on the level of the drop-cutter grown sideways
     /// by this much (DropCutter's rim margin, mm): chords and fitted curves

@@ -8,15 +8,15 @@
 
 namespace basso::toolpath {
 
-constexpr double default_feed_mm_min = 1000.0;   ///< cutting feed
-constexpr double default_plunge_mm_min = 300.0;  ///< plunge feed
-constexpr double default_rpm = 18000.0;          ///< spindle speed
-constexpr double default_tolerance_mm = 0.01;    ///< above the surface (10 % of it below)
-constexpr double default_safe_z_mm = 5.0;        ///< retract height above the stock top
-constexpr double default_allowance_mm = 0.2;     ///< roughing leaves this above the relief
-constexpr double default_stepover_percent = 10.0;       ///< finishing, of the tool diameter
-constexpr double default_rough_stepover_percent = 40.0; ///< roughing, of the tool diameter
-constexpr double default_rough_stepdown_fraction = 0.4; ///< roughing layers, of the diameter
+constexpr double default_feed_mm_min = 1000.0;            ///< cutting feed
+constexpr double default_plunge_mm_min = 300.0;           ///< plunge feed
+constexpr double default_rpm = 18000.0;                   ///< spindle speed
+constexpr double default_tolerance_mm = 0.01;             ///< above the surface (10 % of it below)
+constexpr double default_safe_z_mm = 5.0;                 ///< retract height above the stock top
+constexpr double default_allowance_mm = 0.2;              ///< roughing leaves this above the relief
+constexpr double default_stepover_percent = 10.0;         ///< finishing, of the tool diameter
+constexpr double default_rough_stepover_percent = 40.0;   ///< roughing, of the tool diameter
+constexpr double default_rough_stepdown_fraction = 0.4;   ///< roughing layers, of the diameter
 constexpr double default_contour_stepdown_fraction = 0.5; ///< contour Z spacing, of the stepover
 
 struct CuttingData {

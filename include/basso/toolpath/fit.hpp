@@ -13,7 +13,7 @@ namespace basso::toolpath {
 struct FitParams {
     double below_mm = 0.0005;
     double above_mm = 0.006;
-    bool arcs = true;          ///< fit arcs (G2/G3) in the pass's plane
+    bool arcs = true; ///< fit arcs (G2/G3) in the pass's plane
     double min_arc_radius_mm = 0.05;
     double max_arc_radius_mm = 2000.0;
     /// Contours (horizontal passes) only: also fit cubic G5 splines where

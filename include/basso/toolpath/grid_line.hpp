@@ -58,11 +58,11 @@ private:
     int m_perp_n = 0;  // lines
     int m_reach = 0;   // largest row offset (cells) within reach
     double m_px = 1.0;
-    std::vector<float> m_transposed; // Axis::y: column c is row c here, north last
-    const float* m_data = nullptr;   // line i's cells at m_data + i * m_along_n
-    std::vector<int> m_half;                  // per |j|: largest |k| within reach (cells)
-    std::vector<std::vector<float>> m_lift;   // per |j|: t at k = -half..half, rounded down
-    double m_pad = 0.0; // float rounding of a row maximum, at most (mm)
+    std::vector<float> m_transposed;        // Axis::y: column c is row c here, north last
+    const float* m_data = nullptr;          // line i's cells at m_data + i * m_along_n
+    std::vector<int> m_half;                // per |j|: largest |k| within reach (cells)
+    std::vector<std::vector<float>> m_lift; // per |j|: t at k = -half..half, rounded down
+    double m_pad = 0.0;                     // float rounding of a row maximum, at most (mm)
     double perp_of(int i) const noexcept;
 };
 

@@ -13,9 +13,9 @@ namespace basso::toolpath {
 
 struct LinkParams {
     double safe_z_mm = default_safe_z_mm; ///< retract height (above the stock top, Z0)
-    double clearance_mm = 0.5;   ///< lift of a stay-down link; rapids descend to Z0 + this
-    double offset_mm = 0.0;      ///< surface to clear = drop-cutter + this (roughing: allowance)
-    double sample_mm = 0.1;      ///< spacing of the checks along a link
+    double clearance_mm = 0.5;            ///< lift of a stay-down link; rapids descend to Z0 + this
+    double offset_mm = 0.0;        ///< surface to clear = drop-cutter + this (roughing: allowance)
+    double sample_mm = 0.1;        ///< spacing of the checks along a link
     double max_stay_down_mm = 1e9; ///< longer links always retract
     double feed_mm_min = default_feed_mm_min;
     double plunge_mm_min = default_plunge_mm_min;
@@ -48,9 +48,9 @@ std::vector<Vec3> ramp_entry(const DropCutter& drop, const FittedPass& pass, dou
                              const LinkParams& p);
 
 struct LinkStats {
-    int retracts = 0;   ///< links through the safe height (the first approach included)
-    int stay_down = 0;  ///< links that stayed down
-    int ramps = 0;      ///< entries after a retract that ramped instead of plunging
+    int retracts = 0;  ///< links through the safe height (the first approach included)
+    int stay_down = 0; ///< links that stayed down
+    int ramps = 0;     ///< entries after a retract that ramped instead of plunging
 };
 
 /// Appends `passes` to `path`, starting from the safe height: rapid over the

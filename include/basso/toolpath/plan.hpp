@@ -27,27 +27,28 @@ FinishPattern parse_pattern(const std::string& text);
 struct MillJob {
     std::string name = "basso";
     tool::Cutter finish_tool = tool::Cutter::ball(3.175);
-    std::string finish_description;        ///< "" = the cutter's SPEC
+    std::string finish_description;         ///< "" = the cutter's SPEC
     std::optional<tool::Cutter> rough_tool; ///< flat or ball
     std::string rough_description;
-    double stock_depth_mm = 0.0;           ///< 0: from the relief (-min Z)
-    double stepover_mm = 0.3175;           ///< finishing; at most the finishing tool's diameter
-    double rough_stepover_mm = 0.0;        ///< 0: default_rough_stepover_percent of the roughing tool
+    double stock_depth_mm = 0.0;    ///< 0: from the relief (-min Z)
+    double stepover_mm = 0.3175;    ///< finishing; at most the finishing tool's diameter
+    double rough_stepover_mm = 0.0; ///< 0: default_rough_stepover_percent of the roughing tool
     /// Roughing layers; contour Z spacing. Not given: default_rough_stepdown_fraction
     /// of the roughing tool's diameter, else default_contour_stepdown_fraction
     /// of the stepover.
     std::optional<double> stepdown_mm;
-    double allowance_mm = default_allowance_mm; ///< roughing leaves this above the relief (vertically)
+    double allowance_mm =
+        default_allowance_mm; ///< roughing leaves this above the relief (vertically)
     double angle_deg = 0.0;
     FinishPattern pattern = FinishPattern::zigzag;
     bool climb = true;
     double tolerance_mm = default_tolerance_mm;
-    CuttingData finish_cutting;            ///< feeds and rpm of the finishing operation
-    CuttingData rough_cutting;             ///< feeds and rpm of the roughing operation
+    CuttingData finish_cutting; ///< feeds and rpm of the finishing operation
+    CuttingData rough_cutting;  ///< feeds and rpm of the roughing operation
     double safe_z_mm = default_safe_z_mm;
     BoundaryParams boundary;
-    bool arcs = true;                      ///< fit arcs in the scan plane (XY for contours)
-    bool splines = false;                  ///< contours: G5 splines too (the post must allow G5)
+    bool arcs = true;     ///< fit arcs in the scan plane (XY for contours)
+    bool splines = false; ///< contours: G5 splines too (the post must allow G5)
     /// Entry ramp after a retract, degrees from horizontal ([0, 90)); 0 =
     /// always plunge; < 0 = the default: 5 deg for roughing and for a flat
     /// or bull finishing tool, plunge for a ball, tapered ball or V-bit.
@@ -79,12 +80,12 @@ struct MillTimings {
 
 struct MillStats {
     std::size_t passes = 0;
-    std::size_t moves = 0;       ///< Line / Arc / Spline / Rapid moves
-    double cut_length_mm = 0.0;  ///< feed moves
+    std::size_t moves = 0;      ///< Line / Arc / Spline / Rapid moves
+    double cut_length_mm = 0.0; ///< feed moves
     double rapid_length_mm = 0.0;
-    double seconds = 0.0;        ///< machining time: 0 from plan_mill; the caller sets it
-                                 ///< from the one estimate (sim::estimate_time)
-    double grid_mm = 0.0;        ///< the machine grid's pixel (the relief's as given)
+    double seconds = 0.0;         ///< machining time: 0 from plan_mill; the caller sets it
+                                  ///< from the one estimate (sim::estimate_time)
+    double grid_mm = 0.0;         ///< the machine grid's pixel (the relief's as given)
     double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
     MillTimings timings;
     LinkStats links;
@@ -124,10 +125,10 @@ FitParams fit_params(double tolerance_mm);
 /// given (ARCHITECTURE.md). Raster lines lie on rows / columns of cell
 /// centres, line_cells cells apart, where the drop-cutter is exact and fast.
 struct MachineGrid {
-    double pixel_mm = 0.0;    ///< machine grid cell size = relief pixel / refine
-    int refine = 1;           ///< odd: every relief cell centre stays a machine cell centre
-    int line_cells = 1;       ///< raster lines every line_cells machine cells
-    double spacing_mm = 0.0;  ///< line_cells * pixel_mm: never more than the stepover
+    double pixel_mm = 0.0;     ///< machine grid cell size = relief pixel / refine
+    int refine = 1;            ///< odd: every relief cell centre stays a machine cell centre
+    int line_cells = 1;        ///< raster lines every line_cells machine cells
+    double spacing_mm = 0.0;   ///< line_cells * pixel_mm: never more than the stepover
     bool lines_on_grid = true; ///< false: no odd refinement within max_cells fits
 };
 

@@ -10,9 +10,9 @@
 namespace basso::toolpath {
 
 struct ProfileParams {
-    double step_mm = 0.1;      ///< base spacing of the samples (mm)
-    double below_mm = 0.0005;  ///< the chord may lie this far below the drop-cutter at a midpoint
-    double above_mm = 0.003;   ///< ... and this far above it
+    double step_mm = 0.1;       ///< base spacing of the samples (mm)
+    double below_mm = 0.0005;   ///< the chord may lie this far below the drop-cutter at a midpoint
+    double above_mm = 0.003;    ///< ... and this far above it
     double min_step_mm = 0.002; ///< no bisection below this spacing
 };
 

@@ -14,8 +14,8 @@ namespace basso::toolpath {
 enum class RasterPattern { zigzag, oneway, cross };
 
 struct RasterParams {
-    double angle_deg = 0.0;    ///< direction of the passes, from +X towards +Y
-    double stepover_mm = 0.3;  ///< distance between neighbouring passes (> 0)
+    double angle_deg = 0.0;   ///< direction of the passes, from +X towards +Y
+    double stepover_mm = 0.3; ///< distance between neighbouring passes (> 0)
     RasterPattern pattern = RasterPattern::zigzag;
     /// One-way passes: climb (true) or conventional milling for a clockwise
     /// (M3) spindle. Passes advance to the left of their direction

@@ -16,11 +16,11 @@
 namespace basso::toolpath {
 
 struct RoughParams {
-    double stepdown_mm = 1.0;  ///< > 0
+    double stepdown_mm = 1.0;                   ///< > 0
     double allowance_mm = default_allowance_mm; ///< >= 0
-    double stepover_mm = 1.0;  ///< > 0, between raster lines of a layer
-    double top_z_mm = 0.0;     ///< stock top
-    double sample_mm = 0.1;    ///< sampling along a line; edges refined to 1e-4 mm
+    double stepover_mm = 1.0;                   ///< > 0, between raster lines of a layer
+    double top_z_mm = 0.0;                      ///< stock top
+    double sample_mm = 0.1;                     ///< sampling along a line; edges refined to 1e-4 mm
 };
 
 /// The passes, layer by layer from the top, each layer's passes in cutting

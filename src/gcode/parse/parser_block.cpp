@@ -13,29 +13,73 @@ namespace {
 int g_group(int code)
 {
     switch (code) {
-    case 0: case 10: case 20: case 30: case 50: case 800: return 1; // motion
-    case 40: case 280: case 530: return 0;                          // non-modal
-    case 170: case 180: case 190: return 2;
-    case 200: case 210: return 6;
-    case 900: case 910: return 3;
-    case 901: case 911: return 4;
-    case 400: return 7;
-    case 430: case 490: return 8;
-    case 540: case 550: case 560: case 570: case 580: case 590: return 12;
-    case 610: case 611: case 640: return 13;
-    case 940: return 5;
-    default: return -1;
+    case 0:
+    case 10:
+    case 20:
+    case 30:
+    case 50:
+    case 800:
+        return 1; // motion
+    case 40:
+    case 280:
+    case 530:
+        return 0; // non-modal
+    case 170:
+    case 180:
+    case 190:
+        return 2;
+    case 200:
+    case 210:
+        return 6;
+    case 900:
+    case 910:
+        return 3;
+    case 901:
+    case 911:
+        return 4;
+    case 400:
+        return 7;
+    case 430:
+    case 490:
+        return 8;
+    case 540:
+    case 550:
+    case 560:
+    case 570:
+    case 580:
+    case 590:
+        return 12;
+    case 610:
+    case 611:
+    case 640:
+        return 13;
+    case 940:
+        return 5;
+    default:
+        return -1;
     }
 }
 
 int m_group(int code)
 {
     switch (code) {
-    case 0: case 1: case 2: case 30: return 4;
-    case 3: case 4: case 5: return 7;
-    case 6: return 6;
-    case 7: case 8: case 9: return 8;
-    default: return -1;
+    case 0:
+    case 1:
+    case 2:
+    case 30:
+        return 4;
+    case 3:
+    case 4:
+    case 5:
+        return 7;
+    case 6:
+        return 6;
+    case 7:
+    case 8:
+    case 9:
+        return 8;
+    default:
+        return -1;
     }
 }
 
@@ -78,8 +122,8 @@ Block Interpreter::collect(const std::vector<Word>& words, int line_number) cons
         if (letter == 'G' || letter == 'M') {
             const double scaled = word.value * (letter == 'G' ? 10.0 : 1.0);
             const double rounded = std::round(scaled);
-            const bool whole = word.value >= 0.0 && scaled < 10000.0 &&
-                               std::abs(scaled - rounded) < 1e-6;
+            const bool whole =
+                word.value >= 0.0 && scaled < 10000.0 && std::abs(scaled - rounded) < 1e-6;
             const int code = whole ? static_cast<int>(rounded) : -1;
             const int group = letter == 'G' ? g_group(code) : m_group(code);
             if (group < 0)
@@ -156,13 +200,27 @@ void Interpreter::apply_settings(Block& block)
     }
     for (const int code : block.g_codes) {
         switch (code) {
-        case 170: m_plane = Plane::xy; break;
-        case 180: m_plane = Plane::zx; break;
-        case 190: m_plane = Plane::yz; break;
-        case 900: m_incremental = false; break;
-        case 910: m_incremental = true; break;
-        case 901: m_arc_incremental = false; break;
-        case 911: m_arc_incremental = true; break;
+        case 170:
+            m_plane = Plane::xy;
+            break;
+        case 180:
+            m_plane = Plane::zx;
+            break;
+        case 190:
+            m_plane = Plane::yz;
+            break;
+        case 900:
+            m_incremental = false;
+            break;
+        case 910:
+            m_incremental = true;
+            break;
+        case 901:
+            m_arc_incremental = false;
+            break;
+        case 911:
+            m_arc_incremental = true;
+            break;
         case 430:
             if (block.has('H'))
                 block.take('H');
@@ -173,7 +231,8 @@ void Interpreter::apply_settings(Block& block)
             if (block.has('Q'))
                 block.take('Q');
             break;
-        default: break;
+        default:
+            break;
         }
     }
 }
@@ -214,12 +273,23 @@ void Interpreter::run_motion(Block& block)
         return;
     }
     switch (motion) {
-    case -1: fail("axis words with no motion mode (after G80)");
-    case 0: straight(block, true); break;
-    case 10: straight(block, false); break;
-    case 20: arc(block, true); break;
-    case 30: arc(block, false); break;
-    default: spline(block); break;
+    case -1:
+        fail("axis words with no motion mode (after G80)");
+    case 0:
+        straight(block, true);
+        break;
+    case 10:
+        straight(block, false);
+        break;
+    case 20:
+        arc(block, true);
+        break;
+    case 30:
+        arc(block, false);
+        break;
+    default:
+        spline(block);
+        break;
     }
 }
 

@@ -50,7 +50,7 @@ private:
 
     // parser_motion.cpp
     double length(double value) const; // program units -> mm, range-checked
-    Vec3 target(Block& block) const; // X Y Z words in the current distance mode
+    Vec3 target(Block& block) const;   // X Y Z words in the current distance mode
     Motion base_motion(MotionKind kind) const;
     void push(Motion motion);
     void straight(Block& block, bool rapid);
@@ -78,7 +78,7 @@ private:
     Vec3 m_pos;
     double m_highest_z = 0.0;
     bool m_spline_chain = false; // the last motion was a G5
-    Vec3 m_spline_tangent;     // end minus second control point of that G5
+    Vec3 m_spline_tangent;       // end minus second control point of that G5
 };
 
 } // namespace basso::gcode::detail

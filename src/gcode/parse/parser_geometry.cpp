@@ -18,7 +18,8 @@ PlaneCoords centre_from_radius(const PlaneCoords& a, const PlaneCoords& b, doubl
     double radius = std::abs(r);
     if (radius < half) {
         if (half - radius > 0.01 + 1e-4 * radius)
-            throw std::domain_error("arc radius is shorter than half the distance between its ends");
+            throw std::domain_error(
+                "arc radius is shorter than half the distance between its ends");
         radius = half;
     }
     const double h = std::sqrt(std::max(0.0, radius * radius - half * half));

@@ -52,7 +52,8 @@ void Interpreter::push(Motion motion)
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
     if (m_spline_chain)
-        m_spline_tangent = {motion.end.x - motion.control2.x, motion.end.y - motion.control2.y, 0.0};
+        m_spline_tangent = {motion.end.x - motion.control2.x, motion.end.y - motion.control2.y,
+                            0.0};
     m_program.motions.push_back(motion);
 }
 

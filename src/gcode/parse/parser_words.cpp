@@ -10,7 +10,10 @@ namespace basso::gcode::detail {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 std::string printable(char c)
 {
@@ -142,7 +145,10 @@ private:
 
 } // namespace
 
-std::string line_label(int line_number) { return "line " + std::to_string(line_number); }
+std::string line_label(int line_number)
+{
+    return "line " + std::to_string(line_number);
+}
 
 Line split_words(std::string_view line, int line_number, const std::string& source)
 {

@@ -7,7 +7,7 @@
 namespace basso::gcode::detail {
 
 struct Word {
-    char letter = 0;  // upper case
+    char letter = 0; // upper case
     double value = 0.0;
     std::string text; // as written, upper case, spaces removed ("G38.2")
 };

@@ -79,16 +79,14 @@ bool read_stl(bool binary, std::istream& in, PolygonSoup& soup)
     // calls the two parsers behind read_STL directly.
     std::vector<Point> points;
     std::vector<std::array<std::size_t, 3>> triangles;
-    const bool ok = binary
-                        ? CGAL::IO::internal::parse_binary_STL(in, points, triangles, false)
-                        : CGAL::IO::internal::parse_ASCII_STL(in, points, triangles, false);
+    const bool ok = binary ? CGAL::IO::internal::parse_binary_STL(in, points, triangles, false)
+                           : CGAL::IO::internal::parse_ASCII_STL(in, points, triangles, false);
     if (ok)
         copy_out(points, triangles, soup);
     return ok;
 }
 
-template <typename Reader>
-bool read_polygons(std::istream& in, PolygonSoup& soup, Reader reader)
+template <typename Reader> bool read_polygons(std::istream& in, PolygonSoup& soup, Reader reader)
 {
     std::vector<Point> points;
     std::vector<BoundedPolygon> polygons;

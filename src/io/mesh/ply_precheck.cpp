@@ -21,9 +21,9 @@ enum class PlyEncoding { ascii, binary_le, binary_be };
 struct PlyProperty {
     std::string name;
     bool list = false;
-    int count_bytes = 0;     // list only: size of the count
+    int count_bytes = 0; // list only: size of the count
     bool count_signed = false;
-    int value_bytes = 0;     // size of a scalar or of a list item
+    int value_bytes = 0; // size of a scalar or of a list item
     bool value_integer = false;
 };
 
@@ -149,8 +149,14 @@ PlyHeader parse_header(const std::string& bytes, const std::string& source)
     }
 }
 
-bool is_vertex(const PlyElement& e) { return e.name == "vertex" || e.name == "vertices"; }
-bool is_face(const PlyElement& e) { return e.name == "face" || e.name == "faces"; }
+bool is_vertex(const PlyElement& e)
+{
+    return e.name == "vertex" || e.name == "vertices";
+}
+bool is_face(const PlyElement& e)
+{
+    return e.name == "face" || e.name == "faces";
+}
 
 const PlyProperty* find_property(const PlyElement& e, std::string_view name)
 {
@@ -251,7 +257,8 @@ private:
         std::uint64_t raw = 0;
         for (int i = 0; i < p.count_bytes; ++i) {
             const int k = m_header.encoding == PlyEncoding::binary_le ? p.count_bytes - 1 - i : i;
-            raw = (raw << 8) | static_cast<unsigned char>(m_bytes[m_at + static_cast<std::size_t>(k)]);
+            raw = (raw << 8) |
+                  static_cast<unsigned char>(m_bytes[m_at + static_cast<std::size_t>(k)]);
         }
         m_at += static_cast<std::size_t>(p.count_bytes);
         const std::uint64_t sign_bit = std::uint64_t{1} << (8 * p.count_bytes - 1);

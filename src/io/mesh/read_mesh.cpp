@@ -39,8 +39,7 @@ std::string read_bytes(const fs::path& path, const std::string& source)
     return std::move(bytes).str();
 }
 
-Expected precheck(const std::string& extension, const std::string& bytes,
-                  const std::string& source)
+Expected precheck(const std::string& extension, const std::string& bytes, const std::string& source)
 {
     if (extension == ".stl")
         return detail::precheck_stl(bytes, source);
@@ -50,8 +49,8 @@ Expected precheck(const std::string& extension, const std::string& bytes,
         return detail::precheck_off(bytes, source);
     if (extension == ".ply")
         return detail::precheck_ply(bytes, source);
-    throw InputError(source, "unknown mesh extension '" + extension +
-                                 "' (use .stl, .obj, .off or .ply)");
+    throw InputError(source,
+                     "unknown mesh extension '" + extension + "' (use .stl, .obj, .off or .ply)");
 }
 
 void check_counts(const Expected& expected, const PolygonSoup& soup, const std::string& source)
