@@ -7,6 +7,8 @@
 
 #include "basso/core/error.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -19,19 +21,9 @@
 using namespace basso;
 using namespace basso::sim;
 
-namespace {
+using basso::test::error_source;
 
-template <typename F> std::string error_source(F&& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.source();
-    } catch (...) {
-        return "other";
-    }
-    return "";
-}
+namespace {
 
 /// A program of `lines.size()` motions, motion i on program line lines[i].
 gcode::Program program_on_lines(const std::vector<int>& lines)

@@ -5,6 +5,8 @@
 
 #include "basso/core/error.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -13,6 +15,8 @@
 
 using namespace basso;
 using namespace basso::sim;
+
+using basso::test::error_source;
 
 namespace {
 
@@ -24,19 +28,6 @@ StockSpec spec(double w, double h, double t, double pixel)
     s.thickness = t;
     s.pixel = pixel;
     return s;
-}
-
-/// The InputError's source, or "" when `f` throws nothing or something else.
-template <typename F> std::string error_source(F&& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.source();
-    } catch (...) {
-        return "other";
-    }
-    return "";
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #pragma once
 /// Helpers shared by the test executables: paths to fixtures, temporary
 /// folders, seeded random height fields, running the basso executable.
+#include "basso/core/error.hpp"
 #include "basso/core/height_field.hpp"
 
 #include <cstdint>
@@ -50,5 +51,19 @@ RunResult run_basso(const std::string& args);
 std::string read_file(const std::filesystem::path& path);
 /// Writes bytes to a file (plain, not atomic: for fixtures).
 void write_file(const std::filesystem::path& path, const std::string& bytes);
+
+/// The source() of the InputError `f` throws ("stepover", "--stock", ...),
+/// "other" for any other exception, "" when it throws nothing.
+template <typename F> std::string error_source(F&& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.source();
+    } catch (...) {
+        return "other";
+    }
+    return "";
+}
 
 } // namespace basso::test

@@ -6,6 +6,8 @@
 
 #include "basso/core/error.hpp"
 
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -16,19 +18,9 @@
 using namespace basso;
 using namespace basso::toolpath;
 
-namespace {
+using basso::test::error_source;
 
-template <typename F> std::string error_source(F&& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.source();
-    } catch (...) {
-        return "other";
-    }
-    return "";
-}
+namespace {
 
 BoundaryParams params(BoundaryKind kind, double margin, double diameter = 0.0)
 {
