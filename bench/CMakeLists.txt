@@ -9,7 +9,8 @@ foreach(source ${bench_sources})
   # benchmarks that time the whole command.
   target_link_libraries(${name} PRIVATE basso::io basso::relief basso::morph basso::toolpath
                                         basso::gcode basso::sim OpenMP::OpenMP_CXX)
-  target_compile_definitions(${name} PRIVATE BASSO_EXE="$<TARGET_FILE:basso>")
+  target_compile_definitions(${name} PRIVATE BASSO_EXE="$<TARGET_FILE:basso>"
+                                               BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors")
   add_dependencies(${name} basso)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -52,12 +52,9 @@ Program raster(int moves)
 int main(int argc, char** argv)
 {
     const int moves = argc > 1 ? std::atoi(argv[1]) : 2000000;
-    // The shipped posts sit next to bench/ in the source tree (CMake passes
-    // absolute source paths, so __FILE__ finds them).
-    const std::string dir =
-        argc > 2 ? argv[2]
-                 : (std::filesystem::path(__FILE__).parent_path().parent_path() / "postprocessors")
-                       .string();
+    // The shipped posts of the source tree (bench/CMakeLists.txt passes the
+    // folder: __FILE__ may be relative, e.g. under ccache).
+    const std::string dir = argc > 2 ? argv[2] : BASSO_SOURCE_POST_DIR;
     const Program program = raster(moves);
     for (const char* name : {"linuxcnc", "grbl", "fanuc", "marlin"}) {
         const gcode::Post post = gcode::load_post(name, {dir});

@@ -44,9 +44,7 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
     const auto exr = dir / "basso_mill_bench.exr";
     io::write_exr(exr, synthetic(rows, cols, pixel));
-    const gcode::Post post =
-        gcode::load_post("linuxcnc", {std::filesystem::path(__FILE__).parent_path().parent_path() /
-                                      "postprocessors"});
+    const gcode::Post post = gcode::load_post("linuxcnc", {BASSO_SOURCE_POST_DIR});
     const double t0 = now();
     HeightField f = io::read_exr(exr);
     float top = 0;
