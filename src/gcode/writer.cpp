@@ -28,20 +28,6 @@ std::string plain(double value)
     return out;
 }
 
-std::string duration(double seconds)
-{
-    if (!(seconds >= 0.0) || !std::isfinite(seconds))
-        return "unknown";
-    const long total = std::lround(seconds);
-    const long h = total / 3600, m = total / 60 % 60, s = total % 60;
-    std::string out;
-    if (h > 0)
-        out += std::to_string(h) + " h ";
-    if (h > 0 || m > 0)
-        out += std::to_string(m) + " min ";
-    return out + std::to_string(s) + " s";
-}
-
 class ProgramWriter {
 public:
     ProgramWriter(const Program& program, const Post& post)
@@ -126,7 +112,7 @@ std::string ProgramWriter::header_comments() const
         if (m_post.tool_changes || t.number == m_tool || m_tool < 0)
             lines.push_back("tool T" + std::to_string(t.number) + ": " + t.description + " D" +
                             plain(t.diameter_mm) + " mm");
-    lines.push_back("estimated time: " + duration(m_program.estimated_seconds));
+    lines.push_back("estimated time: " + format_duration(m_program.estimated_seconds));
     std::string out;
     for (const std::string& line : lines)
         out += m_blocks.comment_text(line) + "\n";
@@ -160,7 +146,7 @@ std::string ProgramWriter::value(std::string_view name) const
     if (name == "safe_z")
         return number('Z', m_program.safe_z_mm);
     if (name == "estimated_time")
-        return duration(m_program.estimated_seconds);
+        return format_duration(m_program.estimated_seconds);
     if (name == "tool")
         return std::to_string(m_tool < 0 ? 0 : m_tool);
     if (name == "tool_description")
@@ -375,6 +361,20 @@ std::vector<std::filesystem::path> gcode_file_paths(const std::filesystem::path&
                         (requested.stem().string() + "_T" + std::to_string(f.tool) +
                          requested.extension().string()));
     return paths;
+}
+
+std::string format_duration(double seconds)
+{
+    if (!(seconds >= 0.0) || !std::isfinite(seconds))
+        return "unknown";
+    const long total = std::lround(seconds);
+    const long h = total / 3600, m = total / 60 % 60, s = total % 60;
+    std::string out;
+    if (h > 0)
+        out += std::to_string(h) + " h ";
+    if (h > 0 || m > 0)
+        out += std::to_string(m) + " min ";
+    return out + std::to_string(s) + " s";
 }
 
 } // namespace basso::gcode

@@ -6,6 +6,8 @@
 
 #include "basso/io/exr.hpp"
 
+#include "basso/gcode/writer.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -34,19 +36,6 @@ HeightField dome()
             f.at(r, c) = static_cast<float>(2.0 * std::max(0.0, 1 - x * x - y * y));
         }
     return f;
-}
-
-/// The G-code writer's duration text ("1 min 5 s").
-std::string duration(double seconds)
-{
-    const long total = std::lround(seconds);
-    const long h = total / 3600, m = total / 60 % 60, s = total % 60;
-    std::string out;
-    if (h > 0)
-        out += std::to_string(h) + " h ";
-    if (h > 0 || m > 0)
-        out += std::to_string(m) + " min ";
-    return out + std::to_string(s) + " s";
 }
 
 /// The first `"key":value` (or `"key": value`) after `after` in a JSON text.
@@ -96,7 +85,7 @@ TEST_CASE("mill's G-code header gives the simulation's time, with the post's [ma
     io::write_exr(dir / "in.exr", dome());
     const auto [header, simulated] = mill_and_simulate(dir, "linuxcnc", "");
     CHECK(simulated > 10);
-    CHECK(header == duration(simulated));
+    CHECK(header == gcode::format_duration(simulated));
     // A slow machine in the post: a longer estimate, still the simulation's.
     test::write_file(dir / "slow.toml",
                      "inherits = \"linuxcnc\"\nname = \"slow\"\n[machine]\nrapid_mm_min = 1000\n"
@@ -104,7 +93,7 @@ TEST_CASE("mill's G-code header gives the simulation's time, with the post's [ma
     const auto [slow_header, slow] = mill_and_simulate(
         dir, q(dir / "slow.toml"), " --rapid 1000 --accel 20 --junction-deviation 0.002");
     CHECK(slow > simulated * 1.2);
-    CHECK(slow_header == duration(slow));
+    CHECK(slow_header == gcode::format_duration(slow));
 }
 
 TEST_CASE("run's report: each operation's estimate is its simulated time, [machine] in the job")
@@ -126,7 +115,8 @@ TEST_CASE("run's report: each operation's estimate is its simulated time, [machi
     const double simulated = json_number_after(report, "simulated", "accelerated_s");
     CHECK(estimated > 0);
     CHECK(estimated == simulated);
-    CHECK(header_time(test::read_file(dir / "out" / "job.nc")) == duration(estimated));
+    CHECK(header_time(test::read_file(dir / "out" / "job.nc")) ==
+          gcode::format_duration(estimated));
     // Faster acceleration, shorter job: the job's key reached the estimate.
     std::string fast = job;
     fast.replace(fast.find("= 50"), 4, "= 5000");

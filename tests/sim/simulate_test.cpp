@@ -2,6 +2,8 @@
 
 #include "basso/core/error.hpp"
 
+#include "sim_fixtures.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -12,17 +14,9 @@
 using namespace basso;
 using namespace basso::sim;
 
-namespace {
+using basso::test::stock_spec;
 
-StockSpec stock(double w, double h, double t, double pixel)
-{
-    StockSpec s;
-    s.width = w;
-    s.height = h;
-    s.thickness = t;
-    s.pixel = pixel;
-    return s;
-}
+namespace {
 
 SimResult run(const std::string& text, const tool::Cutter& cutter, const StockSpec& s)
 {
@@ -57,7 +51,7 @@ TEST_CASE("stock sizes parse and give whole cells")
 TEST_CASE("a flat end mill cuts a groove of exact depth and width")
 {
     const SimResult r = run("G0 Z1\nS1000 M3\nG0 X2 Y5\nG1 Z-1 F100\nG1 X8\nG0 Z5\n",
-                            tool::Cutter::flat(2.0), stock(10, 10, 5, 0.1));
+                            tool::Cutter::flat(2.0), stock_spec(10, 10, 5, 0.1));
     const HeightField& h = r.cut;
     // Cell centres at Y = (rows - r - 0.5) * 0.1: row 50 is Y 4.95, inside the groove.
     CHECK(h.at(50, 50) == Approx(-1));
@@ -75,7 +69,7 @@ TEST_CASE("an arc cut equals a brute-force sweep of the exact arc within 1 um")
     const tool::Cutter ball = tool::Cutter::ball(3.0);
     const std::string program = "G0 X8 Y4 Z1\nM3 S10000\nG1 Z-0.5 F500\n"
                                 "G3 X4 Y8 Z-1.5 I-4 J0\nG2 X2 Y4 R3\n";
-    const SimResult r = run(program, ball, stock(12, 12, 5, 0.1));
+    const SimResult r = run(program, ball, stock_spec(12, 12, 5, 0.1));
     const gcode::Program p = gcode::parse_program(program, "t");
     const HeightField& h = r.cut;
     double worst = 0.0, vertical_flat = 0.0;
@@ -118,7 +112,7 @@ TEST_CASE("warnings: rapid through material, spindle off, below the stock bottom
 {
     const SimResult r = run("G0 X5 Y5 Z-1\nG0 X7\nM3 S1000\nG1 Z-3 F100\nM5\nG1 X3\nM3\n"
                             "G1 Z-6\nG0 Z5\nG0 X1\nG0 Z-0.5\n",
-                            tool::Cutter::flat(2.0), stock(10, 10, 5, 0.1));
+                            tool::Cutter::flat(2.0), stock_spec(10, 10, 5, 0.1));
     CHECK(has_warning(r, WarningKind::rapid_cut, 1));
     CHECK(has_warning(r, WarningKind::rapid_cut, 2));
     CHECK(has_warning(r, WarningKind::spindle_off, 6));
@@ -139,9 +133,9 @@ TEST_CASE("the result does not depend on the number of threads")
     const tool::Cutter cutter = tool::Cutter::ball(3.0);
     const int threads = omp_get_max_threads();
     omp_set_num_threads(1);
-    const SimResult one = simulate(p, cutter, stock(20, 18, 5, 0.2));
+    const SimResult one = simulate(p, cutter, stock_spec(20, 18, 5, 0.2));
     omp_set_num_threads(std::max(2, threads));
-    const SimResult two = simulate(p, cutter, stock(20, 18, 5, 0.2));
+    const SimResult two = simulate(p, cutter, stock_spec(20, 18, 5, 0.2));
     omp_set_num_threads(threads);
     CHECK(one.cut.heights() == two.cut.heights());
     CHECK(one.owner == two.owner);

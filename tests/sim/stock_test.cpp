@@ -7,6 +7,8 @@
 
 #include "test_support.hpp"
 
+#include "sim_fixtures.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,17 +20,9 @@ using namespace basso::sim;
 
 using basso::test::error_source;
 
-namespace {
+using basso::test::stock_spec;
 
-StockSpec spec(double w, double h, double t, double pixel)
-{
-    StockSpec s;
-    s.width = w;
-    s.height = h;
-    s.thickness = t;
-    s.pixel = pixel;
-    return s;
-}
+namespace {
 
 } // namespace
 
@@ -62,43 +56,46 @@ TEST_CASE("stock cells: whole when the size is a whole number of pixels, else on
         // n * pixel is a whole number of cells up to rounding of the product;
         // m + part pixels is not (the last cell overhangs).
         const double fraction = part(rng);
-        const StockSpec s = spec(n * pixel, (m - 1 + fraction) * pixel, 5.0, pixel);
+        const StockSpec s = stock_spec(n * pixel, (m - 1 + fraction) * pixel, 5.0, pixel);
         INFO("pixel " << pixel << " n " << n << " m " << m << " + " << fraction);
         REQUIRE(s.cols() == n);
         REQUIRE(s.rows() == m);
     }
     // Hand-computed: 80 / 0.125 = 640; 54.5 / 0.125 = 436; 10 / 3 = 3.33 -> 4;
     // 0.3 / 0.1 = 2.9999999999999996 is 3 (within 1e-6), not 4.
-    CHECK(spec(80, 54.5, 10, 0.125).cols() == 640);
-    CHECK(spec(80, 54.5, 10, 0.125).rows() == 436);
-    CHECK(spec(10, 10, 1, 3).cols() == 4);
-    CHECK(spec(0.3, 0.7, 1, 0.1).cols() == 3);
-    CHECK(spec(0.3, 0.7, 1, 0.1).rows() == 7);
-    CHECK(spec(1.00001, 1, 1, 0.5).cols() == 3);   // 2.00002 cells: off by more than 1e-6
-    CHECK(spec(1.0000001, 1, 1, 0.5).cols() == 2); // 2.0000002 cells: within 1e-6
+    CHECK(stock_spec(80, 54.5, 10, 0.125).cols() == 640);
+    CHECK(stock_spec(80, 54.5, 10, 0.125).rows() == 436);
+    CHECK(stock_spec(10, 10, 1, 3).cols() == 4);
+    CHECK(stock_spec(0.3, 0.7, 1, 0.1).cols() == 3);
+    CHECK(stock_spec(0.3, 0.7, 1, 0.1).rows() == 7);
+    CHECK(stock_spec(1.00001, 1, 1, 0.5).cols() == 3);   // 2.00002 cells: off by more than 1e-6
+    CHECK(stock_spec(1.0000001, 1, 1, 0.5).cols() == 2); // 2.0000002 cells: within 1e-6
 }
 
 TEST_CASE("check_stock rejects non-positive sizes and grids that are too large", "[stock]")
 {
-    CHECK_NOTHROW(check_stock(spec(80, 60, 10, 0.1), "--stock"));
-    CHECK(error_source([] { check_stock(spec(80, 60, 10, 0.0), "--pixel"); }) == "--pixel");
-    CHECK(error_source([] { check_stock(spec(80, 60, 10, -0.1), "--pixel"); }) == "--pixel");
-    CHECK(error_source([] { check_stock(spec(80, 60, 10, NAN), "--pixel"); }) == "--pixel");
-    CHECK(error_source([] { check_stock(spec(0, 60, 10, 0.1), "--stock"); }) == "--stock");
-    CHECK(error_source([] { check_stock(spec(80, 60, -1, 0.1), "--stock"); }) == "--stock");
+    CHECK_NOTHROW(check_stock(stock_spec(80, 60, 10, 0.1), "--stock"));
+    CHECK(error_source([] { check_stock(stock_spec(80, 60, 10, 0.0), "--pixel"); }) == "--pixel");
+    CHECK(error_source([] { check_stock(stock_spec(80, 60, 10, -0.1), "--pixel"); }) == "--pixel");
+    CHECK(error_source([] { check_stock(stock_spec(80, 60, 10, NAN), "--pixel"); }) == "--pixel");
+    CHECK(error_source([] { check_stock(stock_spec(0, 60, 10, 0.1), "--stock"); }) == "--stock");
+    CHECK(error_source([] { check_stock(stock_spec(80, 60, -1, 0.1), "--stock"); }) == "--stock");
     // A side beyond max_grid_side cells (either side, or a fraction of a
     // cell beyond it) fails; max_grid_side a side is fine.
     const double side = static_cast<double>(max_grid_side);
-    CHECK(error_source([&] { check_stock(spec(side + 1, 1, 1, 1), "--stock"); }) == "--stock");
-    CHECK(error_source([&] { check_stock(spec(1, side + 0.5, 1, 1), "--stock"); }) == "--stock");
-    CHECK(error_source([&] { check_stock(spec(3, 2 * side, 1, 0.5), "--stock"); }) == "--stock");
-    CHECK_NOTHROW(check_stock(spec(side, side, 1, 1), "--stock"));
-    CHECK_NOTHROW(check_stock(spec(0.5 * side, 1, 1, 0.5), "--stock"));
+    CHECK(error_source([&] { check_stock(stock_spec(side + 1, 1, 1, 1), "--stock"); }) ==
+          "--stock");
+    CHECK(error_source([&] { check_stock(stock_spec(1, side + 0.5, 1, 1), "--stock"); }) ==
+          "--stock");
+    CHECK(error_source([&] { check_stock(stock_spec(3, 2 * side, 1, 0.5), "--stock"); }) ==
+          "--stock");
+    CHECK_NOTHROW(check_stock(stock_spec(side, side, 1, 1), "--stock"));
+    CHECK_NOTHROW(check_stock(stock_spec(0.5 * side, 1, 1, 0.5), "--stock"));
 }
 
 TEST_CASE("a fresh stock map is all foreground at Z = 0 on the stock's grid", "[stock]")
 {
-    const StockSpec s = spec(12.3, 4.5, 2, 0.2);
+    const StockSpec s = stock_spec(12.3, 4.5, 2, 0.2);
     const HeightField map = make_stock_map(s);
     CHECK(map.cols() == 62); // 61.5 -> 62
     CHECK(map.rows() == 23); // 22.5 -> 23

@@ -35,4 +35,8 @@ std::vector<GcodeFile> write_gcode(const toolpath::Program& program, const Post&
 std::vector<std::filesystem::path> gcode_file_paths(const std::filesystem::path& requested,
                                                     const std::vector<GcodeFile>& files);
 
+/// A machining time as the header writes it ("1 h 2 min 5 s", "42 s"),
+/// rounded to whole seconds; "unknown" for a negative or non-finite time.
+std::string format_duration(double seconds);
+
 } // namespace basso::gcode
