@@ -10,7 +10,8 @@ foreach(source ${bench_sources})
   target_link_libraries(${name} PRIVATE basso::io basso::relief basso::morph basso::toolpath
                                         basso::gcode basso::sim OpenMP::OpenMP_CXX)
   target_compile_definitions(${name} PRIVATE BASSO_EXE="$<TARGET_FILE:basso>"
-                                               BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors")
+                                               BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
+                                               BASSO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(${name} basso)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -39,7 +39,8 @@ target_compile_definitions(basso_cli PRIVATE
   BASSO_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
   BASSO_INSTALLED_POST_DIR="${CMAKE_INSTALL_PREFIX}/share/basso/postprocessors")
 target_link_libraries(basso_cli PUBLIC basso::core basso::io basso::relief basso::tool
-  basso::morph basso::toolpath basso::gcode basso::sim CLI11::CLI11 tomlplusplus::tomlplusplus)
+  basso::morph basso::toolpath basso::gcode basso::sim CLI11::CLI11 tomlplusplus::tomlplusplus
+  OpenMP::OpenMP_CXX)
 
 add_executable(basso cli/main.cpp)
 basso_warnings(basso)

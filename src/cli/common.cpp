@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <exception>
 #include <unistd.h>
+
+#include <sys/resource.h>
 
 namespace basso::cli {
 
@@ -106,6 +109,35 @@ std::string format_seconds(double seconds)
     else
         std::snprintf(text, sizeof text, "%.2f s", seconds);
     return text;
+}
+
+void run_in_parallel(const std::vector<std::function<void()>>& tasks,
+                     const std::function<void(std::size_t done)>& on_done)
+{
+    std::vector<std::exception_ptr> errors(tasks.size());
+    std::size_t done = 0;
+    const auto n = static_cast<std::ptrdiff_t>(tasks.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        try {
+            tasks[k]();
+        } catch (...) {
+            errors[k] = std::current_exception();
+        }
+#pragma omp critical(basso_run_in_parallel)
+        on_done(++done);
+    }
+    for (const std::exception_ptr& e : errors)
+        if (e)
+            std::rethrow_exception(e);
+}
+
+double peak_memory_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
 } // namespace basso::cli

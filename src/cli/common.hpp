@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace basso::cli {
 
@@ -68,5 +69,15 @@ std::string number_text(double value);
 
 /// A "12.3 ms"/"1.23 s" style duration for humans.
 std::string format_seconds(double seconds);
+
+/// Runs every task once, on all OpenMP threads (one task at a time each,
+/// in order of the list), calling `on_done(count)` (serialised) after each
+/// one finishes. When tasks throw, the others still run and the first
+/// exception (in list order) is rethrown after all have finished.
+void run_in_parallel(const std::vector<std::function<void()>>& tasks,
+                     const std::function<void(std::size_t done)>& on_done);
+
+/// The process's largest resident memory so far (MB, getrusage's ru_maxrss).
+double peak_memory_mb();
 
 } // namespace basso::cli

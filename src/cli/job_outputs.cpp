@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 namespace basso::cli {
@@ -25,25 +26,38 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
                                            const Progress& progress)
 {
     const auto start = std::chrono::steady_clock::now();
+    // Every file is independent of the others: write them on all threads,
+    // the slowest (the shaded PNGs) first. Each writes through its own
+    // temporary file (OutputFile), so a failure leaves nothing half-written.
     std::vector<std::string> names;
-    auto out = [&](const std::string& name) {
+    std::vector<std::function<void()>> writes;
+    auto add = [&](const std::string& name, std::function<void(const fs::path&)> write) {
         names.push_back(name);
-        progress.update("run: writing " + name, 0.0);
-        return folder / name;
+        writes.push_back([path = folder / name, write = std::move(write)] { write(path); });
     };
-    io::write_height_field(out("relief.exr"), r.relief);
-    io::write_image_png(out("relief.png"),
-                        io::render_shaded(r.relief, relief_preview_options(r.relief)));
+    add("relief.exr", [&](const fs::path& p) { io::write_height_field(p, r.relief); });
+    add("relief.png", [&](const fs::path& p) {
+        io::write_image_png(p, io::render_shaded(r.relief, relief_preview_options(r.relief)));
+    });
     if (job.write_stl)
-        write_relief_stl(out("relief.stl"), r.relief, job.stl_base_mm, job.stl_max_cells);
+        add("relief.stl", [&](const fs::path& p) {
+            write_relief_stl(p, r.relief, job.stl_base_mm, job.stl_max_cells);
+        });
     for (std::size_t i = 0; i < r.gcode.size(); ++i)
-        write_text_file(out(r.gcode_names[i]), r.gcode[i].text);
-    io::write_exr(out("cut.exr"), r.cut);
-    io::write_image_png(out("cut.png"),
-                        io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
-    io::write_rgb_png(out("deviation.png"), r.deviation.gouge.cols(), r.deviation.gouge.rows(),
-                      sim::heat_map_rgb(r.deviation));
-    write_toolpath_png(out("toolpath.png").string(), r.relief_z, r.planned.program);
+        add(r.gcode_names[i], [&r, i](const fs::path& p) { write_text_file(p, r.gcode[i].text); });
+    add("cut.exr", [&](const fs::path& p) { io::write_exr(p, r.cut); });
+    add("cut.png", [&](const fs::path& p) {
+        io::write_image_png(p, io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
+    });
+    add("deviation.png", [&](const fs::path& p) {
+        io::write_rgb_png(p, r.deviation.gouge.cols(), r.deviation.gouge.rows(),
+                          sim::heat_map_rgb(r.deviation));
+    });
+    add("toolpath.png",
+        [&](const fs::path& p) { write_toolpath_png(p.string(), r.relief_z, r.planned.program); });
+    run_in_parallel(writes, [&](std::size_t done) {
+        progress.update("run: writing outputs", double(done) / double(writes.size()));
+    });
     names.push_back("report.json");
     r.steps.push_back(
         {"write outputs",
@@ -145,7 +159,8 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
     for (std::size_t i = 0; i < r.steps.size(); ++i)
         o << (i ? "," : "") << "{\"name\":" << quoted(r.steps[i].name)
           << ",\"seconds\":" << num(r.steps[i].seconds) << "}";
-    o << "],\"outputs\":" << files_json(outputs) << "}\n";
+    o << "],\"peak_memory_mb\":" << num(std::round(peak_memory_mb()))
+      << ",\"outputs\":" << files_json(outputs) << "}\n";
     return o.str();
 }
 
@@ -183,8 +198,8 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
         steps += (steps.empty() ? "" : ", ") + s.name + " " + format_seconds(s.seconds);
         total += s.seconds;
     }
-    std::printf("  time: %s (%s) -> %s/\n", format_seconds(total).c_str(), steps.c_str(),
-                folder.string().c_str());
+    std::printf("  time: %s (%s), peak memory %.0f MB -> %s/\n", format_seconds(total).c_str(),
+                steps.c_str(), peak_memory_mb(), folder.string().c_str());
 }
 
 } // namespace basso::cli

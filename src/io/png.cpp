@@ -183,6 +183,12 @@ bool write_png_rows(PngState& state, png_uint_32 width, png_uint_32 height, int 
     if (setjmp(png_jmpbuf(state.png)))
         return false;
     png_init_io(state.png, state.file);
+    // Speed over the last few percent of size: on the 1680 x 1500 shaded
+    // renders of a job, zlib level 1 with the Up filter writes in 0.14 s
+    // what the defaults (level 6, adaptive filters) write in 0.96 s, for a
+    // file 6 % larger (2.57 against 2.43 MB).
+    png_set_compression_level(state.png, 1);
+    png_set_filter(state.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_IHDR(state.png, state.info, width, height, bit_depth, colour_type, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(state.png, state.info);

@@ -1,0 +1,237 @@
+// Whole-job benchmark: `basso run` of the shipped plaque job (examples/plaque.toml)
+// at the resolutions carvers use, timed step by step as the job reports them.
+//
+//   job_bench [--busy N] [--threads default|1|both] [--repeat K] [CASE...]
+//
+// CASE is a width in pixels: 400 (the job as shipped, 0.2 mm cells), 1600
+// (the 80 mm plaque at 0.05 mm cells, simulated at 0.05 mm) or 6000 (a
+// 300 mm panel at 0.05 mm cells); default 400 1600. --busy N starts N
+// busy-looping processes beside the job (a machine doing other work); they
+// stop themselves when the benchmark ends or after 15 minutes. --threads both
+// runs every case with the default threads and with OMP_NUM_THREADS=1.
+//
+// One JSON line per run on stdout:
+//   {"bench":"job","case":"plaque1600","width_px":1600,"cells":...,"busy":0,
+//    "threads":"default","wall_s":...,"peak_rss_mb":...,"steps":{"relief":...},"exit":0}
+// wall_s is the whole process (reading the mesh to writing report.json);
+// peak_rss_mb is the job process's maximum resident set (getrusage).
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using clock_type = std::chrono::steady_clock;
+
+struct JobCase {
+    std::string name;
+    int width_px = 400;
+    double width_mm = 80;    // relief width
+    double sim_pixel_mm = 0; // 0: the relief's pixel (the job's default)
+};
+
+JobCase job_case(int width_px)
+{
+    if (width_px == 6000)
+        return {"panel6000", 6000, 300, 0.05};
+    JobCase c{"plaque" + std::to_string(width_px), width_px, 80, 0};
+    if (width_px != 400)
+        c.sim_pixel_mm = 80.0 / width_px;
+    return c;
+}
+
+std::string read_text(const fs::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The shipped plaque job with its resolution (and, for the panel, its size)
+// changed and every path made absolute.
+std::string job_text(const JobCase& c)
+{
+    const fs::path examples = BASSO_SOURCE_EXAMPLES_DIR;
+    std::string t = read_text(examples / "plaque.toml");
+    const double scale = c.width_mm / 80.0;
+    auto replace = [&t](const std::string& pattern, const std::string& with) {
+        t = std::regex_replace(t, std::regex(pattern), with);
+    };
+    replace(R"(tools = "tools.toml")", "tools = \"" + (examples / "tools.toml").string() + "\"");
+    replace(R"(mesh = "models/medallion.stl")",
+            "mesh = \"" + (examples / "models" / "medallion.stl").string() + "\"");
+    replace(R"(width_px = 400.*)", "width_px = " + std::to_string(c.width_px));
+    replace(R"(\nwidth_mm = 80)", "\nwidth_mm = " + std::to_string(c.width_mm));
+    replace(R"(width_mm = 84.*)", "width_mm = " + std::to_string(c.width_mm + 4));
+    replace(R"(height_mm = 75)", "height_mm = " + std::to_string(75 * scale));
+    if (c.sim_pixel_mm > 0)
+        t += "\n[output]\nsim_pixel_mm = " + std::to_string(c.sim_pixel_mm) + "\n";
+    return t;
+}
+
+// Busy loops beside the job: children that spin until the parent is gone,
+// the benchmark kills them, or 15 minutes have passed.
+std::vector<pid_t> start_busy(int n)
+{
+    std::vector<pid_t> pids;
+    const pid_t parent = getpid();
+    for (int i = 0; i < n; ++i) {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            const auto end = clock_type::now() + std::chrono::minutes(15);
+            volatile unsigned long spin = 0;
+            while (getppid() == parent && clock_type::now() < end)
+                for (int k = 0; k < 1000000; ++k)
+                    spin = spin + 1;
+            _exit(0);
+        }
+        if (pid > 0)
+            pids.push_back(pid);
+    }
+    return pids;
+}
+
+void stop_busy(const std::vector<pid_t>& pids)
+{
+    for (pid_t pid : pids)
+        kill(pid, SIGKILL);
+    for (pid_t pid : pids)
+        waitpid(pid, nullptr, 0);
+}
+
+struct RunResult {
+    int exit = 0;
+    double wall_s = 0;
+    double peak_rss_mb = 0;
+};
+
+RunResult run_basso(const std::vector<std::string>& args, bool one_thread)
+{
+    std::vector<std::string> env_text;
+    for (char** e = environ; *e; ++e)
+        if (std::string(*e).rfind("OMP_NUM_THREADS=", 0) != 0)
+            env_text.emplace_back(*e);
+    if (one_thread)
+        env_text.emplace_back("OMP_NUM_THREADS=1");
+    std::vector<char*> env;
+    for (std::string& e : env_text)
+        env.push_back(e.data());
+    env.push_back(nullptr);
+    std::vector<std::string> arg_text = args;
+    std::vector<char*> argv;
+    for (std::string& a : arg_text)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    // The job's summary and progress would break the JSON lines.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    RunResult r;
+    const auto start = clock_type::now();
+    pid_t pid = 0;
+    r.exit = posix_spawn(&pid, BASSO_EXE, &actions, nullptr, argv.data(), env.data());
+    if (r.exit == 0) {
+        int status = 0;
+        rusage usage{};
+        wait4(pid, &status, 0, &usage);
+        r.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+        r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    }
+    r.wall_s = std::chrono::duration<double>(clock_type::now() - start).count();
+    posix_spawn_file_actions_destroy(&actions);
+    return r;
+}
+
+// {"relief":0.5,...} from the report's "steps":[{"name":"relief","seconds":0.5},...].
+std::string steps_json(const std::string& report)
+{
+    const std::size_t at = report.find("\"steps\":[");
+    if (at == std::string::npos)
+        return "{}";
+    const std::string tail = report.substr(at, report.find(']', at) - at);
+    const std::regex step(R"re(\{"name":"([^"]*)","seconds":([-0-9.eE+]+)\})re");
+    std::string out = "{";
+    for (auto it = std::sregex_iterator(tail.begin(), tail.end(), step);
+         it != std::sregex_iterator(); ++it)
+        out += (out.size() > 1 ? ",\"" : "\"") + (*it)[1].str() + "\":" + (*it)[2].str();
+    return out + "}";
+}
+
+void run_case(const JobCase& c, int busy, bool one_thread)
+{
+    const fs::path dir = fs::temp_directory_path() / "basso_job_bench" / c.name;
+    fs::create_directories(dir);
+    const fs::path job = dir / "job.toml";
+    std::ofstream(job) << job_text(c);
+    const fs::path out = dir / "out";
+    fs::remove_all(out);
+    const RunResult r = run_basso({BASSO_EXE, "run", job.string(), "-o", out.string()}, one_thread);
+    const std::string report = read_text(out / "report.json");
+    std::smatch m;
+    long cells = 0;
+    if (std::regex_search(report, m, std::regex(R"re("cols":([0-9]+),"rows":([0-9]+))re")))
+        cells = std::stol(m[1]) * std::stol(m[2]);
+    std::printf("{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
+                "\"threads\":\"%s\",\"wall_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
+                "\"exit\":%d}\n",
+                c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s,
+                r.peak_rss_mb, steps_json(report).c_str(), r.exit);
+    std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    int busy = 0, repeat = 1;
+    std::string threads = "default";
+    std::vector<int> widths;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--busy" && i + 1 < argc)
+            busy = std::atoi(argv[++i]);
+        else if (a == "--threads" && i + 1 < argc)
+            threads = argv[++i];
+        else if (a == "--repeat" && i + 1 < argc)
+            repeat = std::max(1, std::atoi(argv[++i]));
+        else if (a == "400" || a == "1600" || a == "6000")
+            widths.push_back(std::atoi(a.c_str()));
+        else {
+            std::fprintf(stderr,
+                         "usage: job_bench [--busy N] [--threads default|1|both] [--repeat K] "
+                         "[400|1600|6000]...\n");
+            return 2;
+        }
+    }
+    if (widths.empty())
+        widths = {400, 1600};
+    const std::vector<pid_t> busy_pids = start_busy(busy);
+    for (int w : widths)
+        for (int k = 0; k < repeat; ++k) {
+            if (threads != "1")
+                run_case(job_case(w), busy, false);
+            if (threads != "default")
+                run_case(job_case(w), busy, true);
+        }
+    stop_busy(busy_pids);
+    return 0;
+}
