@@ -233,6 +233,11 @@ void JobLoader::read_root(JobTable& t)
         }
     }
     m_job.tolerance_mm = t.positive("tolerance_mm").value_or(m_job.tolerance_mm);
+    try {
+        gcode::require_writable_tolerance(m_job.post, m_job.tolerance_mm);
+    } catch (const InputError& e) {
+        t.fail("tolerance_mm", e.problem());
+    }
     m_job.safe_z_mm = t.positive("safe_z_mm").value_or(m_job.safe_z_mm);
     m_job.grid_mm = t.positive("grid_mm");
     m_job.die = t.boolean("die").value_or(false);

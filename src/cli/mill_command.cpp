@@ -244,7 +244,8 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     const gcode::Post post =
         naming_settings(mill_flags, [&] { return gcode::load_post(o.post, post_dirs()); });
     const Tools tools = resolve_tools(o);
-    toolpath::MillJob job = make_job(o, tools);               // checked before the relief is loaded
+    toolpath::MillJob job = make_job(o, tools); // checked before the relief is loaded
+    naming_settings(mill_flags, [&] { gcode::require_writable_tolerance(post, job.tolerance_mm); });
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
     const HeightField relief = load_relief(o, job, global.quiet);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());

@@ -95,6 +95,11 @@ TEST_CASE("mill rejects bad input with exit 2, one line and no output")
     expect_bad(dir, "--tool flat:12", "larger than the stock");
     expect_bad(dir, "--tool ball:2 --boundary circle:11", "larger than the stock");
     expect_bad(dir, "--tool ball:2 --tolerance 0", "--tolerance");
+    // linuxcnc writes 3 decimals: 1e-9 mm would make a huge program it cannot hold.
+    expect_bad(dir, "--tool ball:2 --tolerance 1e-9",
+               "--tolerance: 1e-09 mm is finer than post 'linuxcnc' can write "
+               "(coordinates in steps of 0.001 mm)");
+    expect_bad(dir, "--tool ball:2 --tolerance 0.0005", "use at least 0.001");
     test::write_file(
         dir / "tools.toml",
         "[[tool]]\nname = \"short\"\nshape = \"ball\"\ndiameter = 2.0\nflute_length = 1.0\n");

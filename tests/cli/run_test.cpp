@@ -228,6 +228,10 @@ TEST_CASE("broken job files exit 2 naming the file and the key")
     {
         expect_broken(replaced(job, "stepover = 1.5", "stepover = 4"), "operation[1].stepover");
     }
+    SECTION("a tolerance finer than the post writes coordinates")
+    {
+        expect_broken("tolerance_mm = 1e-9\n" + job, "tolerance_mm");
+    }
     SECTION("unknown post")
     {
         expect_broken(replaced(job, "\"grbl\"", "\"nope\""), "post");

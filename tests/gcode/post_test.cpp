@@ -166,3 +166,29 @@ TEST_CASE("describe_post writes a post that loads back to the same post", "[post
         CHECK(body(gcode::describe_post(again)) == body(text));
     }
 }
+
+TEST_CASE("a post's coordinate resolution follows its X Y Z decimals, units and scale")
+{
+    const gcode::Post linuxcnc = gcode::load_post("linuxcnc", test::post_search());
+    CHECK(gcode::coordinate_resolution_mm(linuxcnc) == Approx(0.001));
+    CHECK(gcode::coordinate_resolution_mm(gcode::load_post("mach3", test::post_search())) ==
+          Approx(0.0001));
+    gcode::Post p = linuxcnc;
+    p.units = gcode::OutputUnits::inch; // 4 decimals of an inch
+    CHECK(gcode::coordinate_resolution_mm(p) == Approx(0.00254));
+    p = linuxcnc;
+    p.words['Z' - 'A'].decimals_mm = 2; // the coarsest axis counts
+    CHECK(gcode::coordinate_resolution_mm(p) == Approx(0.01));
+    p.words['Z' - 'A'].scale = 10.0; // Z written in tenths of a mm... with 2 decimals
+    CHECK(gcode::coordinate_resolution_mm(p) == Approx(0.001));
+
+    CHECK_NOTHROW(gcode::require_writable_tolerance(linuxcnc, 0.001));
+    CHECK_NOTHROW(gcode::require_writable_tolerance(linuxcnc, 0.01));
+    CHECK_THROWS_AS(gcode::require_writable_tolerance(linuxcnc, 0.0009), InputError);
+    try {
+        gcode::require_writable_tolerance(linuxcnc, 1e-9);
+    } catch (const InputError& e) {
+        CHECK(e.source() == "tolerance");
+        CHECK(std::string(e.problem()).find("0.001 mm") != std::string::npos);
+    }
+}

@@ -181,4 +181,13 @@ const std::vector<std::string>& template_placeholders(const std::string& templat
 /// `basso posts --show`.
 std::string describe_post(const Post& post);
 
+/// The coarsest step (mm) in which the post writes an X, Y or Z coordinate:
+/// 10^-decimals of the word in the post's units, divided by the word's scale.
+double coordinate_resolution_mm(const Post& post);
+
+/// Throws InputError("tolerance", ...) when `tolerance_mm` is finer than
+/// coordinate_resolution_mm: a program cannot hold a path to a tolerance
+/// below the step its coordinates are written in.
+void require_writable_tolerance(const Post& post, double tolerance_mm);
+
 } // namespace basso::gcode
