@@ -26,6 +26,10 @@ int run(int argc, char** argv)
     app.require_subcommand(1);
     GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "no progress output on stderr");
+    app.add_option("--max-memory", global.max_memory_gb,
+                   "refuse work estimated to need more memory than this (GB; default: the "
+                   "machine's, or its cgroup limit)")
+        ->check(CLI::PositiveNumber);
 
     std::vector<Command> commands = {
         add_relief_command(app, global), add_machinable_command(app, global),

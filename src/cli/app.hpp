@@ -14,6 +14,7 @@ namespace basso::cli {
 /// Options every subcommand shares.
 struct GlobalOptions {
     bool quiet = false;
+    double max_memory_gb = 0.0; ///< --max-memory; 0: the machine's (or cgroup's) memory
 };
 
 /// A subcommand registers its options on `app` and returns the action to run

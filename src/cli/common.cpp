@@ -1,10 +1,12 @@
 #include "common.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/resources.hpp"
 #include "basso/core/units.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <unistd.h>
@@ -131,6 +133,31 @@ void run_in_parallel(const std::vector<std::function<void()>>& tasks,
     for (const std::exception_ptr& e : errors)
         if (e)
             std::rethrow_exception(e);
+}
+
+void require_memory(const MemoryBudget& budget, double bytes, const std::string& setting,
+                    const std::string& what, const std::function<std::string(double)>& fits)
+{
+    const double limit = budget.max_gb > 0 ? budget.max_gb * 1e9 : memory_limit_bytes();
+    const double held = resident_bytes();
+    const std::string has = budget.max_gb > 0 ? "the limit set is " + format_bytes(limit)
+                                              : "this machine has " + format_bytes(limit);
+    if (limit > 0 && held + bytes > limit) {
+        // 5 % of the room kept back: the estimates are within about 30 %.
+        const double share = std::max(0.0, 0.95 * (limit - held) / bytes);
+        throw InputError(setting, what + " needs about " + format_bytes(held + bytes) +
+                                      " of memory; " + has + ": " + fits(share));
+    }
+    if (!budget.quiet && bytes > 1e9)
+        std::fprintf(stderr, "basso: %s: about %s of memory (%s)\n", what.c_str(),
+                     format_bytes(held + bytes).c_str(), has.c_str());
+}
+
+std::string coarser_pixel(double pixel_mm, double share)
+{
+    const double p = pixel_mm / std::sqrt(std::max(share, 1e-12));
+    const double unit = std::pow(10.0, std::floor(std::log10(p)) - 1.0);
+    return number_text(std::ceil(p / unit - 1e-9) * unit);
 }
 
 double peak_memory_mb()

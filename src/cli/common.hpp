@@ -77,6 +77,26 @@ std::string format_seconds(double seconds);
 void run_in_parallel(const std::vector<std::function<void()>>& tasks,
                      const std::function<void(std::size_t done)>& on_done);
 
+/// The memory a command may use: a limit the user set (GB; --max-memory,
+/// a job's max_memory_gb), else the machine's or its cgroup's.
+struct MemoryBudget {
+    double max_gb = 0.0; ///< 0: no limit set
+    bool quiet = false;  ///< no estimate on stderr
+};
+
+/// Before a big step: throws InputError(setting, ...) when the process's
+/// resident memory now plus `bytes` (the step's estimated peak) exceeds the
+/// budget, saying "<what> needs about 31 GB of memory; this machine has
+/// 23 GB: <fits(a)>", where a < 1 is the share of the step's cells that
+/// would fit and fits(a) says what would ("at most 20600 px wide fits"). An estimate above 1 GB
+/// that fits is printed on stderr first (unless quiet).
+void require_memory(const MemoryBudget& budget, double bytes, const std::string& setting,
+                    const std::string& what, const std::function<std::string(double)>& fits);
+
+/// The cell size (mm, two significant figures, rounded up) at which a grid
+/// of `pixel_mm` cells has `share` of its cells: pixel / sqrt(share).
+std::string coarser_pixel(double pixel_mm, double share);
+
 /// The process's largest resident memory so far (MB, getrusage's ru_maxrss).
 double peak_memory_mb();
 

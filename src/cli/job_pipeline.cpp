@@ -55,7 +55,12 @@ private:
 HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats)
 {
     try {
-        HeightField input = load_relief_input(job.input, progress);
+        ReliefInputOptions input_options = job.input;
+        input_options.memory = {job.max_memory_gb, progress.silent()};
+        input_options.relief_bytes = [&job](double cells) {
+            return relief::estimated_peak_bytes(cells, job.relief.method);
+        };
+        HeightField input = load_relief_input(input_options, progress);
         if (!input.pixel_known())
             throw InputError(
                 job.file.string(), "",
@@ -172,6 +177,19 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     r.stock = {r.relief_z.width_mm(), r.relief_z.height_mm(), thickness,
                job.sim_pixel_mm.value_or(r.relief_z.pixel())};
     sim::check_stock(r.stock, "output.sim_pixel_mm");
+    // The simulation, beside the relief and the toolpaths that are still held.
+    try {
+        require_memory({job.max_memory_gb, progress.silent()},
+                       sim::estimated_simulation_bytes(r.stock, true), "output.sim_pixel_mm",
+                       "simulating on " + std::to_string(r.stock.cols()) + " x " +
+                           std::to_string(r.stock.rows()) + " cells",
+                       [&](double share) {
+                           return "cells of " + coarser_pixel(r.stock.pixel, share) +
+                                  " mm or larger fit";
+                       });
+    } catch (const InputError& e) {
+        throw InputError(job.file.string(), "", "key 'output.sim_pixel_mm': " + e.problem());
+    }
     progress.update("run: toolpaths", 0.0);
     r.planned = plan_job(job, r.relief_z, thickness, progress);
     clock.lap("toolpaths");

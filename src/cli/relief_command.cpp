@@ -139,8 +139,13 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
         naming_settings(relief_flags, [&] { return make_params(o); });
     check_outputs(o);
     const Progress progress = console_progress(global.quiet);
+    ReliefInputOptions input_options = o.input;
+    input_options.memory = {global.max_memory_gb, global.quiet};
+    input_options.relief_bytes = [&params](double cells) {
+        return relief::estimated_peak_bytes(cells, params.method);
+    };
     HeightField input =
-        naming_settings(relief_flags, [&] { return load_relief_input(o.input, progress); });
+        naming_settings(relief_flags, [&] { return load_relief_input(input_options, progress); });
     relief::ReliefStats stats;
     HeightField result;
     try {

@@ -7,9 +7,47 @@
 #include "basso/io/rasterize.hpp"
 #include "basso/morph/resample.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 namespace basso::cli {
 
 namespace {
+
+std::string cells_text(double rows, double cols)
+{
+    return std::to_string(static_cast<long long>(cols)) + " x " +
+           std::to_string(static_cast<long long>(rows)) + " cells";
+}
+
+/// The relief of a rows x cols grid must fit the memory budget. `setting`
+/// says what made it that big: "width" (columns), "pixel" (mm) or the input
+/// file (an image's own grid).
+void check_relief_memory(const ReliefInputOptions& options, double rows, double cols,
+                         double pixel_mm)
+{
+    if (!options.relief_bytes)
+        return;
+    const double bytes = options.relief_bytes(rows * cols);
+    const std::string cells = cells_text(rows, cols);
+    if (options.grid.pixel_mm && !options.width_px) {
+        require_memory(
+            options.memory, bytes, "pixel",
+            "a grid of " + number_text(pixel_mm) + " mm cells (" + cells + ")", [&](double share) {
+                return "cells of " + coarser_pixel(pixel_mm, share) + " mm or larger fit";
+            });
+        return;
+    }
+    const std::string setting = options.width_px ? "width" : options.path.string();
+    const std::string what =
+        options.width_px ? std::to_string(*options.width_px) + " px wide (" + cells + ")" : cells;
+    require_memory(options.memory, bytes, setting, what, [&](double share) {
+        const double w = std::floor(cols * std::sqrt(share) / 100.0) * 100.0;
+        return "at most " + std::to_string(static_cast<long long>(std::max(100.0, w))) +
+               " px wide fits";
+    });
+}
 
 HeightField load_mesh(const ReliefInputOptions& options, const Progress& progress)
 {
@@ -23,6 +61,8 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
     raster.width_px = options.width_px.value_or(default_mesh_width_px);
     if (options.grid.pixel_mm)
         raster.pixel_mm = require_positive(*options.grid.pixel_mm, "pixel");
+    const io::RasterSize size = io::raster_size(mesh, raster);
+    check_relief_memory(options, size.rows, size.cols, size.pixel);
     progress.update("rasterizing", 0.0);
     HeightField field = io::rasterize(mesh, raster);
     progress.done("rasterizing");
@@ -46,10 +86,15 @@ HeightField load_image(const ReliefInputOptions& options)
     if (options.width_px && *options.width_px != field.cols()) {
         if (*options.width_px < 2)
             throw InputError("width", "must be at least 2");
+        const double scale = double(*options.width_px) / field.cols();
+        check_relief_memory(options, std::ceil(field.rows() * scale), *options.width_px,
+                            field.pixel() / scale);
         const double pixel = field.pixel() * field.cols() / *options.width_px;
         const bool known = field.pixel_known();
         field = morph::resample(field, pixel);
         field.set_pixel_known(known);
+    } else {
+        check_relief_memory(options, field.rows(), field.cols(), field.pixel());
     }
     return field;
 }

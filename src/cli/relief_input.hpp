@@ -5,6 +5,7 @@
 #include "common.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,10 @@ struct ReliefInputOptions {
     std::optional<int> width_px;     ///< meshes: columns; images: resample to
     std::optional<float> background; ///< images: background level
     GridSizeOptions grid;            ///< physical size (--pixel / --size-mm)
+    /// The relief's peak memory for a grid of this many cells (0: not
+    /// checked), held against `memory` before the grid is made.
+    std::function<double(double cells)> relief_bytes;
+    MemoryBudget memory;
 };
 
 /// Default columns when a mesh is rasterized without --width-px or --pixel.
@@ -27,7 +32,8 @@ constexpr int default_mesh_width_px = 800;
 /// unless --width-px resamples it (bicubic). Throws InputError naming the
 /// setting in neutral words ("view", "background", "width", "pixel", "size";
 /// GridSizeOptions::apply says "--pixel" / "--size-mm"), for the relief
-/// command and a job to name their own way.
+/// command and a job to name their own way; "width" / "pixel" / the file
+/// also when the relief would need more memory than the budget.
 HeightField load_relief_input(const ReliefInputOptions& options, const Progress& progress);
 
 } // namespace basso::cli

@@ -77,7 +77,9 @@ private:
 
 int run_job(const RunOptions& o, const GlobalOptions& global)
 {
-    const JobSpec job = load_job(o.job);
+    JobSpec job = load_job(o.job);
+    if (global.max_memory_gb > 0) // the command line wins over the job file
+        job.max_memory_gb = global.max_memory_gb;
     const fs::path outdir = o.outdir.empty() ? fs::path("out") / job.name : fs::path(o.outdir);
     Staging staging(outdir); // checks OUTDIR before the work starts
     const Progress progress = console_progress(global.quiet);

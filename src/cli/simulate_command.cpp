@@ -14,6 +14,7 @@
 #include "basso/sim/simulate.hpp"
 #include "basso/tool/cutter.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -145,6 +146,13 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     }
     stock.pixel = o.pixel ? *o.pixel : target ? target->pixel() : 0.1;
     sim::check_stock(stock, "--pixel");
+    require_memory({global.max_memory_gb, global.quiet},
+                   sim::estimated_simulation_bytes(stock, target.has_value()), "--pixel",
+                   "a stock of " + number_text(stock.pixel) + " mm cells (" +
+                       std::to_string(stock.cols()) + " x " + std::to_string(stock.rows()) + ")",
+                   [&](double share) {
+                       return "cells of " + coarser_pixel(stock.pixel, share) + " mm or larger fit";
+                   });
     const gcode::Program program = gcode::parse_program(read_program(o.program), o.program);
 
     sim::SimOptions options;

@@ -213,6 +213,14 @@ std::vector<std::uint32_t> bin_triangles(const std::vector<RowSpan>& spans, int 
 
 } // namespace
 
+RasterSize raster_size(const Mesh& mesh, const RasterOptions& options)
+{
+    check_options(options);
+    validate_mesh(mesh, "mesh");
+    const Grid grid = plan_grid(picture_box(mesh, options.view), options);
+    return {grid.rows, grid.cols, grid.pixel};
+}
+
 HeightField rasterize(const Mesh& mesh, const RasterOptions& options)
 {
     check_options(options);

@@ -239,6 +239,11 @@ const char* method_name(Method method) noexcept
     return "gradient";
 }
 
+double estimated_peak_bytes(double cells, Method method)
+{
+    return cells * (method == Method::linear ? 16.0 : 64.0) + 20e6;
+}
+
 void validate(const ReliefParams& params)
 {
     if (params.ratio && params.depth_mm)

@@ -65,4 +65,10 @@ HeightField make_stock_map(const StockSpec& stock)
     return map;
 }
 
+double estimated_simulation_bytes(const StockSpec& stock, bool with_target)
+{
+    const double cells = static_cast<double>(stock.cols()) * stock.rows();
+    return cells * (with_target ? 27.0 : 15.0) + 20e6;
+}
+
 } // namespace basso::sim

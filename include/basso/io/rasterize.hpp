@@ -73,4 +73,11 @@ struct RasterOptions {
 /// check_grid_size.
 HeightField rasterize(const Mesh& mesh, const RasterOptions& options = {});
 
+/// The grid rasterize() would make, without making it (for estimates).
+struct RasterSize {
+    int rows = 0, cols = 0;
+    double pixel = 0.0;
+};
+RasterSize raster_size(const Mesh& mesh, const RasterOptions& options = {});
+
 } // namespace basso::io

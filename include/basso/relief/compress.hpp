@@ -85,6 +85,13 @@ struct ReliefStats {
 HeightField compress(const HeightField& input, const ReliefParams& params = {},
                      const Progress& progress = {}, ReliefStats* stats = nullptr);
 
+/// Peak memory (bytes) of making a relief of `cells` cells (rows x cols,
+/// background included) with `method`, from the input grid to the written
+/// result. Measured with `basso relief` on the medallion mesh at 0.9, 3.5
+/// and 14 M cells (peak RSS 83, 239, 901 MB): 64 B a cell for gradient
+/// and laplacian, 16 for linear, plus about 20 MB.
+double estimated_peak_bytes(double cells, Method method);
+
 /// Throws the InputError compress() would throw for these parameters.
 void validate(const ReliefParams& params);
 
