@@ -153,6 +153,19 @@ void require_memory(const MemoryBudget& budget, double bytes, const std::string&
                      format_bytes(held + bytes).c_str(), has.c_str());
 }
 
+void check_program_size(double bytes, double max_mb, const std::string& setting,
+                        const std::string& drivers, bool quiet)
+{
+    if (bytes > max_mb * 1e6)
+        throw InputError(
+            setting, "the program would be " + format_bytes(bytes) + ", more than the " +
+                         format_bytes(max_mb * 1e6) + " allowed; its size comes from " + drivers +
+                         ": a coarser tolerance or a larger stepover makes it smaller");
+    if (!quiet && bytes > 50e6)
+        std::fprintf(stderr, "basso: writing a program of %s (%s)\n", format_bytes(bytes).c_str(),
+                     drivers.c_str());
+}
+
 std::string coarser_pixel(double pixel_mm, double share)
 {
     const double p = pixel_mm / std::sqrt(std::max(share, 1e-12));

@@ -93,6 +93,16 @@ struct MemoryBudget {
 void require_memory(const MemoryBudget& budget, double bytes, const std::string& setting,
                     const std::string& what, const std::function<std::string(double)>& fits);
 
+/// A program of `bytes` (all its files) against the limit `max_mb`: above
+/// it, throws InputError(setting, ...) saying what drives the size
+/// (`drivers`, e.g. "tolerance 0.001 mm, stepover 0.05 mm"); above 50 MB
+/// that fits, says its size on stderr before it is written (unless quiet).
+void check_program_size(double bytes, double max_mb, const std::string& setting,
+                        const std::string& drivers, bool quiet);
+
+/// Default limit of a program's size (MB): --max-gcode-mb, max_gcode_mb.
+constexpr double default_max_gcode_mb = 2000.0;
+
 /// The cell size (mm, two significant figures, rounded up) at which a grid
 /// of `pixel_mm` cells has `share` of its cells: pixel / sqrt(share).
 std::string coarser_pixel(double pixel_mm, double share);

@@ -194,6 +194,17 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     r.planned = plan_job(job, r.relief_z, thickness, progress);
     clock.lap("toolpaths");
     r.gcode = gcode::write_gcode(r.planned.program, job.post);
+    double bytes = 0.0;
+    for (const auto& file : r.gcode)
+        bytes += static_cast<double>(file.text.size());
+    try {
+        check_program_size(bytes, job.max_gcode_mb, "max_gcode_mb",
+                           "tolerance_mm " + number_text(job.tolerance_mm) +
+                               " and the operations' stepovers",
+                           progress.silent());
+    } catch (const InputError& e) {
+        throw InputError(job.file.string(), "", "key 'max_gcode_mb': " + e.problem());
+    }
     for (const auto& path : gcode::gcode_file_paths(job.name + "." + job.post.extension, r.gcode))
         r.gcode_names.push_back(path.filename().string());
     r.operations.resize(r.planned.program.operations.size());

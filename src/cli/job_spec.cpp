@@ -240,6 +240,7 @@ void JobLoader::read_root(JobTable& t)
     }
     m_job.safe_z_mm = t.positive("safe_z_mm").value_or(m_job.safe_z_mm);
     m_job.max_memory_gb = t.positive("max_memory_gb").value_or(0.0);
+    m_job.max_gcode_mb = t.positive("max_gcode_mb").value_or(m_job.max_gcode_mb);
     m_job.grid_mm = t.positive("grid_mm");
     m_job.die = t.boolean("die").value_or(false);
     m_job.arcs = t.boolean("arcs").value_or(true);

@@ -51,6 +51,7 @@ struct JobSpec {
     gcode::Post post; ///< loaded and checked
     double tolerance_mm = toolpath::default_tolerance_mm;
     double max_memory_gb = 0.0; ///< max_memory_gb (or --max-memory); 0: the machine's
+    double max_gcode_mb = default_max_gcode_mb; ///< max_gcode_mb
     double safe_z_mm = toolpath::default_safe_z_mm;
     std::optional<double> grid_mm; ///< machine grid (default: the relief's)
     bool arcs = true;

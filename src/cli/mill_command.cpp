@@ -29,6 +29,7 @@ struct MillOptions {
     std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm, ramp;
     std::string stepover = number_text(toolpath::default_stepover_percent) + "%";
     double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
+    double max_gcode_mb = default_max_gcode_mb;
     std::string pattern = "zigzag", boundary = "stock", direction = "climb";
     std::string toolpath_png;
     bool die = false, force = false, no_arcs = false;
@@ -131,6 +132,10 @@ void add_options(CLI::App& app, MillOptions& o)
                    "draw the toolpath over the shaded relief (.png)");
     app.add_flag("--no-arcs", o.no_arcs, "fit lines only (no G2/G3, no G5 splines on contours)");
     app.add_flag("--force", o.force, "cut even if the relief is deeper than the flute length");
+    app.add_option("--max-gcode-mb", o.max_gcode_mb,
+                   "refuse to write a program larger than this (MB, default " +
+                       number_text(default_max_gcode_mb) + ")")
+        ->check(CLI::PositiveNumber);
 }
 
 std::vector<std::filesystem::path> post_dirs()
@@ -222,9 +227,15 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
 }
 
 std::size_t write_programs(const MillOptions& o, const toolpath::Program& program,
-                           const gcode::Post& post, std::size_t& file_count)
+                           const gcode::Post& post, bool quiet, std::size_t& file_count)
 {
     const auto files = gcode::write_gcode(program, post);
+    double total = 0.0;
+    for (const auto& f : files)
+        total += static_cast<double>(f.text.size());
+    check_program_size(total, o.max_gcode_mb, "--max-gcode-mb",
+                       "--tolerance " + number_text(o.tolerance) + " mm, --stepover " + o.stepover,
+                       quiet);
     const auto paths = gcode::gcode_file_paths(o.output, files);
     std::size_t bytes = 0;
     for (std::size_t k = 0; k < files.size(); ++k) {
@@ -258,7 +269,7 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     plan.stats.seconds = estimate_seconds(plan.program, post); // the one estimate, as written
     plan.program.estimated_seconds = plan.stats.seconds;
     std::size_t file_count = 0;
-    const std::size_t bytes = write_programs(o, plan.program, post, file_count);
+    const std::size_t bytes = write_programs(o, plan.program, post, global.quiet, file_count);
     if (!o.toolpath_png.empty())
         write_toolpath_png(o.toolpath_png, relief, plan.program);
     const double seconds =

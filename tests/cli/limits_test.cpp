@@ -1,6 +1,7 @@
 // Requests beyond the machine: work whose memory estimate exceeds what the
-// process may use is refused before it starts, with exit 2, one line naming
-// the setting that made it big and what would fit, and no output file.
+// process may use, or a program larger than allowed, is refused before it
+// is written, with exit 2, one line naming the setting that made it big and
+// what would fit, and no output file.
 #include "common.hpp"
 #include "test_support.hpp"
 
@@ -81,6 +82,28 @@ TEST_CASE("a job too big for its max_memory_gb is refused naming the job and the
     test::write_file(dir / "job.toml", job);
     expect_refused(dir, "run " + q(dir / "job.toml") + " -o " + q(dir / "out"),
                    {(dir / "job.toml").string(), "key 'input.width_px'", "at most"}, "job.toml\n");
+}
+
+TEST_CASE("a program larger than --max-gcode-mb / max_gcode_mb is not written")
+{
+    test::TempDir dir;
+    const std::string job_path = (dir / "job.toml").string();
+    std::string job = test::read_file(examples / "plaque.toml");
+    for (const std::string key : {"tools = \"", "mesh = \""})
+        job.insert(job.find(key) + key.size(), examples.string() + "/");
+    test::write_file(dir / "job.toml", "max_gcode_mb = 0.05\n" + job);
+    expect_refused(dir, "run " + q(dir / "job.toml") + " -o " + q(dir / "out"),
+                   {job_path, "key 'max_gcode_mb'", "the program would be", "tolerance_mm 0.01"},
+                   "job.toml\n");
+    const std::string relief = q(examples / "models" / "rosette.png");
+    fs::remove(dir / "job.toml");
+    expect_refused(dir,
+                   "mill " + relief +
+                       " --size-mm 30 --depth 1 --post linuxcnc --tool ball:1 --stepover 0.2 "
+                       "--max-gcode-mb 0.01 -o " +
+                       q(dir / "out.ngc"),
+                   {"--max-gcode-mb: the program would be", "more than the 10 kB allowed",
+                    "--tolerance 0.01 mm, --stepover 0.2"});
 }
 
 TEST_CASE("memory figures are written for people")
