@@ -58,25 +58,82 @@ int clamped_index(double v, int lo, int hi)
     return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
-// Sweeps one segment over rows [r0, r1) of the map.
-void sweep_rows(const Sweeper& sweeper, const Segment& s, int r0, int r1, BandState& band)
+// The rows [first, last] of [r0, r1) whose centre Y lies within the segment's
+// Y range widened by the tool radius.
+void segment_rows(const Segment& s, double radius, const HeightField& map, int r0, int r1,
+                  int& first, int& last)
 {
+    const double pixel = map.pixel();
+    const int rows = map.rows();
+    const double y_lo = std::min(s.y0, s.y1) - radius, y_hi = std::max(s.y0, s.y1) + radius;
+    first = clamped_index(std::ceil(rows - 0.5 - y_hi / pixel), r0, r1);
+    last = clamped_index(std::floor(rows - 0.5 - y_lo / pixel), r0 - 1, r1 - 1);
+}
+
+// A chain passes the cells at a shared end on to the next segment, which
+// moves what they carry (MotionMarks) to the next motion. So that every
+// warning stays with the motion that cuts, only cutting feeds pass them on
+// (rapid_cut, spindle_off), and only at an end above the stock bottom (below
+// it the end cells would carry the depth below the bottom).
+struct SegmentLinks {
+    bool start_shared = false;
+    bool end_shared = false;
+};
+
+std::vector<SegmentLinks> link_segments(const std::vector<Segment>& segments,
+                                        const gcode::Program& program, double bottom)
+{
+    std::vector<SegmentLinks> links(segments.size());
+    auto cutting = [&](const Segment& s) {
+        const gcode::Motion& m = program.motions[static_cast<std::size_t>(s.motion)];
+        return m.kind != gcode::MotionKind::rapid && m.spindle_on;
+    };
+    for (std::size_t i = 1; i < segments.size(); ++i) {
+        const Segment &a = segments[i - 1], &b = segments[i];
+        if (a.x1 == b.x0 && a.y1 == b.y0 && a.z1 == b.z0) {
+            links[i].start_shared = true;
+            links[i - 1].end_shared = cutting(a) && cutting(b) && a.z1 >= bottom;
+        }
+    }
+    return links;
+}
+
+// mm: a cell lowered by less does not mark its motion (MotionMarks). The map
+// holds floats: where two motions reach the same depth (a chain's shared
+// point), the later one may lower the cell by a rounding error, and which one
+// does must not decide whose line a warning names.
+constexpr double mark_tolerance = 1e-5;
+
+// Sweeps segment `i` over rows [r0, r1) of the map.
+void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
+                const std::vector<SegmentLinks>& links, std::size_t i, int r0, int r1,
+                BandState& band)
+{
+    const Segment& s = segments[i];
     const double pixel = band.map.pixel();
-    const int rows = band.map.rows(), cols = band.map.cols();
-    const double r = sweeper.radius();
-    // Rows whose centre Y lies within the segment's Y range widened by R.
-    const double y_lo = std::min(s.y0, s.y1) - r, y_hi = std::max(s.y0, s.y1) + r;
-    const int row_first = clamped_index(std::ceil(rows - 0.5 - y_hi / pixel), r0, r1);
-    const int row_last = clamped_index(std::floor(rows - 0.5 - y_lo / pixel), r0 - 1, r1 - 1);
+    const int cols = band.map.cols();
+    int row_first, row_last;
+    segment_rows(s, sweeper.radius(), band.map, r0, r1, row_first, row_last);
     if (row_first > row_last)
         return;
     const Sweeper::Frame f = Sweeper::frame(s);
+    Sweeper::Frame next;
+    Sweeper::Links link;
+    if (!links.empty()) {
+        link.start_shared = links[i].start_shared;
+        link.end_shared = links[i].end_shared;
+        if (link.end_shared) {
+            next = Sweeper::frame(segments[i + 1]);
+            if (next.length > 0.0)
+                link.next = &next;
+        }
+    }
     float removed = 0.0f;
     float lowest = 0.0f;
     for (int row = row_first; row <= row_last; ++row) {
         const double y = band.map.y_of(row);
         double x_lo, x_hi;
-        if (!sweeper.footprint_row(f, y, x_lo, x_hi))
+        if (!sweeper.needed_row(f, link, y, x_lo, x_hi))
             continue;
         const int c0 = clamped_index(std::ceil(x_lo / pixel - 0.5), 0, cols);
         const int c1 = clamped_index(std::floor(x_hi / pixel - 0.5), -1, cols - 1);
@@ -90,9 +147,11 @@ void sweep_rows(const Sweeper& sweeper, const Segment& s, int r0, int r1, BandSt
             const double z = band.scratch[static_cast<std::size_t>(c - c0)];
             if (!(z < heights[c]))
                 continue;
-            const double floor_z = std::max(z, band.bottom);
-            removed = std::max(removed, static_cast<float>(heights[c] - floor_z));
-            lowest = std::min(lowest, static_cast<float>(z - band.bottom));
+            if (heights[c] - z > mark_tolerance) {
+                const double floor_z = std::max(z, band.bottom);
+                removed = std::max(removed, static_cast<float>(heights[c] - floor_z));
+                lowest = std::min(lowest, static_cast<float>(z - band.bottom));
+            }
             heights[c] = static_cast<float>(z);
             owners[c] = s.motion;
         }
@@ -105,15 +164,54 @@ int band_count(int rows, int threads)
     return std::clamp(rows / 8, std::min(rows, 2 * threads), 512);
 }
 
-void sweep_all(const std::vector<Segment>& segments, const Sweeper& sweeper, HeightField& map,
-               std::vector<std::int32_t>& owner, double bottom, std::vector<MotionMarks>& marks,
-               const Progress& progress)
+// Consecutive segments [first, last) that reach one band.
+struct Run {
+    std::size_t first = 0, last = 0;
+};
+
+// Per band, the runs of segments that reach its rows, in program order.
+std::vector<std::vector<Run>> band_runs(const std::vector<Segment>& segments, double radius,
+                                        const HeightField& map, int bands)
+{
+    const int rows = map.rows();
+    auto band_start = [&](int b) {
+        return static_cast<int>(static_cast<long long>(rows) * b / bands);
+    };
+    auto band_of = [&](int row) {
+        int b = static_cast<int>(static_cast<long long>(row) * bands / rows);
+        while (b + 1 < bands && band_start(b + 1) <= row)
+            ++b;
+        while (b > 0 && band_start(b) > row)
+            --b;
+        return b;
+    };
+    std::vector<std::vector<Run>> runs(static_cast<std::size_t>(bands));
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        int first, last;
+        segment_rows(segments[i], radius, map, 0, rows, first, last);
+        if (first > last)
+            continue;
+        for (int b = band_of(first); b <= band_of(last); ++b) {
+            std::vector<Run>& list = runs[static_cast<std::size_t>(b)];
+            if (!list.empty() && list.back().last == i)
+                list.back().last = i + 1;
+            else
+                list.push_back({i, i + 1});
+        }
+    }
+    return runs;
+}
+
+void sweep_all(const std::vector<Segment>& segments, const std::vector<SegmentLinks>& links,
+               const Sweeper& sweeper, HeightField& map, std::vector<std::int32_t>& owner,
+               double bottom, std::vector<MotionMarks>& marks, const Progress& progress)
 {
     const int rows = map.rows();
     const int threads = std::max(1, omp_get_max_threads());
     const int bands = band_count(rows, threads);
     const std::size_t motions = marks.front().removed.size();
     marks.assign(static_cast<std::size_t>(threads), MotionMarks(motions));
+    const std::vector<std::vector<Run>> runs = band_runs(segments, sweeper.radius(), map, bands);
     std::atomic<int> done{0};
 #pragma omp parallel num_threads(threads)
     {
@@ -123,8 +221,9 @@ void sweep_all(const std::vector<Segment>& segments, const Sweeper& sweeper, Hei
             const int r0 = static_cast<int>(static_cast<long long>(rows) * b / bands);
             const int r1 = static_cast<int>(static_cast<long long>(rows) * (b + 1) / bands);
             BandState state{map, owner, bottom, mine, {}};
-            for (const Segment& s : segments)
-                sweep_rows(sweeper, s, r0, r1, state);
+            for (const Run& run : runs[static_cast<std::size_t>(b)])
+                for (std::size_t i = run.first; i < run.last; ++i)
+                    sweep_rows(sweeper, segments, links, i, r0, r1, state);
             const int finished = ++done;
             if (omp_get_thread_num() == 0) // the callback need not be thread-safe
                 progress.update("simulate", static_cast<double>(finished) / bands);
@@ -159,7 +258,10 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     result.owner.assign(result.cut.size(), -1);
     std::vector<MotionMarks> marks(1, MotionMarks(program.motions.size()));
     const double bottom = -stock.thickness;
-    sweep_all(segments, Sweeper(cutter), result.cut, result.owner, bottom, marks, progress);
+    const std::vector<SegmentLinks> links = options.whole_footprints
+                                                ? std::vector<SegmentLinks>{}
+                                                : link_segments(segments, program, bottom);
+    sweep_all(segments, links, Sweeper(cutter), result.cut, result.owner, bottom, marks, progress);
 
     double removed = 0.0;
     for (float& h : result.cut.heights()) {

@@ -10,6 +10,9 @@ namespace basso::sim {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
+// mm: how far the ranges of needed_row are widened against rounding (the
+// coordinates are computed there by other formulas than in the cell kernels).
+constexpr double slack = 1e-9;
 
 double radians(double degrees)
 {
@@ -219,6 +222,113 @@ bool Sweeper::footprint_row(const Frame& f, double y, double& lo, double& hi) co
             }
         }
     }
+    return lo <= hi;
+}
+
+double Sweeper::max_offset(double slope) const
+{
+    const double m = std::abs(slope);
+    if (m == 0.0)
+        return 0.0;
+    if (m_ball)
+        return m / std::sqrt(1.0 + m * m) * m_radius;
+    // best_offset returns max(root, lo) of the first piece whose root is at most
+    // its hi (lo <= r_lo, root <= hi <= r_hi), or sqrt(R^2 - v^2) when no piece
+    // has one, which only happens when the last piece's root exceeds its hi.
+    double bound = 0.0;
+    for (const Piece& p : m_pieces) {
+        double root = p.r_hi; // flat and torus: anywhere in the piece
+        if (p.kind == Kind::sphere)
+            root = m * p.a / std::sqrt(1.0 + m * m);
+        else if (p.kind == Kind::cone && p.a > m)
+            root = m * p.r_hi / std::sqrt(p.a * p.a - m * m);
+        bound = std::max(bound, std::min(p.r_hi, std::max(p.r_lo, root)));
+    }
+    return std::min(bound, m_radius);
+}
+
+void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const
+{
+    lo = hi = 0.0;
+    if (f.slope == 0.0)
+        return;
+    const double r2 = m_radius * m_radius;
+    double alpha_lo = 0.0;
+    double alpha_hi = std::sqrt(std::max(0.0, r2 - v_min * v_min));
+    if (m_ball) { // alpha = ball_factor sqrt(R^2 - v^2), decreasing in |v|
+        alpha_lo = f.ball_factor * std::sqrt(std::max(0.0, r2 - v_max * v_max));
+        alpha_hi *= f.ball_factor;
+    } else {
+        alpha_hi = std::min(alpha_hi, max_offset(f.slope));
+    }
+    if (f.slope > 0.0) { // the lowest point lies backwards on a rising move
+        lo = -alpha_hi;
+        hi = -alpha_lo;
+    } else {
+        lo = alpha_lo;
+        hi = alpha_hi;
+    }
+}
+
+bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const
+{
+    if (!footprint_row(f, y, lo, hi))
+        return false;
+    if (f.length == 0.0 || !(links.start_shared || links.end_shared))
+        return true;
+    // On this line along(x) = ux x + c1 and v(x) = -uy x + c2.
+    const double dy = y - f.y0;
+    const double c1 = dy * f.uy - f.x0 * f.ux;
+    const double c2 = dy * f.ux + f.x0 * f.uy;
+    const double v_lo = -f.uy * lo + c2, v_hi = -f.uy * hi + c2;
+    const double v_min =
+        (v_lo < 0.0) != (v_hi < 0.0) ? 0.0 : std::min(std::abs(v_lo), std::abs(v_hi));
+    const double v_max = std::max(std::abs(v_lo), std::abs(v_hi));
+    double a_lo, a_hi;
+    offset_range(f, v_min, v_max, a_lo, a_hi);
+    // The clamped minimum is inside the segment where 0 < along + a < L.
+    const double along_lo = links.start_shared ? -a_hi - slack : -infinity;
+    const double along_hi = links.end_shared ? f.length - a_lo + slack : infinity;
+    double l = -infinity, h = infinity, b0, b1;
+    if (!linear_range(f.ux, c1, along_lo, along_hi, b0, b1)) {
+        l = infinity;
+        h = -infinity;
+    } else {
+        l = std::max(lo, b0);
+        h = std::min(hi, b1);
+    }
+    if (links.end_shared && links.next) {
+        // The cells at the end for both: along + a >= L here (a <= a_end) and
+        // along' + a' <= 0 on the next segment (a' >= -a_next).
+        const Frame& n = *links.next;
+        const double a_end = f.slope < 0.0 ? max_offset(f.slope) : 0.0;
+        const double a_next = n.slope > 0.0 ? max_offset(n.slope) : 0.0;
+        const double ey = y - f.y1;
+        const double r = m_radius;
+        if (std::abs(ey) <= r + slack) {
+            const double half = std::sqrt(std::max(0.0, r * r - ey * ey)) + slack;
+            double w0 = f.x1 - half, w1 = f.x1 + half;
+            const double n1 = (y - n.y0) * n.uy - n.x0 * n.ux;
+            if (linear_range(f.ux, c1, f.length - a_end - slack, infinity, b0, b1)) {
+                w0 = std::max(w0, b0);
+                w1 = std::min(w1, b1);
+            } else {
+                w1 = -infinity;
+            }
+            if (linear_range(n.ux, n1, -infinity, a_next + slack, b0, b1)) {
+                w0 = std::max(w0, b0);
+                w1 = std::min(w1, b1);
+            } else {
+                w1 = -infinity;
+            }
+            if (w0 <= w1) {
+                l = std::min(l, w0);
+                h = std::max(h, w1);
+            }
+        }
+    }
+    lo = std::max(lo, l);
+    hi = std::min(hi, h);
     return lo <= hi;
 }
 

@@ -26,6 +26,11 @@ struct SimOptions {
     /// the material that is really there, and removed_mm3 counts only what
     /// this program removes.
     const HeightField* start = nullptr;
+    /// Sweep every segment over its whole footprint. By default a segment of a
+    /// chain (its start is the previous segment's end) sweeps only the cells
+    /// its neighbours do not already cut as low (Sweeper::needed_row), which
+    /// gives the same surface; this is the brute-force reference of the tests.
+    bool whole_footprints = false;
 };
 
 enum class WarningKind {

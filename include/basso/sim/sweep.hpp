@@ -8,6 +8,17 @@
 /// non-decreasing, so the bracket is convex in s: its minimum is the root of
 /// the derivative clamped to the reachable interval, solved in closed form per
 /// profile piece (flat, sphere, cone; the bull's torus by bisection).
+///
+/// Chains. Where the clamped minimum of a segment is at an end point P, its
+/// value is the tool standing at P. When the previous segment ends at P (or the
+/// next one starts there) that tool position belongs to it too, so the cell
+/// is cut at least as low by the neighbour: a segment of a chain then needs
+/// only the cells whose clamped minimum is inside it, plus, at a shared end,
+/// the cells whose minimum is at that end for both neighbours (a valley or
+/// the outside of a corner). needed_row gives an x range per footprint row
+/// that holds them; every cell outside it is cut at least as low by a
+/// neighbour, so sweeping only that range gives the same surface as sweeping
+/// every footprint.
 #include "basso/tool/cutter.hpp"
 
 #include <vector>
@@ -51,6 +62,31 @@ public:
     /// around the segment) on the line Y = y; false if it misses the line.
     bool footprint_row(const Frame& f, double y, double& lo, double& hi) const;
 
+    /// How a segment is linked to its neighbours in program order.
+    struct Links {
+        /// The previous segment ends exactly (x, y, z) at this one's start.
+        bool start_shared = false;
+        /// The next segment starts exactly at this one's end and is swept
+        /// after it (it has start_shared).
+        bool end_shared = false;
+        /// With end_shared: the next segment's frame if it is not a plunge
+        /// (length > 0), else nullptr (a plunge sweeps its whole disc).
+        const Frame* next = nullptr;
+    };
+
+    /// An x range [lo, hi] inside footprint_row on the line Y = y that holds
+    /// every cell whose clamped minimum over the segment is strictly inside it,
+    /// at a start that is not shared, at an end that is not shared, or, at a
+    /// shared end, at that end for both this segment and links.next. The whole
+    /// footprint row for a plunge or a segment without shared ends. False if
+    /// there is no such cell on the line.
+    bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const;
+
+    /// An upper bound of the distance (mm, <= radius()) between a cell's foot
+    /// on the segment's line and the point of the segment where the sweep is
+    /// lowest, over every cell, for a segment of |slope| `slope`; 0 when level.
+    double max_offset(double slope) const;
+
 private:
     enum class Kind { flat, sphere, cone, torus };
     struct Piece {
@@ -63,6 +99,9 @@ private:
     // least, for a cell at perpendicular distance v and |slope| m (> 0).
     double best_offset(double v, double m) const;
     double piece_root(const Piece& piece, double v, double m, double lo, double hi) const;
+    // Bounds [lo, hi] of the signed offset a (tool centre minus the cell's
+    // foot, along the segment) over cells with |v| in [v_min, v_max].
+    void offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const;
 
     tool::Cutter m_cutter;
     double m_radius = 0;

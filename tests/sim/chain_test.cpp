@@ -1,0 +1,253 @@
+// A chain of segments sweeps only the cells its neighbours do not already cut
+// as low (Sweeper::needed_row): the surface must be the one every segment's
+// whole footprint gives (SimOptions::whole_footprints), cell by cell.
+#include "basso/sim/simulate.hpp"
+#include "basso/sim/sweep.hpp"
+
+#include "sim_fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+
+using namespace basso;
+using namespace basso::sim;
+
+using basso::test::stock_spec;
+
+namespace {
+
+std::vector<tool::Cutter> all_cutters()
+{
+    return {tool::Cutter::flat(2.0),
+            tool::Cutter::ball(3.0),
+            tool::Cutter::bull(3.0, 0.5),
+            tool::Cutter::vbit(3.0, 60.0),
+            tool::Cutter::vbit(3.0, 90.0, 0.4),
+            tool::Cutter::tapered_ball(0.5, 5.0, 3.175),
+            tool::Cutter::tapered_ball(1.0, 20.0, 3.0)};
+}
+
+std::string fmt(const char* format, double a, double b, double c)
+{
+    char line[128];
+    std::snprintf(line, sizeof line, format, a, b, c);
+    return line;
+}
+
+// A random program on a 12 x 10 mm stock: polylines of short and long G1
+// moves (level, sloped, steep, repeated points, plunges), arcs, rapids between
+// them and sometimes through the material, a part with the spindle off.
+std::string random_program(std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> ux(1.0, 11.0), uy(1.0, 9.0), uz(-2.5, 0.2),
+        unit(0.0, 1.0), angle(0.0, 6.283185307179586);
+    std::string text = "G21 G90 G17\nG0 Z3\nM3 S10000\nF1000\n";
+    double x = ux(rng), y = uy(rng), z = uz(rng);
+    text += fmt("G0 X%.4f Y%.4f Z3\n", x, y, 0) + fmt("G1 Z%.4f\n", z, 0, 0);
+    const int polylines = 6;
+    for (int p = 0; p < polylines; ++p) {
+        const int moves = 20 + static_cast<int>(unit(rng) * 60);
+        double heading = angle(rng);
+        const bool along_axis = unit(rng) < 0.5;
+        if (along_axis) // a raster line
+            heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
+        for (int i = 0; i < moves; ++i) {
+            const double u = unit(rng);
+            const double step = u < 0.6 ? 0.02 + 0.1 * unit(rng) : 0.2 + 1.5 * unit(rng);
+            const double dir = along_axis ? heading : heading + 0.6 * (unit(rng) - 0.5);
+            double nx = x + step * std::cos(dir), ny = y + step * std::sin(dir);
+            if (nx < 0.5 || nx > 11.5 || ny < 0.5 || ny > 9.5) { // turn back
+                heading += 3.141592653589793;
+                nx = x - step * std::cos(dir);
+                ny = y - step * std::sin(dir);
+            }
+            double nz = z;
+            const double kind = unit(rng);
+            if (kind < 0.25) {
+                // level
+            } else if (kind < 0.85) {
+                nz = std::clamp(z + (unit(rng) - 0.5) * 1.2 * step, -2.5, 0.3);
+            } else if (kind < 0.9) {
+                nz = std::clamp(z + (unit(rng) - 0.5) * 6.0 * step, -2.5, 0.3); // steep
+            } else if (kind < 0.94) {
+                nx = x; // plunge or lift
+                ny = y;
+                nz = uz(rng);
+            } else if (kind < 0.96) {
+                nx = x; // the same point again
+                ny = y;
+            } else if (step > 0.05) {
+                // an arc to the next point, through a centre to the side
+                const double cx = (x + nx) / 2 - (ny - y) * 0.8, cy = (y + ny) / 2 + (nx - x) * 0.8;
+                text += fmt(unit(rng) < 0.5 ? "G2 X%.4f Y%.4f Z%.4f" : "G3 X%.4f Y%.4f Z%.4f", nx,
+                            ny, nz) +
+                        fmt(" I%.4f J%.4f\n", cx - x, cy - y, 0);
+                x = nx;
+                y = ny;
+                continue;
+            }
+            text += fmt("G1 X%.4f Y%.4f Z%.4f\n", nx, ny, nz);
+            x = nx;
+            y = ny;
+            z = nz;
+        }
+        const double r = unit(rng);
+        if (r < 0.3) { // retract, move, plunge
+            x = ux(rng);
+            y = uy(rng);
+            z = uz(rng);
+            text += "G0 Z3\n" + fmt("G0 X%.4f Y%.4f\n", x, y, 0) + fmt("G1 Z%.4f\n", z, 0, 0);
+        } else if (r < 0.45) { // a rapid through the material, then on cutting
+            x = ux(rng);
+            y = uy(rng);
+            text += fmt("G0 X%.4f Y%.4f Z%.4f\n", x, y, z);
+        } else if (r < 0.55) { // the spindle stops and the tool keeps going
+            text += p % 2 ? "M5\n" : "M3\n";
+        }
+    }
+    text += "G0 Z3\nM5\nM30\n";
+    return text;
+}
+
+// The lowest tip of motion `index` at (qx, qy): its segments as the
+// simulator splits them.
+double motion_lowest(const gcode::Program& program, std::size_t index, const Sweeper& sweeper,
+                     double tolerance, double qx, double qy)
+{
+    const gcode::Motion& m = program.motions[index];
+    double best = std::numeric_limits<double>::infinity();
+    auto sweep = [&](const Vec3& a, const Vec3& b) {
+        const Sweeper::Frame f = Sweeper::frame({a.x, a.y, a.z, b.x, b.y, b.z, 0});
+        best = std::min(best, sweeper.lowest_tip(f, qx, qy));
+    };
+    if (m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed) {
+        sweep(m.start, m.end);
+        return best;
+    }
+    Vec3 previous = m.start;
+    for (const Vec3& p : gcode::linearize(m, tolerance, 1 << 20)) {
+        sweep(previous, p);
+        previous = p;
+    }
+    return best;
+}
+
+bool same_height(float a, float b)
+{
+    return std::abs(static_cast<double>(a) - b) <= 1e-9 || std::nextafter(a, b) == b;
+}
+
+} // namespace
+
+TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", "[chain]")
+{
+    std::mt19937 rng(2026);
+    const StockSpec stock = stock_spec(12, 10, 2, 0.05);
+    int program_number = 0;
+    for (const tool::Cutter& cutter : all_cutters()) {
+        const Sweeper sweeper(cutter);
+        for (int trial = 0; trial < 4; ++trial, ++program_number) {
+            const std::string text = random_program(rng);
+            INFO(cutter.describe() << ", program " << program_number << ":\n" << text);
+            const gcode::Program program = gcode::parse_program(text, "random.nc");
+            SimOptions whole;
+            whole.whole_footprints = true;
+            const SimResult fast = simulate(program, cutter, stock);
+            const SimResult reference = simulate(program, cutter, stock, whole);
+            REQUIRE(fast.cut.size() == reference.cut.size());
+            std::size_t differences = 0;
+            for (std::size_t i = 0; i < fast.cut.size(); ++i) {
+                const float a = fast.cut.heights()[i], b = reference.cut.heights()[i];
+                if (!same_height(a, b)) {
+                    if (differences++ < 5)
+                        FAIL_CHECK("cell " << i << ": " << a << " instead of " << b);
+                    continue;
+                }
+                if (fast.owner[i] == reference.owner[i])
+                    continue;
+                // A tie: both motions cut the cell to its height (a level
+                // chain of a flat-bottomed tool ties on every cell; the last
+                // segment evaluated there owns them).
+                REQUIRE(fast.owner[i] >= 0);
+                REQUIRE(reference.owner[i] >= 0);
+                const int row = static_cast<int>(i / static_cast<std::size_t>(fast.cut.cols()));
+                const int col = static_cast<int>(i % static_cast<std::size_t>(fast.cut.cols()));
+                const double qx = (col + 0.5) * stock.pixel, qy = fast.cut.y_of(row);
+                for (const std::int32_t m : {fast.owner[i], reference.owner[i]}) {
+                    const double z = motion_lowest(program, static_cast<std::size_t>(m), sweeper,
+                                                   SimOptions{}.arc_tolerance, qx, qy);
+                    CHECK(std::abs(std::max(z, -stock.thickness) - a) <= 2e-6);
+                }
+            }
+            CHECK(differences == 0);
+            for (int kind = 0; kind < 5; ++kind) {
+                INFO("warning kind " << kind);
+                if (fast.stats.warning_counts[kind] != reference.stats.warning_counts[kind]) {
+                    for (const auto& w : fast.warnings)
+                        if (static_cast<int>(w.kind) == kind) {
+                            bool found = false;
+                            for (const auto& x : reference.warnings)
+                                found = found || (x.line == w.line && x.kind == w.kind);
+                            if (!found)
+                                WARN("fast only " << w.message);
+                        }
+                    for (const auto& w : reference.warnings)
+                        if (static_cast<int>(w.kind) == kind) {
+                            bool found = false;
+                            for (const auto& x : fast.warnings)
+                                found = found || (x.line == w.line && x.kind == w.kind);
+                            if (!found)
+                                WARN("ref only " << w.message);
+                        }
+                }
+                CHECK(fast.stats.warning_counts[kind] == reference.stats.warning_counts[kind]);
+            }
+        }
+    }
+}
+
+TEST_CASE("max_offset bounds the offset of the lowest point, every cutter shape", "[chain]")
+{
+    // A level cell row across a sloped segment: the lowest cut at each cell is
+    // at most max_offset away from the cell's foot on the segment.
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> slope(-3.0, 3.0), unit(0.0, 1.0);
+    for (const tool::Cutter& cutter : all_cutters()) {
+        INFO(cutter.describe());
+        const Sweeper sweeper(cutter);
+        const double r = cutter.radius();
+        for (int trial = 0; trial < 60; ++trial) {
+            const double m = trial % 10 == 0 ? 0.0 : slope(rng);
+            // A long segment along X from x = -20 to 20, rising by m per mm.
+            const Segment s{-20, 0, -20 * m, 20, 0, 20 * m, 0};
+            const Sweeper::Frame f = Sweeper::frame(s);
+            const double bound = sweeper.max_offset(m);
+            CHECK(bound <= r);
+            const double v = r * unit(rng);
+            // The sweep at (0, v) against the tool standing at every x nearby.
+            const double z = sweeper.lowest_tip(f, 0.0, v);
+            double best = std::numeric_limits<double>::infinity(), best_x = 0;
+            for (int i = -4000; i <= 4000; ++i) {
+                const double x = r * i / 4000.0;
+                const double d = std::hypot(x, v);
+                if (d > r)
+                    continue;
+                const double zi = m * x + cutter.height_at(d);
+                if (zi < best) {
+                    best = zi;
+                    best_x = x;
+                }
+            }
+            CHECK(z <= best + 1e-9);
+            // Off a level move the bracket has a single minimum (but for a
+            // cone exactly as steep as the move).
+            if (m != 0.0)
+                CHECK(std::abs(best_x) <= bound + 2.0 * r / 4000.0);
+        }
+    }
+}
