@@ -1,10 +1,13 @@
-// Simulator benchmark: raster finishing programs swept with a ball nose.
+// Simulator benchmark: raster finishing programs swept with a ball nose, and
+// fine-grid finishing rasters (a move every 0.05 mm cell, along X and along Y,
+// a ball nose and a tapered ball) as a relief job at 0.05 mm writes them.
 // Prints one JSON line per measurement on stdout:
 //   {"bench":"sim","case":...,"moves":...,"cells":...,"parse_s":...,"sim_s":...,"whole_s":...}
 // "whole_s" runs the `basso simulate` process (read program, parse, simulate,
 // write the EXR and the report), as a user does.
 #include "basso/gcode/parser.hpp"
 #include "basso/sim/simulate.hpp"
+#include "basso/tool/cutter.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -30,10 +34,13 @@ double seconds_since(clock_type::time_point start)
     return std::chrono::duration<double>(clock_type::now() - start).count();
 }
 
-// A zigzag raster along X over a wavy relief 0..-3 mm: `rows` passes of
-// `moves_per_row` G1 moves each.
-std::string raster_program(double width, double height, int rows, int moves_per_row)
+// A zigzag raster along X (along Y if `along_y`) over a wavy relief 0..-3 mm:
+// `rows` passes of `moves_per_row` G1 moves each.
+std::string raster_program(double width, double height, int rows, int moves_per_row,
+                           bool along_y = false)
 {
+    if (along_y)
+        std::swap(width, height);
     std::string text = "G21 G90 G17\nG0 Z5\nS18000 M3\nF2000\n";
     text.reserve(static_cast<std::size_t>(rows) * moves_per_row * 32);
     char line[96];
@@ -43,12 +50,14 @@ std::string raster_program(double width, double height, int rows, int moves_per_
             const int k = r % 2 ? moves_per_row - i : i;
             const double x = k * width / moves_per_row;
             const double z = -1.5 - 1.5 * std::sin(x * 0.21) * std::cos(y * 0.17);
+            const char* ax = along_y ? "Y" : "X";
+            const char* ay = along_y ? "X" : "Y";
             if (r == 0 && i == 0) {
-                std::snprintf(line, sizeof line, "G0 X%.4f Y%.4f\nG1 Z%.4f\n", x, y, z);
+                std::snprintf(line, sizeof line, "G0 %s%.4f %s%.4f\nG1 Z%.4f\n", ax, x, ay, y, z);
             } else if (i == 0) {
-                std::snprintf(line, sizeof line, "G1 Y%.4f Z%.4f\n", y, z);
+                std::snprintf(line, sizeof line, "G1 %s%.4f Z%.4f\n", ay, y, z);
             } else {
-                std::snprintf(line, sizeof line, "X%.4f Z%.4f\n", x, z);
+                std::snprintf(line, sizeof line, "%s%.4f Z%.4f\n", ax, x, z);
             }
             text += line;
         }
@@ -58,10 +67,10 @@ std::string raster_program(double width, double height, int rows, int moves_per_
 }
 
 void run_case(const char* name, double pixel, int cols, int rows, int passes, int moves_per_row,
-              bool progress)
+              bool progress, const std::string& tool = "ball:3", bool along_y = false)
 {
     const double width = cols * pixel, height = rows * pixel;
-    const std::string text = raster_program(width, height, passes, moves_per_row);
+    const std::string text = raster_program(width, height, passes, moves_per_row, along_y);
     const auto dir = std::filesystem::temp_directory_path() / "basso_sim_bench";
     std::filesystem::create_directories(dir);
     const std::string program_path = (dir / (std::string(name) + ".nc")).string();
@@ -77,7 +86,7 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     stock.pixel = pixel;
     start = clock_type::now();
     const basso::sim::SimResult result =
-        basso::sim::simulate(program, basso::tool::Cutter::ball(3.0), stock);
+        basso::sim::simulate(program, basso::tool::parse_cutter_spec(tool, "tool"), stock);
     const double sim_s = seconds_since(start);
 
     char stock_arg[64], pixel_arg[32];
@@ -85,7 +94,7 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     std::snprintf(pixel_arg, sizeof pixel_arg, "%.6f", pixel);
     const std::string out = (dir / (std::string(name) + ".exr")).string();
     const std::string report = (dir / (std::string(name) + ".json")).string();
-    std::vector<std::string> args = {"basso",   "simulate", program_path, "--tool",  "ball:3",
+    std::vector<std::string> args = {"basso",   "simulate", program_path, "--tool",  tool,
                                      "--stock", stock_arg,  "--pixel",    pixel_arg, "-o",
                                      out,       "--report", report};
     if (!progress)
@@ -110,10 +119,10 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     const double whole_s = seconds_since(start);
     posix_spawn_file_actions_destroy(&actions);
     std::printf("{\"bench\":\"sim\",\"case\":\"%s\",\"moves\":%zu,\"segments\":%zu,\"cols\":%d,"
-                "\"rows\":%d,\"tool\":\"ball:3\",\"parse_s\":%.3f,\"sim_s\":%.3f,\"whole_s\":%.3f,"
+                "\"rows\":%d,\"tool\":\"%s\",\"parse_s\":%.3f,\"sim_s\":%.3f,\"whole_s\":%.3f,"
                 "\"exit\":%d}\n",
                 name, program.motions.size(), result.stats.segments, result.cut.cols(),
-                result.cut.rows(), parse_s, sim_s, whole_s, code);
+                result.cut.rows(), tool.c_str(), parse_s, sim_s, whole_s, code);
     std::fflush(stdout);
 }
 
@@ -125,5 +134,10 @@ int main(int argc, char** argv)
     run_case("raster_50k", 0.125, 640, 436, 218, 229, false);
     if (big)
         run_case("raster_1M", 0.125, 2000, 2000, 1000, 1000, true);
+    // 40 x 35 mm at 0.05 mm, stepover 0.4 mm, a move every cell.
+    run_case("fine_x", 0.05, 800, 700, 87, 800, false, "ball:3.175");
+    run_case("fine_y", 0.05, 800, 700, 100, 700, false, "ball:3.175", true);
+    if (big)
+        run_case("fine_x_taper", 0.05, 800, 700, 87, 800, false, "taper:0.5:5:3.175");
     return 0;
 }
