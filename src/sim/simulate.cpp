@@ -116,14 +116,14 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
     segment_rows(s, sweeper.radius(), band.map, r0, r1, row_first, row_last);
     if (row_first > row_last)
         return;
-    const Sweeper::Frame f = Sweeper::frame(s);
+    const Sweeper::Frame f = sweeper.prepare(s);
     Sweeper::Frame next;
     Sweeper::Links link;
     if (!links.empty()) {
         link.start_shared = links[i].start_shared;
         link.end_shared = links[i].end_shared;
         if (link.end_shared) {
-            next = Sweeper::frame(segments[i + 1]);
+            next = sweeper.prepare(segments[i + 1]);
             if (next.length > 0.0)
                 link.next = &next;
         }

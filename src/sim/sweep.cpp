@@ -35,7 +35,7 @@ bool linear_range(double k, double c, double b0, double b1, double& lo, double& 
 
 } // namespace
 
-Sweeper::Sweeper(const tool::Cutter& cutter) : m_cutter(cutter), m_radius(cutter.radius())
+Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
 {
     const double r = m_radius;
     switch (cutter.shape()) {
@@ -66,7 +66,32 @@ Sweeper::Sweeper(const tool::Cutter& cutter) : m_cutter(cutter), m_radius(cutter
     }
     }
     std::erase_if(m_pieces, [](const Piece& p) { return !(p.r_hi > p.r_lo); });
+    for (Piece& p : m_pieces)
+        p.h_lo = cutter.height_at(p.r_lo);
     m_ball = cutter.shape() == tool::Shape::ball;
+}
+
+// t(rho) from the pieces (Cutter::height_at recomputes the shape's
+// trigonometry at every call); rho <= radius().
+double Sweeper::height(double rho) const
+{
+    for (const Piece& p : m_pieces) {
+        if (rho > p.r_hi && &p != &m_pieces.back())
+            continue;
+        switch (p.kind) {
+        case Kind::flat:
+            return p.h_lo;
+        case Kind::sphere: // centred on the axis (ball, tapered ball tip)
+            return p.a - std::sqrt(std::max(0.0, p.a * p.a - rho * rho));
+        case Kind::cone:
+            return p.h_lo + (rho - p.r_lo) * p.a;
+        case Kind::torus: {
+            const double d = rho - p.b;
+            return p.h_lo + p.a - std::sqrt(std::max(0.0, p.a * p.a - d * d));
+        }
+        }
+    }
+    return 0.0;
 }
 
 Sweeper::Frame Sweeper::frame(const Segment& s)
@@ -78,7 +103,7 @@ Sweeper::Frame Sweeper::frame(const Segment& s)
     f.x1 = s.x1;
     f.y1 = s.y1;
     const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
-    f.length = std::hypot(dx, dy);
+    f.length = std::sqrt(dx * dx + dy * dy);
     f.z_low = std::min(s.z0, s.z1);
     if (f.length < 1e-9) {
         f.length = 0.0;
@@ -142,7 +167,7 @@ double Sweeper::lowest_tip(const Frame& f, double qx, double qy) const
     const double r2 = m_radius * m_radius;
     if (f.length == 0.0) {
         const double d2 = dx * dx + dy * dy;
-        return d2 > r2 ? infinity : f.z_low + m_cutter.height_at(std::sqrt(d2));
+        return d2 > r2 ? infinity : f.z_low + height(std::sqrt(d2));
     }
     const double along = dx * f.ux + dy * f.uy;
     const double v = dy * f.ux - dx * f.uy;
@@ -165,7 +190,7 @@ double Sweeper::lowest_tip(const Frame& f, double qx, double qy) const
     if (m_ball)
         return f.z0 + f.slope * (along + a) + m_radius - std::sqrt(std::max(0.0, r2 - rho2));
     const double rho = std::min(std::sqrt(rho2), m_radius);
-    return f.z0 + f.slope * (along + a) + m_cutter.height_at(rho);
+    return f.z0 + f.slope * (along + a) + height(rho);
 }
 
 void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double step, int n,
@@ -225,6 +250,13 @@ bool Sweeper::footprint_row(const Frame& f, double y, double& lo, double& hi) co
     return lo <= hi;
 }
 
+Sweeper::Frame Sweeper::prepare(const Segment& segment) const
+{
+    Frame f = frame(segment);
+    f.max_offset = max_offset(f.slope);
+    return f;
+}
+
 double Sweeper::max_offset(double slope) const
 {
     const double m = std::abs(slope);
@@ -259,7 +291,7 @@ void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& l
         alpha_lo = f.ball_factor * std::sqrt(std::max(0.0, r2 - v_max * v_max));
         alpha_hi *= f.ball_factor;
     } else {
-        alpha_hi = std::min(alpha_hi, max_offset(f.slope));
+        alpha_hi = std::min(alpha_hi, f.max_offset >= 0.0 ? f.max_offset : max_offset(f.slope));
     }
     if (f.slope > 0.0) { // the lowest point lies backwards on a rising move
         lo = -alpha_hi;
@@ -301,8 +333,12 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
         // The cells at the end for both: along + a >= L here (a <= a_end) and
         // along' + a' <= 0 on the next segment (a' >= -a_next).
         const Frame& n = *links.next;
-        const double a_end = f.slope < 0.0 ? max_offset(f.slope) : 0.0;
-        const double a_next = n.slope > 0.0 ? max_offset(n.slope) : 0.0;
+        const double a_end = f.slope >= 0.0        ? 0.0
+                             : f.max_offset >= 0.0 ? f.max_offset
+                                                   : max_offset(f.slope);
+        const double a_next = n.slope <= 0.0        ? 0.0
+                              : n.max_offset >= 0.0 ? n.max_offset
+                                                    : max_offset(n.slope);
         const double ey = y - f.y1;
         const double r = m_radius;
         if (std::abs(ey) <= r + slack) {

@@ -47,8 +47,11 @@ public:
         double z_low = 0;       // lower end (plunges)
         double ball_factor = 0; // |slope| / sqrt(1 + slope^2), for the ball's closed form
         double x1 = 0, y1 = 0;
+        double max_offset = -1; // max_offset(slope) once known (prepare), else < 0
     };
     static Frame frame(const Segment& segment);
+    /// frame() with max_offset filled in (needed_row asks for it on every row).
+    Frame prepare(const Segment& segment) const;
 
     /// z_cut at (qx, qy) in mm; +infinity where the tool never reaches.
     double lowest_tip(const Frame& f, double qx, double qy) const;
@@ -94,7 +97,9 @@ private:
         double r_lo = 0, r_hi = 0; // radial range
         double a = 0;              // sphere/torus radius; cone slope dt/dr
         double b = 0;              // torus: radius of the torus centre circle
+        double h_lo = 0;           // t(r_lo)
     };
+    double height(double rho) const;
     // The distance alpha >= 0 back along the segment where the bracket is
     // least, for a cell at perpendicular distance v and |slope| m (> 0).
     double best_offset(double v, double m) const;
@@ -103,7 +108,6 @@ private:
     // foot, along the segment) over cells with |v| in [v_min, v_max].
     void offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const;
 
-    tool::Cutter m_cutter;
     double m_radius = 0;
     bool m_ball = false; // one sphere piece: the hot path of most finishing programs
     std::vector<Piece> m_pieces;
