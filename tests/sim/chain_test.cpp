@@ -185,27 +185,13 @@ TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", 
                 }
             }
             CHECK(differences == 0);
-            for (int kind = 0; kind < 5; ++kind) {
-                INFO("warning kind " << kind);
-                if (fast.stats.warning_counts[kind] != reference.stats.warning_counts[kind]) {
-                    for (const auto& w : fast.warnings)
-                        if (static_cast<int>(w.kind) == kind) {
-                            bool found = false;
-                            for (const auto& x : reference.warnings)
-                                found = found || (x.line == w.line && x.kind == w.kind);
-                            if (!found)
-                                WARN("fast only " << w.message);
-                        }
-                    for (const auto& w : reference.warnings)
-                        if (static_cast<int>(w.kind) == kind) {
-                            bool found = false;
-                            for (const auto& x : fast.warnings)
-                                found = found || (x.line == w.line && x.kind == w.kind);
-                            if (!found)
-                                WARN("ref only " << w.message);
-                        }
-                }
+            // The same warnings, on the same lines.
+            for (int kind = 0; kind < 5; ++kind)
                 CHECK(fast.stats.warning_counts[kind] == reference.stats.warning_counts[kind]);
+            REQUIRE(fast.warnings.size() == reference.warnings.size());
+            for (std::size_t w = 0; w < fast.warnings.size(); ++w) {
+                CHECK(fast.warnings[w].kind == reference.warnings[w].kind);
+                CHECK(fast.warnings[w].line == reference.warnings[w].line);
             }
         }
     }
