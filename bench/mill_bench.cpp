@@ -1,10 +1,17 @@
 // basso mill end to end (read EXR, plan, write G-code) on a synthetic relief,
 // JSON lines on stdout. Default job: 640 x 820 cells, 80 mm wide, ball 3.175,
-// stepover 0.5 mm, tolerance 0.01 mm, linuxcnc post. `mill_bench big` adds
-// 4000 x 4000 cells at 0.05 mm (only that, with progress on stderr; `big all`: both).
+// stepover 0.5 mm, tolerance 0.01 mm, linuxcnc post. Case "taper-detail": the
+// same relief, a detail pass with a tapered ball (taper:0.5:10, 6.35 mm shank)
+// at stepover 0.12 mm on the machine grid basso mill chooses
+// (toolpath::machine_grid, resampled as the CLI does; plan_s includes the
+// resampling). `mill_bench big` adds 4000 x 4000 cells at 0.05 mm (only that,
+// with progress on stderr; `big all`: both). `mill_bench taper [COLS]`: only
+// the tapered case, on a COLS-wide relief of the same cell size (default 640).
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/io/exr.hpp"
+#include "basso/morph/resample.hpp"
+#include "basso/tool/cutter.hpp"
 #include "basso/toolpath/plan.hpp"
 
 #include <chrono>
@@ -39,7 +46,14 @@ HeightField synthetic(int rows, int cols, double pixel)
     return f;
 }
 
-void run(const char* name, int rows, int cols, double pixel, bool show_progress)
+struct Case {
+    tool::Cutter cutter = tool::Cutter::ball(3.175);
+    double stepover_mm = 0.5;
+    bool machine_grid = false; ///< plan on toolpath::machine_grid (as basso mill does)
+};
+
+void run(const char* name, int rows, int cols, double pixel, bool show_progress,
+         const Case& what = Case())
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
     const auto exr = dir / "basso_mill_bench.exr";
@@ -56,9 +70,17 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
     const std::clock_t cpu1 =
         std::clock(); // CPU of all threads: less sensitive to a loaded machine
     toolpath::MillJob job;
-    job.finish_tool = tool::Cutter::ball(3.175);
-    job.stepover_mm = 0.5;
+    job.finish_tool = what.cutter;
+    job.stepover_mm = what.stepover_mm;
     job.tolerance_mm = 0.01;
+    int refine = 1;
+    if (what.machine_grid) {
+        const toolpath::MachineGrid g =
+            toolpath::machine_grid(f.pixel(), f.rows(), f.cols(), job.stepover_mm);
+        refine = g.refine;
+        if (g.refine > 1)
+            f = morph::resample(f, g.pixel_mm);
+    }
     const toolpath::MillPlan plan =
         toolpath::plan_mill(f, job, show_progress ? console_progress(false) : Progress());
     const double t2 = now();
@@ -73,10 +95,10 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
         "{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
         "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
         "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
-        "\"estimate_s\":%.4f,\"line_spacing_mm\":%g,"
+        "\"estimate_s\":%.4f,\"refine\":%d,\"line_spacing_mm\":%g,"
         "\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
         name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
-        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, plan.stats.line_spacing_mm,
+        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, refine, plan.stats.line_spacing_mm,
         plan.stats.moves, files[0].text.size(), files[0].lines);
     std::filesystem::remove(exr);
 }
@@ -85,9 +107,24 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress)
 
 int main(int argc, char** argv)
 {
-    const bool big = argc > 1 && std::string(argv[1]) == "big";
-    if (!big || argc > 2)
+    const std::string mode = argc > 1 ? argv[1] : "";
+    Case taper;
+    taper.cutter = tool::parse_cutter_spec("taper:0.5:10", "bench");
+    taper.stepover_mm = 0.12;
+    taper.machine_grid = true;
+    if (mode == "taper") {
+        const int cols = argc > 2 ? std::stoi(argv[2]) : 640;
+        const int rows = cols * 820 / 640;
+        const std::string name =
+            "taper-detail-" + std::to_string(cols) + "x" + std::to_string(rows);
+        run(name.c_str(), rows, cols, 80.0 / 640, false, taper);
+        return 0;
+    }
+    const bool big = mode == "big";
+    if (!big || argc > 2) {
         run("640x820", 820, 640, 80.0 / 640, false);
+        run("taper-detail", 820, 640, 80.0 / 640, false, taper);
+    }
     if (big)
         run("4000x4000", 4000, 4000, 0.05, true); // progress on stderr
     return 0;

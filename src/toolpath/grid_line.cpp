@@ -41,9 +41,7 @@ row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A
 
 namespace {
 constexpr double minus_inf = GridLineScan::minus_inf;
-// The offset tables may be off by a rounding step from at()'s arithmetic:
-// taking t a little low and the rim a little wide keeps the row maxima upper
-// bounds, which is all the pruning needs.
+/// Relative widening of the squared distances in the row tables (see lift_tables).
 constexpr double table_slack = 1e-12;
 } // namespace
 
@@ -65,28 +63,6 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
                     f.at(r, c);
         m_data = m_transposed.data();
     }
-    const double r2 = drop.reach2();
-    auto inside = [&](int k, int j) {
-        const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
-        return d2 * (1.0 - table_slack) <= r2;
-    };
-    for (int j = 0; inside(0, j); ++j) {
-        int w = 0;
-        while (inside(w + 1, j))
-            ++w;
-        std::vector<float> lift(static_cast<std::size_t>(2 * w + 1));
-        for (int k = -w; k <= w; ++k) {
-            const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
-            const double t = drop.lift_at(d2 * (1.0 - table_slack));
-            float tf = static_cast<float>(t);
-            if (tf > t)
-                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
-            lift[static_cast<std::size_t>(k + w)] = tf;
-        }
-        m_half.push_back(w);
-        m_lift.push_back(std::move(lift));
-    }
-    m_reach = static_cast<int>(m_half.size()) - 1;
     // A float row maximum h - t is off by at most half an ulp of its
     // magnitude (t is rounded down): pad by a few ulps of the largest one.
     double largest = drop.cutter().radius() + 1.0;
@@ -111,26 +87,67 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, int line) : m_g(g), m_line(line)
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm) : m_g(g), m_perp(perp_mm)
 {
-    const int n = g.m_along_n, J = g.m_reach;
-    m_rows = 2 * J + 1;
+    // The rows (lines of cells) whose centres can lie within reach: index u
+    // counts them in increasing perpendicular coordinate, centre (u + 0.5) px.
+    const double px = g.m_px, reach = std::sqrt(g.m_drop.reach2());
+    const double u_lo = std::max(0.0, std::floor((perp_mm - reach) / px - 0.5) - 1.0);
+    const double u_hi = std::min(static_cast<double>(g.m_perp_n - 1),
+                                 std::ceil((perp_mm + reach) / px - 0.5) + 1.0);
+    int p_lo = g.m_perp_n, p_hi = -1;
+    for (double u = u_lo; u <= u_hi; u += 1.0) {
+        const int p =
+            g.m_axis == GridAxis::y ? static_cast<int>(u) : g.m_perp_n - 1 - static_cast<int>(u);
+        const double dp = g.perp_of(p) - perp_mm;
+        if (dp * dp * (1.0 - table_slack) <= g.m_drop.reach2()) {
+            p_lo = std::min(p_lo, p);
+            p_hi = std::max(p_hi, p);
+        }
+    }
+    m_p0 = p_lo;
+    m_rows = std::max(0, p_hi - p_lo + 1);
+    m_dperp.resize(static_cast<std::size_t>(m_rows));
+    for (int jj = 0; jj < m_rows; ++jj)
+        m_dperp[static_cast<std::size_t>(jj)] = g.perp_of(m_p0 + jj) - perp_mm;
+    lift_tables();
+    const int n = g.m_along_n;
     m_F.assign(static_cast<std::size_t>(m_rows) * n, -std::numeric_limits<float>::infinity());
     m_A.assign(m_F.size(), 0.0f);
-    m_valid.assign(static_cast<std::size_t>(m_rows), false);
-    m_dperp.assign(static_cast<std::size_t>(m_rows), 0.0);
-    for (int j = -J; j <= J; ++j) {
-        const int p = line + j;
-        if (p < 0 || p >= g.m_perp_n)
-            continue;
-        const std::size_t jj = static_cast<std::size_t>(j + J);
-        m_valid[jj] = true;
-        m_dperp[jj] = g.perp_of(p) - g.perp_of(line);
-        const std::size_t aj = static_cast<std::size_t>(std::abs(j));
-        detail::row_maxima(g.m_data + static_cast<std::size_t>(p) * n, n, g.m_lift[aj].data(),
-                           g.m_half[aj], m_F.data() + jj * n, m_A.data() + jj * n);
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        detail::row_maxima(g.m_data + static_cast<std::size_t>(m_p0 + jj) * n, n,
+                           m_lift.data() + m_lift_at[j], m_half[j], m_F.data() + j * n,
+                           m_A.data() + j * n);
     }
     bracket_bounds();
+}
+
+void GridLineScan::lift_tables()
+{
+    // The offset tables may be off by a rounding step from at()'s arithmetic:
+    // taking t a little low and the rim a little wide keeps the row maxima
+    // upper bounds, which is all the pruning needs.
+    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
+    m_half.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift_at.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift.clear();
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const double dp = m_dperp[static_cast<std::size_t>(jj)];
+        auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
+        int w = 0;
+        while (d2_of(w + 1) <= r2)
+            ++w;
+        m_half[static_cast<std::size_t>(jj)] = w;
+        m_lift_at[static_cast<std::size_t>(jj)] = m_lift.size();
+        for (int k = -w; k <= w; ++k) {
+            const double t = m_g.m_drop.lift_at(std::min(d2_of(k), r2));
+            float tf = static_cast<float>(t);
+            if (tf > t)
+                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
+            m_lift.push_back(tf);
+        }
+    }
 }
 
 void GridLineScan::bracket_bounds()
@@ -144,8 +161,6 @@ void GridLineScan::bracket_bounds()
         double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
         double top = minus_inf;
         for (int jj = 0; jj < m_rows; ++jj) {
-            if (!m_valid[static_cast<std::size_t>(jj)])
-                continue;
             bound[jj] = std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) +
                         m_g.m_pad;
             if (bound[jj] > top) {
@@ -168,7 +183,7 @@ void GridLineScan::row_range(int jj, int b, int& lo, int& hi) const
     // between the winners at its ends (two extra cells each side absorb ties
     // the float scan decided by rounding); a missing end leaves that side open.
     const int n = m_g.m_along_n;
-    const int w = m_g.m_half[static_cast<std::size_t>(std::abs(jj - m_g.m_reach))];
+    const int w = m_half[static_cast<std::size_t>(jj)];
     const int a0 = b - 1, a1 = b;
     lo = a0 >= 0 ? (std::isfinite(F(jj, a0)) ? a0 + A(jj, a0) - 2 : a0 - w - 1) : 0;
     hi = a1 < n ? (std::isfinite(F(jj, a1)) ? a1 + A(jj, a1) + 2 : a1 + w + 1) : n - 1;
@@ -185,7 +200,7 @@ GridLineScan::Hit GridLineScan::at(double s) const
         scan_row(first, b, s, best);
     const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
     for (int jj = 0; jj < m_rows; ++jj)
-        if (bound[jj] > best.z && jj != first) // invalid rows hold -inf
+        if (bound[jj] > best.z && jj != first)
             scan_row(jj, b, s, best);
     if (!std::isfinite(best.z))
         return {m_g.m_drop.floor_z(), -1, -1};
@@ -196,7 +211,7 @@ void GridLineScan::scan_row(int jj, int b, double s, Hit& best) const
 {
     int lo = 0, hi = 0;
     row_range(jj, b, lo, hi);
-    const int p = m_line + jj - m_g.m_reach;
+    const int p = m_p0 + jj;
     const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
     const double dp = m_dperp[static_cast<std::size_t>(jj)];
     const double r2 = m_g.m_drop.reach2();
@@ -220,7 +235,7 @@ double GridLineScan::contribution(int p, int a, double s) const
     if (p < 0)
         return m_g.m_drop.floor_z();
     const double h = m_g.m_data[static_cast<std::size_t>(p) * m_g.m_along_n + a];
-    const double da = along(a) - s, dp = m_g.perp_of(p) - m_g.perp_of(m_line);
+    const double da = along(a) - s, dp = m_g.perp_of(p) - m_perp;
     const double d2 = da * da + dp * dp;
     if (!(h > minus_inf) || d2 > m_g.m_drop.reach2())
         return minus_inf;
@@ -229,7 +244,7 @@ double GridLineScan::contribution(int p, int a, double s) const
 
 Vec3 GridLineScan::point(double s, double z) const
 {
-    const double c = m_g.perp_of(m_line);
+    const double c = m_perp;
     return m_g.m_axis == GridAxis::x ? Vec3{s, c, z} : Vec3{c, s, z};
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Internal to toolpath: one grid line's row maxima and winners at every cell
-// centre (see grid_line.hpp), the exact drop-cutter anywhere on the line, and
-// rigorous bounds of how far a chord between two samples can leave it.
+// Internal to toolpath: one axis line's row maxima and winners at every cell
+// centre's along-coordinate (see grid_line.hpp), the exact drop-cutter
+// anywhere on the line, and rigorous bounds of how far a chord between two
+// samples can leave it. The line lies at any perpendicular coordinate.
 #include "basso/toolpath/grid_line.hpp"
 
 #include <limits>
@@ -13,14 +14,16 @@ class GridLineScan {
 public:
     static constexpr double minus_inf = -std::numeric_limits<double>::infinity();
 
-    /// An exact drop-cutter height and the cell that gives it (p = line
-    /// index, a = along index); p = -1: no cell within reach, z is the floor.
+    /// An exact drop-cutter height and the cell that gives it (p = index of
+    /// the cell's row / column across the lines, a = along index); p = -1: no
+    /// cell within reach, z is the floor.
     struct Hit {
         double z = minus_inf;
         int p = -1, a = -1;
     };
 
-    GridLineScan(const GridRaster& g, int line);
+    /// The line at fixed coordinate perp_mm (GridRaster::profile_at).
+    GridLineScan(const GridRaster& g, double perp_mm);
 
     /// Along-coordinate (mm) of along index a.
     double along(int a) const { return (a + 0.5) * m_g.m_px; }
@@ -39,14 +42,18 @@ public:
 
 private:
     const GridRaster& m_g;
-    int m_line;
-    int m_rows = 0;              // 2 * reach + 1 row offsets
-    std::vector<float> m_F, m_A; // per row offset and centre: max (float) and winner offset
-    std::vector<bool> m_valid;
-    std::vector<double> m_dperp;
+    double m_perp;
+    int m_p0 = 0;   // the first cell row (line index) within reach: row jj is m_p0 + jj
+    int m_rows = 0; // rows within reach
+    std::vector<float> m_F, m_A; // per row and centre: max (float) and winner offset
+    std::vector<double> m_dperp; // per row: its cell centres' perpendicular offset from the line
+    std::vector<int> m_half;     // per row: largest |k| (cells) within reach
+    std::vector<float> m_lift;   // per row: t at k = -half..half, rounded down (m_lift_at[jj] on)
+    std::vector<std::size_t> m_lift_at;
     std::vector<double> m_B; // per bracket (n + 1) and row: upper bound of the row there (padded)
     std::vector<int> m_top;  // per bracket: the row with the highest bound
 
+    void lift_tables();
     double F(int jj, int a) const { return m_F[static_cast<std::size_t>(jj) * m_g.m_along_n + a]; }
     // (F + m_g.m_pad is an upper bound of the row's exact maximum.)
     int A(int jj, int a) const

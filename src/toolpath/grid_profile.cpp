@@ -98,7 +98,7 @@ double GridLineScan::dip_bound(double s0, const Hit& h0, double s1, const Hit& h
             continue;
         int lo = 0, hi = 0;
         row_range(jj, b, lo, hi);
-        const int p = m_line + jj - m_g.m_reach;
+        const int p = m_p0 + jj;
         const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
         // A cell falls from its own column on: one behind the chord's low
         // end (a column at or beyond it) stays under that end, hence under
@@ -180,10 +180,10 @@ struct GridRefiner {
 
 } // namespace
 
-std::vector<Vec3> GridRaster::profile(int i, double s_from, double s_to,
-                                      const ProfileParams& params) const
+std::vector<Vec3> GridRaster::profile_at(double perp_mm, double s_from, double s_to,
+                                         const ProfileParams& params) const
 {
-    const GridLineScan line(*this, i);
+    const GridLineScan line(*this, perp_mm);
     const bool reverse = s_to < s_from;
     const double s_lo = std::min(s_from, s_to), s_hi = std::max(s_from, s_to);
     std::vector<Vec3> out;

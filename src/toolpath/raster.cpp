@@ -114,46 +114,58 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
     return flatten(per_line);
 }
 
-/// Grid lines of an axis raster in normal order: every k-th row / column of
-/// cell centres from the first edge, plus the last edge line.
-std::vector<int> grid_line_order(int count, int k)
+/// The fixed coordinates of an axis raster's lines in normal order: every
+/// k-th row / column of cell centres from the first edge one, plus the last
+/// edge one (k = grid_line_cells); k = 0: lines evenly spread from the first
+/// to the last edge row / column, at most the stepover apart.
+std::vector<double> grid_line_coords(const GridRaster& grid, bool flip, double stepover_mm)
 {
-    std::vector<int> order;
-    for (int m = 0; m < count; m += k)
-        order.push_back(m);
-    if (order.back() != count - 1)
-        order.push_back(count - 1);
-    return order;
+    const int count = grid.lines();
+    auto coord = [&](int normal) { return grid.line_coord(flip ? count - 1 - normal : normal); };
+    std::vector<double> out;
+    const int k = grid_line_cells(grid.drop().relief().pixel(), stepover_mm);
+    if (k > 0) {
+        for (int m = 0; m < count; m += k)
+            out.push_back(coord(m));
+        if ((count - 1) % k != 0)
+            out.push_back(coord(count - 1));
+        return out;
+    }
+    const double first = coord(0), last = coord(count - 1);
+    const double span = std::fabs(last - first);
+    const int lines = std::max(1, static_cast<int>(std::ceil(span / stepover_mm - 1e-9)) + 1);
+    out.push_back(first);
+    for (int m = 1; m + 1 < lines; ++m)
+        out.push_back(first + (last - first) * m / (lines - 1));
+    if (lines > 1)
+        out.push_back(last);
+    return out;
 }
 
 /// One raster at an axis angle (quarter = 0..3 for 0, 90, 180, 270 deg),
-/// lines on cell-centre rows or columns.
+/// lines on cell-centre rows or columns, or between them.
 std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
                               const RasterParams& p, int quarter)
 {
     const Frame f = frame_of(boundary, 90.0 * quarter);
     const GridAxis axis = quarter % 2 == 0 ? GridAxis::x : GridAxis::y;
     const GridRaster grid(drop, axis);
-    const double px = drop.relief().pixel();
-    const int k = std::max(1, static_cast<int>(std::floor(p.stepover_mm / px + 1e-9)));
-    const std::vector<int> order = grid_line_order(grid.lines(), k);
-    const int lines = static_cast<int>(order.size());
-    std::vector<std::vector<Pass>> per_line(order.size());
-    const PassPlane plane = plane_of(f.ux, f.uy);
     // Normal order m to line index: the normal is +Y (0 deg), -X (90), -Y
     // (180), +X (270); rows count from the north, columns from the west.
     const bool flip = quarter == 0 || quarter == 1;
+    const std::vector<double> coords = grid_line_coords(grid, flip, p.stepover_mm);
+    const int lines = static_cast<int>(coords.size());
+    std::vector<std::vector<Pass>> per_line(coords.size());
+    const PassPlane plane = plane_of(f.ux, f.uy);
 #pragma omp parallel for schedule(dynamic, 2)
     for (int m = 0; m < lines; ++m) {
-        const int normal = order[static_cast<std::size_t>(m)];
-        const int i = flip ? grid.lines() - 1 - normal : normal;
-        const double c = grid.line_coord(i);
+        const double c = coords[static_cast<std::size_t>(m)];
         const double ox = axis == GridAxis::x ? 0.0 : c, oy = axis == GridAxis::x ? c : 0.0;
         const double u = axis == GridAxis::x ? f.ux : f.uy; // along coordinate = t * u
         for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m))) {
             Pass pass;
             pass.plane = plane;
-            pass.points = grid.profile(i, t0 * u, t1 * u, p.profile);
+            pass.points = grid.profile_at(c, t0 * u, t1 * u, p.profile);
             per_line[static_cast<std::size_t>(m)].push_back(std::move(pass));
         }
         report(p, m, lines);
@@ -182,12 +194,26 @@ std::vector<Pass> any_raster(const DropCutter& drop, const Boundary& boundary,
 
 } // namespace
 
+int grid_line_cells(double pixel_mm, double stepover_mm)
+{
+    const int k = static_cast<int>(std::floor(stepover_mm / pixel_mm + 1e-9));
+    return k >= 1 && k * pixel_mm >= (1.0 - max_grid_line_loss) * stepover_mm ? k : 0;
+}
+
 double raster_line_spacing(const HeightField& relief, const Boundary& boundary,
                            const RasterParams& params)
 {
-    if (params.on_grid && axis_quarter(params.angle_deg) >= 0) {
+    const int quarter = axis_quarter(params.angle_deg);
+    if (params.on_grid && quarter >= 0) {
         const double px = relief.pixel();
-        return std::max(1, static_cast<int>(std::floor(params.stepover_mm / px + 1e-9))) * px;
+        const int k = grid_line_cells(px, params.stepover_mm);
+        if (k > 0)
+            return k * px;
+        const int count = quarter % 2 == 0 ? relief.rows() : relief.cols();
+        const double span = (count - 1) * px;
+        const int lines =
+            std::max(1, static_cast<int>(std::ceil(span / params.stepover_mm - 1e-9)) + 1);
+        return lines > 1 ? span / (lines - 1) : 0.0;
     }
     const Frame f = frame_of(boundary, params.angle_deg);
     const double span = f.n_max - f.n_min;

@@ -122,27 +122,25 @@ ProfileParams profile_params(double tolerance_mm, double step_mm);
 FitParams fit_params(double tolerance_mm);
 
 /// The machine grid `basso mill` (and `basso run`) plans on when no grid is
-/// given (ARCHITECTURE.md). Raster lines lie on rows / columns of cell
-/// centres, line_cells cells apart, where the drop-cutter is exact and fast.
+/// given (ARCHITECTURE.md): the relief's own, whatever the stepover. X and Y
+/// raster lines lie on rows / columns of cell centres, line_cells cells
+/// apart, when whole cells lose at most 10 % of the stepover
+/// (grid_line_cells), else between the rows, evenly spread at most the
+/// stepover apart (RasterParams::on_grid). Either way every path point is an
+/// exact drop-cutter height (GridRaster) and planning costs the path's
+/// length times the tool's footprint, never a finer grid.
 struct MachineGrid {
-    double pixel_mm = 0.0;     ///< machine grid cell size = relief pixel / refine
-    int refine = 1;            ///< odd: every relief cell centre stays a machine cell centre
-    int line_cells = 1;        ///< raster lines every line_cells machine cells
-    double spacing_mm = 0.0;   ///< line_cells * pixel_mm: never more than the stepover
-    bool lines_on_grid = true; ///< false: no odd refinement within max_cells fits
+    double pixel_mm = 0.0;     ///< machine grid cell size: the relief's pixel
+    int refine = 1;            ///< always 1 (the grid is never refined nor coarsened)
+    int line_cells = 0;        ///< lines on rows: every line_cells cells; 0: between rows
+    double spacing_mm = 0.0;   ///< line_cells * pixel_mm, or (between rows) the stepover,
+                               ///< an upper bound of the even spacing
+    bool lines_on_grid = true; ///< lines on rows / columns of cell centres
 };
 
-/// Keeps the relief's grid (pixel p) when k = floor(stepover / p) >= 1 lines
-/// of k cells lose at most 10 % of the stepover; otherwise refines by the
-/// smallest odd n that does (p / n; Catmull-Rom resampling is exact at the
-/// old centres, so the refined CL surface is >= the original everywhere and
-/// cannot gouge the original relief). Never coarsens. The tolerance needs no
-/// finer grid: every path point is an exact drop-cutter height on any grid.
-/// When no odd n keeps rows * cols * n^2 <= max_cells, returns refine 1 and
-/// lines_on_grid false (lines evenly spread, slower). Throws InputError
-/// ("stepover") for a non-positive stepover, InputError("grid") for a
-/// non-positive pixel.
-MachineGrid machine_grid(double pixel_mm, int rows, int cols, double stepover_mm,
-                         double max_cells = 2.5e8);
+/// The machine grid above for a relief of rows x cols cells of pixel_mm.
+/// Throws InputError ("stepover") for a non-positive stepover,
+/// InputError("grid") for a non-positive pixel.
+MachineGrid machine_grid(double pixel_mm, int rows, int cols, double stepover_mm);
 
 } // namespace basso::toolpath

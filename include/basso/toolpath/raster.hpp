@@ -23,11 +23,13 @@ struct RasterParams {
     /// cutter's right.
     bool climb = true;
     ProfileParams profile;
-    /// Angles that are multiples of 90 deg: put the lines on rows (X) or
-    /// columns (Y) of the relief's cell centres, k = floor(stepover / pixel)
-    /// cells apart (at least 1; the last line on the far edge row, so never
-    /// more than stepover_mm apart), and profile them with GridRaster (exact,
-    /// much faster). Other angles ignore it.
+    /// Angles that are multiples of 90 deg: profile the lines with GridRaster
+    /// (exact, much faster), from the first to the last edge row (X) or
+    /// column (Y) of the relief's cell centres. They lie on rows / columns of
+    /// cell centres k = grid_line_cells(pixel, stepover) cells apart (the
+    /// last on the far edge row) when k > 0, else evenly spread between the
+    /// edge rows at the largest spacing <= stepover_mm, between the rows;
+    /// never more than stepover_mm apart. Other angles ignore it.
     bool on_grid = false;
     /// Fraction of the lines done, from the first OpenMP thread.
     Progress progress;
@@ -42,6 +44,14 @@ struct RasterParams {
 /// Throws InputError("stepover", ...) unless stepover_mm > 0.
 std::vector<Pass> raster_passes(const DropCutter& drop, const Boundary& boundary,
                                 const RasterParams& params);
+
+/// Raster lines on rows of cell centres lose at most this fraction of the stepover.
+constexpr double max_grid_line_loss = 0.10;
+
+/// k = floor(stepover / pixel) when k >= 1 lines of k cells lose at most
+/// max_grid_line_loss of the stepover (lines on rows of cell centres), else
+/// 0 (on_grid lines then lie between the rows).
+int grid_line_cells(double pixel_mm, double stepover_mm);
 
 /// The largest distance (mm) between neighbouring lines raster_passes puts
 /// down for `params` on `relief` (its first raster), <= params.stepover_mm.
