@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace basso::toolpath {
 
@@ -15,6 +16,25 @@ DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter, do
     m_margin = std::max(0.0, rim_margin_mm);
     m_flat = cutter.shape() == tool::Shape::flat;
     m_ball = cutter.shape() == tool::Shape::ball;
+    // The very expressions of tool::Cutter::height_at (radians = deg * pi / 180).
+    constexpr double pi = std::numbers::pi;
+    switch (cutter.shape()) {
+    case tool::Shape::bull:
+        m_k0 = cutter.radius() - cutter.corner_radius();
+        break;
+    case tool::Shape::vbit:
+        m_k0 = std::tan(cutter.angle() / 2.0 * pi / 180.0);
+        break;
+    case tool::Shape::tapered_ball: {
+        const double a = cutter.angle() * pi / 180.0;
+        m_k0 = cutter.tip_radius() * std::cos(a);
+        m_k1 = cutter.tip_radius() * (1.0 - std::sin(a));
+        m_k2 = std::tan(a);
+        break;
+    }
+    default:
+        break;
+    }
     double lo = std::numeric_limits<double>::infinity();
     for (float h : relief.heights())
         if (std::isfinite(h))

@@ -55,3 +55,25 @@ TEST_CASE("drop cutter is exact between cell centres and beyond the grid")
         }
     }
 }
+
+TEST_CASE("drop cutter lifts equal the cutter's profile bit for bit")
+{
+    // DropCutter computes the angle functions of the profile once; the
+    // heights must stay the cutter's own (every brute-force oracle uses them).
+    const HeightField f = test::noisy_relief(5, 5, 0.3, 1.0f, 3);
+    for (const auto& cutter :
+         {tool::Cutter::ball(2.0), tool::Cutter::flat(1.5), tool::Cutter::vbit(3.0, 90.0),
+          tool::Cutter::vbit(2.0, 60.0, 0.2), tool::Cutter::bull(2.0, 0.4),
+          tool::Cutter::tapered_ball(0.5, 10.0, 6.35),
+          tool::Cutter::tapered_ball(1.0, 3.5, 3.175)}) {
+        const toolpath::DropCutter drop(f, cutter);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(0.0, cutter.radius());
+        for (int k = 0; k < 2000; ++k) {
+            const double r = k == 0 ? 0.0 : k == 1 ? cutter.radius() : u(rng);
+            INFO(cutter.describe() << " r " << r);
+            REQUIRE(drop.lift_at(r * r) ==
+                    cutter.height_at(std::min(cutter.radius(), std::sqrt(r * r))));
+        }
+    }
+}

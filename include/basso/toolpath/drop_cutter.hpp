@@ -66,15 +66,40 @@ private:
         }
         if (m_ball)
             return rad - std::sqrt(std::max(0.0, rad * rad - d2));
-        return m_cutter.height_at(std::min(rad, std::sqrt(d2)));
+        return profile_height(std::min(rad, std::sqrt(d2)));
+    }
+    /// tool::Cutter::height_at(r) for 0 <= r <= radius, with its angle
+    /// functions computed once: the same operations on the same values, so
+    /// the same result bit for bit.
+    double profile_height(double r) const noexcept
+    {
+        switch (m_cutter.shape()) {
+        case tool::Shape::bull:
+            return r <= m_k0 ? 0.0 : arc_height(m_cutter.corner_radius(), r - m_k0);
+        case tool::Shape::vbit:
+            return r <= m_cutter.tip_radius() ? 0.0 : (r - m_cutter.tip_radius()) / m_k0;
+        case tool::Shape::tapered_ball:
+            if (r <= m_k0)
+                return arc_height(m_cutter.tip_radius(), r);
+            return m_k1 + (r - m_k0) / m_k2;
+        default:
+            return m_cutter.height_at(r);
+        }
+    }
+    static double arc_height(double rc, double x) noexcept
+    {
+        const double under = rc * rc - x * x;
+        return rc - std::sqrt(std::max(under, 0.0));
     }
     double m_r2 = 0.0;
     double m_margin = 0.0;
     double m_floor = 0.0;
-    // Profile t(r) tabulated in r^2 for speed (flat / ball exact; others
-    // fall back to the cutter's closed form).
+    // Profile t(r): flat / ball inline; others through profile_height.
     bool m_flat = false;
     bool m_ball = false;
+    // profile_height's constants: bull: flat radius; vbit: tan of the
+    // half-angle; tapered ball: tangent radius, its height, tan of the taper.
+    double m_k0 = 0.0, m_k1 = 0.0, m_k2 = 0.0;
 };
 
 } // namespace basso::toolpath
