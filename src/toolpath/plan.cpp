@@ -219,7 +219,6 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
     r.stepover_mm = job.rough_stepover_mm > 0
                         ? job.rough_stepover_mm
                         : default_rough_stepover_percent / 100.0 * cutter.diameter();
-    r.sample_mm = std::max(relief.pixel(), 0.05);
     const std::vector<Pass> passes = roughing_passes(drop, boundary, r);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = false;

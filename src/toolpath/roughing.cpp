@@ -2,6 +2,8 @@
 
 #include "basso/core/error.hpp"
 
+#include "grid_line_scan.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,130 +12,111 @@ namespace basso::toolpath {
 
 namespace {
 
-/// Intervals [t0, t1] of the X line at `y` (within [x0, x1]) where the tool
-/// may stand at `z`: drop + allowance <= z all along, not only at samples —
-/// a cell entering the cutter's rim between two samples (a narrow peak, a
-/// wall corner) would otherwise be cut through.
-class SpanScan {
+/// One roughing line (an X line at `y`) for every layer: the exact
+/// drop-cutter at its ends and at every cell centre's X between them
+/// (GridLineScan), from which each layer's free intervals follow exactly.
+/// Between two neighbouring samples no cell's column lies strictly inside,
+/// so each cell's contribution is monotone there: drop <= the higher end
+/// (both ends free: free all along), and with one end free the blocked part
+/// is a single interval reaching the other end (the contributions falling
+/// from the free end stay below the level), found by bisection to 1e-4 mm.
+/// Both ends blocked counts as blocked (a gap narrower than a cell is left).
+class LineScan {
 public:
-    SpanScan(const DropCutter& drop, double y, double z, const RoughParams& p)
-        : m_drop(drop), m_y(y), m_z(z), m_p(p)
+    LineScan(const GridRaster& grid, double y, double x0, double x1) : m_line(grid, y)
     {
+        m_s.push_back(x0);
+        const double px = grid.drop().relief().pixel();
+        const int cols = grid.drop().relief().cols();
+        for (int a = std::max(0, static_cast<int>(std::floor(x0 / px - 0.5)) + 1); a < cols; ++a) {
+            const double s = m_line.along(a);
+            if (!(s < x1))
+                break;
+            if (s > x0)
+                m_s.push_back(s);
+        }
+        if (x1 > x0)
+            m_s.push_back(x1);
+        for (double s : m_s)
+            m_z.push_back(m_line.at(s).z);
     }
 
-    std::vector<std::pair<double, double>> run(double x0, double x1)
+    /// Intervals [t0, t1] where the tool may stand at z: drop + allowance <= z all along.
+    std::vector<std::pair<double, double>> free_spans(double z, double allowance) const
     {
-        const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / m_p.sample_mm)));
-        bool was = free(x0);
-        if (was)
-            open(x0);
-        double prev = x0;
-        for (int k = 1; k <= n; ++k) {
-            const double x = k == n ? x1 : x0 + (x1 - x0) * k / n;
-            const bool now = free(x);
-            if (was && now) {
-                free_run(prev, x, 0);
-            } else if (now) {
-                const double e = edge(prev, x, false);
-                open(e);
-                free_run(e, x, 0);
-            } else if (was) {
-                const double e = edge(prev, x, true);
-                free_run(prev, e, 0);
-                close(e);
+        std::vector<std::pair<double, double>> out;
+        bool open = false;
+        double start = 0.0;
+        for (std::size_t i = 0; i < m_s.size(); ++i) {
+            const bool now = m_z[i] + allowance <= z;
+            if (i == 0) {
+                if (now) {
+                    open = true;
+                    start = m_s[0];
+                }
+                continue;
             }
-            was = now;
-            prev = x;
+            const bool was = m_z[i - 1] + allowance <= z;
+            if (was && !now) {
+                const double e = edge(m_s[i - 1], m_s[i], true, z, allowance);
+                if (e > start)
+                    out.emplace_back(start, e);
+                open = false;
+            } else if (!was && now) {
+                start = edge(m_s[i - 1], m_s[i], false, z, allowance);
+                open = true;
+            }
         }
-        close(x1);
-        return std::move(m_out);
+        if (open && m_s.back() > start)
+            out.emplace_back(start, m_s.back());
+        return out;
     }
 
 private:
-    bool free(double x) const { return m_drop.at(x, m_y) + m_p.allowance_mm <= m_z; }
-
-    /// The transition between lo and hi (one free, one not) by bisection; returns the free side.
-    double edge(double lo, double hi, bool lo_free) const
+    /// The transition between lo and hi (one free at z, one not); returns the free side.
+    double edge(double lo, double hi, bool lo_free, double z, double allowance) const
     {
         for (int k = 0; k < 40 && hi - lo > 1e-4; ++k) {
             const double mid = 0.5 * (lo + hi);
-            (free(mid) == lo_free ? lo : hi) = mid;
+            const bool free = m_line.at(mid).z + allowance <= z;
+            (free == lo_free ? lo : hi) = mid;
         }
         return lo_free ? lo : hi;
     }
 
-    /// a and b are free and the span is open: proves the tool free between
-    /// (DropCutter::segment_bound) or splits and closes around what blocks it.
-    void free_run(double a, double b, int depth)
-    {
-        if (m_drop.segment_bound(a, m_y, b, m_y) + m_p.allowance_mm <= m_z)
-            return;
-        if (b - a <= 1e-4 || depth > 40) { // a sliver that cannot be proven free: skip it
-            close(a);
-            open(b);
-            return;
-        }
-        const double m = 0.5 * (a + b);
-        if (free(m)) {
-            free_run(a, m, depth + 1);
-            free_run(m, b, depth + 1);
-            return;
-        }
-        const double e1 = edge(a, m, true), e2 = edge(m, b, false);
-        free_run(a, e1, depth + 1);
-        close(e1);
-        open(e2);
-        free_run(e2, b, depth + 1);
-    }
-
-    void open(double x)
-    {
-        m_start = x;
-        m_open = true;
-    }
-    void close(double x)
-    {
-        if (m_open && x > m_start)
-            m_out.emplace_back(m_start, x);
-        m_open = false;
-    }
-
-    const DropCutter& m_drop;
-    double m_y, m_z;
-    const RoughParams& m_p;
-    std::vector<std::pair<double, double>> m_out;
-    double m_start = 0.0;
-    bool m_open = false;
+    GridLineScan m_line;
+    std::vector<double> m_s, m_z; // samples and the exact drop-cutter there
 };
 
-std::vector<std::pair<double, double>> free_spans(const DropCutter& drop, double y, double x0,
-                                                  double x1, double z, const RoughParams& p)
+/// Passes of every layer (layers[i] the Z of layer i), unordered within a layer.
+std::vector<std::vector<Pass>> layer_passes(const DropCutter& drop, const Boundary& boundary,
+                                            const std::vector<double>& layers, const RoughParams& p)
 {
-    return SpanScan(drop, y, z, p).run(x0, x1);
-}
-
-/// Passes of one layer, unordered.
-std::vector<Pass> layer_passes(const DropCutter& drop, const Boundary& boundary, double z,
-                               const RoughParams& p)
-{
+    const GridRaster grid(drop, GridAxis::x);
     const double h = boundary.height();
     const int lines = std::max(1, static_cast<int>(std::ceil(h / p.stepover_mm - 1e-9)) + 1);
-    std::vector<std::vector<Pass>> per_line(static_cast<std::size_t>(lines));
+    // per_line[k][layer]: the passes of line k in that layer.
+    std::vector<std::vector<std::vector<Pass>>> per_line(
+        static_cast<std::size_t>(lines), std::vector<std::vector<Pass>>(layers.size()));
 #pragma omp parallel for schedule(dynamic, 4)
     for (int k = 0; k < lines; ++k) {
         const double y = lines > 1 ? h * k / (lines - 1) : 0.5 * h;
-        for (auto [b0, b1] : boundary.clip(0.0, y, 1.0, 0.0, 0.0, boundary.width()))
-            for (auto [t0, t1] : free_spans(drop, y, b0, b1, z, p)) {
-                Pass pass;
-                pass.plane = PassPlane::vertical_xz;
-                pass.points = {{t0, y, z}, {t1, y, z}};
-                per_line[static_cast<std::size_t>(k)].push_back(std::move(pass));
-            }
+        for (auto [b0, b1] : boundary.clip(0.0, y, 1.0, 0.0, 0.0, boundary.width())) {
+            const LineScan scan(grid, y, b0, b1);
+            for (std::size_t l = 0; l < layers.size(); ++l)
+                for (auto [t0, t1] : scan.free_spans(layers[l], p.allowance_mm)) {
+                    Pass pass;
+                    pass.plane = PassPlane::vertical_xz;
+                    pass.points = {{t0, y, layers[l]}, {t1, y, layers[l]}};
+                    per_line[static_cast<std::size_t>(k)][l].push_back(std::move(pass));
+                }
+        }
     }
-    std::vector<Pass> out;
+    std::vector<std::vector<Pass>> out(layers.size());
     for (auto& line : per_line)
-        for (auto& pass : line)
-            out.push_back(std::move(pass));
+        for (std::size_t l = 0; l < layers.size(); ++l)
+            for (auto& pass : line[l])
+                out[l].push_back(std::move(pass));
     return out;
 }
 
@@ -182,17 +165,19 @@ std::vector<Pass> roughing_passes(const DropCutter& drop, const Boundary& bounda
     std::vector<Pass> out;
     if (bottom >= params.top_z_mm)
         return out; // the allowance leaves nothing to rough
-    Vec3 from{0, 0, params.top_z_mm};
+    std::vector<double> layers;
     for (int k = 1;; ++k) {
-        const double z = std::max(bottom, params.top_z_mm - k * params.stepdown_mm);
-        std::vector<Pass> layer = layer_passes(drop, boundary, z, params);
+        layers.push_back(std::max(bottom, params.top_z_mm - k * params.stepdown_mm));
+        if (layers.back() <= bottom)
+            break;
+    }
+    Vec3 from{0, 0, params.top_z_mm};
+    for (std::vector<Pass>& layer : layer_passes(drop, boundary, layers, params)) {
         order_greedy(layer, from);
         if (!layer.empty())
             from = layer.back().points.back();
         for (auto& pass : layer)
             out.push_back(std::move(pass));
-        if (z <= bottom)
-            break;
     }
     return out;
 }
