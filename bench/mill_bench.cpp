@@ -7,6 +7,8 @@
 // resampling). `mill_bench big` adds 4000 x 4000 cells at 0.05 mm (only that,
 // with progress on stderr; `big all`: both). `mill_bench taper [COLS]`: only
 // the tapered case, on a COLS-wide relief of the same cell size (default 640).
+// `mill_bench plaque RELIEF.exr`: the planning of examples/plaque.toml's three
+// operations on that relief (e.g. `basso run`'s out/relief.exr at width_px 1600).
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/io/exr.hpp"
@@ -51,6 +53,45 @@ struct Case {
     double stepover_mm = 0.5;
     bool machine_grid = false; ///< plan on toolpath::machine_grid (as basso mill does)
 };
+
+/// The planning of examples/plaque.toml's three operations (roughing flat 3.175 at
+/// 40 %, stepdown 1, allowance 0.2; ball 3.175 finishing at stepover 0.4, 0
+/// and 90 deg) on a relief EXR (e.g. out/relief.exr of `basso run`), top at Z0.
+void plaque(const std::string& exr)
+{
+    HeightField f = io::read_exr(exr);
+    float top = -1e30f;
+    for (float v : f.heights())
+        top = std::max(top, std::isfinite(v) ? v : top);
+    for (float& v : f.heights())
+        v = std::isfinite(v) ? v - top : 0.0f;
+    toolpath::MillJob job;
+    job.finish_tool = tool::Cutter::ball(3.175);
+    job.stepover_mm = 0.4;
+    job.tolerance_mm = 0.01;
+    job.stock_depth_mm = 8.0;
+    for (int op = 0; op < 2; ++op) { // as basso run: roughing is planned with the first finishing
+        toolpath::MillJob j = job;
+        j.angle_deg = op == 1 ? 90.0 : 0.0;
+        if (op == 0) {
+            j.rough_tool = tool::Cutter::flat(3.175);
+            j.rough_stepover_mm = 0.4 * 3.175;
+            j.stepdown_mm = 1.0;
+            j.allowance_mm = 0.2;
+        }
+        const double t0 = now();
+        const std::clock_t cpu0 = std::clock();
+        const toolpath::MillPlan plan = toolpath::plan_mill(f, j);
+        const double wall = now() - t0;
+        const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+        const toolpath::MillTimings& tm = plan.stats.timings;
+        std::printf("{\"bench\":\"mill\",\"case\":\"plaque-op%d\",\"rows\":%d,\"cols\":%d,"
+                    "\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"roughing_s\":%.4f,\"passes_s\":%.4f,"
+                    "\"fit_s\":%.4f,\"links_s\":%.4f,\"moves\":%zu}\n",
+                    op + 1, f.rows(), f.cols(), wall, cpu, tm.roughing_s, tm.passes_s, tm.fit_s,
+                    tm.links_s, plan.stats.moves);
+    }
+}
 
 void run(const char* name, int rows, int cols, double pixel, bool show_progress,
          const Case& what = Case())
@@ -112,6 +153,10 @@ int main(int argc, char** argv)
     taper.cutter = tool::parse_cutter_spec("taper:0.5:10", "bench");
     taper.stepover_mm = 0.12;
     taper.machine_grid = true;
+    if (mode == "plaque" && argc > 2) {
+        plaque(argv[2]);
+        return 0;
+    }
     if (mode == "taper") {
         const int cols = argc > 2 ? std::stoi(argv[2]) : 640;
         const int rows = cols * 820 / 640;
