@@ -11,22 +11,23 @@ namespace basso::toolpath {
 namespace detail {
 
 /// F[a] = max over k in [-w, w] of row[a + k] - lift[k + w] (cells a + k of
-/// the row only), A[a] = the largest such k, in float: twice the vector
-/// width of double. The caller pads F into an upper bound (GridRaster's
-/// m_pad) and widens the row ranges around A by two cells for ties the float
-/// scan decided by rounding (GridLineScan::row_range). Built for every vector width the
-/// processor has: this scan is most of the work of a grid line.
+/// the row only, 0 <= a + k < n), A[a] = the largest such k, for a in
+/// [a0, a1), in float: twice the vector width of double. The caller pads F
+/// into an upper bound (GridRaster's m_pad) and widens the row ranges around
+/// A by two cells for ties the float scan decided by rounding
+/// (GridLineScan::row_range). Built for every vector width the processor
+/// has: this scan is most of the work of a grid line.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void
-row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)
+row_maxima(const float* row, int n, int a0, int a1, const float* lift, int w, float* F, float* A)
 {
-    for (int a = 0; a < n; ++a) {
+    for (int a = a0; a < a1; ++a) {
         F[a] = -std::numeric_limits<float>::infinity();
         A[a] = 0.0f;
     }
     for (int k = -w; k <= w; ++k) {
         const float t = lift[k + w];
         const float kf = static_cast<float>(k);
-        const int lo = std::max(0, -k), hi = std::min(n, n - k);
+        const int lo = std::max(a0, -k), hi = std::min(a1, n - k);
         const float* src = row + k;
         for (int a = lo; a < hi; ++a) {
             const float v = src[a] - t;
@@ -41,6 +42,7 @@ row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A
 
 namespace {
 constexpr double minus_inf = GridLineScan::minus_inf;
+constexpr double plus_inf = -minus_inf;
 /// Relative widening of the squared distances in the row tables (see lift_tables).
 constexpr double table_slack = 1e-12;
 } // namespace
@@ -111,16 +113,84 @@ GridLineScan::GridLineScan(const GridRaster& g, double perp_mm) : m_g(g), m_perp
     for (int jj = 0; jj < m_rows; ++jj)
         m_dperp[static_cast<std::size_t>(jj)] = g.perp_of(m_p0 + jj) - perp_mm;
     lift_tables();
-    const int n = g.m_along_n;
+    row_scans();
+    bracket_bounds();
+}
+
+void GridLineScan::row_scans()
+{
+    // Rows are scanned in chunks of centres. A chunk of a row is skipped (F =
+    // -inf: the row never wins there) when no cell of the row can reach the
+    // drop-cutter's lower bound anywhere in the chunk's brackets:
+    //   a cell of row jj g cells (along) beyond the chunk's brackets is at
+    //   least sqrt((g px)^2 + dp^2) from every point of them, so it
+    //   contributes at most its height minus the row table's t at g;
+    //   in bracket b (between centres b - 1 and b) the nearest row's cells
+    //   b - 1 and b are within sqrt(px^2 + dp_near^2) of every point, so the
+    //   drop there is >= max(h(b - 1), h(b)) - t(that distance).
+    // The first and last chunk (brackets beyond the end centres) are always scanned.
+    const int n = m_g.m_along_n;
     m_F.assign(static_cast<std::size_t>(m_rows) * n, -std::numeric_limits<float>::infinity());
     m_A.assign(m_F.size(), 0.0f);
+    if (m_rows == 0)
+        return;
+    constexpr int chunk = 32;
+    const int chunks = (n + chunk - 1) / chunk;
+    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
+    int near = 0;
+    for (int jj = 1; jj < m_rows; ++jj)
+        if (std::fabs(m_dperp[static_cast<std::size_t>(jj)]) <
+            std::fabs(m_dperp[static_cast<std::size_t>(near)]))
+            near = jj;
+    const double dn = m_dperp[static_cast<std::size_t>(near)];
+    const double reach_near2 = (px * px + dn * dn) * (1.0 + table_slack);
+    // Per chunk: the lower bound of the drop over its brackets (-inf: scan all rows).
+    std::vector<double> low(static_cast<std::size_t>(chunks), minus_inf);
+    if (reach_near2 <= r2 && chunks > 2) {
+        const double t_near = m_g.m_drop.lift_at(reach_near2) + 1e-12;
+        const float* hn = m_g.m_data + static_cast<std::size_t>(m_p0 + near) * n;
+        for (int c = 1; c + 1 < chunks; ++c) {
+            double lo = plus_inf;
+            for (int b = c * chunk; b <= std::min(n - 1, (c + 1) * chunk); ++b) {
+                const double h =
+                    std::max(static_cast<double>(hn[b - 1]), static_cast<double>(hn[b]));
+                lo = std::min(lo, std::isnan(h) ? minus_inf : h - t_near);
+            }
+            low[static_cast<std::size_t>(c)] = lo;
+        }
+    }
     for (int jj = 0; jj < m_rows; ++jj) {
         const std::size_t j = static_cast<std::size_t>(jj);
-        detail::row_maxima(g.m_data + static_cast<std::size_t>(m_p0 + jj) * n, n,
-                           m_lift.data() + m_lift_at[j], m_half[j], m_F.data() + j * n,
-                           m_A.data() + j * n);
+        const int w = m_half[j];
+        const float* row = m_g.m_data + static_cast<std::size_t>(m_p0 + jj) * n;
+        const float* lift = m_lift.data() + m_lift_at[j];
+        int run_start = 0;
+        auto flush = [&](int end) {
+            if (end > run_start)
+                detail::row_maxima(row, n, run_start, end, lift, w, m_F.data() + j * n,
+                                   m_A.data() + j * n);
+        };
+        for (int c = 0; c < chunks; ++c) {
+            const int a0 = c * chunk, a1 = std::min(n, a0 + chunk);
+            bool skip = false;
+            if (low[static_cast<std::size_t>(c)] > minus_inf) {
+                // A cell g cells beyond the chunk's brackets is >= g cells
+                // from every point of them: lift[g + w] (rounded down) at least.
+                double top = minus_inf;
+                for (int a = std::max(0, a0 - w - 1); a <= std::min(n - 1, a1 + w); ++a) {
+                    const int gap = a < a0 - 1 ? a0 - 1 - a : a > a1 ? a - a1 : 0;
+                    if (gap <= w && row[a] - lift[gap + w] > top) // NaN never counts
+                        top = row[a] - lift[gap + w];
+                }
+                skip = top + m_g.m_pad < low[static_cast<std::size_t>(c)];
+            }
+            if (skip) {
+                flush(a0);
+                run_start = a1;
+            }
+        }
+        flush(n);
     }
-    bracket_bounds();
 }
 
 void GridLineScan::lift_tables()

@@ -54,6 +54,7 @@ private:
     std::vector<int> m_top;  // per bracket: the row with the highest bound
 
     void lift_tables();
+    void row_scans();
     double F(int jj, int a) const { return m_F[static_cast<std::size_t>(jj) * m_g.m_along_n + a]; }
     // (F + m_g.m_pad is an upper bound of the row's exact maximum.)
     int A(int jj, int a) const

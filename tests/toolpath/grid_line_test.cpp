@@ -233,8 +233,11 @@ TEST_CASE("axis lines between the cell-centre rows are exact drop-cutter profile
     const auto cutter =
         GENERATE(tool::Cutter::ball(1.5), tool::Cutter::flat(1.2), tool::Cutter::bull(1.6, 0.3),
                  tool::Cutter::vbit(1.5, 90.0), tool::Cutter::tapered_ball(0.5, 10.0, 2.0));
-    const std::uint32_t seed = GENERATE(3u, 4u);
-    const HeightField relief = rough_relief(seed == 3 ? 27 : 19, seed == 3 ? 22 : 33, 0.17, seed);
+    // Seed 5: long lines (several 64-cell chunks: GridLineScan skips the
+    // chunks of rows that cannot win, which short lines never do).
+    const std::uint32_t seed = GENERATE(3u, 4u, 5u);
+    const int rows = seed == 3 ? 27 : seed == 4 ? 19 : 300, cols = seed == 3 ? 22 : 33;
+    const HeightField relief = rough_relief(rows, seed == 5 ? 290 : cols, 0.17, seed);
     const DropCutter drop(relief, cutter);
     const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
     const GridRaster grid(drop, axis);
@@ -258,7 +261,7 @@ TEST_CASE("axis lines between the cell-centre rows are exact drop-cutter profile
             CHECK((axis == GridAxis::x ? p.y : p.x) == perp);
             const double exact = drop.at(p.x, p.y);
             const double expected = std::isfinite(exact) ? exact : drop.floor_z();
-            if (std::isfinite(exact))
+            if (std::isfinite(exact) && (seed != 5 || i % 31 == 0))
                 REQUIRE(exact == Approx(brute_drop(relief, cutter, p.x, p.y)).margin(1e-9));
             // The upper end of a vertical move at a jump rides above its XY;
             // every other point is the drop-cutter, with the very arithmetic of at().
