@@ -125,8 +125,8 @@ void add_options(CLI::App& app, MillOptions& o)
     app.add_flag("--die", o.die, "cut the negative of the relief, mirrored in X (a striking die)");
     app.add_option(
         "--grid", o.grid_mm,
-        "resample the relief to this machine grid in mm (default: the relief's own grid, refined "
-        "by an odd factor when raster lines k cells apart would lose > 10 % of the stepover)");
+        "resample the relief to this machine grid in mm (default: the relief's own grid; raster "
+        "lines between cell rows when whole cells would lose > 10 % of the stepover)");
     app.add_option("--toolpath-png", o.toolpath_png,
                    "draw the toolpath over the shaded relief (.png)");
     app.add_flag("--no-arcs", o.no_arcs, "fit lines only (no G2/G3, no G5 splines on contours)");

@@ -55,9 +55,9 @@ HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool 
     if (!quiet) {
         if (!g.lines_on_grid)
             std::fprintf(stderr,
-                         "mill: machine grid %.6g mm (the relief's); a grid fine enough "
-                         "for lines on cell rows would be too large\n",
-                         g.pixel_mm);
+                         "mill: machine grid %.6g mm (the relief's), raster lines between cell "
+                         "rows at most %.6g mm apart (stepover)\n",
+                         g.pixel_mm, stepover_mm);
         else
             std::fprintf(stderr,
                          "mill: machine grid %.6g mm (the relief's / %d), raster lines %.6g mm "

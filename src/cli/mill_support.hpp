@@ -16,11 +16,10 @@ namespace basso::cli {
 HeightField place_relief(const HeightField& relief, bool die);
 
 /// The machine grid when --grid is not given (toolpath::machine_grid): the
-/// relief's own grid, or resampled by the smallest odd factor that puts
-/// raster lines at most `stepover_mm` and within 10 % of it apart on rows of
-/// cell centres. Only axis rasters (`raster`, angle a multiple of 90 deg)
-/// use grid lines; anything else keeps the relief's grid. Says on stderr
-/// what it chose unless `quiet`. Throws InputError("--stepover", ...).
+/// relief's own grid (resampled only if machine_grid asked for a
+/// refinement, which it no longer does). Says on stderr what it chose for
+/// axis rasters (`raster`, angle a multiple of 90 deg: lines on rows of cell
+/// centres or between them) unless `quiet`. Throws InputError("--stepover", ...).
 HeightField to_machine_grid(const HeightField& relief, double stepover_mm, bool raster,
                             double angle_deg, bool quiet);
 
