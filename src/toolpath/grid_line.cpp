@@ -11,22 +11,23 @@ namespace basso::toolpath {
 namespace detail {
 
 /// F[a] = max over k in [-w, w] of row[a + k] - lift[k + w] (cells a + k of
-/// the row only), A[a] = the largest such k, in float: twice the vector
-/// width of double. The caller pads F into an upper bound (GridRaster's
-/// m_pad) and widens the row ranges around A by two cells for ties the float
-/// scan decided by rounding (GridLineScan::row_range). Built for every vector width the
-/// processor has: this scan is most of the work of a grid line.
+/// the row only, 0 <= a + k < n), A[a] = the largest such k, for a in
+/// [a0, a1), in float: twice the vector width of double. The caller pads F
+/// into an upper bound (GridRaster's m_pad) and widens the row ranges around
+/// A by two cells for ties the float scan decided by rounding
+/// (GridLineScan::row_range). Built for every vector width the processor
+/// has: this scan is most of the work of a grid line.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void
-row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A)
+row_maxima(const float* row, int n, int a0, int a1, const float* lift, int w, float* F, float* A)
 {
-    for (int a = 0; a < n; ++a) {
+    for (int a = a0; a < a1; ++a) {
         F[a] = -std::numeric_limits<float>::infinity();
         A[a] = 0.0f;
     }
     for (int k = -w; k <= w; ++k) {
         const float t = lift[k + w];
         const float kf = static_cast<float>(k);
-        const int lo = std::max(0, -k), hi = std::min(n, n - k);
+        const int lo = std::max(a0, -k), hi = std::min(a1, n - k);
         const float* src = row + k;
         for (int a = lo; a < hi; ++a) {
             const float v = src[a] - t;
@@ -41,9 +42,8 @@ row_maxima(const float* row, int n, const float* lift, int w, float* F, float* A
 
 namespace {
 constexpr double minus_inf = GridLineScan::minus_inf;
-// The offset tables may be off by a rounding step from at()'s arithmetic:
-// taking t a little low and the rim a little wide keeps the row maxima upper
-// bounds, which is all the pruning needs.
+constexpr double plus_inf = -minus_inf;
+/// Relative widening of the squared distances in the row tables (see lift_tables).
 constexpr double table_slack = 1e-12;
 } // namespace
 
@@ -65,28 +65,6 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
                     f.at(r, c);
         m_data = m_transposed.data();
     }
-    const double r2 = drop.reach2();
-    auto inside = [&](int k, int j) {
-        const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
-        return d2 * (1.0 - table_slack) <= r2;
-    };
-    for (int j = 0; inside(0, j); ++j) {
-        int w = 0;
-        while (inside(w + 1, j))
-            ++w;
-        std::vector<float> lift(static_cast<std::size_t>(2 * w + 1));
-        for (int k = -w; k <= w; ++k) {
-            const double d2 = (k * m_px) * (k * m_px) + (j * m_px) * (j * m_px);
-            const double t = drop.lift_at(d2 * (1.0 - table_slack));
-            float tf = static_cast<float>(t);
-            if (tf > t)
-                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
-            lift[static_cast<std::size_t>(k + w)] = tf;
-        }
-        m_half.push_back(w);
-        m_lift.push_back(std::move(lift));
-    }
-    m_reach = static_cast<int>(m_half.size()) - 1;
     // A float row maximum h - t is off by at most half an ulp of its
     // magnitude (t is rounded down): pad by a few ulps of the largest one.
     double largest = drop.cutter().radius() + 1.0;
@@ -111,26 +89,135 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, int line) : m_g(g), m_line(line)
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm) : m_g(g), m_perp(perp_mm)
 {
-    const int n = g.m_along_n, J = g.m_reach;
-    m_rows = 2 * J + 1;
+    // The rows (lines of cells) whose centres can lie within reach: index u
+    // counts them in increasing perpendicular coordinate, centre (u + 0.5) px.
+    const double px = g.m_px, reach = std::sqrt(g.m_drop.reach2());
+    const double u_lo = std::max(0.0, std::floor((perp_mm - reach) / px - 0.5) - 1.0);
+    const double u_hi = std::min(static_cast<double>(g.m_perp_n - 1),
+                                 std::ceil((perp_mm + reach) / px - 0.5) + 1.0);
+    int p_lo = g.m_perp_n, p_hi = -1;
+    for (double u = u_lo; u <= u_hi; u += 1.0) {
+        const int p =
+            g.m_axis == GridAxis::y ? static_cast<int>(u) : g.m_perp_n - 1 - static_cast<int>(u);
+        const double dp = g.perp_of(p) - perp_mm;
+        if (dp * dp * (1.0 - table_slack) <= g.m_drop.reach2()) {
+            p_lo = std::min(p_lo, p);
+            p_hi = std::max(p_hi, p);
+        }
+    }
+    m_p0 = p_lo;
+    m_rows = std::max(0, p_hi - p_lo + 1);
+    m_dperp.resize(static_cast<std::size_t>(m_rows));
+    for (int jj = 0; jj < m_rows; ++jj)
+        m_dperp[static_cast<std::size_t>(jj)] = g.perp_of(m_p0 + jj) - perp_mm;
+    lift_tables();
+    row_scans();
+    bracket_bounds();
+}
+
+void GridLineScan::row_scans()
+{
+    // Rows are scanned in chunks of centres. A chunk of a row is skipped (F =
+    // -inf: the row never wins there) when no cell of the row can reach the
+    // drop-cutter's lower bound anywhere in the chunk's brackets:
+    //   a cell of row jj g cells (along) beyond the chunk's brackets is at
+    //   least sqrt((g px)^2 + dp^2) from every point of them, so it
+    //   contributes at most its height minus the row table's t at g;
+    //   in bracket b (between centres b - 1 and b) the nearest row's cells
+    //   b - 1 and b are within sqrt(px^2 + dp_near^2) of every point, so the
+    //   drop there is >= max(h(b - 1), h(b)) - t(that distance).
+    // The first and last chunk (brackets beyond the end centres) are always scanned.
+    const int n = m_g.m_along_n;
     m_F.assign(static_cast<std::size_t>(m_rows) * n, -std::numeric_limits<float>::infinity());
     m_A.assign(m_F.size(), 0.0f);
-    m_valid.assign(static_cast<std::size_t>(m_rows), false);
-    m_dperp.assign(static_cast<std::size_t>(m_rows), 0.0);
-    for (int j = -J; j <= J; ++j) {
-        const int p = line + j;
-        if (p < 0 || p >= g.m_perp_n)
-            continue;
-        const std::size_t jj = static_cast<std::size_t>(j + J);
-        m_valid[jj] = true;
-        m_dperp[jj] = g.perp_of(p) - g.perp_of(line);
-        const std::size_t aj = static_cast<std::size_t>(std::abs(j));
-        detail::row_maxima(g.m_data + static_cast<std::size_t>(p) * n, n, g.m_lift[aj].data(),
-                           g.m_half[aj], m_F.data() + jj * n, m_A.data() + jj * n);
+    if (m_rows == 0)
+        return;
+    constexpr int chunk = 32;
+    const int chunks = (n + chunk - 1) / chunk;
+    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
+    int near = 0;
+    for (int jj = 1; jj < m_rows; ++jj)
+        if (std::fabs(m_dperp[static_cast<std::size_t>(jj)]) <
+            std::fabs(m_dperp[static_cast<std::size_t>(near)]))
+            near = jj;
+    const double dn = m_dperp[static_cast<std::size_t>(near)];
+    const double reach_near2 = (px * px + dn * dn) * (1.0 + table_slack);
+    // Per chunk: the lower bound of the drop over its brackets (-inf: scan all rows).
+    std::vector<double> low(static_cast<std::size_t>(chunks), minus_inf);
+    if (reach_near2 <= r2 && chunks > 2) {
+        const double t_near = m_g.m_drop.lift_at(reach_near2) + 1e-12;
+        const float* hn = m_g.m_data + static_cast<std::size_t>(m_p0 + near) * n;
+        for (int c = 1; c + 1 < chunks; ++c) {
+            double lo = plus_inf;
+            for (int b = c * chunk; b <= std::min(n - 1, (c + 1) * chunk); ++b) {
+                const double h =
+                    std::max(static_cast<double>(hn[b - 1]), static_cast<double>(hn[b]));
+                lo = std::min(lo, std::isnan(h) ? minus_inf : h - t_near);
+            }
+            low[static_cast<std::size_t>(c)] = lo;
+        }
     }
-    bracket_bounds();
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        const int w = m_half[j];
+        const float* row = m_g.m_data + static_cast<std::size_t>(m_p0 + jj) * n;
+        const float* lift = m_lift.data() + m_lift_at[j];
+        int run_start = 0;
+        auto flush = [&](int end) {
+            if (end > run_start)
+                detail::row_maxima(row, n, run_start, end, lift, w, m_F.data() + j * n,
+                                   m_A.data() + j * n);
+        };
+        for (int c = 0; c < chunks; ++c) {
+            const int a0 = c * chunk, a1 = std::min(n, a0 + chunk);
+            bool skip = false;
+            if (low[static_cast<std::size_t>(c)] > minus_inf) {
+                // A cell g cells beyond the chunk's brackets is >= g cells
+                // from every point of them: lift[g + w] (rounded down) at least.
+                double top = minus_inf;
+                for (int a = std::max(0, a0 - w - 1); a <= std::min(n - 1, a1 + w); ++a) {
+                    const int gap = a < a0 - 1 ? a0 - 1 - a : a > a1 ? a - a1 : 0;
+                    if (gap <= w && row[a] - lift[gap + w] > top) // NaN never counts
+                        top = row[a] - lift[gap + w];
+                }
+                skip = top + m_g.m_pad < low[static_cast<std::size_t>(c)];
+            }
+            if (skip) {
+                flush(a0);
+                run_start = a1;
+            }
+        }
+        flush(n);
+    }
+}
+
+void GridLineScan::lift_tables()
+{
+    // The offset tables may be off by a rounding step from at()'s arithmetic:
+    // taking t a little low and the rim a little wide keeps the row maxima
+    // upper bounds, which is all the pruning needs.
+    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
+    m_half.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift_at.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift.clear();
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const double dp = m_dperp[static_cast<std::size_t>(jj)];
+        auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
+        int w = 0;
+        while (d2_of(w + 1) <= r2)
+            ++w;
+        m_half[static_cast<std::size_t>(jj)] = w;
+        m_lift_at[static_cast<std::size_t>(jj)] = m_lift.size();
+        for (int k = -w; k <= w; ++k) {
+            const double t = m_g.m_drop.lift_at(std::min(d2_of(k), r2));
+            float tf = static_cast<float>(t);
+            if (tf > t)
+                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
+            m_lift.push_back(tf);
+        }
+    }
 }
 
 void GridLineScan::bracket_bounds()
@@ -144,8 +231,6 @@ void GridLineScan::bracket_bounds()
         double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
         double top = minus_inf;
         for (int jj = 0; jj < m_rows; ++jj) {
-            if (!m_valid[static_cast<std::size_t>(jj)])
-                continue;
             bound[jj] = std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) +
                         m_g.m_pad;
             if (bound[jj] > top) {
@@ -168,7 +253,7 @@ void GridLineScan::row_range(int jj, int b, int& lo, int& hi) const
     // between the winners at its ends (two extra cells each side absorb ties
     // the float scan decided by rounding); a missing end leaves that side open.
     const int n = m_g.m_along_n;
-    const int w = m_g.m_half[static_cast<std::size_t>(std::abs(jj - m_g.m_reach))];
+    const int w = m_half[static_cast<std::size_t>(jj)];
     const int a0 = b - 1, a1 = b;
     lo = a0 >= 0 ? (std::isfinite(F(jj, a0)) ? a0 + A(jj, a0) - 2 : a0 - w - 1) : 0;
     hi = a1 < n ? (std::isfinite(F(jj, a1)) ? a1 + A(jj, a1) + 2 : a1 + w + 1) : n - 1;
@@ -185,7 +270,7 @@ GridLineScan::Hit GridLineScan::at(double s) const
         scan_row(first, b, s, best);
     const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
     for (int jj = 0; jj < m_rows; ++jj)
-        if (bound[jj] > best.z && jj != first) // invalid rows hold -inf
+        if (bound[jj] > best.z && jj != first)
             scan_row(jj, b, s, best);
     if (!std::isfinite(best.z))
         return {m_g.m_drop.floor_z(), -1, -1};
@@ -196,7 +281,7 @@ void GridLineScan::scan_row(int jj, int b, double s, Hit& best) const
 {
     int lo = 0, hi = 0;
     row_range(jj, b, lo, hi);
-    const int p = m_line + jj - m_g.m_reach;
+    const int p = m_p0 + jj;
     const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
     const double dp = m_dperp[static_cast<std::size_t>(jj)];
     const double r2 = m_g.m_drop.reach2();
@@ -220,7 +305,7 @@ double GridLineScan::contribution(int p, int a, double s) const
     if (p < 0)
         return m_g.m_drop.floor_z();
     const double h = m_g.m_data[static_cast<std::size_t>(p) * m_g.m_along_n + a];
-    const double da = along(a) - s, dp = m_g.perp_of(p) - m_g.perp_of(m_line);
+    const double da = along(a) - s, dp = m_g.perp_of(p) - m_perp;
     const double d2 = da * da + dp * dp;
     if (!(h > minus_inf) || d2 > m_g.m_drop.reach2())
         return minus_inf;
@@ -229,7 +314,7 @@ double GridLineScan::contribution(int p, int a, double s) const
 
 Vec3 GridLineScan::point(double s, double z) const
 {
-    const double c = m_g.perp_of(m_line);
+    const double c = m_perp;
     return m_g.m_axis == GridAxis::x ? Vec3{s, c, z} : Vec3{c, s, z};
 }
 
