@@ -146,9 +146,7 @@ void simulate_all(const JobSpec& job, JobResult& r, const Progress& progress)
     sim::SimOptions options;
     options.time = job.post.machine; // the post's [machine], the job's [machine] over it
     for (std::size_t k = 0; k < r.planned.program.operations.size(); ++k) {
-        const std::string name = job.name + " operation " + std::to_string(k + 1);
-        const auto text = gcode::write_gcode(single_operation(r.planned, k), job.post);
-        const gcode::Program program = gcode::parse_program(text.front().text, name);
+        const gcode::Program& program = r.planned.operation_programs.at(k);
         options.start = k > 0 ? &r.cut : nullptr;
         const tool::Cutter& cutter = job.operations[k].tool.cutter;
         sim::SimResult result = sim::simulate(program, cutter, r.stock, options, progress);

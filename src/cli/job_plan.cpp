@@ -3,7 +3,8 @@
 #include "mill_support.hpp"
 
 #include "basso/core/error.hpp"
-#include "basso/morph/resample.hpp"
+#include "basso/gcode/writer.hpp"
+#include "basso/sim/time_estimate.hpp"
 
 #include <map>
 
@@ -59,24 +60,6 @@ void append(PlannedJob& planned, const JobSpec& spec, std::size_t k, toolpath::O
     planned.stats.push_back(stats);
     planned.tool_numbers.push_back(number);
     program.operations.push_back(std::move(op));
-}
-
-/// The grid a finishing operation is planned on: the relief's, or (unless
-/// the job gives grid_mm) the finer one toolpath::machine_grid asks for so
-/// that raster lines fall on cell centres at the stepover.
-const HeightField& machine_grid_for(const JobSpec& spec, const JobOperation& op,
-                                    const HeightField& relief_z, std::map<int, HeightField>& grids)
-{
-    if (spec.grid_mm || op.pattern == toolpath::FinishPattern::contour)
-        return relief_z;
-    const toolpath::MachineGrid mg =
-        toolpath::machine_grid(relief_z.pixel(), relief_z.rows(), relief_z.cols(), op.stepover_mm);
-    if (mg.refine <= 1)
-        return relief_z;
-    auto found = grids.find(mg.refine);
-    if (found == grids.end())
-        found = grids.emplace(mg.refine, morph::resample(relief_z, mg.pixel_mm)).first;
-    return found->second;
 }
 
 } // namespace
@@ -145,7 +128,6 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
                     const Progress& progress)
 {
     PlannedJob planned;
-    std::map<int, HeightField> grids; // refined machine grids, by refinement
     planned.program.name = spec.name;
     planned.program.safe_z_mm = spec.safe_z_mm;
     planned.program.stock = {relief_z.width_mm(), relief_z.height_mm(), thickness};
@@ -156,8 +138,7 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         const JobOperation* rough = rough_before(spec, k);
         toolpath::MillPlan plan;
         try {
-            const HeightField& grid = machine_grid_for(spec, op, relief_z, grids);
-            plan = toolpath::plan_mill(grid, mill_job(spec, k, thickness), progress);
+            plan = toolpath::plan_mill(relief_z, mill_job(spec, k, thickness), progress);
         } catch (const InputError& e) {
             rethrow_for_job(e, spec, k);
         }
@@ -166,12 +147,17 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
             append(planned, spec, k - 1, std::move(ops.front()));
         append(planned, spec, k, std::move(ops.back()));
     }
-    // The one estimate, per operation on the very file the simulation reads
-    // (single_operation), so the job report and the header agree with it.
+    // The one estimate, per operation on the very program the simulation
+    // reads (each operation alone, written and parsed back), so the job
+    // report and the header agree with it.
     double seconds = 0.0;
-    for (std::size_t k = 0; k < planned.stats.size(); ++k)
+    for (std::size_t k = 0; k < planned.stats.size(); ++k) {
+        const auto files = gcode::write_gcode(single_operation(planned, k), spec.post);
+        planned.operation_programs.push_back(gcode::parse_program(
+            files.front().text, spec.name + " operation " + std::to_string(k + 1)));
         seconds += planned.stats[k].seconds =
-            estimate_seconds(single_operation(planned, k), spec.post);
+            sim::estimate_time(planned.operation_programs.back(), spec.post.machine).accelerated_s;
+    }
     planned.program.estimated_seconds = seconds;
     return planned;
 }

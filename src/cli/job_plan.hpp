@@ -6,6 +6,7 @@
 
 #include "basso/core/height_field.hpp"
 #include "basso/core/progress.hpp"
+#include "basso/gcode/parser.hpp"
 #include "basso/toolpath/plan.hpp"
 
 #include <vector>
@@ -17,6 +18,9 @@ struct PlannedJob {
     toolpath::Program program;
     std::vector<int> tool_numbers;          ///< T number of each operation
     std::vector<toolpath::MillStats> stats; ///< per operation: moves, lengths, seconds
+    /// Per operation: it alone (single_operation) written for the post and
+    /// parsed back, what the time estimate and the simulator read.
+    std::vector<gcode::Program> operation_programs;
 };
 
 /// Plans every operation of `job` over `relief_z` (machine Z on the machine
