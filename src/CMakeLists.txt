@@ -18,7 +18,12 @@ basso_module(io DEPS basso::core
              PRIVATE_DEPS basso_io_mesh OpenEXR::OpenEXR PNG::PNG OpenMP::OpenMP_CXX)
 basso_module(relief DEPS basso::core PRIVATE_DEPS OpenMP::OpenMP_CXX)
 basso_module(tool DEPS basso::core PRIVATE_DEPS tomlplusplus::tomlplusplus)
-basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX)
+basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX hwy::hwy)
+# Highway's foreach_target.h re-includes envelope_simd.cpp by its path under
+# src/; no fused multiply-add contraction, so that every target (and the
+# scalar code) computes the same float expressions bit for bit.
+target_include_directories(basso_morph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(basso_morph PRIVATE -ffp-contract=off)
 basso_module(toolpath DEPS basso::core basso::tool basso::morph PRIVATE_DEPS OpenMP::OpenMP_CXX)
 # The G-code parser (canonical motion from any program's text) needs core
 # only, so the simulator can read G-code without the toolpath and writer.

@@ -113,7 +113,7 @@ void chunk_minima(const Plan& plan, int y0, int y_begin, int y_end, int pad, int
 /// would be compared by, so a skipped source could not have won. live[c]
 /// (c from -reach_chunks, as bounds; zero on entry) = 1 where some block
 /// fails the test.
-__attribute__((target_clones("avx512f", "default"))) void
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
 skip_blocks(const float* maxima, int blocks, const float* bounds, const float* lift,
             int reach_chunks, std::uint8_t* skip, std::uint8_t* live)
 {

@@ -49,7 +49,9 @@ int general_crossing(const Pair& p, int lo, int hi)
 /// (xj, fj/p) meet on the perpendicular bisector of their centres, and the
 /// upper intersection is the switch point. A guess well inside a cell is
 /// taken as it is (its error is ~1e-4 cell); one near a cell boundary is
-/// checked against the table and corrected.
+/// checked against the table at both sides and, when wrong, found by a
+/// binary search. The SIMD build (envelope_simd.cpp) does exactly these
+/// steps, so both give the same envelopes bit for bit.
 int arc_crossing(const Pair& p, const RowKernel& kernel, int lo, int hi)
 {
     const float da = (p.f[p.j] - p.f[p.i]) * kernel.inv_pixel;
@@ -58,25 +60,25 @@ int arc_crossing(const Pair& p, const RowKernel& kernel, int lo, int hi)
     const float room = kernel.rho2 - 0.25f * length2;
     // No crossing of the upper halves (the circles do not meet, or meet on
     // the lower half of the higher one): the higher arc wins wherever both
-    // exist. Near the limit rounding could say so wrongly: one check.
-    if (room < 0.0f || room * dx * dx < 0.25f * da * da * length2) {
-        if (da > 0.0f ? p.wins(lo) : !p.wins(hi - 1))
-            return da > 0.0f ? lo : hi;
-        return general_crossing(p, lo, hi);
+    // exist. Near the limit rounding could say so wrongly: checked below.
+    const bool none = room < 0.0f || room * dx * dx < 0.25f * da * da * length2;
+    int s = da > 0.0f ? lo : hi;
+    if (!none) {
+        const float xc = 0.5f * static_cast<float>(p.xi + p.xj) - da * std::sqrt(room / length2);
+        const float floor_xc = std::floor(xc);
+        const float fraction = xc - floor_xc;
+        // floor(xc) + 1 in [lo, hi]; saturated first so the conversion is safe.
+        const float clamped =
+            std::min(std::max(floor_xc, static_cast<float>(lo - 1)), static_cast<float>(hi));
+        s = std::clamp(static_cast<int>(clamped) + 1, lo, hi);
+        if (fraction > 0.01f && fraction < 0.99f)
+            return s;
     }
-    const float xc = 0.5f * static_cast<float>(p.xi + p.xj) - da * std::sqrt(room / length2);
-    const float floor_xc = std::floor(xc);
-    int s = static_cast<int>(floor_xc) + 1;
-    const float fraction = xc - floor_xc;
-    if (fraction > 0.01f && fraction < 0.99f)
-        return std::clamp(s, lo, hi);
-    s = std::clamp(s, lo, hi);
-    for (int steps = 0; s > lo && p.wins(s - 1); ++steps, --s)
-        if (steps == 3)
-            return search(lo, s - 1, [&](int x) { return p.wins(x); });
-    for (int steps = 0; s < hi && !p.wins(s); ++steps, ++s)
-        if (steps == 3)
-            return search(s + 1, hi, [&](int x) { return p.wins(x); });
+    const auto wins = [&](int x) { return p.wins(x); };
+    if (s > lo && p.wins(s - 1))
+        return search(lo, s - 1, wins);
+    if (s < hi && !p.wins(s))
+        return search(s + 1, hi, wins);
     return s;
 }
 
@@ -197,17 +199,21 @@ void RowEnvelopes::accumulate(const float* f, int n, int shift, const std::vecto
     }
     if (!any)
         return;
+    // One entry more than a lane can push, and whole SIMD groups (see
+    // simd_padding).
+    const int group = simd_lanes();
     m_capacity = *std::max_element(m_j_end.begin(), m_j_end.end()) -
-                 *std::min_element(m_j_begin.begin(), m_j_begin.end());
-    m_source.resize(lane_count * static_cast<std::size_t>(m_capacity));
+                 *std::min_element(m_j_begin.begin(), m_j_begin.end()) + 1;
+    const std::size_t groups_of = group > 0 ? (lane_count + group - 1) / group * group : lane_count;
+    m_source.resize(groups_of * static_cast<std::size_t>(m_capacity) + simd_padding);
     m_start.resize(m_source.size());
-    // Whole groups of 16 in SIMD; a remainder of a few lanes is cheaper as
-    // scalar chains.
+    // Whole groups of the vector's lanes in SIMD; a remainder of a few
+    // lanes is cheaper as scalar chains.
     int scalar_from = 0;
-    if (lanes[0].kernel->table && simd_build_available()) {
+    if (lanes[0].kernel->table && group > 0) {
         const int count = static_cast<int>(lane_count);
-        const int rest = count % simd_lanes;
-        scalar_from = rest < simd_min_lanes ? count - rest : count;
+        const int rest = count % group;
+        scalar_from = rest < simd_min_lanes(group) ? count - rest : count;
         const SimdBuild in{f,
                            shift,
                            lanes.data(),

@@ -47,9 +47,13 @@ struct RowTarget {
 /// Sources are pruned in blocks of this many columns (see Lane::skip).
 constexpr int prune_block = 8;
 
-/// Fewer kernels than this left over after whole SIMD groups: the scalar
-/// build (a SIMD group step costs about as much as this many scalar chains).
-constexpr int simd_min_lanes = 6;
+/// Fewer kernels than this left over after whole SIMD groups of `group`
+/// lanes: the scalar build (a SIMD group step costs about as much as this
+/// many scalar chains: 6 of 16 lanes, 3 of 8).
+constexpr int simd_min_lanes(int group)
+{
+    return group * 3 / 8;
+}
 
 /// One row transform to compute: a kernel and the rows it raises.
 struct Lane {

@@ -1,177 +1,169 @@
+// The SIMD build and sweep of RowEnvelopes (envelope_simd.hpp), compiled by
+// Highway once per target (foreach_target.h re-includes this file) and
+// dispatched at run time. Highway 1.0 has no masked gathers or scatters:
+// masked-out lanes gather from an index that is always valid, and scatter
+// one entry past their stack top (the padding of envelope_simd.hpp).
+
+// SSSE3 adds nothing over SSE4 here, AVX3_DL nothing over AVX3: not built.
+#ifndef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_AVX3_DL)
+#endif
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "morph/envelope_simd.cpp"
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
 #include "envelope_simd.hpp"
 
-#include "basso/morph/testing.hpp"
-
-#include <immintrin.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
-// GCC 12 warns about the undefined source operand inside its own intrinsics.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#define BASSO_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx512vpopcntdq")))
-#define BASSO_AVX512_INLINE BASSO_AVX512 __attribute__((always_inline)) inline
-
+HWY_BEFORE_NAMESPACE();
 namespace basso::morph::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
 
-namespace {
-std::atomic<bool> g_simd_allowed{true};
-std::atomic<bool> g_simd_ran{false}; // for testing::avx512_ran
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using MI = hn::Mask<DI>;
 
-bool cpu_has_simd() noexcept
+/// Lanes of a >= b (Highway 1.0 compares integers with < and > only).
+HWY_INLINE MI at_least(VI a, VI b)
 {
-    static const bool available =
-        __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
-        __builtin_cpu_supports("avx512vpopcntdq");
-    return available;
+    return hn::Not(hn::Lt(a, b));
 }
 
-// Written once per reset only, so the threads do not fight over the line.
-void note_simd_ran() noexcept
+/// The group size of this target: its float lanes (0: no real SIMD, or more
+/// lanes than the 32 bits the build's skip flags and the sweep's start bits
+/// hold).
+int GroupLanes()
 {
-    if (!g_simd_ran.load(std::memory_order_relaxed))
-        g_simd_ran.store(true, std::memory_order_relaxed);
-}
-} // namespace
-
-void set_simd_allowed(bool allowed) noexcept
-{
-    g_simd_allowed.store(allowed, std::memory_order_relaxed);
+    if (HWY_TARGET == HWY_EMU128 || HWY_TARGET == HWY_SCALAR)
+        return 0;
+    const int lanes = static_cast<int>(hn::Lanes(DF()));
+    return lanes <= 32 ? lanes : 0;
 }
 
-bool simd_build_available() noexcept
+std::int64_t TargetBit()
 {
-    return g_simd_allowed.load(std::memory_order_relaxed) && cpu_has_simd();
+    return HWY_TARGET;
 }
 
-namespace {
-
-/// One group of up to 16 lanes: per-lane kernel constants and the tops of
-/// the stacks (source, start, value), kept in registers.
+/// One group of lanes: per-lane kernel constants and the tops of the stacks
+/// (source, start, value), kept in registers.
 struct Group {
-    __m512i w, g0;  // half-width; index of g[0] in the shared table
-    __m512 rho2;    // ball: rho^2 in cells^2
-    __m512i top;    // stack top index (-1: empty)
-    __m512i ti, tz; // top source index, where it starts to win
-    __m512 tf;      // f at the top source
-    __m512i slot;   // where the lane's stack begins: lane number * capacity
+    VI w, g0;  // half-width; index of g[0] in the shared table
+    VF rho2;   // ball: rho^2 in cells^2
+    VI top;    // stack top index (-1: empty)
+    VI ti, tz; // top source index, where it starts to win
+    VF tf;     // f at the top source
+    VI slot;   // where the lane's stack begins: lane number * capacity
 };
 
 /// The pair of one crossing: the later source j (same in every lane) and the
 /// earlier source i (each lane's stack top).
 struct Pair {
-    __m512i xj, xi, g0;
-    __m512 fj, fi;
+    VI xj, xi, g0;
+    VF fj, fi;
 };
 
-/// Lanes of m where j is at least as high as i at x (x valid for both).
-BASSO_AVX512_INLINE __mmask16 wins(const float* table, const Pair& p, __m512i x, __mmask16 m)
+/// Lanes of m where j is at least as high as i at x (x valid for both in m).
+HWY_INLINE MI wins(const float* table, const Pair& p, VI x, MI m)
 {
-    const __m512 zero = _mm512_setzero_ps();
-    const __m512i at_j = _mm512_add_epi32(p.g0, _mm512_sub_epi32(x, p.xj));
-    const __m512i at_i = _mm512_add_epi32(p.g0, _mm512_sub_epi32(x, p.xi));
-    const __m512 gj = _mm512_mask_i32gather_ps(zero, m, at_j, table, 4);
-    const __m512 gi = _mm512_mask_i32gather_ps(zero, m, at_i, table, 4);
-    return _mm512_mask_cmp_ps_mask(m, _mm512_sub_ps(p.fj, gj), _mm512_sub_ps(p.fi, gi), _CMP_GE_OQ);
+    const DF df;
+    const DI di;
+    const VI at_j = hn::IfThenElse(m, hn::Add(p.g0, hn::Sub(x, p.xj)), p.g0);
+    const VI at_i = hn::IfThenElse(m, hn::Add(p.g0, hn::Sub(x, p.xi)), p.g0);
+    const VF gj = hn::GatherIndex(df, table, at_j);
+    const VF gi = hn::GatherIndex(df, table, at_i);
+    return hn::And(m, hn::RebindMask(di, hn::Ge(hn::Sub(p.fj, gj), hn::Sub(p.fi, gi))));
 }
 
-/// First x in [lo, hi) where j wins, or hi, in the lanes of m (monotone predicate).
-BASSO_AVX512_INLINE __m512i search(const float* table, const Pair& p, __m512i lo, __m512i hi,
-                                   __mmask16 m)
+/// First x in [lo, hi) where j wins, or hi, in the lanes of m (the scalar
+/// build's binary search, step for step).
+HWY_INLINE VI search(const float* table, const Pair& p, VI lo, VI hi, MI m)
 {
-    const __m512i one = _mm512_set1_epi32(1);
+    const DI di;
+    const VI one = hn::Set(di, 1);
     for (;;) {
-        const __mmask16 open = _mm512_mask_cmplt_epi32_mask(m, lo, hi);
-        if (!open)
+        const MI open = hn::And(m, hn::Lt(lo, hi));
+        if (hn::AllFalse(di, open))
             return lo;
-        const __m512i mid = _mm512_srai_epi32(_mm512_add_epi32(lo, hi), 1);
-        const __mmask16 yes = wins(table, p, mid, open);
-        hi = _mm512_mask_mov_epi32(hi, yes, mid);
-        lo = _mm512_mask_mov_epi32(lo, open & ~yes, _mm512_add_epi32(mid, one));
+        const VI mid = hn::ShiftRight<1>(hn::Add(lo, hi));
+        const MI yes = wins(table, p, mid, open);
+        hi = hn::IfThenElse(yes, mid, hi);
+        lo = hn::IfThenElse(hn::AndNot(yes, open), hn::Add(mid, one), lo);
     }
 }
 
-/// The ball's closed-form switch point (see arc_crossing in envelope.cpp),
-/// clamped to [lo, hi]; checked by the caller.
-BASSO_AVX512_INLINE __m512i arc_guess(const Pair& p, __m512 rho2, float inv_pixel, __m512i lo,
-                                      __m512i hi, __mmask16& trusted)
+/// The switch points of the lanes in m: first x in [lo, hi) where j wins,
+/// or hi (general_crossing and arc_crossing of envelope.cpp).
+HWY_INLINE VI crossing(const float* table, const Pair& p, const Group& group, bool arc,
+                       float inv_pixel, VI lo, VI hi, MI m)
 {
-    const __m512 da = _mm512_mul_ps(_mm512_sub_ps(p.fj, p.fi), _mm512_set1_ps(inv_pixel));
-    const __m512 dx = _mm512_cvtepi32_ps(_mm512_sub_epi32(p.xj, p.xi));
-    const __m512 length2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(da, da));
-    const __m512 quarter = _mm512_set1_ps(0.25f);
-    const __m512 room = _mm512_sub_ps(rho2, _mm512_mul_ps(quarter, length2));
-    const __m512 lhs = _mm512_mul_ps(room, _mm512_mul_ps(dx, dx));
-    const __m512 rhs = _mm512_mul_ps(_mm512_mul_ps(quarter, _mm512_mul_ps(da, da)), length2);
-    const __mmask16 none = _mm512_cmp_ps_mask(room, _mm512_setzero_ps(), _CMP_LT_OQ) |
-                           _mm512_cmp_ps_mask(lhs, rhs, _CMP_LT_OQ);
-    const __m512 half_sum =
-        _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_cvtepi32_ps(_mm512_add_epi32(p.xi, p.xj)));
-    const __m512 root =
-        _mm512_sqrt_ps(_mm512_div_ps(_mm512_max_ps(room, _mm512_setzero_ps()), length2));
-    const __m512 xc = _mm512_sub_ps(half_sum, _mm512_mul_ps(da, root));
-    // floor(xc) + 1, saturated to the clamp range first so the conversion is safe.
-    const __m512 lo_f = _mm512_cvtepi32_ps(lo);
-    const __m512 hi_f = _mm512_cvtepi32_ps(hi);
-    const __m512 clamped =
-        _mm512_min_ps(_mm512_max_ps(xc, _mm512_sub_ps(lo_f, _mm512_set1_ps(1.0f))), hi_f);
-    const __m512i floor_xc =
-        _mm512_cvt_roundps_epi32(clamped, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    // As arc_crossing: a switch point well inside a cell (its error is
-    // ~1e-4 cell) needs no check against the table.
-    const __m512 fraction =
-        _mm512_sub_ps(xc, _mm512_roundscale_ps(xc, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
-    const __mmask16 inside = _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.01f), _CMP_GT_OQ) &
-                             _mm512_cmp_ps_mask(fraction, _mm512_set1_ps(0.99f), _CMP_LT_OQ);
-    __m512i s = _mm512_add_epi32(floor_xc, _mm512_set1_epi32(1));
-    s = _mm512_min_epi32(_mm512_max_epi32(s, lo), hi);
-    // No crossing of the upper halves: the higher source wins throughout.
-    const __mmask16 higher = _mm512_cmp_ps_mask(da, _mm512_setzero_ps(), _CMP_GT_OQ);
-    s = _mm512_mask_mov_epi32(s, none & higher, lo);
-    s = _mm512_mask_mov_epi32(s, none & ~higher, hi);
-    trusted = inside & ~none;
-    return s;
-}
-
-/// The switch points of the lanes in m: first x in [lo, hi) where j wins, or hi.
-BASSO_AVX512_INLINE __m512i crossing(const float* table, const Pair& p, const Group& group,
-                                     bool arc, float inv_pixel, __m512i lo, __m512i hi, __mmask16 m)
-{
-    const __m512i one = _mm512_set1_epi32(1);
+    const DF df;
+    const DI di;
+    const VI one = hn::Set(di, 1);
     if (!arc) {
-        // Cheap ends first, as general_crossing: flat profiles and sources far
-        // above or below the other settle here.
-        const __mmask16 at_lo = wins(table, p, lo, m);
-        const __m512i last = _mm512_sub_epi32(hi, one);
-        const __mmask16 inner = wins(table, p, last, m & ~at_lo);
-        __m512i s = _mm512_mask_mov_epi32(hi, at_lo, lo);
-        if (inner)
-            s = _mm512_mask_mov_epi32(s, inner,
-                                      search(table, p, _mm512_add_epi32(lo, one), last, inner));
+        // Cheap ends first: flat profiles and sources far above or below
+        // the other settle here.
+        const MI at_lo = wins(table, p, lo, m);
+        const VI last = hn::Sub(hi, one);
+        const MI inner = wins(table, p, last, hn::AndNot(at_lo, m));
+        VI s = hn::IfThenElse(at_lo, lo, hi);
+        if (!hn::AllFalse(di, inner))
+            s = hn::IfThenElse(inner, search(table, p, hn::Add(lo, one), last, inner), s);
         return s;
     }
-    __mmask16 trusted = 0;
-    const __m512i s = arc_guess(p, group.rho2, inv_pixel, lo, hi, trusted);
-    m &= ~trusted;
-    if (!m)
+    // The ball's closed-form switch point, the float expressions of
+    // arc_crossing in the same order.
+    const VF da = hn::Mul(hn::Sub(p.fj, p.fi), hn::Set(df, inv_pixel));
+    const VF dx = hn::ConvertTo(df, hn::Sub(p.xj, p.xi));
+    const VF length2 = hn::Add(hn::Mul(dx, dx), hn::Mul(da, da));
+    const VF quarter = hn::Set(df, 0.25f);
+    const VF room = hn::Sub(group.rho2, hn::Mul(quarter, length2));
+    const VF lhs = hn::Mul(hn::Mul(room, dx), dx);
+    const VF rhs = hn::Mul(hn::Mul(hn::Mul(quarter, da), da), length2);
+    const VF zero = hn::Zero(df);
+    const MI none = hn::RebindMask(di, hn::Or(hn::Lt(room, zero), hn::Lt(lhs, rhs)));
+    const VF half_sum = hn::Mul(hn::Set(df, 0.5f), hn::ConvertTo(df, hn::Add(p.xi, p.xj)));
+    const VF root = hn::Sqrt(hn::Div(hn::Max(room, zero), length2));
+    const VF xc = hn::Sub(half_sum, hn::Mul(da, root));
+    const VF floor_xc = hn::Floor(xc);
+    const VF fraction = hn::Sub(xc, floor_xc);
+    const MI inside = hn::RebindMask(
+        di, hn::And(hn::Gt(fraction, hn::Set(df, 0.01f)), hn::Lt(fraction, hn::Set(df, 0.99f))));
+    // floor(xc) + 1 clamped to [lo, hi]; saturated first so the conversion is safe.
+    const VF clamped =
+        hn::Min(hn::Max(floor_xc, hn::ConvertTo(df, hn::Sub(lo, one))), hn::ConvertTo(df, hi));
+    VI s = hn::Add(hn::ConvertTo(di, clamped), one);
+    s = hn::Min(hn::Max(s, lo), hi);
+    // No crossing of the upper halves: the higher source wins throughout.
+    const MI higher = hn::RebindMask(di, hn::Gt(da, zero));
+    s = hn::IfThenElse(hn::And(none, higher), lo, s);
+    s = hn::IfThenElse(hn::AndNot(higher, none), hi, s);
+    m = hn::AndNot(hn::AndNot(none, inside), m); // trusted: inside and not none
+    if (hn::AllFalse(di, m))
         return s;
-    const __m512i before = _mm512_sub_epi32(s, one);
+    const VI before = hn::Sub(s, one);
     // Wrong when j already wins one cell earlier, or not yet at s.
-    const __mmask16 early = wins(table, p, before, _mm512_mask_cmpgt_epi32_mask(m, s, lo));
-    const __mmask16 can_check = _mm512_mask_cmplt_epi32_mask(m, s, hi);
-    const __mmask16 late = can_check & ~wins(table, p, s, can_check & ~early);
-    const __mmask16 wrong = early | (late & ~early);
-    if (!wrong)
+    const MI early = wins(table, p, before, hn::And(m, hn::Gt(s, lo)));
+    const MI late = hn::AndNot(early, hn::And(m, hn::Lt(s, hi)));
+    const MI later = hn::AndNot(wins(table, p, s, late), late);
+    const MI wrong = hn::Or(early, later);
+    if (hn::AllFalse(di, wrong))
         return s;
-    // Early: the answer is in [lo, s - 1] (s - 1 when nothing earlier wins);
-    // late: in [s + 1, hi].
-    const __m512i search_lo = _mm512_mask_mov_epi32(_mm512_add_epi32(s, one), early, lo);
-    const __m512i search_hi = _mm512_mask_mov_epi32(hi, early, before);
-    return _mm512_mask_mov_epi32(s, wrong, search(table, p, search_lo, search_hi, wrong));
+    // Early: the answer is in [lo, s - 1]; late: in [s + 1, hi].
+    const VI search_lo = hn::IfThenElse(early, lo, hn::Add(s, one));
+    const VI search_hi = hn::IfThenElse(early, before, hi);
+    return hn::IfThenElse(wrong, search(table, p, search_lo, search_hi, wrong), s);
 }
 
 struct GroupIo {
@@ -179,18 +171,21 @@ struct GroupIo {
     int first_lane, lanes, capacity;
     int* source;
     int* start;
-    const std::uint16_t* skip_bits; // per source block: lanes to skip
+    const std::uint32_t* skip_bits; // per source block: lanes to skip
     float inv_pixel;
 };
 
-BASSO_AVX512 void build_group(const GroupIo& io, int* count)
+void build_group(const GroupIo& io, int* count)
 {
+    const DF df;
+    const DI di;
+    const DU du;
     const SimdBuild& in = *io.in;
     const float* f = in.f;
     const float* table = in.table;
-    alignas(64) int w[simd_lanes] = {}, g0[simd_lanes] = {}, jb[simd_lanes] = {},
-                    je[simd_lanes] = {};
-    alignas(64) float rho2[simd_lanes] = {};
+    constexpr int max_lanes = 32;
+    alignas(64) int w[max_lanes] = {}, g0[max_lanes] = {}, jb[max_lanes] = {}, je[max_lanes] = {};
+    alignas(64) float rho2[max_lanes] = {};
     int j_lo = std::numeric_limits<int>::max(), j_hi = std::numeric_limits<int>::min();
     for (int a = 0; a < io.lanes; ++a) {
         const RowKernel& kernel = *in.lanes[io.first_lane + a].kernel;
@@ -202,114 +197,180 @@ BASSO_AVX512 void build_group(const GroupIo& io, int* count)
         j_lo = std::min(j_lo, jb[a]);
         j_hi = std::max(j_hi, je[a]);
     }
+    const VI zero = hn::Zero(di);
+    const VI one = hn::Set(di, 1);
     Group group;
-    group.w = _mm512_load_si512(w);
-    group.g0 = _mm512_load_si512(g0);
-    group.rho2 = _mm512_load_ps(rho2);
-    group.top = _mm512_set1_epi32(-1);
-    group.ti = group.tz = _mm512_setzero_si512();
-    group.tf = _mm512_setzero_ps();
-    group.slot =
-        _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
-                           _mm512_set1_epi32(io.capacity));
-    const __m512i jb_v = _mm512_load_si512(jb);
-    const __m512i je_v = _mm512_load_si512(je);
-    const __m512i shift = _mm512_set1_epi32(in.shift);
-    const __m512i one = _mm512_set1_epi32(1);
-    const __m512i minus_one = _mm512_set1_epi32(-1);
-    const __mmask16 live = static_cast<__mmask16>((1u << io.lanes) - 1u);
+    group.w = hn::Load(di, w);
+    group.g0 = hn::Load(di, g0);
+    group.rho2 = hn::Load(df, rho2);
+    group.top = hn::Set(di, -1);
+    group.ti = group.tz = zero;
+    group.tf = hn::Zero(df);
+    group.slot = hn::Mul(hn::Iota(di, 0), hn::Set(di, io.capacity));
+    const auto lane_bit = hn::Shl(hn::Set(du, 1u), hn::BitCast(du, hn::Iota(di, 0)));
+    const VI jb_v = hn::Load(di, jb);
+    const VI je_v = hn::Load(di, je);
+    const VI shift = hn::Set(di, in.shift);
+    const MI live = hn::FirstN(di, static_cast<std::size_t>(io.lanes));
     int* source = io.source;
     int* start = io.start;
     for (int j = j_lo; j < j_hi; ++j) {
         const float fj = f[j];
         if (!(fj > -std::numeric_limits<float>::infinity()))
             continue; // no material: -inf (or NaN)
-        const __m512i jv = _mm512_set1_epi32(j);
-        __mmask16 act =
-            live & _mm512_cmpge_epi32_mask(jv, jb_v) & _mm512_cmplt_epi32_mask(jv, je_v);
-        if (io.skip_bits)
-            act &= static_cast<__mmask16>(~io.skip_bits[j / prune_block]);
-        if (!act)
+        const VI jv = hn::Set(di, j);
+        MI act = hn::And(live, hn::And(at_least(jv, jb_v), hn::Lt(jv, je_v)));
+        if (io.skip_bits) {
+            const auto skipped = hn::And(hn::Set(du, io.skip_bits[j / prune_block]), lane_bit);
+            act = hn::And(act, hn::RebindMask(di, hn::Eq(skipped, hn::Zero(du))));
+        }
+        if (hn::AllFalse(di, act))
             continue;
         Pair p;
-        p.xj = _mm512_set1_epi32(j + in.shift);
-        p.fj = _mm512_set1_ps(fj);
+        p.xj = hn::Set(di, j + in.shift);
+        p.fj = hn::Set(df, fj);
         p.g0 = group.g0;
-        const __m512i left = _mm512_sub_epi32(p.xj, group.w); // j's first cell
+        const VI left = hn::Sub(p.xj, group.w); // j's first cell
         // Pop every top that j beats where that top starts to win.
-        __mmask16 pending = _mm512_mask_cmpge_epi32_mask(act, group.top, _mm512_setzero_si512());
-        __mmask16 stopped = 0;
-        while (pending) {
-            p.xi = _mm512_add_epi32(group.ti, shift);
+        MI pending = hn::And(act, at_least(group.top, zero));
+        MI stopped = hn::FirstN(di, 0);
+        while (!hn::AllFalse(di, pending)) {
+            p.xi = hn::Add(group.ti, shift);
             p.fi = group.tf;
-            const __mmask16 reach = _mm512_mask_cmpge_epi32_mask(pending, group.tz, left);
-            const __mmask16 pop = wins(table, p, group.tz, reach);
-            stopped |= pending & ~pop;
-            if (!pop)
+            const MI reach = hn::And(pending, at_least(group.tz, left));
+            const MI pop = wins(table, p, group.tz, reach);
+            stopped = hn::Or(stopped, hn::AndNot(pop, pending));
+            if (hn::AllFalse(di, pop))
                 break;
-            group.top = _mm512_mask_sub_epi32(group.top, pop, group.top, one);
-            pending = _mm512_mask_cmpge_epi32_mask(pop, group.top, _mm512_setzero_si512());
-            const __m512i at = _mm512_add_epi32(group.top, group.slot);
-            group.ti = _mm512_mask_i32gather_epi32(group.ti, pending, at, source, 4);
-            group.tz = _mm512_mask_i32gather_epi32(group.tz, pending, at, start, 4);
-            group.tf = _mm512_mask_i32gather_ps(group.tf, pending, group.ti, f, 4);
+            group.top = hn::IfThenElse(pop, hn::Sub(group.top, one), group.top);
+            pending = hn::And(pop, at_least(group.top, zero));
+            const VI at = hn::IfThenElse(pending, hn::Add(group.top, group.slot), group.slot);
+            group.ti = hn::IfThenElse(pending, hn::GatherIndex(di, source, at), group.ti);
+            group.tz = hn::IfThenElse(pending, hn::GatherIndex(di, start, at), group.tz);
+            group.tf = hn::IfThenElse(hn::RebindMask(df, pending), hn::GatherIndex(df, f, group.ti),
+                                      group.tf);
         }
-        __m512i s = left; // an empty stack: j wins from its first cell
-        if (stopped) {
-            p.xi = _mm512_add_epi32(group.ti, shift);
+        VI s = left; // an empty stack: j wins from its first cell
+        if (!hn::AllFalse(di, stopped)) {
+            p.xi = hn::Add(group.ti, shift);
             p.fi = group.tf;
-            const __m512i lo = _mm512_max_epi32(_mm512_add_epi32(group.tz, one), left);
-            const __m512i hi = _mm512_add_epi32(_mm512_add_epi32(p.xi, group.w), one);
-            const __mmask16 gap = _mm512_mask_cmpge_epi32_mask(stopped, lo, hi);
-            s = _mm512_mask_mov_epi32(s, gap, lo);
-            const __mmask16 need = stopped & ~gap;
-            if (need)
-                s = _mm512_mask_mov_epi32(
-                    s, need, crossing(table, p, group, in.arc, io.inv_pixel, lo, hi, need));
+            const VI lo = hn::Max(hn::Add(group.tz, one), left);
+            const VI hi = hn::Add(hn::Add(p.xi, group.w), one);
+            const MI gap = hn::And(stopped, at_least(lo, hi));
+            s = hn::IfThenElse(gap, lo, s);
+            const MI need = hn::AndNot(gap, stopped);
+            if (!hn::AllFalse(di, need))
+                s = hn::IfThenElse(
+                    need, crossing(table, p, group, in.arc, io.inv_pixel, lo, hi, need), s);
         }
-        group.top = _mm512_mask_add_epi32(group.top, act, group.top, one);
-        const __m512i at = _mm512_add_epi32(group.top, group.slot);
-        _mm512_mask_i32scatter_epi32(source, act, at, jv, 4);
-        _mm512_mask_i32scatter_epi32(start, act, at, s, 4);
-        group.ti = _mm512_mask_mov_epi32(group.ti, act, jv);
-        group.tz = _mm512_mask_mov_epi32(group.tz, act, s);
-        group.tf = _mm512_mask_mov_ps(group.tf, act, p.fj);
+        // Push j in the active lanes; the others write one entry past their
+        // top, which is no entry of theirs (padding).
+        group.top = hn::IfThenElse(act, hn::Add(group.top, one), group.top);
+        const VI at = hn::Add(hn::IfThenElse(act, group.top, hn::Add(group.top, one)), group.slot);
+        hn::ScatterIndex(jv, di, source, at);
+        hn::ScatterIndex(s, di, start, at);
+        group.ti = hn::IfThenElse(act, jv, group.ti);
+        group.tz = hn::IfThenElse(act, s, group.tz);
+        group.tf = hn::IfThenElse(hn::RebindMask(df, act), p.fj, group.tf);
     }
-    alignas(64) int tops[simd_lanes];
-    _mm512_store_si512(tops, _mm512_sub_epi32(group.top, minus_one));
+    alignas(64) int tops[max_lanes];
+    hn::Store(hn::Add(group.top, one), di, tops);
     for (int a = 0; a < io.lanes; ++a)
         count[io.first_lane + a] = tops[a];
 }
 
-/// Raises one target row on the cells of m where v is higher.
-BASSO_AVX512_INLINE void raise16(const RowTarget& target, int x0, __m512 v, __m512i source,
-                                 __mmask16 m)
+void SimdBuildAll(const SimdBuild& in, int capacity, int* source, int* start, int* count)
 {
-    const __m512 old = _mm512_maskz_loadu_ps(m, target.value + x0);
-    const __mmask16 up = _mm512_mask_cmp_ps_mask(m, v, old, _CMP_GT_OQ);
-    _mm512_mask_storeu_ps(target.value + x0, up, v);
-    if (target.arg)
-        _mm512_mask_storeu_epi32(target.arg + x0, up, source);
+    note_simd_ran(HWY_TARGET);
+    const int group_lanes = static_cast<int>(hn::Lanes(DF()));
+    int blocks = 0;
+    for (int a = 0; a < in.lane_count; ++a)
+        blocks = std::max(blocks, (in.j_end[a] + prune_block - 1) / prune_block);
+    std::vector<std::uint32_t> skip_bits;
+    const float inv_pixel = in.lane_count > 0 ? in.lanes[0].kernel->inv_pixel : 1.0f;
+    for (int first = 0; first < in.lane_count; first += group_lanes) {
+        const int lanes = std::min(group_lanes, in.lane_count - first);
+        bool any_skip = false;
+        for (int a = 0; a < lanes; ++a)
+            any_skip = any_skip || in.lanes[first + a].skip;
+        if (any_skip) {
+            skip_bits.assign(static_cast<std::size_t>(blocks), 0);
+            for (int a = 0; a < lanes; ++a)
+                if (const std::uint8_t* skip = in.lanes[first + a].skip)
+                    for (int b = in.j_begin[first + a] / prune_block; b < blocks; ++b)
+                        skip_bits[b] |= skip[b] ? std::uint32_t{1} << a : 0u;
+        }
+        const std::size_t base = static_cast<std::size_t>(first) * capacity;
+        const GroupIo io{&in,
+                         first,
+                         lanes,
+                         capacity,
+                         source + base,
+                         start + base,
+                         any_skip ? skip_bits.data() : nullptr,
+                         inv_pixel};
+        build_group(io, count);
+    }
 }
 
-} // namespace
-
-BASSO_AVX512 void simd_sweep(const SimdSweep& in)
+/// Raises one target row on the `cells` cells from x0 in the lanes of m
+/// where v is higher. A whole vector is read and written back (the row
+/// belongs to this thread); a shorter tail goes through a buffer.
+HWY_INLINE void raise(const RowTarget& target, int x0, int cells, VF v, VI source, MI m)
 {
-    note_simd_ran();
-    const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    const __m512i one = _mm512_set1_epi32(1);
+    const DF df;
+    const DI di;
+    constexpr int max_lanes = 32;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    float* value = target.value + x0;
+    int* arg = target.arg ? target.arg + x0 : nullptr;
+    alignas(64) float value_tail[max_lanes];
+    alignas(64) int arg_tail[max_lanes];
+    const bool tail = cells < lanes;
+    if (tail) {
+        std::copy(value, value + cells, value_tail);
+        value = value_tail;
+        if (arg) {
+            std::copy(arg, arg + cells, arg_tail);
+            arg = arg_tail;
+        }
+    }
+    const VF old = hn::LoadU(df, value);
+    const auto up = hn::And(hn::RebindMask(df, m), hn::Gt(v, old));
+    hn::StoreU(hn::IfThenElse(up, v, old), df, value);
+    if (arg) {
+        const VI old_arg = hn::LoadU(di, arg);
+        hn::StoreU(hn::IfThenElse(hn::RebindMask(di, up), source, old_arg), di, arg);
+    }
+    if (tail) {
+        std::copy(value_tail, value_tail + cells, target.value + x0);
+        if (arg)
+            std::copy(arg_tail, arg_tail + cells, target.arg + x0);
+    }
+}
+
+void SimdSweepOne(const SimdSweep& in)
+{
+    note_simd_ran(HWY_TARGET);
+    const DF df;
+    const DI di;
+    const DU du;
+    const int lanes = static_cast<int>(hn::Lanes(df));
+    const VI iota = hn::Iota(di, 0);
+    const VI zero = hn::Zero(di);
     // Bits 0..x set in lane x: the entries starting at or before x0 + x.
-    const __m512i up_to = _mm512_sub_epi32(_mm512_sllv_epi32(_mm512_set1_epi32(2), iota), one);
-    const __m512i w = _mm512_set1_epi32(in.w);
-    const __m512i minus_w = _mm512_set1_epi32(-in.w);
-    const __m512i base = _mm512_set1_epi32(in.source_base);
-    const __m512i never = _mm512_set1_epi32(std::numeric_limits<int>::max());
+    const auto bit = hn::Shl(hn::Set(du, 1u), hn::BitCast(du, iota));
+    const auto up_to = hn::Or(bit, hn::Sub(bit, hn::Set(du, 1u)));
+    const VI w = hn::Set(di, in.w);
+    const VI minus_w = hn::Set(di, -in.w);
+    const VI base = hn::Set(di, in.source_base);
+    const VI never = hn::Set(di, std::numeric_limits<int>::max());
+    const VI block = hn::Set(di, lanes);
     // k: the last entry starting before the block (-1: none).
     int k =
         static_cast<int>(std::lower_bound(in.start, in.start + in.count, in.x_begin) - in.start) -
         1;
-    for (int x0 = in.x_begin; x0 < in.x_end; x0 += simd_lanes) {
+    for (int x0 = in.x_begin; x0 < in.x_end; x0 += lanes) {
         // Where the owner's reach ended before the block, the cells up to the
         // next entry are a gap (pruned sources): jump it.
         if (k >= 0 && in.source[k] + in.shift + in.w < x0) {
@@ -334,91 +395,207 @@ BASSO_AVX512 void simd_sweep(const SimdSweep& in)
                     ++k;
             }
         }
-        const int cells = std::min(simd_lanes, in.x_end - x0);
-        const __mmask16 valid = static_cast<__mmask16>((1u << cells) - 1u);
+        const int cells = std::min(lanes, in.x_end - x0);
+        const MI valid = hn::FirstN(di, static_cast<std::size_t>(cells));
         const int left = in.count - (k + 1);
-        const __mmask16 loadable =
-            left >= simd_lanes ? __mmask16(0xffff) : static_cast<__mmask16>((1u << left) - 1u);
+        const MI loadable = hn::FirstN(di, static_cast<std::size_t>(std::min(left, lanes)));
         // The entries starting in the block (at most one per cell) as bits.
-        const __m512i starts = _mm512_mask_loadu_epi32(never, loadable, in.start + k + 1);
-        const __m512i at = _mm512_sub_epi32(starts, _mm512_set1_epi32(x0));
-        const __mmask16 inside = _mm512_cmplt_epu32_mask(at, _mm512_set1_epi32(simd_lanes));
-        const unsigned bits =
-            static_cast<unsigned>(_mm512_reduce_or_epi32(_mm512_maskz_sllv_epi32(inside, one, at)));
-        const __m512i owner = _mm512_add_epi32(
-            _mm512_set1_epi32(k), _mm512_popcnt_epi32(_mm512_and_si512(
-                                      _mm512_set1_epi32(static_cast<int>(bits)), up_to)));
-        const __m512i source =
-            _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, owner, in.source, 4);
-        const __m512i x = _mm512_add_epi32(_mm512_set1_epi32(x0), iota);
-        const __m512i d =
-            _mm512_sub_epi32(x, _mm512_add_epi32(source, _mm512_set1_epi32(in.shift)));
-        const __mmask16 reach = _mm512_mask_cmple_epi32_mask(valid, d, w) &
-                                _mm512_cmpge_epi32_mask(d, minus_w); // else a gap
-        const __m512 fv = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), reach, source, in.f, 4);
-        const __m512 gv = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), reach, d, in.g, 4);
-        const __m512 v = _mm512_sub_ps(fv, gv);
-        const __m512i named = _mm512_add_epi32(source, base);
-        raise16(in.first, x0, v, named, reach);
+        const VI starts = hn::IfThenElse(loadable, hn::LoadU(di, in.start + k + 1), never);
+        const VI at = hn::Sub(starts, hn::Set(di, x0));
+        const MI inside = hn::And(at_least(at, zero), hn::Lt(at, block));
+        const VI shifted = hn::IfThenElseZero(
+            inside, hn::BitCast(di, hn::Shl(hn::Set(du, 1u),
+                                            hn::BitCast(du, hn::IfThenElseZero(inside, at)))));
+        const auto bits = hn::BitCast(du, hn::SumOfLanes(di, shifted));
+        const VI owner =
+            hn::Add(hn::Set(di, k), hn::BitCast(di, hn::PopulationCount(hn::And(bits, up_to))));
+        const VI source =
+            hn::GatherIndex(di, in.source, hn::IfThenElseZero(valid, hn::Max(owner, zero)));
+        const VI x = hn::Add(hn::Set(di, x0), iota);
+        const VI d = hn::Sub(x, hn::Add(source, hn::Set(di, in.shift)));
+        const MI reach = hn::And(valid, hn::And(hn::Not(hn::Gt(d, w)), at_least(d, minus_w)));
+        const VF fv = hn::GatherIndex(df, in.f, hn::IfThenElseZero(reach, source));
+        const VF gv = hn::GatherIndex(df, in.g, hn::IfThenElseZero(reach, d));
+        const VF v = hn::Sub(fv, gv);
+        const VI named = hn::Add(source, base);
+        raise(in.first, x0, cells, v, named, reach);
         if (in.second.value)
-            raise16(in.second, x0, v, named, reach);
-        k += __builtin_popcount(bits);
+            raise(in.second, x0, cells, v, named, reach);
+        k += static_cast<int>(hn::CountTrue(di, inside));
     }
+}
+
+} // namespace HWY_NAMESPACE
+} // namespace basso::morph::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+
+#include "basso/morph/testing.hpp"
+
+#include <atomic>
+#include <cctype>
+#include <cstdlib>
+#include <mutex>
+
+namespace basso::morph::detail {
+
+HWY_EXPORT(GroupLanes);
+HWY_EXPORT(TargetBit);
+HWY_EXPORT(SimdBuildAll);
+HWY_EXPORT(SimdSweepOne);
+
+namespace {
+
+/// The SIMD targets compiled in (bits of HWY_TARGETS), without the emulated ones.
+constexpr std::int64_t compiled_targets = HWY_TARGETS & ~(HWY_EMU128 | HWY_SCALAR);
+
+std::atomic<int> g_lanes{-1};       // simd_lanes(); -1: not chosen yet
+std::atomic<std::int64_t> g_ran{0}; // targets whose code ran since the reset
+std::mutex g_select;
+bool g_scalar = false; // "scalar" selected (under g_select)
+
+std::string lower(std::string text)
+{
+    for (char& c : text)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+/// The target bit named `name` among those compiled in, or 0.
+std::int64_t target_named(std::string name)
+{
+    name = lower(name);
+    if (name == "avx512")
+        name = "avx3";
+    for (std::int64_t rest = compiled_targets; rest != 0; rest &= rest - 1) {
+        const std::int64_t target = rest & -rest;
+        if (lower(hwy::TargetName(target)) == name)
+            return target;
+    }
+    return 0;
+}
+
+/// What the processor runs, without any selection in force.
+std::int64_t cpu_targets()
+{
+    static const std::int64_t targets = [] {
+        hwy::SetSupportedTargetsForTest(0);
+        return hwy::SupportedTargets();
+    }();
+    return targets;
+}
+
+/// Applies a selection (under g_select); false: unknown or unavailable.
+bool select(const std::string& name)
+{
+    const std::string key = lower(name);
+    std::int64_t mock = 0;
+    if (key == "scalar") {
+        g_scalar = true;
+    } else if (key == "best" || key.empty()) {
+        g_scalar = false;
+    } else {
+        const std::int64_t target = target_named(key);
+        if (!target || !(cpu_targets() & target))
+            return false;
+        g_scalar = false;
+        mock = target;
+    }
+    cpu_targets();
+    hwy::SetSupportedTargetsForTest(mock);
+    g_lanes.store(g_scalar ? 0 : HWY_DYNAMIC_DISPATCH(GroupLanes)(), std::memory_order_relaxed);
+    return true;
+}
+
+int choose_once()
+{
+    const std::lock_guard<std::mutex> lock(g_select);
+    int lanes = g_lanes.load(std::memory_order_relaxed);
+    if (lanes >= 0)
+        return lanes;
+    const char* env = std::getenv("BASSO_SIMD");
+    if (!env || !select(env))
+        select("best");
+    return g_lanes.load(std::memory_order_relaxed);
+}
+
+} // namespace
+
+int simd_lanes() noexcept
+{
+    const int lanes = g_lanes.load(std::memory_order_relaxed);
+    return lanes >= 0 ? lanes : choose_once();
+}
+
+// Written once per reset only, so the threads do not fight over the line.
+void note_simd_ran(std::int64_t target) noexcept
+{
+    if (!(g_ran.load(std::memory_order_relaxed) & target))
+        g_ran.fetch_or(target, std::memory_order_relaxed);
 }
 
 void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int* count)
 {
-    note_simd_ran();
-    int blocks = 0;
-    for (int a = 0; a < in.lane_count; ++a)
-        blocks = std::max(blocks, (in.j_end[a] + prune_block - 1) / prune_block);
-    std::vector<std::uint16_t> skip_bits;
-    const float inv_pixel = in.lane_count > 0 ? in.lanes[0].kernel->inv_pixel : 1.0f;
-    for (int first = 0; first < in.lane_count; first += simd_lanes) {
-        const int lanes = std::min(simd_lanes, in.lane_count - first);
-        bool any_skip = false;
-        for (int a = 0; a < lanes; ++a)
-            any_skip = any_skip || in.lanes[first + a].skip;
-        if (any_skip) {
-            skip_bits.assign(static_cast<std::size_t>(blocks), 0);
-            for (int a = 0; a < lanes; ++a)
-                if (const std::uint8_t* skip = in.lanes[first + a].skip)
-                    for (int b = in.j_begin[first + a] / prune_block; b < blocks; ++b)
-                        skip_bits[b] |= skip[b] ? static_cast<std::uint16_t>(1u << a) : 0;
-        }
-        const std::size_t base =
-            static_cast<std::size_t>(first / simd_lanes) * capacity * simd_lanes;
-        const GroupIo io{&in,
-                         first,
-                         lanes,
-                         capacity,
-                         source + base,
-                         start + base,
-                         any_skip ? skip_bits.data() : nullptr,
-                         inv_pixel};
-        build_group(io, count);
-    }
+    HWY_DYNAMIC_DISPATCH(SimdBuildAll)(in, capacity, source, start, count);
 }
+
+void simd_sweep(const SimdSweep& in)
+{
+    HWY_DYNAMIC_DISPATCH(SimdSweepOne)(in);
+}
+
+namespace {
+/// The target HWY_DYNAMIC_DISPATCH calls now.
+std::int64_t chosen_target()
+{
+    return HWY_DYNAMIC_DISPATCH(TargetBit)();
+}
+} // namespace
 
 } // namespace basso::morph::detail
 
 namespace basso::morph::testing {
 
-bool cpu_has_avx512() noexcept
+std::vector<SimdTarget> simd_targets()
 {
-    return detail::cpu_has_simd();
+    std::vector<SimdTarget> targets;
+    const std::int64_t cpu = detail::cpu_targets();
+    for (std::int64_t rest = detail::compiled_targets; rest != 0; rest &= rest - 1) {
+        const std::int64_t target = rest & -rest; // lower bits: better targets
+        targets.push_back({detail::lower(hwy::TargetName(target)), (cpu & target) != 0});
+    }
+    return targets;
 }
-void allow_avx512(bool allowed) noexcept
+
+bool use_envelope_code(const std::string& name)
 {
-    detail::set_simd_allowed(allowed);
+    detail::simd_lanes(); // BASSO_SIMD first, so that it does not undo this later
+    const std::lock_guard<std::mutex> lock(detail::g_select);
+    return detail::select(name);
 }
-bool avx512_ran() noexcept
+
+std::string envelope_code()
 {
-    return detail::g_simd_ran.load(std::memory_order_relaxed);
+    if (detail::simd_lanes() == 0)
+        return "scalar";
+    return detail::lower(hwy::TargetName(detail::chosen_target()));
 }
-void reset_avx512_ran() noexcept
+
+std::string simd_ran()
 {
-    detail::g_simd_ran.store(false, std::memory_order_relaxed);
+    std::string names;
+    const std::int64_t ran = detail::g_ran.load(std::memory_order_relaxed);
+    for (std::int64_t rest = ran; rest != 0; rest &= rest - 1)
+        names += (names.empty() ? "" : "+") + detail::lower(hwy::TargetName(rest & -rest));
+    return names;
+}
+
+void reset_simd_ran() noexcept
+{
+    detail::g_ran.store(0, std::memory_order_relaxed);
 }
 
 } // namespace basso::morph::testing
+
+#endif // HWY_ONCE

@@ -1,30 +1,47 @@
 #pragma once
-// Internal: the stack build of RowEnvelopes for up to 16 kernels at once in
-// the lanes of AVX-512 registers. The kernels of one source row see the same
-// sources in the same order, so the lanes step together; each keeps its own
-// stack. The scalar build spends its time in one dependent chain per kernel
-// (pop test, crossing, push); here one chain serves 16 kernels.
+// Internal: the stack build and the sweep of RowEnvelopes in SIMD registers,
+// written once with Google Highway and compiled for every target it has
+// (x86: SSE4, AVX2, AVX-512; Arm: NEON, SVE), the best one the processor
+// runs chosen at run time. One lane per kernel: the kernels of one source
+// row see the same sources in the same order, so the lanes step together;
+// each keeps its own stack. The scalar build spends its time in one
+// dependent chain per kernel (pop test, crossing, push); here one chain
+// serves a whole group of kernels (8 on AVX2, 16 on AVX-512).
 //
-// Exactness: every crossing is the first x where the later source's float
-// value f[j] - g[x - xj] is at least the earlier one's, as in the scalar
-// build: a ball's closed-form guess is taken as it is when it falls well
-// inside a cell (its error is ~1e-4 cell, so no cell changes owner), and is
-// otherwise checked against the table at both sides; any other profile is
-// decided by a binary search on the table.
+// Exactness: the same float expressions and comparisons as the scalar build
+// (envelope.cpp), step for step: every crossing is the first x where the
+// later source's float value f[j] - g[x - xj] is at least the earlier one's;
+// a ball's closed-form guess is taken as it is when it falls well inside a
+// cell and is otherwise checked against the table at both sides and, when
+// wrong, corrected by the same binary search; any other profile is decided
+// by a binary search on the table. The output equals the scalar build's bit
+// for bit.
+//
+// The code in use: environment variable BASSO_SIMD (read once, at the first
+// transform): "scalar" (the scalar build and sweep), a Highway target name
+// ("sse4", "avx2", "avx3" or "avx512", "neon", "sve", ...; ignored when the
+// processor lacks it) or "best" (the default). Tests switch it with
+// basso/morph/testing.hpp.
 #include "envelope.hpp"
 
 #include <cstdint>
 
 namespace basso::morph::detail {
 
-constexpr int simd_lanes = 16;
+/// Kernels per SIMD group of the code in use (the vector's float lanes);
+/// 0: the scalar build and sweep run.
+int simd_lanes() noexcept;
+inline bool simd_build_available() noexcept
+{
+    return simd_lanes() > 0;
+}
 
-/// True when the processor runs the AVX-512 code and it is allowed.
-bool simd_build_available() noexcept;
-/// Allows or forbids the AVX-512 code (default: allowed), so that tests
-/// can run the scalar build and sweep on any processor. Not thread-safe
-/// against running transforms.
-void set_simd_allowed(bool allowed) noexcept;
+/// Extra entries past each lane's stack (and after the last lane) the SIMD
+/// build and sweep need: the stacks of lane a start at a * capacity with
+/// capacity at least one more than the most sources a lane can push, and
+/// the arrays are simd_padding entries longer than lanes * capacity, with
+/// the lane count rounded up to whole groups.
+constexpr int simd_padding = 64;
 
 /// Input of one build: the lanes' kernels live in one table (`table`: every
 /// kernel's g points into it, within 2^31 floats), j_begin/j_end give each
@@ -40,13 +57,14 @@ struct SimdBuild {
     bool arc = false;
 };
 
-/// Builds every lane, 16 at a time: entry t of lane a at source/start[a *
-/// capacity + t] (as the scalar build), count[a] entries.
+/// Builds every lane, simd_lanes() at a time: entry t of lane a at
+/// source/start[a * capacity + t] (as the scalar build), count[a] entries.
 void simd_build(const SimdBuild& in, int capacity, int* source, int* start, int* count);
 
-/// One lane's envelope written to its targets (RowEnvelopes::sweep), 16
-/// cells at a time: entries [0, count) of source/start, cells [x_begin,
-/// x_end) with start[0] <= x_begin.
+/// One lane's envelope written to its targets (RowEnvelopes::sweep), a
+/// vector of cells at a time: entries [0, count) of source/start (readable
+/// simd_padding entries further), cells [x_begin, x_end) with start[0] <=
+/// x_begin.
 struct SimdSweep {
     const float* f = nullptr;
     const float* g = nullptr; // g[-w..w]
@@ -60,5 +78,8 @@ struct SimdSweep {
     int live_origin = 0, live_chunks = 0;
 };
 void simd_sweep(const SimdSweep& in);
+
+/// Records that the SIMD code of `target` (a Highway target bit) ran.
+void note_simd_ran(std::int64_t target) noexcept;
 
 } // namespace basso::morph::detail

@@ -1,8 +1,10 @@
-// The envelope has two builds and two sweeps: scalar, and AVX-512 (16 row
-// kernels per register) where the processor has it. cl_surface_test.cpp
-// runs whichever this machine picks; here each is forced in its own test
-// case (the AVX-512 one, tagged [avx512], is skipped with a warning on a
-// processor without it) and checked against brute force, on the cases where they differ most: many
+// The envelope has two builds and two sweeps: scalar, and SIMD (Highway, one
+// row kernel per lane: 8 on AVX2, 16 on AVX-512) for each target the
+// processor has. cl_surface_test.cpp runs whichever this machine picks;
+// here each is forced in its own test case (the SIMD one, tagged [simd],
+// runs every target this processor has and warns about the others) and
+// checked against brute force and, bit for bit, against the scalar code,
+// on the cases where they differ most: many
 // row kernels (large R), pruned blocks (a dome on a floor), rough fields (many crossings corrected
 // by search), NaN-free background holes.
 #include "basso/morph/brute_force.hpp"
@@ -15,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 using basso::HeightField;
 using basso::tool::Cutter;
@@ -65,7 +68,46 @@ TEST_CASE("scalar envelopes match brute force", "[cl_surface][envelope]")
     basso::test::on_scalar_envelopes(check_against_brute_force);
 }
 
-TEST_CASE("AVX-512 envelopes match brute force", "[cl_surface][envelope][avx512]")
+TEST_CASE("SIMD envelopes match brute force, every target", "[cl_surface][envelope][simd]")
 {
-    basso::test::on_avx512_envelopes(check_against_brute_force);
+    basso::test::on_simd_envelopes(check_against_brute_force);
+}
+
+TEST_CASE("SIMD envelopes give the scalar code's heights bit for bit, every target",
+          "[cl_surface][envelope][simd]")
+{
+    // Rough fields (many crossings near cell boundaries, corrected by search),
+    // every shape, R up to 60 cells (several SIMD groups and a remainder).
+    const double pixel = 0.1;
+    struct Case {
+        HeightField field;
+        Cutter cutter;
+        HeightField cl, opened, cl_margin;
+    };
+    std::vector<Case> cases;
+    for (double radius_px : {3.0, 17.0, 40.0, 61.0})
+        for (const Cutter& cutter : basso::test::cutters_of_radius(radius_px * pixel))
+            cases.push_back({test_field(45 + static_cast<int>(radius_px), 71, pixel,
+                                        static_cast<std::uint32_t>(radius_px * 7)),
+                             cutter,
+                             {},
+                             {},
+                             {}});
+    basso::test::on_scalar_envelopes([&] {
+        for (Case& c : cases) {
+            const morph::Machinable both = morph::machinable(c.field, c.cutter);
+            c.cl = both.cl;
+            c.opened = both.opened;
+            c.cl_margin = morph::cl_surface(c.field, c.cutter, 7);
+        }
+    });
+    basso::test::on_simd_envelopes([&] {
+        for (const Case& c : cases) {
+            INFO(c.cutter.spec());
+            const morph::Machinable both = morph::machinable(c.field, c.cutter);
+            CHECK(max_difference(both.cl, c.cl) == 0.0);
+            CHECK(max_difference(both.opened, c.opened) == 0.0);
+            CHECK(max_difference(morph::cl_surface(c.field, c.cutter, 7), c.cl_margin) == 0.0);
+        }
+    });
 }

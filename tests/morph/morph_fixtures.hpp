@@ -1,6 +1,6 @@
 #pragma once
 // Fixtures shared by the morph tests: comparing two height fields, the
-// cutter shapes at one radius, and the scalar / AVX-512 envelope paths.
+// cutter shapes at one radius, and the scalar / SIMD envelope paths.
 #include "basso/core/height_field.hpp"
 #include "basso/morph/testing.hpp"
 #include "basso/tool/cutter.hpp"
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace basso::test {
@@ -43,37 +44,49 @@ inline std::vector<tool::Cutter> cutters_of_radius(double radius_mm)
             tool::Cutter::tapered_ball(0.5 * d, 12.0, d)};
 }
 
-/// Allows or forbids the AVX-512 code for its lifetime; allowed again after.
-struct SimdSwitch {
-    explicit SimdSwitch(bool allowed) { morph::testing::allow_avx512(allowed); }
-    ~SimdSwitch() { morph::testing::allow_avx512(true); }
-    SimdSwitch(const SimdSwitch&) = delete;
-    SimdSwitch& operator=(const SimdSwitch&) = delete;
+/// Selects an envelope code (testing::use_envelope_code) for its lifetime;
+/// "best" again after.
+struct EnvelopeCode {
+    explicit EnvelopeCode(const std::string& name)
+    {
+        REQUIRE(morph::testing::use_envelope_code(name));
+    }
+    ~EnvelopeCode() { morph::testing::use_envelope_code("best"); }
+    EnvelopeCode(const EnvelopeCode&) = delete;
+    EnvelopeCode& operator=(const EnvelopeCode&) = delete;
 };
 
-/// Runs `check` on the scalar envelope code and CHECKs that the AVX-512 code
-/// did not run.
+/// Runs `check` on the scalar envelope code and CHECKs that no SIMD code ran.
 template <typename Check> void on_scalar_envelopes(Check&& check)
 {
-    const SimdSwitch scalar(false);
-    morph::testing::reset_avx512_ran();
+    const EnvelopeCode scalar("scalar");
+    morph::testing::reset_simd_ran();
     check();
-    CHECK_FALSE(morph::testing::avx512_ran());
+    CHECK(morph::testing::simd_ran() == "");
 }
 
-/// Runs `check` on the AVX-512 envelope code and CHECKs that it ran; on a
-/// processor without AVX-512 only WARNs that the case is skipped (tests
-/// tagged [avx512] pass there without testing anything).
-template <typename Check> void on_avx512_envelopes(Check&& check)
+/// Runs `check` once on each SIMD target this processor runs (AVX-512,
+/// AVX2, SSE4 on x86; NEON, SVE on Arm) and CHECKs that its code, and only
+/// its, ran; a target compiled in but missing here is only WARNed about
+/// (skipped), as is a processor with none.
+template <typename Check> void on_simd_envelopes(Check&& check)
 {
-    if (!morph::testing::cpu_has_avx512()) {
-        WARN("skipped: this CPU has no AVX-512");
-        return;
+    bool any = false;
+    for (const morph::testing::SimdTarget& target : morph::testing::simd_targets()) {
+        if (!target.available) {
+            WARN("skipped: this CPU has no " << target.name);
+            continue;
+        }
+        any = true;
+        INFO("SIMD target " << target.name);
+        const EnvelopeCode simd(target.name);
+        CHECK(morph::testing::envelope_code() == target.name);
+        morph::testing::reset_simd_ran();
+        check();
+        CHECK(morph::testing::simd_ran() == target.name);
     }
-    const SimdSwitch simd(true);
-    morph::testing::reset_avx512_ran();
-    check();
-    CHECK(morph::testing::avx512_ran());
+    if (!any)
+        WARN("skipped: this CPU runs none of the SIMD targets");
 }
 
 } // namespace basso::test

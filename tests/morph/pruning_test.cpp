@@ -4,8 +4,8 @@
 // Those shortcuts only act with R >= 16 cells and on fields where most
 // sources lose (smooth hills under a fine texture, as real reliefs): here
 // they are checked against brute force on such fields, with odd sizes and
-// several R, for the scalar code and (in its own test case, tagged [avx512]
-// and skipped with a warning on a processor without it) the AVX-512 code.
+// several R, for the scalar code and (in its own test case, tagged [simd])
+// the SIMD code of every target the processor has.
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 
@@ -99,10 +99,10 @@ TEST_CASE("seeded and pruned dilation matches brute force for large R (scalar)",
     basso::test::on_scalar_envelopes(check_pruned_against_brute_force);
 }
 
-TEST_CASE("seeded and pruned dilation matches brute force for large R (AVX-512)",
-          "[cl_surface][pruning][avx512]")
+TEST_CASE("seeded and pruned dilation matches brute force for large R (SIMD, every target)",
+          "[cl_surface][pruning][simd]")
 {
-    basso::test::on_avx512_envelopes(check_pruned_against_brute_force);
+    basso::test::on_simd_envelopes(check_pruned_against_brute_force);
 }
 
 TEST_CASE("a NaN background height is the same floor as a stored 0", "[cl_surface][pruning]")

@@ -1,21 +1,37 @@
 #pragma once
-/// For tests only: which envelope code the dilation (cl_surface, opening,
-/// machinable) runs. The row envelopes have a scalar build and sweep and an
-/// AVX-512 one, chosen at run time; these hooks let a test force the scalar
-/// code on any processor and check that the AVX-512 code really ran where the
-/// processor has it. Not thread-safe against transforms running meanwhile.
+/// For tests and benchmarks: which envelope code the dilation (cl_surface,
+/// opening, machinable) runs. The row envelopes have a scalar build and sweep
+/// and a SIMD one (Google Highway) compiled for several targets, the best
+/// one the processor runs chosen at run time (or the one the environment
+/// variable BASSO_SIMD names: "scalar", "best", or a target name such as
+/// "avx2", "avx512", "neon"). These hooks let a test run each code on any
+/// processor and check that the code it asked for really ran. Not
+/// thread-safe against transforms running meanwhile.
+#include <string>
+#include <vector>
+
 namespace basso::morph::testing {
 
-/// True when this processor has every AVX-512 subset the envelope code uses
-/// (F, DQ, BW, VL, VPOPCNTDQ), whether or not it is allowed.
-bool cpu_has_avx512() noexcept;
+/// A SIMD target the envelope code is compiled for.
+struct SimdTarget {
+    std::string name; ///< Highway's name, lower case: "avx3" (AVX-512), "avx2", "sse4", "neon", ...
+    bool available;   ///< this processor runs it
+};
 
-/// Allows (the default) or forbids the AVX-512 envelope code.
-void allow_avx512(bool allowed) noexcept;
+/// Every SIMD target compiled in, best first.
+std::vector<SimdTarget> simd_targets();
 
-/// True when the AVX-512 envelope code (build or sweep) ran since the last
-/// reset_avx512_ran().
-bool avx512_ran() noexcept;
-void reset_avx512_ran() noexcept;
+/// Selects the envelope code: "scalar", "best" (the best target the
+/// processor runs) or a target name ("avx512" is "avx3"). False (and
+/// nothing changed) for an unknown name or a target the processor lacks.
+bool use_envelope_code(const std::string& name);
+
+/// The envelope code in use now: "scalar" or a target name.
+std::string envelope_code();
+
+/// The SIMD targets whose code (build or sweep) ran since the last
+/// reset_simd_ran(), "+"-separated ("" when only scalar code ran).
+std::string simd_ran();
+void reset_simd_ran() noexcept;
 
 } // namespace basso::morph::testing
