@@ -1,11 +1,16 @@
 // Benchmark of the CL surface and the opening (ARCHITECTURE.md "Performance
 // is a feature"): one JSON line per measurement on stdout.
-//   morph_bench [--quick]
+//   morph_bench [--quick | --headline]
+// --headline: only the 10 mm ball's CL surface, opening and machinable.
+// The envelope code is the best SIMD target of this CPU, or the one the
+// environment variable BASSO_SIMD names (scalar, sse4, avx2, avx512, neon,
+// best); each line gives it as "simd".
 // The relief is a synthetic 1000 x 1000 field at 0.1 mm (smooth hills,
 // sharp steps and a little noise), the tool a 10 mm ball (R = 50 cells).
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 #include "basso/morph/resample.hpp"
+#include "basso/morph/testing.hpp"
 
 #include <omp.h>
 
@@ -69,9 +74,10 @@ void report(const char* bench, const Cutter& cutter, const HeightField& field, d
             double s)
 {
     std::printf("{\"bench\":\"%s\",\"cutter\":\"%s\",\"rows\":%d,\"cols\":%d,\"radius_px\":%g,"
-                "\"threads\":%d,\"seconds\":%.4f,\"cpu_seconds\":%.4f}\n",
+                "\"threads\":%d,\"simd\":\"%s\",\"seconds\":%.4f,\"cpu_seconds\":%.4f}\n",
                 bench, cutter.spec().c_str(), field.rows(), field.cols(), radius_px,
-                omp_get_max_threads(), s, g_cpu_seconds);
+                omp_get_max_threads(), basso::morph::testing::envelope_code().c_str(), s,
+                g_cpu_seconds);
     std::fflush(stdout);
 }
 
@@ -80,6 +86,7 @@ void report(const char* bench, const Cutter& cutter, const HeightField& field, d
 int main(int argc, char** argv)
 {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    const bool headline = argc > 1 && std::strcmp(argv[1], "--headline") == 0;
     const double pixel = 0.1;
     const HeightField field = relief(1000, 1000, pixel, 0.0f);
     const Cutter ball = Cutter::ball(10.0);
@@ -89,6 +96,8 @@ int main(int argc, char** argv)
     report("cl_surface", ball, field, 50, seconds([&] { morph::cl_surface(field, ball); }));
     report("opening", ball, field, 50, seconds([&] { morph::opening(field, ball); }));
     report("machinable", ball, field, 50, seconds([&] { morph::machinable(field, ball); }));
+    if (headline)
+        return 0;
     const HeightField rough = relief(1000, 1000, pixel, 0.05f);
     report("machinable_rough", ball, rough, 50, seconds([&] { morph::machinable(rough, ball); }));
     for (const Cutter& other : {Cutter::flat(10.0), Cutter::bull(10.0, 2.0),

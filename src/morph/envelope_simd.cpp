@@ -5,8 +5,11 @@
 // one entry past their stack top (the padding of envelope_simd.hpp).
 
 // SSSE3 adds nothing over SSE4 here, AVX3_DL nothing over AVX3: not built.
+// SVE and RVV vectors are sizeless (no members of structs, as Group's): Arm
+// runs NEON.
 #ifndef HWY_DISABLED_TARGETS
-#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_AVX3_DL)
+#define HWY_DISABLED_TARGETS                                                                       \
+    (HWY_SSSE3 | HWY_AVX3_DL | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | HWY_RVV)
 #endif
 
 #undef HWY_TARGET_INCLUDE
@@ -403,6 +406,21 @@ void SimdSweepOne(const SimdSweep& in)
         const VI starts = hn::IfThenElse(loadable, hn::LoadU(di, in.start + k + 1), never);
         const VI at = hn::Sub(starts, hn::Set(di, x0));
         const MI inside = hn::And(at_least(at, zero), hn::Lt(at, block));
+        if (k >= 0 && hn::AllFalse(di, inside)) {
+            // One owner for the whole block (k >= 0: start[0] <= x0): its
+            // value is f[i] - g[d] for consecutive d, a plain load when the
+            // vector lies inside g[-w..w].
+            const int i = in.source[k];
+            const int d0 = x0 - (i + in.shift);
+            if (d0 >= -in.w && d0 + lanes - 1 <= in.w) {
+                const VF v = hn::Sub(hn::Set(df, in.f[i]), hn::LoadU(df, in.g + d0));
+                const VI named = hn::Set(di, in.source_base + i);
+                raise(in.first, x0, cells, v, named, valid);
+                if (in.second.value)
+                    raise(in.second, x0, cells, v, named, valid);
+                continue;
+            }
+        }
         const VI shifted = hn::IfThenElseZero(
             inside, hn::BitCast(di, hn::Shl(hn::Set(du, 1u),
                                             hn::BitCast(du, hn::IfThenElseZero(inside, at)))));
@@ -586,8 +604,11 @@ std::string simd_ran()
 {
     std::string names;
     const std::int64_t ran = detail::g_ran.load(std::memory_order_relaxed);
-    for (std::int64_t rest = ran; rest != 0; rest &= rest - 1)
-        names += (names.empty() ? "" : "+") + detail::lower(hwy::TargetName(rest & -rest));
+    for (std::int64_t rest = ran; rest != 0; rest &= rest - 1) {
+        if (!names.empty())
+            names.push_back('+');
+        names.append(detail::lower(hwy::TargetName(rest & -rest)));
+    }
     return names;
 }
 
