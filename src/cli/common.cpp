@@ -76,7 +76,7 @@ void rescale_to_depth(HeightField& field, double depth_mm)
     const auto& mask = field.mask();
     for (std::size_t i = 0; i < heights.size(); ++i)
         if (mask[i])
-            heights[i] = static_cast<float>(range.min + (heights[i] - range.min) * scale);
+            heights[i] = static_cast<float>((heights[i] - range.min) * scale);
 }
 
 io::PreviewOptions relief_preview_options(const HeightField& relief)

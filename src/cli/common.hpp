@@ -35,9 +35,11 @@ struct GridSizeOptions {
     void apply(HeightField& field) const;
 };
 
-/// Rescales foreground heights linearly so that max - min = depth_mm and the
-/// minimum stays where it was. Throws InputError("--depth", ...) for a
-/// non-positive depth or a flat field.
+/// Rescales foreground heights linearly onto [0, depth_mm]: the foreground
+/// minimum goes to 0, the background's level (a depth image's floor), so
+/// the whole relief is depth_mm deep however the image stored its levels
+/// (a 16-bit PNG whose object starts at level 8000 included). Throws InputError("--depth", ...) for
+/// a non-positive depth or a flat field.
 void rescale_to_depth(HeightField& field, double depth_mm);
 
 /// Shading for a relief preview: shallow reliefs look flat in true

@@ -73,6 +73,32 @@ TEST_CASE("mill writes a program, a toolpath preview and a summary")
     CHECK(text.find("G18") != std::string::npos); // arcs in the XZ scan plane
 }
 
+TEST_CASE("mill --depth makes the whole relief that deep, wherever the image starts its levels")
+{
+    // A depth image whose object starts well above its background (a 16-bit
+    // PNG's levels, say): --depth 2 must give a 2 mm relief, not 1002 mm.
+    test::TempDir dir;
+    HeightField f = medal(40, 0.25);
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.mask()[i])
+            f.heights()[i] += 1000.0f;
+    io::write_exr(dir / "in.exr", f);
+    const auto result = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
+                                  " --post linuxcnc --tool ball:2 --depth 2");
+    INFO(result.err);
+    REQUIRE(result.exit_code == 0);
+    const std::string text = test::read_file(dir / "out.ngc");
+    CHECK(text.find("(stock: 10 x 10 x 2 mm)") != std::string::npos);
+    double lowest = 0.0;
+    for (std::size_t at = text.find("Z-"); at != std::string::npos; at = text.find("Z-", at + 1))
+        lowest = std::min(lowest, -std::stod(text.substr(at + 2)));
+    // On the floor the ball rides the cell centres at -2 and dips between
+    // them by at most t(pixel / sqrt 2) = 1 - sqrt(1 - 0.25^2 / 2) (the
+    // point model, README "The surface between samples").
+    CHECK(lowest >= -2.0 - (1.0 - std::sqrt(1.0 - 0.25 * 0.25 / 2.0)) - 1e-3);
+    CHECK(lowest < -1.99); // the floor is cut
+}
+
 TEST_CASE("mill with a roughing tool on a post without tool changes writes one file per tool")
 {
     test::TempDir dir;
