@@ -128,6 +128,15 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
                 link.next = &next;
         }
     }
+    // Only the rows of the needed region: a short segment of a chain needs a
+    // few of the rows its footprint covers, found here without a look at the others.
+    double y_lo, y_hi;
+    if (!sweeper.needed_rows(f, link, y_lo, y_hi))
+        return;
+    const int rows = band.map.rows();
+    row_first = std::max(row_first, clamped_index(std::ceil(rows - 0.5 - y_hi / pixel), r0, r1));
+    row_last =
+        std::min(row_last, clamped_index(std::floor(rows - 0.5 - y_lo / pixel), r0 - 1, r1 - 1));
     float removed = 0.0f;
     float lowest = 0.0f;
     for (int row = row_first; row <= row_last; ++row) {

@@ -33,6 +33,21 @@ bool linear_range(double k, double c, double b0, double b1, double& lo, double& 
     return true;
 }
 
+// The Y range of the disc of radius rho around a centre at Y = cy cut by the
+// half-plane (p - c) . (mx, my) >= -d, (mx, my) a unit vector.
+void cap_y_range(double cy, double rho, double mx, double my, double d, double& lo, double& hi)
+{
+    lo = cy - rho;
+    hi = cy + rho;
+    if (d >= rho)
+        return;
+    const double h = std::sqrt(std::max(0.0, rho * rho - d * d)) * std::abs(mx);
+    if (my * rho < -d) // the disc's top is outside: the chord's upper end
+        hi = cy - d * my + h;
+    if (my * rho > d) // the disc's bottom is outside
+        lo = cy - d * my - h;
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -366,6 +381,53 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
     lo = std::max(lo, l);
     hi = std::min(hi, h);
     return lo <= hi;
+}
+
+bool Sweeper::needed_rows(const Frame& f, const Links& links, double& y_lo, double& y_hi) const
+{
+    const double r = m_radius;
+    const double s_lo = std::min(f.y0, f.y1) - r, s_hi = std::max(f.y0, f.y1) + r;
+    y_lo = s_lo;
+    y_hi = s_hi;
+    if (f.length == 0.0 || !(links.start_shared || links.end_shared))
+        return true;
+    // needed_row's along range on every line holds in the one over all |v| in
+    // [0, R] (offset_range widens with the range of |v|).
+    double a_lo, a_hi;
+    offset_range(f, 0.0, r, a_lo, a_hi);
+    const double along_lo = std::max(links.start_shared ? -a_hi - slack : -r, -r - slack);
+    const double along_hi =
+        std::min(links.end_shared ? f.length - a_lo + slack : f.length + r, f.length + r + slack);
+    // y = y0 + along uy + v ux over along in [along_lo, along_hi], |v| <= R.
+    double lo = infinity, hi = -infinity;
+    if (along_lo <= along_hi) {
+        const double side = r * std::abs(f.ux) + slack;
+        lo = f.y0 + std::min(along_lo * f.uy, along_hi * f.uy) - side;
+        hi = f.y0 + std::max(along_lo * f.uy, along_hi * f.uy) + side;
+    }
+    if (links.end_shared && links.next) {
+        // The cells at the end for both (needed_row): in the disc around the
+        // end, along >= L - a_end and along' <= a_next on the next segment.
+        const Frame& n = *links.next;
+        const double a_end = f.slope >= 0.0        ? 0.0
+                             : f.max_offset >= 0.0 ? f.max_offset
+                                                   : max_offset(f.slope);
+        const double a_next = n.slope <= 0.0        ? 0.0
+                              : n.max_offset >= 0.0 ? n.max_offset
+                                                    : max_offset(n.slope);
+        const double rho = r + 2.0 * slack;
+        double l1, h1, l2, h2;
+        cap_y_range(f.y1, rho, f.ux, f.uy, a_end + slack, l1, h1);
+        cap_y_range(f.y1, rho, -n.ux, -n.uy, a_next + slack, l2, h2);
+        const double v_lo = std::max(l1, l2) - slack, v_hi = std::min(h1, h2) + slack;
+        if (v_lo <= v_hi) {
+            lo = std::min(lo, v_lo);
+            hi = std::max(hi, v_hi);
+        }
+    }
+    y_lo = std::max(lo, s_lo);
+    y_hi = std::min(hi, s_hi);
+    return y_lo <= y_hi;
 }
 
 } // namespace basso::sim

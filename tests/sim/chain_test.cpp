@@ -237,3 +237,61 @@ TEST_CASE("max_offset bounds the offset of the lowest point, every cutter shape"
         }
     }
 }
+
+TEST_CASE("needed_rows holds every line on which needed_row finds cells", "[chain]")
+{
+    // Random chained pairs (short and long, level, sloped and steep, along the
+    // axes and not, corners and straight on): needed_row is false on every
+    // line outside needed_rows, scanned finely across the footprint.
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
+    auto random_step = [&](double x, double y, double z, double heading) {
+        const double length = unit(rng) < 0.5 ? 0.01 + 0.1 * unit(rng) : 0.2 + 3.0 * unit(rng);
+        const double slope = unit(rng) < 0.3 ? 0.0 : 2.0 * signed_unit(rng) * unit(rng);
+        return Segment{x,
+                       y,
+                       z,
+                       x + length * std::cos(heading),
+                       y + length * std::sin(heading),
+                       z + slope * length,
+                       0};
+    };
+    for (const tool::Cutter& cutter : all_cutters()) {
+        INFO(cutter.describe());
+        const Sweeper sweeper(cutter);
+        const double r = cutter.radius();
+        for (int trial = 0; trial < 300; ++trial) {
+            double heading = 6.283185307179586 * unit(rng);
+            if (unit(rng) < 0.5)
+                heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
+            const Segment s = random_step(unit(rng), unit(rng), 0.0, heading);
+            const double turn = unit(rng) < 0.4 ? 0.0 : signed_unit(rng) * 3.0;
+            Segment t = random_step(s.x1, s.y1, s.z1, heading + turn);
+            if (unit(rng) < 0.1) { // a plunge next
+                t.x1 = t.x0;
+                t.y1 = t.y0;
+            }
+            const Sweeper::Frame f = sweeper.prepare(s), n = sweeper.prepare(t);
+            Sweeper::Links links;
+            links.start_shared = unit(rng) < 0.7;
+            links.end_shared = unit(rng) < 0.7;
+            if (links.end_shared && n.length > 0.0)
+                links.next = &n;
+            double y_lo = 0, y_hi = 0;
+            const bool any = sweeper.needed_rows(f, links, y_lo, y_hi);
+            const double from = std::min(s.y0, s.y1) - r - 0.01,
+                         to = std::max(s.y0, s.y1) + r + 0.01;
+            for (int i = 0; i <= 4000; ++i) {
+                const double y = from + (to - from) * i / 4000.0;
+                double lo, hi;
+                if (!sweeper.needed_row(f, links, y, lo, hi))
+                    continue;
+                INFO("trial " << trial << ", y " << y << " outside [" << y_lo << ", " << y_hi
+                              << "]");
+                CHECK(any);
+                CHECK(y >= y_lo);
+                CHECK(y <= y_hi);
+            }
+        }
+    }
+}

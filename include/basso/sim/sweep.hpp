@@ -85,6 +85,13 @@ public:
     /// there is no such cell on the line.
     bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const;
 
+    /// A Y range [y_lo, y_hi] (mm) that holds every line Y = y on which
+    /// needed_row finds cells: the rows of the needed region, computed once
+    /// per segment (a short segment of a chain needs a few of the rows its
+    /// footprint covers). The footprint's Y range without shared ends or for
+    /// a plunge. False if needed_row finds no cell on any line.
+    bool needed_rows(const Frame& f, const Links& links, double& y_lo, double& y_hi) const;
+
     /// An upper bound of the distance (mm, <= radius()) between a cell's foot
     /// on the segment's line and the point of the segment where the sweep is
     /// lowest, over every cell, for a segment of |slope| `slope`; 0 when level.
