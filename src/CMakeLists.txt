@@ -26,6 +26,11 @@ basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
 basso_module(gcode DEPS basso::core basso::toolpath basso::gcode_parse
              PRIVATE_DEPS tomlplusplus::tomlplusplus)
 basso_module(sim DEPS basso::core basso::tool basso::gcode_parse PRIVATE_DEPS OpenMP::OpenMP_CXX)
+# The sweep's cell loop (Sweeper::lowest_tips_row) vectorizes without errno
+# (its square roots are of values clamped at 0) and FP traps (its selects);
+# neither changes a result.
+set_source_files_properties(sim/sweep.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-math-errno;-fno-trapping-math")
 
 # The command-line tool: the only target that links CLI11.
 file(GLOB basso_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -216,21 +216,25 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
             out[i] = lowest_tip(f, x_first + i * step, y);
         return;
     }
-    const double r2 = m_radius * m_radius;
+    // Locals, so that the stores to out cannot alias them, and selects without
+    // branches: the loop vectorizes (sweep.cpp is built without errno and traps).
+    auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
+    auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
+    const double radius = m_radius, r2 = radius * radius;
+    const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
     const double dy = y - f.y0;
     const double dx0 = x_first - f.x0;
-    const double sign = f.slope > 0.0 ? -f.ball_factor : f.ball_factor;
+    const double sign = slope > 0.0 ? -f.ball_factor : f.ball_factor;
     for (int i = 0; i < n; ++i) {
         const double dx = dx0 + i * step;
-        const double along = dx * f.ux + dy * f.uy;
-        const double v = dy * f.ux - dx * f.uy;
+        const double along = dx * ux + dy * uy;
+        const double v = dy * ux - dx * uy;
         const double v2 = v * v;
-        const double w = std::sqrt(std::max(0.0, r2 - v2));
-        const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
-        const double a = std::clamp(sign * w, lo, hi);
-        const double z =
-            f.z0 + f.slope * (along + a) + m_radius - std::sqrt(std::max(0.0, r2 - a * a - v2));
-        out[i] = (v2 > r2 || lo > hi) ? infinity : z;
+        const double w = std::sqrt(max(0.0, r2 - v2));
+        const double lo = max(-along, -w), hi = min(length - along, w);
+        const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
+        const double z = z0 + slope * (along + a) + radius - std::sqrt(max(0.0, r2 - a * a - v2));
+        out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
     }
 }
 
