@@ -14,15 +14,16 @@ namespace {
 /// coarse. Samples alone would miss a cell entering the cutter's rim between
 /// them (on a coarse grid a flat end mill's link then cuts a wall corner).
 bool link_clears(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p,
-                 int depth)
+                 int depth, int max_depth)
 {
     const double low = std::min(a.z, b.z) + p.clearance_mm;
     if (low >= drop.segment_bound(a.x, a.y, b.x, b.y) + p.offset_mm + 0.5 * p.clearance_mm)
         return true;
-    if (depth >= 12)
+    if (depth >= max_depth)
         return false;
     const Vec3 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
-    return link_clears(drop, a, m, p, depth + 1) && link_clears(drop, m, b, p, depth + 1);
+    return link_clears(drop, a, m, p, depth + 1, max_depth) &&
+           link_clears(drop, m, b, p, depth + 1, max_depth);
 }
 
 } // namespace
@@ -32,7 +33,13 @@ bool can_stay_down(const DropCutter& drop, const Vec3& a, const Vec3& b, const L
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len > p.max_stay_down_mm)
         return false;
-    // Quick rejection at samples before the proof.
+    // Most links clear the surface by far: the proof over the whole link
+    // (or its halves, quarters) is a few segment bounds, cheaper than the
+    // samples. It implies every sample's check (each sample lies on a piece,
+    // at or above the piece's lower end, and at() <= the piece's bound).
+    if (link_clears(drop, a, b, p, 0, 2))
+        return true;
+    // Quick rejection at samples before the full proof.
     const int n = std::max(1, static_cast<int>(std::ceil(len / p.sample_mm)));
     for (int k = 0; k <= n; ++k) {
         const double t = static_cast<double>(k) / n;
@@ -41,7 +48,7 @@ bool can_stay_down(const DropCutter& drop, const Vec3& a, const Vec3& b, const L
         if (z < drop.at(x, y) + p.offset_mm + 0.5 * p.clearance_mm)
             return false;
     }
-    return link_clears(drop, a, b, p, 0);
+    return link_clears(drop, a, b, p, 0, 12);
 }
 
 namespace {
