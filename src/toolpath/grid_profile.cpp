@@ -92,26 +92,50 @@ double GridLineScan::dip_bound(double s0, const Hit& h0, double s1, const Hit& h
         }
     const double floor_level = std::min(h0.z, h1.z) + prune;
     const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
+    const int n = m_g.m_along_n;
+    // A cell falls from its own column on: one behind the chord's low
+    // end (a column at or beyond it) stays under that end, hence under
+    // the chord. One ahead stays under its value at the high end, and
+    // (no column inside the bracket) under its value at the bracket's
+    // centre on that side: the row's maximum there bounds all of them.
+    const bool rising = slope >= 0.0;
+    const double s_high = rising ? s1 : s0;
+    const int a_side = rising ? b : b - 1;
+    const double len = s1 - s0;
     double worst = 0.0;
     for (int jj = 0; jj < m_rows; ++jj) {
         if (!(bound[jj] > floor_level))
             continue;
+        if (a_side >= 0 && a_side < n && !(F(jj, a_side) + m_g.m_pad > floor_level))
+            continue;
         int lo = 0, hi = 0;
         row_range(jj, b, lo, hi);
         const int p = m_p0 + jj;
-        const float* row = m_g.m_data + static_cast<std::size_t>(p) * m_g.m_along_n;
-        // A cell falls from its own column on: one behind the chord's low
-        // end (a column at or beyond it) stays under that end, hence under
-        // the chord. One ahead stays under its value at the high end.
-        const bool rising = slope >= 0.0;
-        const double s_high = rising ? s1 : s0;
+        const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
         for (int a = lo; a <= hi; ++a) {
             if (!(row[a] > floor_level)) // t >= 0: the cell is never above its height
                 continue;
             if (rising ? along(a) <= s0 : along(a) >= s1)
                 continue;
-            if (!(contribution(p, a, s_high) > floor_level))
+            const double f_high = contribution(p, a, s_high);
+            if (!(f_high > floor_level))
                 continue;
+            // Quick bound first: the cell lies under its secant just beyond
+            // the high end, extended over the bracket (cell_dip's own line;
+            // chord - that line is linear, so its worst is at an end).
+            const double f_out = contribution(p, a, rising ? s1 + secant_mm : s0 - secant_mm);
+            if (f_out > minus_inf) {
+                const double k =
+                    rising ? (f_out - f_high) / secant_mm : (f_high - f_out) / secant_mm;
+                // The line at the low end and at the high end, minus the chord there.
+                const double at_low = rising ? f_high - k * len - h0.z : f_high + k * len - h1.z;
+                const double at_high = f_high - (rising ? h1.z : h0.z);
+                const double quick = std::max(at_low, at_high);
+                if (quick <= prune) {
+                    worst = std::max(worst, quick);
+                    continue;
+                }
+            }
             worst = std::max(worst, cell_dip(p, a, s0, s1, h0.z, slope));
             if (worst > prune)
                 return worst;
