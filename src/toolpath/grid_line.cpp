@@ -1,6 +1,6 @@
 #include "basso/toolpath/grid_line.hpp"
 
-#include "grid_line_scan.hpp"
+#include "basso/toolpath/grid_line_scan.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // rigorous bound (not a spot check) shows each chord within the bounds.
 #include "basso/toolpath/grid_line.hpp"
 
-#include "grid_line_scan.hpp"
+#include "basso/toolpath/grid_line_scan.hpp"
 
 #include <algorithm>
 #include <cmath>

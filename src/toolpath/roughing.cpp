@@ -2,7 +2,7 @@
 
 #include "basso/core/error.hpp"
 
-#include "grid_line_scan.hpp"
+#include "basso/toolpath/grid_line_scan.hpp"
 
 #include <algorithm>
 #include <cmath>

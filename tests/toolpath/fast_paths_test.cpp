@@ -7,7 +7,7 @@
 // proof allow it.
 #include "toolpath_fixtures.hpp"
 
-#include "../../src/toolpath/grid_line_scan.hpp"
+#include "basso/toolpath/grid_line_scan.hpp"
 #include "basso/toolpath/links.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,6 @@
 #pragma once
-// Internal to toolpath: one axis line's row maxima and winners at every cell
+// The machinery behind GridRaster (public so that tests can check its
+// bounds directly; programs use GridRaster): one axis line's row maxima and winners at every cell
 // centre's along-coordinate (see grid_line.hpp), the exact drop-cutter
 // anywhere on the line, and rigorous bounds of how far a chord between two
 // samples can leave it. The line lies at any perpendicular coordinate.
