@@ -15,6 +15,8 @@
 //    "threads":"default","wall_s":...,"peak_rss_mb":...,"steps":{"relief":...},"exit":0}
 // wall_s is the whole process (reading the mesh to writing report.json);
 // peak_rss_mb is the job process's maximum resident set (getrusage).
+#include "basso_process.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -26,13 +28,8 @@
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace {
 
@@ -116,51 +113,6 @@ void stop_busy(const std::vector<pid_t>& pids)
         waitpid(pid, nullptr, 0);
 }
 
-struct RunResult {
-    int exit = 0;
-    double wall_s = 0;
-    double peak_rss_mb = 0;
-};
-
-RunResult run_basso(const std::vector<std::string>& args, bool one_thread)
-{
-    std::vector<std::string> env_text;
-    for (char** e = environ; *e; ++e)
-        if (std::string(*e).rfind("OMP_NUM_THREADS=", 0) != 0)
-            env_text.emplace_back(*e);
-    if (one_thread)
-        env_text.emplace_back("OMP_NUM_THREADS=1");
-    std::vector<char*> env;
-    for (std::string& e : env_text)
-        env.push_back(e.data());
-    env.push_back(nullptr);
-    std::vector<std::string> arg_text = args;
-    std::vector<char*> argv;
-    for (std::string& a : arg_text)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
-
-    // The job's summary and progress would break the JSON lines.
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    RunResult r;
-    const auto start = clock_type::now();
-    pid_t pid = 0;
-    r.exit = posix_spawn(&pid, BASSO_EXE, &actions, nullptr, argv.data(), env.data());
-    if (r.exit == 0) {
-        int status = 0;
-        rusage usage{};
-        wait4(pid, &status, 0, &usage);
-        r.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-        r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
-    }
-    r.wall_s = std::chrono::duration<double>(clock_type::now() - start).count();
-    posix_spawn_file_actions_destroy(&actions);
-    return r;
-}
-
 // {"relief":0.5,...} from the report's "steps":[{"name":"relief","seconds":0.5},...].
 std::string steps_json(const std::string& report)
 {
@@ -184,7 +136,9 @@ void run_case(const JobCase& c, int busy, bool one_thread)
     std::ofstream(job) << job_text(c);
     const fs::path out = dir / "out";
     fs::remove_all(out);
-    const RunResult r = run_basso({BASSO_EXE, "run", job.string(), "-o", out.string()}, one_thread);
+    const bench::ProcessResult r = bench::run_basso(
+        {"run", job.string(), "-o", out.string()},
+        one_thread ? std::vector<std::string>{"OMP_NUM_THREADS=1"} : std::vector<std::string>{});
     const std::string report = read_text(out / "report.json");
     std::smatch m;
     long cells = 0;

@@ -5,6 +5,8 @@
 //    "estimate_mb":...,"peak_mb":...,"ratio":...}
 // ratio = estimate / measured peak; the estimates are meant to be within
 // +-30 % (README, "Limits").
+#include "basso_process.hpp"
+
 #include "basso/relief/compress.hpp"
 #include "basso/sim/stock.hpp"
 
@@ -15,40 +17,15 @@
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;
 
 /// Peak RSS (MB) of `basso ARGS...`; -1 if it failed.
-double peak_mb(std::vector<std::string> args)
+double peak_mb(const std::vector<std::string>& args)
 {
-    args.insert(args.begin(), BASSO_EXE);
-    std::vector<char*> argv;
-    for (std::string& a : args)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    double peak = -1;
-    if (posix_spawn(&pid, BASSO_EXE, &actions, nullptr, argv.data(), environ) == 0) {
-        int status = 0;
-        rusage usage{};
-        wait4(pid, &status, 0, &usage);
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
-            peak = static_cast<double>(usage.ru_maxrss) / 1024.0;
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    return peak;
+    const bench::ProcessResult r = bench::run_basso(args);
+    return r.exit == 0 ? r.peak_rss_mb : -1.0;
 }
 
 void print(const char* step, const std::string& name, double cells, double estimate_bytes,

@@ -5,6 +5,8 @@
 //   {"bench":"sim","case":...,"moves":...,"cells":...,"parse_s":...,"sim_s":...,"whole_s":...}
 // "whole_s" runs the `basso simulate` process (read program, parse, simulate,
 // write the EXR and the report), as a user does.
+#include "basso_process.hpp"
+
 #include "basso/gcode/parser.hpp"
 #include "basso/sim/simulate.hpp"
 #include "basso/tool/cutter.hpp"
@@ -17,13 +19,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace {
 
@@ -94,30 +89,14 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     std::snprintf(pixel_arg, sizeof pixel_arg, "%.6f", pixel);
     const std::string out = (dir / (std::string(name) + ".exr")).string();
     const std::string report = (dir / (std::string(name) + ".json")).string();
-    std::vector<std::string> args = {"basso",   "simulate", program_path, "--tool",  tool,
-                                     "--stock", stock_arg,  "--pixel",    pixel_arg, "-o",
-                                     out,       "--report", report};
+    std::vector<std::string> args = {"simulate", program_path, "--tool",   tool,
+                                     "--stock",  stock_arg,    "--pixel",  pixel_arg,
+                                     "-o",       out,          "--report", report};
     if (!progress)
         args.push_back("--quiet");
-    args.front() = BASSO_EXE;
-    std::vector<char*> argv;
-    for (std::string& a : args)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
-    // The command's own summary would break the JSON lines: its stdout goes to /dev/null.
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    start = clock_type::now();
-    pid_t pid = 0;
-    int code = posix_spawn(&pid, BASSO_EXE, &actions, nullptr, argv.data(), environ);
-    if (code == 0) {
-        int status = 0;
-        waitpid(pid, &status, 0);
-        code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    }
-    const double whole_s = seconds_since(start);
-    posix_spawn_file_actions_destroy(&actions);
+    const bench::ProcessResult run = bench::run_basso(args, {}, progress);
+    const double whole_s = run.wall_s;
+    const int code = run.exit;
     std::printf("{\"bench\":\"sim\",\"case\":\"%s\",\"moves\":%zu,\"segments\":%zu,\"cols\":%d,"
                 "\"rows\":%d,\"tool\":\"%s\",\"parse_s\":%.3f,\"sim_s\":%.3f,\"whole_s\":%.3f,"
                 "\"exit\":%d}\n",
