@@ -68,7 +68,7 @@ TEST_CASE("a simulation too big for the memory is refused before it starts")
                        " --tool ball:3 --stock 84x75x8 --pixel 0.004 --max-memory 2 -o " +
                        q(dir / "c.exr"),
                    {"--pixel: a stock of 0.004 mm cells (21000 x 18750)", "the limit set is 2.0 GB",
-                    "cells of 0.0071 mm or larger fit"},
+                    "cells of 0.007", "mm or larger fit"}, // 0.0071 (0.0072 under ASan)
                    "g.nc\n");
 }
 
