@@ -310,7 +310,7 @@ void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& l
         alpha_lo = f.ball_factor * std::sqrt(std::max(0.0, r2 - v_max * v_max));
         alpha_hi *= f.ball_factor;
     } else {
-        alpha_hi = std::min(alpha_hi, f.max_offset >= 0.0 ? f.max_offset : max_offset(f.slope));
+        alpha_hi = std::min(alpha_hi, known_offset(f));
     }
     if (f.slope > 0.0) { // the lowest point lies backwards on a rising move
         lo = -alpha_hi;
@@ -352,12 +352,8 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
         // The cells at the end for both: along + a >= L here (a <= a_end) and
         // along' + a' <= 0 on the next segment (a' >= -a_next).
         const Frame& n = *links.next;
-        const double a_end = f.slope >= 0.0        ? 0.0
-                             : f.max_offset >= 0.0 ? f.max_offset
-                                                   : max_offset(f.slope);
-        const double a_next = n.slope <= 0.0        ? 0.0
-                              : n.max_offset >= 0.0 ? n.max_offset
-                                                    : max_offset(n.slope);
+        const double a_end = f.slope >= 0.0 ? 0.0 : known_offset(f);
+        const double a_next = n.slope <= 0.0 ? 0.0 : known_offset(n);
         const double ey = y - f.y1;
         const double r = m_radius;
         if (std::abs(ey) <= r + slack) {
@@ -413,12 +409,8 @@ bool Sweeper::needed_rows(const Frame& f, const Links& links, double& y_lo, doub
         // The cells at the end for both (needed_row): in the disc around the
         // end, along >= L - a_end and along' <= a_next on the next segment.
         const Frame& n = *links.next;
-        const double a_end = f.slope >= 0.0        ? 0.0
-                             : f.max_offset >= 0.0 ? f.max_offset
-                                                   : max_offset(f.slope);
-        const double a_next = n.slope <= 0.0        ? 0.0
-                              : n.max_offset >= 0.0 ? n.max_offset
-                                                    : max_offset(n.slope);
+        const double a_end = f.slope >= 0.0 ? 0.0 : known_offset(f);
+        const double a_next = n.slope <= 0.0 ? 0.0 : known_offset(n);
         const double rho = r + 2.0 * slack;
         double l1, h1, l2, h2;
         cap_y_range(f.y1, rho, f.ux, f.uy, a_end + slack, l1, h1);

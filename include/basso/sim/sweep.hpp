@@ -96,6 +96,11 @@ public:
     /// on the segment's line and the point of the segment where the sweep is
     /// lowest, over every cell, for a segment of |slope| `slope`; 0 when level.
     double max_offset(double slope) const;
+    /// The frame's max_offset, computed now if prepare() did not.
+    double known_offset(const Frame& f) const
+    {
+        return f.max_offset >= 0.0 ? f.max_offset : max_offset(f.slope);
+    }
 
 private:
     enum class Kind { flat, sphere, cone, torus };
