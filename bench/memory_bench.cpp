@@ -1,14 +1,18 @@
-// Memory estimates against measured peaks: `basso relief` of the medallion
-// mesh at three widths (each method) and `basso simulate` of a raster program
-// at three cell sizes, each run as its own process. One JSON line per run:
+// Memory estimates against measured peaks, each run as its own process:
+// `basso relief` of the medallion mesh at three widths (each method),
+// `basso machinable` and `basso mill --grid` of that relief at three grids,
+// and `basso simulate` of a raster program at three cell sizes, alone and
+// against a target relief. One JSON line per run:
 //   {"bench":"memory","step":"relief","case":"gradient 2000 px","cells":...,
 //    "estimate_mb":...,"peak_mb":...,"ratio":...}
 // ratio = estimate / measured peak; the estimates are meant to be within
 // +-30 % (README, "Limits").
 #include "basso_process.hpp"
 
+#include "basso/morph/cl_surface.hpp"
 #include "basso/relief/compress.hpp"
 #include "basso/sim/stock.hpp"
+#include "basso/toolpath/plan.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -72,15 +76,50 @@ int main()
                   basso::relief::estimated_peak_bytes(cells, basso::relief::parse_method(method)),
                   peak);
         }
+    // The 1000 px relief (0.0772 mm cells) opened and planned on three grids.
+    const std::string relief = (dir / "r.exr").string();
+    peak_mb({"-q", "relief", mesh, "--width-px", "1000", "-o", relief});
+    const double width_mm = 77.16, height_mm = 67.67; // the medallion at 1000 px
+    for (double grid : {0.08, 0.04, 0.02}) {
+        const double rows = std::round(height_mm / grid), cols = std::round(width_mm / grid);
+        const std::string name = std::to_string(grid).substr(0, 4) + " mm";
+        const double reach = std::ceil(1.5875 / grid);
+        print("machinable", name, rows * cols,
+              basso::morph::estimated_machinable_bytes(rows, cols, reach),
+              peak_mb({"-q", "machinable", relief, "--tool", "ball:3.175", "--resample",
+                       std::to_string(grid), "-o", (dir / "m.exr").string()}));
+        print("mill", name, rows * cols, basso::toolpath::estimated_planning_bytes(rows * cols),
+              peak_mb({"-q", "mill", relief, "--post", "linuxcnc", "--tool", "ball:3.175",
+                       "--depth", "3", "--stepover", "0.5", "--grid", std::to_string(grid), "-o",
+                       (dir / "m.ngc").string()}));
+    }
     const std::string program = (dir / "raster.nc").string();
     std::ofstream(program) << raster_program(84, 75);
+    // A target of 0.1 mm cells over the whole stock.
+    const std::string target = (dir / "t.exr").string();
+    peak_mb({"-q", "relief", mesh, "--size-mm", "84", "--width-px", "840", "-o", target});
+    const double target_cells = 840.0 * 737.0;
     for (double pixel : {0.1, 0.05, 0.025}) {
         basso::sim::StockSpec stock{84, 75, 8, pixel};
-        const double peak =
-            peak_mb({"-q", "simulate", program, "--tool", "ball:3.175", "--stock", "84x75x8",
-                     "--pixel", std::to_string(pixel), "-o", (dir / "c.exr").string()});
-        print("simulate", std::to_string(pixel) + " mm", double(stock.cols()) * stock.rows(),
-              basso::sim::estimated_simulation_bytes(stock, false), peak);
+        const double cells = double(stock.cols()) * stock.rows();
+        const std::vector<std::string> args = {"-q",
+                                               "simulate",
+                                               program,
+                                               "--tool",
+                                               "ball:3.175",
+                                               "--stock",
+                                               "84x75x8",
+                                               "--pixel",
+                                               std::to_string(pixel),
+                                               "-o",
+                                               (dir / "c.exr").string()};
+        print("simulate", std::to_string(pixel).substr(0, 5) + " mm", cells,
+              basso::sim::estimated_simulation_bytes(stock, 0.0), peak_mb(args));
+        std::vector<std::string> with_target = args;
+        for (const char* a : {"--target", target.c_str(), "--depth", "3"})
+            with_target.push_back(a);
+        print("simulate", std::to_string(pixel).substr(0, 5) + " mm, target", cells,
+              basso::sim::estimated_simulation_bytes(stock, target_cells), peak_mb(with_target));
     }
     return 0;
 }

@@ -110,7 +110,10 @@ void operations_json(std::ostringstream& o, const JobSpec& job, const JobResult&
           << ",\"cutter\":" << quoted(op.tool.cutter.spec())
           << ",\"tool_number\":" << r.planned.tool_numbers[k]
           << ",\"files\":" << files_json(res.files) << ",\"moves\":" << res.plan.moves
-          << ",\"cut_length_mm\":" << num(res.plan.cut_length_mm)
+          << ",\"stepover_mm\":" << num(op.stepover_mm) << ",\"grid_mm\":" << num(res.plan.grid_mm);
+        if (res.plan.line_spacing_mm > 0) // raster: the spacing used, <= the stepover
+            o << ",\"line_spacing_mm\":" << num(res.plan.line_spacing_mm);
+        o << ",\"cut_length_mm\":" << num(res.plan.cut_length_mm)
           << ",\"rapid_length_mm\":" << num(res.plan.rapid_length_mm)
           << ",\"estimated_s\":" << num(res.plan.seconds)
           << ",\"simulated\":{\"feed_s\":" << num(t.feed_s) << ",\"rapid_s\":" << num(t.rapid_s)

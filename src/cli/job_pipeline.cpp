@@ -6,7 +6,9 @@
 #include "basso/gcode/parser.hpp"
 #include "basso/morph/resample.hpp"
 #include "basso/toolpath/boundary.hpp"
+#include "basso/toolpath/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -52,6 +54,63 @@ private:
     throw InputError(job.file.string(), "", "key '" + found->second + "': " + e.problem());
 }
 
+/// require_memory for a job: an InputError names the job file and `key`.
+void require_job_memory(const JobSpec& job, const Progress& progress, double bytes,
+                        const std::string& key, const std::string& what, double pixel_mm)
+{
+    try {
+        require_memory({job.max_memory_gb, progress.silent()}, bytes, key, what, [&](double share) {
+            return "cells of " + coarser_pixel(pixel_mm, share) + " mm or larger fit";
+        });
+    } catch (const InputError& e) {
+        throw InputError(job.file.string(), "", "key '" + key + "': " + e.problem());
+    }
+}
+
+std::string cells_text(double cols, double rows)
+{
+    return std::to_string(static_cast<long long>(cols)) + " x " +
+           std::to_string(static_cast<long long>(rows)) + " cells";
+}
+
+/// Before the relief is made, from its size (rows x cols cells of pixel_mm):
+/// the job's machine grid and its simulation, beside what is still held
+/// then (the relief, its machine copy: 10 B a cell, and the grid), must fit
+/// the memory, so that a job too big for the machine stops in a second,
+/// not after its relief.
+void check_later_steps(const JobSpec& job, const Progress& progress, double rows, double cols,
+                       double pixel_mm)
+{
+    double grid_rows = rows, grid_cols = cols, grid_pixel = pixel_mm;
+    if (job.grid_mm) { // morph::resample's size
+        grid_pixel = *job.grid_mm;
+        grid_rows = std::max(1.0, std::round(rows * pixel_mm / grid_pixel));
+        grid_cols = std::max(1.0, std::round(cols * pixel_mm / grid_pixel));
+    }
+    const double grid_bytes = toolpath::estimated_planning_bytes(grid_rows * grid_cols);
+    if (job.grid_mm)
+        require_job_memory(job, progress, grid_bytes, "grid_mm",
+                           "a machine grid of " + number_text(grid_pixel) + " mm cells (" +
+                               cells_text(grid_cols, grid_rows) + ")",
+                           grid_pixel);
+    sim::StockSpec stock{std::max(job.stock_width_mm, grid_cols * grid_pixel),
+                         std::max(job.stock_height_mm, grid_rows * grid_pixel), 1.0,
+                         job.sim_pixel_mm.value_or(grid_pixel)};
+    // The target is the relief on the machine grid, as wide as the stock.
+    const double target_cells =
+        std::ceil(stock.width / grid_pixel) * std::ceil(stock.height / grid_pixel);
+    try {
+        sim::check_stock(stock, "output.sim_pixel_mm");
+    } catch (const InputError& e) {
+        throw InputError(job.file.string(), "", "key 'output.sim_pixel_mm': " + e.problem());
+    }
+    require_job_memory(job, progress,
+                       sim::estimated_simulation_bytes(stock, target_cells) + 10.0 * rows * cols +
+                           grid_bytes,
+                       "output.sim_pixel_mm",
+                       "simulating on " + cells_text(stock.cols(), stock.rows()), stock.pixel);
+}
+
 HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats)
 {
     try {
@@ -59,6 +118,9 @@ HeightField make_relief(const JobSpec& job, const Progress& progress, relief::Re
         input_options.memory = {job.max_memory_gb, progress.silent()};
         input_options.relief_bytes = [&job](double cells) {
             return relief::estimated_peak_bytes(cells, job.relief.method);
+        };
+        input_options.before_relief = [&](double rows, double cols, double pixel_mm) {
+            check_later_steps(job, progress, rows, cols, pixel_mm);
         };
         HeightField input = load_relief_input(input_options, progress);
         if (!input.pixel_known())
@@ -174,20 +236,7 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
         job.stock_thickness_mm > 0 ? job.stock_thickness_mm : job.depth_mm + job.top_mm + 3.0;
     r.stock = {r.relief_z.width_mm(), r.relief_z.height_mm(), thickness,
                job.sim_pixel_mm.value_or(r.relief_z.pixel())};
-    sim::check_stock(r.stock, "output.sim_pixel_mm");
-    // The simulation, beside the relief and the toolpaths that are still held.
-    try {
-        require_memory({job.max_memory_gb, progress.silent()},
-                       sim::estimated_simulation_bytes(r.stock, true), "output.sim_pixel_mm",
-                       "simulating on " + std::to_string(r.stock.cols()) + " x " +
-                           std::to_string(r.stock.rows()) + " cells",
-                       [&](double share) {
-                           return "cells of " + coarser_pixel(r.stock.pixel, share) +
-                                  " mm or larger fit";
-                       });
-    } catch (const InputError& e) {
-        throw InputError(job.file.string(), "", "key 'output.sim_pixel_mm': " + e.problem());
-    }
+    sim::check_stock(r.stock, "output.sim_pixel_mm"); // its memory: check_later_steps
     progress.update("run: toolpaths", 0.0);
     r.planned = plan_job(job, r.relief_z, thickness, progress);
     clock.lap("toolpaths");

@@ -143,9 +143,13 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
             rethrow_for_job(e, spec, k);
         }
         auto& ops = plan.program.operations;
-        if (rough)
+        if (rough) {
             append(planned, spec, k - 1, std::move(ops.front()));
+            planned.stats.back().grid_mm = plan.stats.grid_mm;
+        }
         append(planned, spec, k, std::move(ops.back()));
+        planned.stats.back().grid_mm = plan.stats.grid_mm;
+        planned.stats.back().line_spacing_mm = plan.stats.line_spacing_mm; // the report says it
     }
     // The one estimate, per operation on the very program the simulation
     // reads (each operation alone, written and parsed back), so the job

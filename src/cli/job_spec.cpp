@@ -299,6 +299,7 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
     try {
         op.stepover_mm =
             parse_length_or_percent(stepover, "stepover").resolve(op.tool.cutter.diameter());
+        gcode::require_writable_stepover(m_job.post, op.stepover_mm);
     } catch (const InputError& e) {
         t.fail("stepover", e.problem());
     }

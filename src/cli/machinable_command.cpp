@@ -70,7 +70,24 @@ tool::ToolEntry resolve(const MachinableOptions& o)
     return tool::resolve_tool(o.tool, library ? &*library : nullptr, "--tool");
 }
 
-HeightField load_input(const MachinableOptions& o)
+/// The opening of a rows x cols grid of pixel_mm cells must fit the memory
+/// budget; --resample made it that big, or else the input itself.
+void check_memory(const MachinableOptions& o, const MemoryBudget& budget,
+                  const tool::Cutter& cutter, double rows, double cols, double pixel_mm)
+{
+    const double reach = std::ceil(0.5 * cutter.diameter() / pixel_mm);
+    const std::string cells = std::to_string(static_cast<long long>(cols)) + " x " +
+                              std::to_string(static_cast<long long>(rows)) + " cells";
+    require_memory(budget, morph::estimated_machinable_bytes(rows, cols, reach),
+                   o.resample ? "--resample" : o.input,
+                   "opening a grid of " + number_text(pixel_mm) + " mm cells (" + cells + ")",
+                   [&](double share) {
+                       return "cells of " + coarser_pixel(pixel_mm, share) + " mm or larger fit";
+                   });
+}
+
+HeightField load_input(const MachinableOptions& o, const MemoryBudget& budget,
+                       const tool::Cutter& cutter)
 {
     HeightField field = io::read_depth_image(o.input);
     o.grid.apply(field);
@@ -79,8 +96,14 @@ HeightField load_input(const MachinableOptions& o)
                                               "(one cell) or --size-mm W (the whole width)");
     if (o.depth)
         rescale_to_depth(field, *o.depth);
-    if (o.resample)
-        field = morph::resample(field, require_positive(*o.resample, "--resample"));
+    if (o.resample) {
+        // The size morph::resample makes, checked before it is made.
+        const double pixel = require_positive(*o.resample, "--resample");
+        check_memory(o, budget, cutter, std::max(1.0, std::round(field.height_mm() / pixel)),
+                     std::max(1.0, std::round(field.width_mm() / pixel)), pixel);
+        return morph::resample(field, pixel);
+    }
+    check_memory(o, budget, cutter, field.rows(), field.cols(), field.pixel());
     return field;
 }
 
@@ -101,7 +124,7 @@ void write_heat_map(const std::string& path, const std::vector<float>& leftover,
     io::write_rgb_png(path, cols, rows, rgb);
 }
 
-int run_machinable(const MachinableOptions& o)
+int run_machinable(const MachinableOptions& o, const GlobalOptions& global)
 {
     const auto start = std::chrono::steady_clock::now();
     check_output(o.output, {".exr", ".pfm"});
@@ -110,7 +133,7 @@ int run_machinable(const MachinableOptions& o)
     if (!o.unreachable.empty())
         check_output(o.unreachable, {".png"});
     const tool::ToolEntry entry = resolve(o);
-    const HeightField field = load_input(o);
+    const HeightField field = load_input(o, {global.max_memory_gb, global.quiet}, entry.cutter);
 
     morph::Machinable result = [&] {
         try {
@@ -148,13 +171,13 @@ int run_machinable(const MachinableOptions& o)
 
 } // namespace
 
-Command add_machinable_command(CLI::App& parent, const GlobalOptions&)
+Command add_machinable_command(CLI::App& parent, const GlobalOptions& global)
 {
     auto options = std::make_shared<MachinableOptions>();
     CLI::App* app = parent.add_subcommand(
         "machinable", "open a relief by the cutter's shape: the surface the tool can cut");
     add_options(*app, *options);
-    return Command{app, [options] { return run_machinable(*options); }};
+    return Command{app, [options, &global] { return run_machinable(*options, global); }};
 }
 
 } // namespace basso::cli

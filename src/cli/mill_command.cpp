@@ -13,6 +13,7 @@
 #include "basso/tool/tool_library.hpp"
 #include "basso/toolpath/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -159,8 +160,22 @@ Tools resolve_tools(const MillOptions& o)
     return t;
 }
 
-HeightField load_relief(const MillOptions& o, const toolpath::MillJob& job, bool quiet)
+/// Planning on a --grid of rows x cols cells must fit the memory budget.
+void check_grid_memory(const MemoryBudget& budget, double rows, double cols, double grid_mm)
 {
+    require_memory(budget, toolpath::estimated_planning_bytes(rows * cols), "--grid",
+                   "a machine grid of " + number_text(grid_mm) + " mm cells (" +
+                       std::to_string(static_cast<long long>(cols)) + " x " +
+                       std::to_string(static_cast<long long>(rows)) + " cells)",
+                   [&](double share) {
+                       return "cells of " + coarser_pixel(grid_mm, share) + " mm or larger fit";
+                   });
+}
+
+HeightField load_relief(const MillOptions& o, const toolpath::MillJob& job,
+                        const GlobalOptions& global)
+{
+    const bool quiet = global.quiet;
     HeightField field = io::read_depth_image(o.input);
     o.grid.apply(field);
     if (!field.pixel_known())
@@ -169,7 +184,11 @@ HeightField load_relief(const MillOptions& o, const toolpath::MillJob& job, bool
     if (o.depth)
         rescale_to_depth(field, *o.depth);
     if (o.grid_mm) {
-        field = morph::resample(field, require_positive(*o.grid_mm, "--grid"));
+        const double grid = require_positive(*o.grid_mm, "--grid");
+        check_grid_memory({global.max_memory_gb, quiet},
+                          std::max(1.0, std::round(field.height_mm() / grid)),
+                          std::max(1.0, std::round(field.width_mm() / grid)), grid);
+        field = morph::resample(field, grid);
     } else {
         field = naming_settings(mill_flags, [&] {
             return to_machine_grid(field, job.stepover_mm, o.pattern != "contour", o.angle, quiet);
@@ -256,9 +275,12 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
         naming_settings(mill_flags, [&] { return gcode::load_post(o.post, post_dirs()); });
     const Tools tools = resolve_tools(o);
     toolpath::MillJob job = make_job(o, tools); // checked before the relief is loaded
-    naming_settings(mill_flags, [&] { gcode::require_writable_tolerance(post, job.tolerance_mm); });
+    naming_settings(mill_flags, [&] {
+        gcode::require_writable_tolerance(post, job.tolerance_mm);
+        gcode::require_writable_stepover(post, job.stepover_mm);
+    });
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
-    const HeightField relief = load_relief(o, job, global.quiet);
+    const HeightField relief = load_relief(o, job, global);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_flutes(o, tools, depth);

@@ -63,6 +63,10 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
         raster.pixel_mm = require_positive(*options.grid.pixel_mm, "pixel");
     const io::RasterSize size = io::raster_size(mesh, raster);
     check_relief_memory(options, size.rows, size.cols, size.pixel);
+    if (options.before_relief) // --size-mm scales the model: its width is then the relief's
+        options.before_relief(size.rows, size.cols,
+                              options.grid.size_mm ? *options.grid.size_mm / size.cols
+                                                   : size.pixel);
     progress.update("rasterizing", 0.0);
     HeightField field = io::rasterize(mesh, raster);
     progress.done("rasterizing");
@@ -89,12 +93,17 @@ HeightField load_image(const ReliefInputOptions& options)
         const double scale = double(*options.width_px) / field.cols();
         check_relief_memory(options, std::ceil(field.rows() * scale), *options.width_px,
                             field.pixel() / scale);
+        if (options.before_relief && field.pixel_known())
+            options.before_relief(std::ceil(field.rows() * scale), *options.width_px,
+                                  field.pixel() / scale);
         const double pixel = field.pixel() * field.cols() / *options.width_px;
         const bool known = field.pixel_known();
         field = morph::resample(field, pixel);
         field.set_pixel_known(known);
     } else {
         check_relief_memory(options, field.rows(), field.cols(), field.pixel());
+        if (options.before_relief && field.pixel_known())
+            options.before_relief(field.rows(), field.cols(), field.pixel());
     }
     return field;
 }

@@ -21,6 +21,11 @@ struct ReliefInputOptions {
     /// checked), held against `memory` before the grid is made.
     std::function<double(double cells)> relief_bytes;
     MemoryBudget memory;
+    /// Called with the relief's size (cells, and mm a cell, after
+    /// GridSizeOptions) once it is known and before the grid is made, for
+    /// the steps after the relief to check that they fit. Not called for a
+    /// depth image that does not say its pixel size.
+    std::function<void(double rows, double cols, double pixel_mm)> before_relief;
 };
 
 /// Default columns when a mesh is rasterized without --width-px or --pixel.

@@ -147,7 +147,8 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     stock.pixel = o.pixel ? *o.pixel : target ? target->pixel() : 0.1;
     sim::check_stock(stock, "--pixel");
     require_memory({global.max_memory_gb, global.quiet},
-                   sim::estimated_simulation_bytes(stock, target.has_value()), "--pixel",
+                   sim::estimated_simulation_bytes(stock, target ? double(target->size()) : 0.0),
+                   "--pixel",
                    "a stock of " + number_text(stock.pixel) + " mm cells (" +
                        std::to_string(stock.cols()) + " x " + std::to_string(stock.rows()) + ")",
                    [&](double share) {

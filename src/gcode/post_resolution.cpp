@@ -20,15 +20,29 @@ double coordinate_resolution_mm(const Post& post)
     return step;
 }
 
-void require_writable_tolerance(const Post& post, double tolerance_mm)
+namespace {
+
+void require_writable(const Post& post, double value_mm, const char* setting)
 {
     const double step = coordinate_resolution_mm(post);
     // A hair of slack so that 0.001 with 3 decimals is accepted.
-    if (tolerance_mm < step * (1.0 - 1e-9))
-        throw InputError("tolerance", json_number(tolerance_mm, 6) + " mm is finer than post '" +
-                                          post.name + "' can write (coordinates in steps of " +
-                                          json_number(step, 6) + " mm): use at least " +
-                                          json_number(step, 6));
+    if (value_mm < step * (1.0 - 1e-9))
+        throw InputError(setting, json_number(value_mm, 6) + " mm is finer than post '" +
+                                      post.name + "' can write (coordinates in steps of " +
+                                      json_number(step, 6) + " mm): use at least " +
+                                      json_number(step, 6));
+}
+
+} // namespace
+
+void require_writable_tolerance(const Post& post, double tolerance_mm)
+{
+    require_writable(post, tolerance_mm, "tolerance");
+}
+
+void require_writable_stepover(const Post& post, double stepover_mm)
+{
+    require_writable(post, stepover_mm, "stepover");
 }
 
 } // namespace basso::gcode

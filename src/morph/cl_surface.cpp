@@ -120,4 +120,9 @@ Machinable machinable(const HeightField& field, const tool::Cutter& cutter)
                       open_from_extended(field, heights, extended, touching, footprint)};
 }
 
+double estimated_machinable_bytes(double rows, double cols, double reach_cells)
+{
+    return 27.0 * (rows + 2.0 * reach_cells) * (cols + 2.0 * reach_cells) + 8e6;
+}
+
 } // namespace basso::morph

@@ -241,7 +241,8 @@ const char* method_name(Method method) noexcept
 
 double estimated_peak_bytes(double cells, Method method)
 {
-    return cells * (method == Method::linear ? 16.0 : 64.0) + 20e6;
+    // The gradient methods' base includes their multigrid's coarse levels.
+    return method == Method::linear ? cells * 16.0 + 10e6 : cells * 64.0 + 20e6;
 }
 
 void validate(const ReliefParams& params)

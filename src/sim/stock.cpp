@@ -52,7 +52,8 @@ void check_stock(const StockSpec& stock, const std::string& source)
     const double cols = std::ceil(stock.width / stock.pixel);
     const double rows = std::ceil(stock.height / stock.pixel);
     if (cols > max_grid_side || rows > max_grid_side)
-        throw InputError(source, "stock of " + std::to_string(cols) + " x " + std::to_string(rows) +
+        throw InputError(source, "stock of " + std::to_string(static_cast<long long>(cols)) +
+                                     " x " + std::to_string(static_cast<long long>(rows)) +
                                      " cells is too large (at most " +
                                      std::to_string(max_grid_side) + " a side)");
     check_grid_size(stock.rows(), stock.cols(), source);
@@ -65,10 +66,10 @@ HeightField make_stock_map(const StockSpec& stock)
     return map;
 }
 
-double estimated_simulation_bytes(const StockSpec& stock, bool with_target)
+double estimated_simulation_bytes(const StockSpec& stock, double target_cells)
 {
     const double cells = static_cast<double>(stock.cols()) * stock.rows();
-    return cells * (with_target ? 27.0 : 15.0) + 20e6;
+    return 15.0 * (cells + target_cells) + 10e6;
 }
 
 } // namespace basso::sim

@@ -284,6 +284,11 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
 
 } // namespace
 
+double estimated_planning_bytes(double cells)
+{
+    return cells * 10.0 + 10e6;
+}
+
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progress& progress)
 {
     validate_mill_job(job);

@@ -75,28 +75,61 @@ TEST_CASE("a simulation too big for the memory is refused before it starts")
 TEST_CASE("a job too big for its max_memory_gb is refused naming the job and the key")
 {
     test::TempDir dir;
-    std::string job = test::read_file(examples / "plaque.toml");
-    for (const std::string key : {"tools = \"", "mesh = \""})
-        job.insert(job.find(key) + key.size(), examples.string() + "/");
-    job.insert(job.find("tolerance_mm"), "max_memory_gb = 0.03\n");
-    test::write_file(dir / "job.toml", job);
-    expect_refused(dir, "run " + q(dir / "job.toml") + " -o " + q(dir / "out"),
-                   {(dir / "job.toml").string(), "key 'input.width_px'", "at most"}, "job.toml\n");
+    const fs::path job = test::example_job(
+        dir, "plaque.toml", {{"tolerance_mm", "max_memory_gb = 0.03\ntolerance_mm"}});
+    expect_refused(dir, "run " + q(job) + " -o " + q(dir / "out"),
+                   {job.string(), "key 'input.width_px'", "at most"}, "plaque.toml\n");
+}
+
+TEST_CASE("a job whose simulation or machine grid cannot fit stops before its relief")
+{
+    test::TempDir dir;
+    // 0.01 mm simulation cells: 8400 x 7500 cells, about 1 GB.
+    fs::path job =
+        test::example_job(dir, "plaque.toml",
+                          {{"tolerance_mm", "max_memory_gb = 0.5\ntolerance_mm"},
+                           {"[boundary]", "[output]\nsim_pixel_mm = 0.01\n\n[boundary]"}});
+    expect_refused(dir, "run " + q(job) + " -o " + q(dir / "out"),
+                   {job.string(), "key 'output.sim_pixel_mm': simulating on 8400 x 7500 cells",
+                    "the limit set is 500 MB", "mm or larger fit"},
+                   "plaque.toml\n");
+    job =
+        test::example_job(dir, "plaque.toml", {{"tolerance_mm", "grid_mm = 0.001\ntolerance_mm"}});
+    expect_refused(dir, "run " + q(job) + " -o " + q(dir / "out"),
+                   {job.string(), "key 'grid_mm': a machine grid of 0.001 mm cells", "fit"},
+                   "plaque.toml\n");
+}
+
+TEST_CASE("machinable and mill refuse a grid that cannot fit before they make it")
+{
+    test::TempDir dir;
+    const std::string relief = q(examples / "models" / "rosette.png");
+    expect_refused(dir,
+                   "machinable " + relief + " --size-mm 30 --tool ball:1 --resample 0.0005 -o " +
+                       q(dir / "m.exr"),
+                   {"--resample: opening a grid of 0.0005 mm cells (60000 x", "mm or larger fit"});
+    expect_refused(dir,
+                   "machinable " + relief + " --size-mm 30 --tool ball:1 --max-memory 0.01 -o " +
+                       q(dir / "m.exr"),
+                   {"rosette.png: opening a grid of", "the limit set is 10 MB"});
+    expect_refused(dir,
+                   "mill " + relief +
+                       " --size-mm 30 --depth 1 --post linuxcnc --tool ball:1 --grid 0.0005 -o " +
+                       q(dir / "out.ngc"),
+                   {"--grid: a machine grid of 0.0005 mm cells (60000 x", "mm or larger fit"});
 }
 
 TEST_CASE("a program larger than --max-gcode-mb / max_gcode_mb is not written")
 {
     test::TempDir dir;
-    const std::string job_path = (dir / "job.toml").string();
-    std::string job = test::read_file(examples / "plaque.toml");
-    for (const std::string key : {"tools = \"", "mesh = \""})
-        job.insert(job.find(key) + key.size(), examples.string() + "/");
-    test::write_file(dir / "job.toml", "max_gcode_mb = 0.05\n" + job);
-    expect_refused(dir, "run " + q(dir / "job.toml") + " -o " + q(dir / "out"),
-                   {job_path, "key 'max_gcode_mb'", "the program would be", "tolerance_mm 0.01"},
-                   "job.toml\n");
+    const fs::path job = test::example_job(dir, "plaque.toml",
+                                           {{"tolerance_mm", "max_gcode_mb = 0.05\ntolerance_mm"}});
+    expect_refused(
+        dir, "run " + q(job) + " -o " + q(dir / "out"),
+        {job.string(), "key 'max_gcode_mb'", "the program would be", "tolerance_mm 0.01"},
+        "plaque.toml\n");
     const std::string relief = q(examples / "models" / "rosette.png");
-    fs::remove(dir / "job.toml");
+    fs::remove(job);
     expect_refused(dir,
                    "mill " + relief +
                        " --size-mm 30 --depth 1 --post linuxcnc --tool ball:1 --stepover 0.2 "
@@ -104,6 +137,46 @@ TEST_CASE("a program larger than --max-gcode-mb / max_gcode_mb is not written")
                        q(dir / "out.ngc"),
                    {"--max-gcode-mb: the program would be", "more than the 10 kB allowed",
                     "--tolerance 0.01 mm, --stepover 0.2"});
+}
+
+TEST_CASE("a stepover finer than the post writes is refused before any work")
+{
+    // 1e-6 mm would be one raster line per 0.000001 mm: 30 M lines for a
+    // 30 mm relief, written at the same 0.001 mm coordinates.
+    test::TempDir dir;
+    const std::string relief = q(examples / "models" / "rosette.png");
+    expect_refused(
+        dir,
+        "mill " + relief +
+            " --size-mm 30 --depth 1 --post linuxcnc --tool ball:1 --stepover 0.000001 "
+            "-o " +
+            q(dir / "out.ngc"),
+        {"--stepover: 1e-06 mm is finer than post 'linuxcnc' can write", "use at least 0.001"});
+    const fs::path job =
+        test::example_job(dir, "plaque.toml", {{"stepover = 0.4", "stepover = 1e-5"}});
+    expect_refused(dir, "run " + q(job) + " -o " + q(dir / "out"),
+                   {job.string(), "stepover", "finer than post"}, "plaque.toml\n");
+}
+
+TEST_CASE("a stepover below one cell is honoured and the report says the spacing used")
+{
+    // 100 px across 80 mm: 0.8 mm cells, finishing lines 0.3 mm apart at most.
+    test::TempDir dir;
+    const fs::path job = test::example_job(dir, "plaque.toml",
+                                           {{"width_px = 400", "width_px = 100"},
+                                            {"stepover = 0.4", "stepover = 0.3"},
+                                            {"stepover = 0.4", "stepover = 0.3"}});
+    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string report = test::read_file(dir / "out" / "report.json");
+    const auto at = report.find("\"line_spacing_mm\":");
+    REQUIRE(at != std::string::npos);
+    const double spacing = std::stod(report.substr(at + 18));
+    CHECK(spacing <= 0.3);
+    CHECK(spacing > 0.25); // evenly spread, not one line per cell row
+    CHECK(report.find("\"stepover_mm\":0.3") != std::string::npos);
+    CHECK(report.find("\"grid_mm\":0.8") != std::string::npos);
 }
 
 TEST_CASE("memory figures are written for people")

@@ -30,29 +30,6 @@ std::string q(const fs::path& p)
     return "'" + p.string() + "'";
 }
 
-/// The example job `name` with its relative paths made absolute and the
-/// given text replacements (smaller numbers), written into `dir`.
-fs::path reduced_job(const test::TempDir& dir, const std::string& name,
-                     const std::vector<std::pair<std::string, std::string>>& changes)
-{
-    std::string text = test::read_file(examples / name);
-    REQUIRE(!text.empty());
-    for (const auto& [from, to] : changes) {
-        const auto at = text.find(from);
-        INFO("the example " << name << " no longer has '" << from << "'");
-        REQUIRE(at != std::string::npos);
-        text.replace(at, from.size(), to);
-    }
-    for (const std::string key : {"mesh = \"", "image = \"", "tools = \""}) {
-        const auto at = text.find(key);
-        if (at != std::string::npos)
-            text.insert(at + key.size(), examples.string() + "/");
-    }
-    const fs::path job = dir / name;
-    test::write_file(job, text);
-    return job;
-}
-
 /// A number from report.json: the first `"key":value` after `after`.
 double report_number(const std::string& json, const std::string& after, const std::string& key)
 {
@@ -88,10 +65,10 @@ const std::vector<std::string> common_outputs = {"relief.exr",   "relief.png", "
 TEST_CASE("the plaque example runs and does not gouge")
 {
     test::TempDir dir;
-    const fs::path job = reduced_job(dir, "plaque.toml",
-                                     {{"width_px = 400", "width_px = 200"},
-                                      {"stepover = 0.4", "stepover = 0.8"},
-                                      {"stepover = 0.4", "stepover = 0.8"}});
+    const fs::path job = test::example_job(dir, "plaque.toml",
+                                           {{"width_px = 400", "width_px = 200"},
+                                            {"stepover = 0.4", "stepover = 0.8"},
+                                            {"stepover = 0.4", "stepover = 0.8"}});
     const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
     auto files = common_outputs;
     files.push_back("plaque.ngc");
@@ -108,10 +85,10 @@ TEST_CASE("the plaque example runs and does not gouge")
 TEST_CASE("the coin die example runs and does not gouge")
 {
     test::TempDir dir;
-    const fs::path job = reduced_job(dir, "coin_die.toml",
-                                     {{"width_px = 340", "width_px = 136"},
-                                      {"stepover = 0.2", "stepover = 0.5"},
-                                      {"stepover = 0.2", "stepover = 0.5"}});
+    const fs::path job = test::example_job(dir, "coin_die.toml",
+                                           {{"width_px = 340", "width_px = 136"},
+                                            {"stepover = 0.2", "stepover = 0.5"},
+                                            {"stepover = 0.2", "stepover = 0.5"}});
     const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
     auto files = common_outputs;
     files.push_back("coin_die.tap");
@@ -124,9 +101,9 @@ TEST_CASE("the coin die example runs and does not gouge")
 TEST_CASE("the depth-image example runs, one file per tool for GRBL")
 {
     test::TempDir dir;
-    const fs::path job =
-        reduced_job(dir, "rosette.toml",
-                    {{"width_px = 300", "width_px = 100"}, {"stepover = 0.4", "stepover = 1.2"}});
+    const fs::path job = test::example_job(
+        dir, "rosette.toml",
+        {{"width_px = 300", "width_px = 100"}, {"stepover = 0.4", "stepover = 1.2"}});
     const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
     auto files = common_outputs;
     files.push_back("rosette_T1.nc");

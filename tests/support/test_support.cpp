@@ -102,4 +102,26 @@ RunResult run_basso(const std::string& args)
     return result;
 }
 
+fs::path example_job(const TempDir& dir, const std::string& name,
+                     const std::vector<std::pair<std::string, std::string>>& changes)
+{
+    const fs::path examples = fs::path(BASSO_SOURCE_DIR) / "examples";
+    std::string text = read_file(examples / name);
+    REQUIRE(!text.empty());
+    for (const auto& [from, to] : changes) {
+        const auto at = text.find(from);
+        INFO("the example " << name << " no longer has '" << from << "'");
+        REQUIRE(at != std::string::npos);
+        text.replace(at, from.size(), to);
+    }
+    for (const std::string key : {"mesh = \"", "image = \"", "tools = \""}) {
+        const auto at = text.find(key);
+        if (at != std::string::npos)
+            text.insert(at + key.size(), examples.string() + "/");
+    }
+    const fs::path job = dir / name;
+    write_file(job, text);
+    return job;
+}
+
 } // namespace basso::test

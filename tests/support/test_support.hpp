@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace basso::test {
 
@@ -51,6 +53,12 @@ RunResult run_basso(const std::string& args);
 std::string read_file(const std::filesystem::path& path);
 /// Writes bytes to a file (plain, not atomic: for fixtures).
 void write_file(const std::filesystem::path& path, const std::string& bytes);
+
+/// The example job examples/<name> with its relative paths (mesh, image,
+/// tools) made absolute and each `from` text replaced by `to` (REQUIREs that
+/// the example still has it), written as dir/<name>.
+std::filesystem::path example_job(const TempDir& dir, const std::string& name,
+                                  const std::vector<std::pair<std::string, std::string>>& changes);
 
 /// The source() of the InputError `f` throws ("stepover", "--stock", ...),
 /// "other" for any other exception, "" when it throws nothing.

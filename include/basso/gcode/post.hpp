@@ -190,4 +190,10 @@ double coordinate_resolution_mm(const Post& post);
 /// below the step its coordinates are written in.
 void require_writable_tolerance(const Post& post, double tolerance_mm);
 
+/// Throws InputError("stepover", ...) when `stepover_mm` is finer than
+/// coordinate_resolution_mm: neighbouring passes would be written at the
+/// same coordinate (and their number, not the surface, would set the
+/// program's size and planning time).
+void require_writable_stepover(const Post& post, double stepover_mm);
+
 } // namespace basso::gcode

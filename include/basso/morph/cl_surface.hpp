@@ -49,4 +49,11 @@ struct Machinable {
 };
 Machinable machinable(const HeightField& field, const tool::Cutter& cutter);
 
+/// Peak memory (bytes) of `basso machinable` on a rows x cols grid whose
+/// cutter reaches `reach_cells` cells (Footprint::reach): 27 B a cell of the
+/// grid grown by the reach on every side (the extended CL, its contact
+/// counts, the opening, the input; bench/memory_bench), plus the process's
+/// own ~8 MB.
+double estimated_machinable_bytes(double rows, double cols, double reach_cells);
+
 } // namespace basso::morph

@@ -88,8 +88,9 @@ HeightField compress(const HeightField& input, const ReliefParams& params = {},
 /// Peak memory (bytes) of making a relief of `cells` cells (rows x cols,
 /// background included) with `method`, from the input grid to the written
 /// result. Measured with `basso relief` on the medallion mesh at 0.9, 3.5
-/// and 14 M cells (peak RSS 83, 239, 901 MB): 64 B a cell for gradient
-/// and laplacian, 16 for linear, plus about 20 MB.
+/// and 14 M cells (bench/memory_bench): 64 B a cell and 20 MB for gradient
+/// and laplacian, 16 B a cell and 10 MB for linear (the process's own
+/// ~10 MB included).
 double estimated_peak_bytes(double cells, Method method);
 
 /// Throws the InputError compress() would throw for these parameters.

@@ -27,10 +27,11 @@ StockSpec parse_stock_size(const std::string& text, const std::string& source);
 void check_stock(const StockSpec& stock, const std::string& source);
 
 /// Peak memory (bytes) of simulating on `stock`, beyond the program: the
-/// z-map and its working copies, and with a target the deviation maps.
-/// Measured with `basso simulate` at 0.6, 2.5 and 10 M cells (peak RSS 31,
-/// 51, 162 MB): 15 B a cell, 12 more with a target.
-double estimated_simulation_bytes(const StockSpec& stock, bool with_target);
+/// z-map and its working copies (15 B a cell), the deviation maps of a
+/// target of `target_cells` cells (0: none; 15 B a cell), and the
+/// process's own ~10 MB. Fitted to `basso simulate`'s peak RSS at 0.6, 2.5
+/// and 10 M cells (bench/memory_bench).
+double estimated_simulation_bytes(const StockSpec& stock, double target_cells);
 
 /// A fresh z-map of the stock: every cell at height 0 (the top), all foreground.
 HeightField make_stock_map(const StockSpec& stock);

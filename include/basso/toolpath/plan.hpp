@@ -109,6 +109,12 @@ void require_flute_reach(const tool::Cutter& cutter, double depth_mm, const std:
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
                    const Progress& progress = Progress());
 
+/// Peak memory (bytes) of planning on a machine grid of `cells` cells
+/// (bench/memory_bench: 10 B a cell, the relief and its transposed copy,
+/// plus the process's own ~10 MB), before the moves: a program's size is
+/// held against max_gcode_mb once it is planned.
+double estimated_planning_bytes(double cells);
+
 /// Adds the toolpath's motions to stats.moves and their true path lengths
 /// (helices with their Z travel, splines along the curve: core/linearize.hpp)
 /// to stats.cut_length_mm / rapid_length_mm. The machining time is not
