@@ -93,6 +93,16 @@ int main()
                        "--depth", "3", "--stepover", "0.5", "--grid", std::to_string(grid), "-o",
                        (dir / "m.ngc").string()}));
     }
+    // The same relief finished at three stepovers: the raster's points.
+    for (double stepover : {0.1, 0.05, 0.02}) {
+        basso::toolpath::MillJob job;
+        job.stepover_mm = stepover;
+        print(
+            "mill", "stepover " + std::to_string(stepover).substr(0, 4) + " mm", 877000,
+            basso::toolpath::estimated_planning_bytes(877, 1000, 0.07716, job),
+            peak_mb({"-q", "mill", relief, "--post", "linuxcnc", "--tool", "ball:3.175", "--depth",
+                     "3", "--stepover", std::to_string(stepover), "-o", (dir / "m.ngc").string()}));
+    }
     const std::string program = (dir / "raster.nc").string();
     std::ofstream(program) << raster_program(84, 75);
     // A target of 0.1 mm cells over the whole stock.

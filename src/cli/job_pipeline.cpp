@@ -93,6 +93,10 @@ void check_later_steps(const JobSpec& job, const Progress& progress, double rows
                            "a machine grid of " + number_text(grid_pixel) + " mm cells (" +
                                cells_text(grid_cols, grid_rows) + ")",
                            grid_pixel);
+    for (std::size_t k = 0; k < job.operations.size(); ++k)
+        if (job.operations[k].kind == OperationKind::finishing)
+            require_plan_memory(job, k, static_cast<int>(grid_rows), static_cast<int>(grid_cols),
+                                grid_pixel, progress);
     sim::StockSpec stock{std::max(job.stock_width_mm, grid_cols * grid_pixel),
                          std::max(job.stock_height_mm, grid_rows * grid_pixel), 1.0,
                          job.sim_pixel_mm.value_or(grid_pixel)};

@@ -93,6 +93,25 @@ toolpath::MillJob mill_job(const JobSpec& spec, std::size_t k, double thickness)
     return job;
 }
 
+void require_plan_memory(const JobSpec& spec, std::size_t k, int rows, int cols, double pixel_mm,
+                         const Progress& progress)
+{
+    const std::string key = spec.operations.at(k).key + ".stepover";
+    const toolpath::MillJob job = mill_job(spec, k, 1.0);
+    try {
+        require_memory({spec.max_memory_gb, progress.silent()},
+                       toolpath::estimated_planning_bytes(rows, cols, pixel_mm, job), key,
+                       "planning lines " + number_text(job.stepover_mm) + " mm apart on " +
+                           std::to_string(cols) + " x " + std::to_string(rows) + " cells",
+                       [&](double share) {
+                           return "a stepover of " + number_text(job.stepover_mm / share) +
+                                  " mm or more fits";
+                       });
+    } catch (const InputError& e) {
+        throw InputError(spec.file.string(), "", "key '" + key + "': " + e.problem());
+    }
+}
+
 std::string job_key(const std::string& setting, const JobSpec& spec, std::size_t k)
 {
     const std::string& finish = spec.operations.at(k).key;

@@ -34,6 +34,13 @@ PlannedJob plan_job(const JobSpec& job, const HeightField& relief_z, double stoc
 /// just before it, if any), its real feeds and speeds.
 toolpath::MillJob mill_job(const JobSpec& job, std::size_t k, double stock_thickness_mm);
 
+/// Planning finishing operation k of `spec` on a machine grid of rows x cols
+/// cells of pixel_mm must fit the memory (toolpath::estimated_planning_bytes:
+/// the stepover sets how many raster points are held). Throws InputError
+/// naming the job file and the operation's stepover key.
+void require_plan_memory(const JobSpec& spec, std::size_t k, int rows, int cols, double pixel_mm,
+                         const Progress& progress);
+
 /// The key of `job` that a setting plan_mill names (InputError::source) of
 /// finishing operation k stands for: "operation[2].stepover", "tolerance_mm",
 /// "boundary.margin_mm", ...; "" for a name that is not a setting.

@@ -285,6 +285,15 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_flutes(o, tools, depth);
     job.stock_depth_mm = depth;
+    require_memory(
+        {global.max_memory_gb, global.quiet},
+        toolpath::estimated_planning_bytes(relief.rows(), relief.cols(), relief.pixel(), job),
+        "--stepover",
+        "planning lines " + number_text(job.stepover_mm) + " mm apart on " +
+            std::to_string(relief.cols()) + " x " + std::to_string(relief.rows()) + " cells",
+        [&](double share) {
+            return "a stepover of " + number_text(job.stepover_mm / share) + " mm or more fits";
+        });
     toolpath::MillPlan plan = naming_settings(mill_flags, [&] {
         return toolpath::plan_mill(relief, job, console_progress(global.quiet));
     });

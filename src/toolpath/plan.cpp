@@ -289,6 +289,23 @@ double estimated_planning_bytes(double cells)
     return cells * 10.0 + 10e6;
 }
 
+double estimated_planning_bytes(int rows, int cols, double pixel_mm, const MillJob& job)
+{
+    const double cells = static_cast<double>(rows) * cols;
+    double points = 0.0;
+    if (job.pattern != FinishPattern::contour && job.stepover_mm > 0.0) {
+        const double a = job.angle_deg * std::acos(-1.0) / 180.0;
+        const double w = cols * pixel_mm, h = rows * pixel_mm;
+        const double across = std::fabs(w * std::sin(a)) + std::fabs(h * std::cos(a));
+        const double along = std::fabs(w * std::cos(a)) + std::fabs(h * std::sin(a));
+        const double px = pixel_mm;
+        points = (across / job.stepover_mm + 1.0) * (along / px + 1.0);
+        if (job.pattern == FinishPattern::cross)
+            points += (along / job.stepover_mm + 1.0) * (across / px + 1.0);
+    }
+    return estimated_planning_bytes(cells) + 50.0 * points;
+}
+
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progress& progress)
 {
     validate_mill_job(job);

@@ -158,6 +158,27 @@ TEST_CASE("a stepover finer than the post writes is refused before any work")
                    {job.string(), "stepover", "finer than post"}, "plaque.toml\n");
 }
 
+TEST_CASE("a raster whose points cannot fit is refused before it is planned")
+{
+    test::TempDir dir;
+    const std::string relief = q(examples / "models" / "rosette.png");
+    // 30000 lines of 480 points: about 730 MB.
+    expect_refused(dir,
+                   "mill " + relief +
+                       " --size-mm 30 --depth 1 --post linuxcnc --tool ball:1 --stepover 0.001 "
+                       "--max-memory 0.2 -o " +
+                       q(dir / "out.ngc"),
+                   {"--stepover: planning lines 0.001 mm apart on 480 x", "the limit set is 200 MB",
+                    "mm or more fits"});
+    const fs::path job = test::example_job(dir, "plaque.toml",
+                                           {{"tolerance_mm", "max_memory_gb = 0.3\ntolerance_mm"},
+                                            {"stepover = 0.4", "stepover = 0.002"}});
+    expect_refused(dir, "run " + q(job) + " -o " + q(dir / "out"),
+                   {job.string(), "key 'operation[2].stepover': planning lines 0.002 mm apart",
+                    "mm or more fits"},
+                   "plaque.toml\n");
+}
+
 TEST_CASE("a stepover below one cell is honoured and the report says the spacing used")
 {
     // 100 px across 80 mm: 0.8 mm cells, finishing lines 0.3 mm apart at most.

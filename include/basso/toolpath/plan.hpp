@@ -114,6 +114,13 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
 /// plus the process's own ~10 MB), before the moves: a program's size is
 /// held against max_gcode_mb once it is planned.
 double estimated_planning_bytes(double cells);
+/// The same for planning `job` on a relief of rows x cols cells, with the raster finishing's
+/// profile points, all held until they are fitted: a line every stepover
+/// across the relief, a point every cell along it (50 B each, fitted to
+/// `basso mill` at stepovers 0.5 to 0.01 mm; the 3 mm ball's peak at 0.01 mm
+/// was 367 MB, the estimate 357 MB). A raster's fitted moves are fewer than
+/// its points, except where the tolerance keeps almost every point.
+double estimated_planning_bytes(int rows, int cols, double pixel_mm, const MillJob& job);
 
 /// Adds the toolpath's motions to stats.moves and their true path lengths
 /// (helices with their Z travel, splines along the curve: core/linearize.hpp)
