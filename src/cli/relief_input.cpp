@@ -61,7 +61,15 @@ HeightField load_mesh(const ReliefInputOptions& options, const Progress& progres
     raster.width_px = options.width_px.value_or(default_mesh_width_px);
     if (options.grid.pixel_mm)
         raster.pixel_mm = require_positive(*options.grid.pixel_mm, "pixel");
-    const io::RasterSize size = io::raster_size(mesh, raster);
+    const io::RasterSize size = [&] {
+        try {
+            return io::raster_size(mesh, raster);
+        } catch (const InputError& e) { // a grid too large: the setting that made it so
+            if (e.source() != "rasterize")
+                throw;
+            throw InputError(options.grid.pixel_mm ? "pixel" : "width", e.problem());
+        }
+    }();
     check_relief_memory(options, size.rows, size.cols, size.pixel);
     if (options.before_relief) // --size-mm scales the model: its width is then the relief's
         options.before_relief(size.rows, size.cols,

@@ -52,6 +52,8 @@ TEST_CASE("a relief too big for the memory is refused before it is made")
                    {"--width-px", "the limit set is 50 MB"});
     expect_refused(dir, "relief " + mesh + " --pixel 0.01 --max-memory 0.1 -o " + q(dir / "r.exr"),
                    {"--pixel: a grid of 0.01 mm cells", "mm or larger fit"});
+    expect_refused(dir, "relief " + mesh + " --pixel 0.0001 -o " + q(dir / "r.exr"),
+                   {"--pixel: grid of 771613x676575 cells is larger than basso accepts"});
     // What the message says fits does fit.
     const auto run =
         run_basso("-q relief " + mesh + " --width-px 200 --max-memory 0.5 -o " + q(dir / "r.exr"));
