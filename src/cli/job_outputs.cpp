@@ -85,6 +85,7 @@ std::string deviation_json(const DeviationSummary& d)
            ",\"gouged_cells\":" + std::to_string(d.gouged_cells) +
            ",\"max_leftover_mm\":" + num(d.max_leftover) +
            ",\"mean_leftover_mm\":" + num(d.mean_leftover) +
+           ",\"p95_leftover_mm\":" + num(d.p95_leftover) +
            ",\"leftover_cells\":" + std::to_string(d.leftover_cells) +
            ",\"cells_inside_boundary\":" + std::to_string(d.cells) + "}";
 }
@@ -112,8 +113,10 @@ void operations_json(std::ostringstream& o, const JobSpec& job, const JobResult&
           << ",\"files\":" << files_json(res.files) << ",\"moves\":" << res.plan.moves
           << ",\"cut_length_mm\":" << num(res.plan.cut_length_mm)
           << ",\"rapid_length_mm\":" << num(res.plan.rapid_length_mm)
-          << ",\"estimated_s\":" << num(res.plan.seconds)
-          << ",\"simulated\":{\"feed_s\":" << num(t.feed_s) << ",\"rapid_s\":" << num(t.rapid_s)
+          << ",\"estimated_s\":" << num(res.plan.seconds);
+        if (op.rest)
+            o << ",\"rest\":true,\"rest_cells\":" << res.plan.rest_cells;
+        o << ",\"simulated\":{\"feed_s\":" << num(t.feed_s) << ",\"rapid_s\":" << num(t.rapid_s)
           << ",\"total_s\":" << num(t.total_s) << ",\"accelerated_s\":" << num(t.accelerated_s)
           << ",\"removed_mm3\":" << num(res.sim.removed_mm3)
           << ",\"lowest_z_mm\":" << num(res.sim.lowest_z) << ",\"warnings\":" << res.warnings

@@ -7,6 +7,7 @@
 #include "basso/morph/resample.hpp"
 #include "basso/toolpath/boundary.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -114,17 +115,26 @@ DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& bo
     s.max_gouge = d.max_gouge;
     s.gouged_cells = d.gouged_cells;
     double sum = 0.0;
+    std::vector<float> inside;
+    inside.reserve(d.leftover.size());
     for (int r = 0; r < d.leftover.rows(); ++r)
         for (int c = 0; c < d.leftover.cols(); ++c) {
             if (!boundary.inside(d.leftover.x_of(c), d.leftover.y_of(r)))
                 continue;
             const double left = d.leftover.at(r, c);
+            inside.push_back(d.leftover.at(r, c));
             ++s.cells;
             sum += left;
             s.max_leftover = std::max(s.max_leftover, left);
             s.leftover_cells += left > d.tolerance ? 1 : 0;
         }
     s.mean_leftover = s.cells ? sum / static_cast<double>(s.cells) : 0.0;
+    if (!inside.empty()) {
+        const auto at = inside.begin() +
+                        static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(inside.size() - 1));
+        std::nth_element(inside.begin(), at, inside.end());
+        s.p95_leftover = *at;
+    }
     return s;
 }
 
@@ -139,26 +149,67 @@ std::vector<std::string> files_of(const JobResult& r, int tool)
     return names;
 }
 
-/// Simulates every operation in order, each on the stock the previous one left.
-void simulate_all(const JobSpec& job, JobResult& r, const Progress& progress)
-{
-    const toolpath::Boundary boundary(r.relief_z, job.boundary);
-    sim::SimOptions options;
-    options.time = job.post.machine; // the post's [machine], the job's [machine] over it
-    for (std::size_t k = 0; k < r.planned.program.operations.size(); ++k) {
-        const gcode::Program& program = r.planned.operation_programs.at(k);
-        options.start = k > 0 ? &r.cut : nullptr;
-        const tool::Cutter& cutter = job.operations[k].tool.cutter;
-        sim::SimResult result = sim::simulate(program, cutter, r.stock, options, progress);
-        r.deviation = sim::compare_with_target(result, program, r.relief_z, job.tolerance_mm);
-        OperationResult& op = r.operations.at(k);
-        op.sim = result.stats;
-        op.warnings = result.warnings.size();
-        op.after = summarize(r.deviation, boundary);
-        r.cut = std::move(result.cut);
+/// Simulates the operations in order, each on the stock the previous one
+/// left, as far as asked: a rest operation needs the stock before it while
+/// the job is still being planned.
+class Simulation {
+public:
+    Simulation(const JobSpec& job, JobResult& r, const Progress& progress)
+        : m_job(job), m_r(r), m_progress(progress), m_boundary(r.relief_z, job.boundary)
+    {
+        m_options.time = job.post.machine; // the post's [machine], the job's [machine] over it
     }
-    r.final_deviation = r.operations.back().after;
-}
+
+    /// Simulates operations [done, end) of `programs`.
+    void run_to(const std::vector<gcode::Program>& programs, std::size_t end)
+    {
+        for (; m_done < end; ++m_done) {
+            const std::size_t k = m_done;
+            const gcode::Program& program = programs.at(k);
+            m_options.start = k > 0 ? &m_r.cut : nullptr;
+            const tool::Cutter& cutter = m_job.operations[k].tool.cutter;
+            sim::SimResult result =
+                sim::simulate(program, cutter, m_r.stock, m_options, m_progress);
+            m_r.deviation =
+                sim::compare_with_target(result, program, m_r.relief_z, m_job.tolerance_mm);
+            if (m_r.operations.size() <= k)
+                m_r.operations.resize(k + 1);
+            OperationResult& op = m_r.operations[k];
+            op.sim = result.stats;
+            op.warnings = result.warnings.size();
+            op.after = summarize(m_r.deviation, m_boundary);
+            m_r.cut = std::move(result.cut);
+        }
+    }
+
+    /// The stock after the operations simulated so far, on relief_z's grid
+    /// (each relief cell takes the stock cell under its centre).
+    std::shared_ptr<const HeightField> stock_on_relief_grid() const
+    {
+        const HeightField& grid = m_r.relief_z;
+        auto out = std::make_shared<HeightField>(grid.rows(), grid.cols(), grid.pixel(), 0.0f);
+        const HeightField& cut = m_r.cut;
+        if (m_done == 0) // the untouched stock top
+            return out;
+        for (int r = 0; r < grid.rows(); ++r)
+            for (int c = 0; c < grid.cols(); ++c) {
+                const int sc =
+                    std::clamp(static_cast<int>(grid.x_of(c) / cut.pixel()), 0, cut.cols() - 1);
+                const int sj =
+                    std::clamp(static_cast<int>(grid.y_of(r) / cut.pixel()), 0, cut.rows() - 1);
+                out->at(r, c) = cut.at(cut.rows() - 1 - sj, sc);
+            }
+        return out;
+    }
+
+private:
+    const JobSpec& m_job;
+    JobResult& m_r;
+    const Progress& m_progress;
+    const toolpath::Boundary m_boundary;
+    sim::SimOptions m_options;
+    std::size_t m_done = 0;
+};
 
 } // namespace
 
@@ -189,7 +240,12 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
         throw InputError(job.file.string(), "", "key 'output.sim_pixel_mm': " + e.problem());
     }
     progress.update("run: toolpaths", 0.0);
-    r.planned = plan_job(job, r.relief_z, thickness, progress);
+    Simulation simulation(job, r, progress);
+    r.planned = plan_job(job, r.relief_z, thickness, progress,
+                         [&](const PlannedJob& planned, std::size_t k) {
+                             simulation.run_to(planned.operation_programs, k);
+                             return simulation.stock_on_relief_grid();
+                         });
     clock.lap("toolpaths");
     r.gcode = gcode::write_gcode(r.planned.program, job.post);
     double bytes = 0.0;
@@ -205,14 +261,15 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     }
     for (const auto& path : gcode::gcode_file_paths(job.name + "." + job.post.extension, r.gcode))
         r.gcode_names.push_back(path.filename().string());
-    r.operations.resize(r.planned.program.operations.size());
+    r.operations.resize(r.planned.program.operations.size()); // keeps what a rest step simulated
     for (std::size_t k = 0; k < r.operations.size(); ++k) {
         r.operations[k].plan = r.planned.stats[k];
         r.operations[k].files = files_of(r, r.planned.tool_numbers[k]);
     }
     clock.lap("G-code");
     progress.update("run: simulation", 0.0);
-    simulate_all(job, r, progress);
+    simulation.run_to(r.planned.operation_programs, r.planned.operation_programs.size());
+    r.final_deviation = r.operations.back().after;
     clock.lap("simulation");
     return r;
 }

@@ -24,6 +24,7 @@ struct DeviationSummary {
     std::size_t gouged_cells = 0; ///< gouge > tolerance
     double max_leftover = 0.0;
     double mean_leftover = 0.0;
+    double p95_leftover = 0.0;      ///< 95 % of the cells inside the boundary have no more
     std::size_t leftover_cells = 0; ///< leftover > tolerance, inside the boundary
     std::size_t cells = 0;          ///< cells inside the boundary
 };

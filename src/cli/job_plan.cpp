@@ -60,6 +60,11 @@ void append(PlannedJob& planned, const JobSpec& spec, std::size_t k, toolpath::O
     planned.stats.push_back(stats);
     planned.tool_numbers.push_back(number);
     program.operations.push_back(std::move(op));
+    // It alone, written and parsed back: what the estimate and the simulator read.
+    const std::size_t n = program.operations.size() - 1;
+    const auto files = gcode::write_gcode(single_operation(planned, n), spec.post);
+    planned.operation_programs.push_back(gcode::parse_program(
+        files.front().text, spec.name + " operation " + std::to_string(n + 1)));
 }
 
 } // namespace
@@ -83,6 +88,14 @@ toolpath::MillJob mill_job(const JobSpec& spec, std::size_t k, double thickness)
     job.arcs = spec.arcs;
     job.splines = spec.arcs && spec.post.splines.mode == gcode::SplineMode::g5;
     job.stepdown_mm = finish.stepdown_mm;
+    if (finish.rest) { // the openings of the earlier finishing tools, until plan_job has the stock
+        job.rest.enabled = true;
+        for (std::size_t i = 0; i < k; ++i)
+            if (spec.operations[i].kind == OperationKind::finishing)
+                job.rest.from.push_back(spec.operations[i].tool.cutter);
+        job.rest.min_mm = finish.rest_min_mm.value_or(-1.0);
+        job.rest.margin_mm = finish.rest_margin_mm.value_or(-1.0);
+    }
     if (rough) {
         job.rough_tool = rough->tool.cutter;
         job.rough_stepover_mm = rough->stepover_mm;
@@ -119,13 +132,16 @@ std::string job_key(const std::string& setting, const JobSpec& spec, std::size_t
         {"grid", "grid_mm"},
         {"boundary", "boundary.shape"},
         {"margin", "boundary.margin_mm"},
+        {"rest", finish + ".rest"},
+        {"rest min", finish + ".rest_min_mm"},
+        {"rest margin", finish + ".rest_margin_mm"},
     };
     const auto found = keys.find(setting);
     return found != keys.end() ? found->second : "";
 }
 
 PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thickness,
-                    const Progress& progress)
+                    const Progress& progress, const StockBefore& stock_before)
 {
     PlannedJob planned;
     planned.program.name = spec.name;
@@ -138,7 +154,10 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         const JobOperation* rough = rough_before(spec, k);
         toolpath::MillPlan plan;
         try {
-            plan = toolpath::plan_mill(relief_z, mill_job(spec, k, thickness), progress);
+            toolpath::MillJob job = mill_job(spec, k, thickness);
+            if (op.rest && stock_before) // roughing and earlier finishing as they really cut
+                job.rest.left = stock_before(planned, k);
+            plan = toolpath::plan_mill(relief_z, job, progress);
         } catch (const InputError& e) {
             rethrow_for_job(e, spec, k);
         }
@@ -146,18 +165,15 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         if (rough)
             append(planned, spec, k - 1, std::move(ops.front()));
         append(planned, spec, k, std::move(ops.back()));
+        planned.stats.back().rest_cells = plan.stats.rest_cells;
     }
     // The one estimate, per operation on the very program the simulation
     // reads (each operation alone, written and parsed back), so the job
     // report and the header agree with it.
     double seconds = 0.0;
-    for (std::size_t k = 0; k < planned.stats.size(); ++k) {
-        const auto files = gcode::write_gcode(single_operation(planned, k), spec.post);
-        planned.operation_programs.push_back(gcode::parse_program(
-            files.front().text, spec.name + " operation " + std::to_string(k + 1)));
+    for (std::size_t k = 0; k < planned.stats.size(); ++k)
         seconds += planned.stats[k].seconds =
-            sim::estimate_time(planned.operation_programs.back(), spec.post.machine).accelerated_s;
-    }
+            sim::estimate_time(planned.operation_programs[k], spec.post.machine).accelerated_s;
     planned.program.estimated_seconds = seconds;
     return planned;
 }

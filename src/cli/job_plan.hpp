@@ -9,6 +9,8 @@
 #include "basso/gcode/parser.hpp"
 #include "basso/toolpath/plan.hpp"
 
+#include <functional>
+#include <memory>
 #include <vector>
 
 namespace basso::cli {
@@ -23,12 +25,18 @@ struct PlannedJob {
     std::vector<gcode::Program> operation_programs;
 };
 
+/// The stock surface (machine Z, on relief_z's grid) the operations planned
+/// so far leave before operation k: what a rest operation starts from.
+using StockBefore =
+    std::function<std::shared_ptr<const HeightField>(const PlannedJob& planned, std::size_t k)>;
+
 /// Plans every operation of `job` over `relief_z` (machine Z on the machine
 /// grid). stock_thickness_mm goes into the program header. Throws
 /// InputError(job file, ...) naming the operation's key for bad parameters,
-/// JobError when there is nothing to cut.
+/// JobError when there is nothing to cut. A rest operation starts from
+/// stock_before (when given), else from its earlier finishing tools' openings.
 PlannedJob plan_job(const JobSpec& job, const HeightField& relief_z, double stock_thickness_mm,
-                    const Progress& progress);
+                    const Progress& progress, const StockBefore& stock_before = {});
 
 /// The plan_mill job of finishing operation k of `job` (with the roughing
 /// just before it, if any), its real feeds and speeds.

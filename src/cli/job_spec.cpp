@@ -308,6 +308,13 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
             t.fail("allowance_mm", "only roughing leaves an allowance");
         op.allowance_mm = *allowance;
     }
+    op.rest = t.boolean("rest").value_or(false);
+    op.rest_min_mm = t.positive("rest_min_mm", true);
+    op.rest_margin_mm = t.positive("rest_margin_mm", true);
+    if (rough && op.rest)
+        t.fail("rest", "roughing cannot be a rest operation; rest = true is for finishing");
+    if (!op.rest && (op.rest_min_mm || op.rest_margin_mm))
+        t.fail(op.rest_min_mm ? "rest_min_mm" : "rest_margin_mm", "needs rest = true");
     read_cutting_data(t, op);
     return op;
 }
@@ -330,6 +337,8 @@ void JobLoader::read_operations(JobTable& root)
             op.pattern == toolpath::FinishPattern::contour && op.stepdown_mm != before->stepdown_mm)
             t.fail("stepdown_mm",
                    "contour finishing after roughing shares its stepdown_mm: give both the same");
+        if (op.rest && (!before || before->kind == OperationKind::roughing))
+            t.fail("rest", "a rest operation needs a finishing operation just before it");
     }
     if (m_job.operations.back().kind == OperationKind::roughing)
         root.fail("operation",

@@ -32,6 +32,10 @@ struct JobOperation {
     std::optional<double> stepdown_mm; ///< none: plan_mill's default (MillJob::stepdown_mm)
     double allowance_mm = toolpath::default_allowance_mm; ///< roughing
     toolpath::CuttingData cutting; ///< resolved (job, else tool library, else default)
+    /// rest = true: only where the stock the earlier operations left stands
+    /// more than rest_min_mm above what this tool can leave (toolpath/rest.hpp).
+    bool rest = false;
+    std::optional<double> rest_min_mm, rest_margin_mm; ///< none: the defaults
     /// A readable name: "roughing flat-6", "finishing ball-3.175 at 90 deg".
     std::string label() const;
 };

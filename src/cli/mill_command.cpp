@@ -24,9 +24,10 @@ namespace basso::cli {
 namespace {
 
 struct MillOptions {
-    std::string input, output, post, tool, tools, rough_tool;
+    std::string input, output, post, tool, tools, rough_tool, rest_from;
     GridSizeOptions grid;
     std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm, ramp;
+    std::optional<double> rest_min, rest_margin;
     std::string stepover = number_text(toolpath::default_stepover_percent) + "%";
     double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
     double max_gcode_mb = default_max_gcode_mb;
@@ -58,6 +59,9 @@ const SettingNames mill_flags = {
     {"margin", "--margin"},
     {"grid", "--grid"},
     {"post", "--post"},
+    {"rest", "--rest-from"},
+    {"rest min", "--rest-min"},
+    {"rest margin", "--rest-margin"},
 };
 
 std::string with_default(const std::string& text, double value, const std::string& more = "")
@@ -128,6 +132,16 @@ void add_options(CLI::App& app, MillOptions& o)
         "--grid", o.grid_mm,
         "resample the relief to this machine grid in mm (default: the relief's own grid; raster "
         "lines between cell rows when whole cells would lose > 10 % of the stepover)");
+    app.add_option("--rest-from", o.rest_from,
+                   "rest finishing: SPEC[,SPEC...] of the tools that already finished this "
+                   "relief; cut only where this tool leaves less than they did");
+    app.add_option("--rest-min", o.rest_min,
+                   "rest finishing: material (mm) the earlier tools leave above this tool's "
+                   "surface that counts as rest (default " +
+                       number_text(toolpath::default_rest_min_tolerances) + "x --tolerance)");
+    app.add_option("--rest-margin", o.rest_margin,
+                   "rest finishing: grow the rest region by this much, mm (default the tool's "
+                   "tip radius)");
     app.add_option("--toolpath-png", o.toolpath_png,
                    "draw the toolpath over the shaded relief (.png)");
     app.add_flag("--no-arcs", o.no_arcs, "fit lines only (no G2/G3, no G5 splines on contours)");
@@ -146,16 +160,35 @@ std::vector<std::filesystem::path> post_dirs()
 struct Tools {
     tool::ToolEntry finish;
     std::optional<tool::ToolEntry> rough;
+    std::vector<tool::Cutter> rest_from;
 };
+
+/// The comma-separated SPECs or names of --rest-from.
+std::vector<tool::Cutter> rest_tools(const std::string& list, const tool::ToolLibrary* library)
+{
+    std::vector<tool::Cutter> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string item = list.substr(start, comma - start);
+        if (item.empty())
+            throw InputError("--rest-from", "'" + list + "' has an empty tool SPEC");
+        out.push_back(tool::resolve_tool(item, library, "--rest-from").cutter);
+        start = comma + 1;
+    }
+    return out;
+}
 
 Tools resolve_tools(const MillOptions& o)
 {
     std::optional<tool::ToolLibrary> library;
     if (!o.tools.empty())
         library = tool::load_tool_library(o.tools);
-    Tools t{tool::resolve_tool(o.tool, library ? &*library : nullptr, "--tool"), std::nullopt};
+    Tools t{tool::resolve_tool(o.tool, library ? &*library : nullptr, "--tool"), std::nullopt, {}};
     if (!o.rough_tool.empty())
         t.rough = tool::resolve_tool(o.rough_tool, library ? &*library : nullptr, "--rough-tool");
+    if (!o.rest_from.empty())
+        t.rest_from = rest_tools(o.rest_from, library ? &*library : nullptr);
     return t;
 }
 
@@ -222,6 +255,16 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
         job.rough_description = t.rough->cutter.describe();
         job.rough_cutting = toolpath::cutting_data(given, *t.rough);
     }
+    job.rest.enabled = !t.rest_from.empty();
+    job.rest.from = t.rest_from;
+    if (o.rest_min) // negative means "the default" to plan_mill, not to --rest-min
+        job.rest.min_mm = *o.rest_min < 0 ? std::numeric_limits<double>::quiet_NaN() : *o.rest_min;
+    if (o.rest_margin)
+        job.rest.margin_mm =
+            *o.rest_margin < 0 ? std::numeric_limits<double>::quiet_NaN() : *o.rest_margin;
+    if ((o.rest_min || o.rest_margin) && !job.rest.enabled)
+        throw InputError(o.rest_min ? "--rest-min" : "--rest-margin",
+                         "applies to rest finishing only: give --rest-from");
     naming_settings(mill_flags, [&] { toolpath::validate_mill_job(job); });
     return job;
 }
@@ -280,6 +323,11 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                 plan.stats.links.retracts, plan.stats.seconds / 60.0, file_count,
                 file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0,
                 format_seconds(seconds).c_str(), o.output.c_str());
+    if (job.rest.enabled)
+        std::printf("mill: rest region %zu of %zu cells (%.1f %%)\n", plan.stats.rest_cells,
+                    relief.size(),
+                    100.0 * static_cast<double>(plan.stats.rest_cells) /
+                        static_cast<double>(std::max<std::size_t>(1, relief.size())));
     return 0;
 }
 

@@ -95,6 +95,17 @@ void validate_mill_job(const MillJob& job)
     if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
         throw InputError("ramp", "must be an angle from horizontal in [0, 90) degrees");
     require_finite(job.boundary.margin_mm, "margin");
+    if (job.rest.enabled) {
+        if (job.rough_tool)
+            throw InputError("rest", "a rest operation follows finishing, not roughing");
+        if (!job.rest.left && job.rest.from.empty())
+            throw InputError("rest", "needs the tools that finished the relief before");
+        // < 0 is "the default"; NaN is how a front end says a negative value was given.
+        if (!std::isfinite(job.rest.min_mm) && !(job.rest.min_mm < 0))
+            throw InputError("rest min", "must be 0 mm or more");
+        if (!std::isfinite(job.rest.margin_mm) && !(job.rest.margin_mm < 0))
+            throw InputError("rest margin", "must be 0 mm or more");
+    }
 }
 
 void require_flute_reach(const tool::Cutter& cutter, double depth_mm, const std::string& setting)
@@ -231,7 +242,7 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
 }
 
 Operation finishing(const HeightField& relief, const MillJob& job, const Boundary& boundary,
-                    int tool, MillStats& stats, const Progress& progress)
+                    int tool, MillStats& stats, const Progress& progress, const RestRegion* region)
 {
     auto clock = std::chrono::steady_clock::now();
     const DropCutter drop(relief, job.finish_tool, rim_margin_mm);
@@ -245,6 +256,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         // Room for the fitted curves' chords inside the level (FitParams::chord_sag_mm).
         c.level_margin_mm = rim_margin_mm + 0.05 * job.tolerance_mm;
         passes = contour_passes(drop, boundary, c);
+        if (region)
+            passes = clip_passes(passes, *region);
     } else {
         RasterParams r;
         r.angle_deg = job.angle_deg;
@@ -257,9 +270,13 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         r.profile.below_mm += raster_lift_to_profile * job.tolerance_mm;
         r.on_grid = true;
         r.progress = progress;
+        r.region = region;
         passes = raster_passes(drop, boundary, r);
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
     }
+    if (region) // a zigzag line may be cut either way; contours and one-way lines keep theirs
+        passes = order_nearest(std::move(passes), job.pattern == FinishPattern::zigzag ||
+                                                      job.pattern == FinishPattern::cross);
     stats.timings.passes_s += seconds_since(clock);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;
@@ -313,18 +330,27 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
         plan.stats.timings.roughing_s = seconds_since(clock);
         tool = 2;
     }
+    std::optional<RestRegion> region;
+    if (job.rest.enabled) {
+        progress.update("mill: rest region", 0.0);
+        auto clock = std::chrono::steady_clock::now();
+        region = rest_region_for(relief_z, job.finish_tool, job.rest, job.tolerance_mm);
+        plan.stats.rest_cells = region->count();
+        plan.stats.timings.rest_s = seconds_since(clock);
+    }
     progress.update("mill: finishing", job.rough_tool ? 0.5 : 0.0);
     program.tools.push_back(
         {tool, job.finish_description.empty() ? job.finish_tool.spec() : job.finish_description,
          job.finish_tool.diameter()});
     program.operations.push_back(finishing(relief_z, job, boundary, tool, plan.stats,
-                                           progress.part(job.rough_tool ? 0.5 : 0.0, 0.9)));
+                                           progress.part(job.rough_tool ? 0.5 : 0.0, 0.9),
+                                           region ? &*region : nullptr));
     progress.done("mill: finishing");
     auto clock = std::chrono::steady_clock::now();
     for (const Operation& op : program.operations)
         measure_toolpath(op.path, plan.stats);
     plan.stats.timings.estimate_s = seconds_since(clock);
-    if (plan.stats.cut_length_mm <= 0)
+    if (plan.stats.cut_length_mm <= 0 && !job.rest.enabled)
         throw JobError("mill: nothing to cut inside the boundary");
     return plan;
 }

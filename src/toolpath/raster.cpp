@@ -68,9 +68,17 @@ bool reversed_line(const RasterParams& p, int k)
 /// The spans of one line (origin o, direction u) in cutting order, each as
 /// its start and end parameter.
 std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const Frame& f,
-                                                 double ox, double oy, bool reverse)
+                                                 double ox, double oy, bool reverse,
+                                                 const RestRegion* region)
 {
     auto spans = boundary.clip(ox, oy, f.ux, f.uy, f.t_min - 1e-9, f.t_max + 1e-9);
+    if (region) {
+        std::vector<std::pair<double, double>> inside;
+        for (const auto& [b0, b1] : spans)
+            for (const auto& s : region->clip(ox, oy, f.ux, f.uy, b0, b1))
+                inside.push_back(s);
+        spans = std::move(inside);
+    }
     if (reverse) {
         std::reverse(spans.begin(), spans.end());
         for (auto& s : spans)
@@ -102,7 +110,7 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
     for (int k = 0; k < lines; ++k) {
         const double off = lines > 1 ? f.n_min + k * spacing : 0.5 * (f.n_min + f.n_max);
         const double ox = off * f.nx, oy = off * f.ny;
-        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, k))) {
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, k), p.region)) {
             Pass pass;
             pass.plane = plane;
             pass.points = drop_profile(drop, ox + t0 * f.ux, oy + t0 * f.uy, ox + t1 * f.ux,
@@ -162,7 +170,7 @@ std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
         const double c = coords[static_cast<std::size_t>(m)];
         const double ox = axis == GridAxis::x ? 0.0 : c, oy = axis == GridAxis::x ? c : 0.0;
         const double u = axis == GridAxis::x ? f.ux : f.uy; // along coordinate = t * u
-        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m))) {
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m), p.region)) {
             Pass pass;
             pass.plane = plane;
             pass.points = grid.profile_at(c, t0 * u, t1 * u, p.profile);

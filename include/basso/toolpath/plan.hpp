@@ -11,6 +11,7 @@
 #include "basso/toolpath/fit.hpp"
 #include "basso/toolpath/links.hpp"
 #include "basso/toolpath/raster.hpp"
+#include "basso/toolpath/rest.hpp"
 #include "basso/toolpath/toolpath.hpp"
 
 #include <optional>
@@ -53,6 +54,10 @@ struct MillJob {
     /// always plunge; < 0 = the default: 5 deg for roughing and for a flat
     /// or bull finishing tool, plunge for a ball, tapered ball or V-bit.
     double ramp_deg = -1.0;
+    /// Rest finishing (rest.hpp): the finishing operation cuts only where it
+    /// can leave less than the earlier tools did; passes clipped to that
+    /// region and ordered nearest-neighbour. Not with a roughing tool.
+    RestSettings rest;
 };
 
 /// The stepdown plan_mill uses: job.stepdown_mm, or its default.
@@ -65,7 +70,8 @@ double stepdown_of(const MillJob& job);
 ///   (likewise for the roughing tool), "rough tool" (flat or ball), "stepdown",
 ///   "allowance", "tolerance", "feed" / "plunge" / "rpm" (finishing),
 ///   "rough feed" / "rough plunge" / "rough rpm", "safe z", "angle", "ramp",
-///   "margin".
+///   "margin", "rest" (with a roughing tool, or without an earlier surface),
+///   "rest min", "rest margin".
 void validate_mill_job(const MillJob& job);
 
 /// Wall-clock seconds per planning stage (for benchmarks; not part of the result).
@@ -76,6 +82,7 @@ struct MillTimings {
     double links_s = 0.0;    ///< linking passes (stay-down checks)
     double roughing_s = 0.0; ///< the whole roughing operation
     double estimate_s = 0.0; ///< measuring the toolpath (measure_toolpath)
+    double rest_s = 0.0;     ///< rest finishing: the rest region (openings, growing)
 };
 
 struct MillStats {
@@ -87,6 +94,7 @@ struct MillStats {
                                   ///< from the one estimate (sim::estimate_time)
     double grid_mm = 0.0;         ///< the machine grid's pixel (the relief's as given)
     double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
+    std::size_t rest_cells = 0;   ///< rest finishing: cells of the grown rest region
     MillTimings timings;
     LinkStats links;
 };
@@ -105,7 +113,8 @@ void require_flute_reach(const tool::Cutter& cutter, double depth_mm, const std:
 /// Plans the job. Throws InputError for invalid settings (validate_mill_job;
 /// "boundary" / "margin" for a boundary that does not fit the stock, "finish
 /// tool" / "rough tool" for a tool larger than the stock), JobError when
-/// there is nothing to cut.
+/// there is nothing to cut (a rest operation with an empty region is not an
+/// error: its operation has no passes).
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
                    const Progress& progress = Progress());
 

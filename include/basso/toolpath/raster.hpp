@@ -5,6 +5,7 @@
 #include "basso/toolpath/boundary.hpp"
 #include "basso/toolpath/pass.hpp"
 #include "basso/toolpath/profile.hpp"
+#include "basso/toolpath/rest_region.hpp"
 
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct RasterParams {
     /// edge rows at the largest spacing <= stepover_mm, between the rows;
     /// never more than stepover_mm apart. Other angles ignore it.
     bool on_grid = false;
+    /// Rest finishing: only the parts of each line that run through these
+    /// cells (RestRegion::clip) are profiled; nullptr = the whole boundary.
+    /// Must outlive the call.
+    const RestRegion* region = nullptr;
     /// Fraction of the lines done, from the first OpenMP thread.
     Progress progress;
 };

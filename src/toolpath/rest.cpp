@@ -1,0 +1,236 @@
+#include "basso/toolpath/rest.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/morph/cl_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace basso::toolpath {
+
+double rest_default_margin(const tool::Cutter& cutter)
+{
+    // A tapered ball's radius is its shank's: growing a detail region by
+    // that would turn most of a relief into "rest".
+    return cutter.shape() == tool::Shape::tapered_ball ? cutter.tip_radius() : cutter.radius();
+}
+
+HeightField surface_left_by(const HeightField& relief, const std::vector<tool::Cutter>& tools)
+{
+    if (tools.empty())
+        throw InputError("rest", "needs the tools that finished the relief before");
+    HeightField left = morph::opening(relief, tools.front());
+    for (std::size_t k = 1; k < tools.size(); ++k) {
+        const HeightField other = morph::opening(relief, tools[k]);
+        for (std::size_t i = 0; i < left.size(); ++i)
+            left.heights()[i] = std::min(left.heights()[i], other.heights()[i]);
+    }
+    return left;
+}
+
+RestRegion rest_region(const HeightField& left, const HeightField& opened, double min_mm,
+                       double margin_mm)
+{
+    if (!(min_mm >= 0) || !std::isfinite(min_mm))
+        throw InputError("rest min", "must be 0 mm or more");
+    if (!(margin_mm >= 0) || !std::isfinite(margin_mm))
+        throw InputError("rest margin", "must be 0 mm or more");
+    if (left.rows() != opened.rows() || left.cols() != opened.cols() ||
+        std::fabs(left.pixel() - opened.pixel()) > 1e-9 * opened.pixel())
+        throw InputError("rest", "the surface left before is not on the relief's grid");
+    std::vector<unsigned char> cells(opened.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        // The comparison in double: float differences of nearby heights are exact.
+        const double excess =
+            static_cast<double>(left.heights()[i]) - static_cast<double>(opened.heights()[i]);
+        cells[i] = excess > min_mm ? 1 : 0;
+    }
+    return RestRegion(opened.rows(), opened.cols(), opened.pixel(), std::move(cells))
+        .grown(margin_mm);
+}
+
+RestRegion rest_region_for(const HeightField& relief, const tool::Cutter& cutter,
+                           const RestSettings& settings, double tolerance_mm)
+{
+    const double min_mm =
+        settings.min_mm < 0 ? default_rest_min_tolerances * tolerance_mm : settings.min_mm;
+    const double margin = settings.margin_mm < 0 ? rest_default_margin(cutter) : settings.margin_mm;
+    const HeightField opened = morph::opening(relief, cutter);
+    if (settings.left)
+        return rest_region(*settings.left, opened, min_mm, margin);
+    return rest_region(surface_left_by(relief, settings.from), opened, min_mm, margin);
+}
+
+std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion& region)
+{
+    std::vector<Pass> out;
+    for (const Pass& pass : passes) {
+        Pass piece;
+        piece.plane = pass.plane;
+        auto flush = [&] {
+            if (piece.points.size() >= 2)
+                out.push_back(std::move(piece));
+            piece = Pass{};
+            piece.plane = pass.plane;
+        };
+        const auto& pts = pass.points;
+        if (pts.size() == 1 && region.inside(pts[0].x, pts[0].y))
+            out.push_back(pass);
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+            const Vec3 a = pts[k], b = pts[k + 1];
+            const double len = std::hypot(b.x - a.x, b.y - a.y);
+            auto at = [&](double t) {
+                const double s = len > 0 ? t / len : 0.0;
+                return Vec3{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)};
+            };
+            if (len <= 0) { // vertical move: keep it with its cell
+                if (region.inside(a.x, a.y) && !piece.points.empty())
+                    piece.points.push_back(b);
+                continue;
+            }
+            const auto spans =
+                region.clip(a.x, a.y, (b.x - a.x) / len, (b.y - a.y) / len, 0.0, len);
+            for (const auto& [t0, t1] : spans) {
+                const bool continues =
+                    t0 <= 1e-9 && !piece.points.empty() && distance(piece.points.back(), a) < 1e-9;
+                if (!continues) {
+                    flush();
+                    piece.points.push_back(at(t0));
+                }
+                piece.points.push_back(t1 >= len - 1e-9 ? b : at(t1));
+            }
+            if (spans.empty() || spans.back().second < len - 1e-9)
+                flush();
+        }
+        flush();
+    }
+    std::erase_if(out, [](const Pass& p) {
+        double len = 0.0;
+        for (std::size_t k = 1; k < p.points.size(); ++k)
+            len += distance(p.points[k - 1], p.points[k]);
+        return len < 1e-6;
+    });
+    return out;
+}
+
+namespace {
+
+/// Pass ends in buckets of a square grid, for nearest-neighbour queries.
+class EndBuckets {
+public:
+    struct End {
+        std::size_t pass;
+        bool at_end; ///< the pass's last point (entering there reverses it)
+    };
+
+    EndBuckets(const std::vector<Pass>& passes, bool reversible) : m_passes(passes)
+    {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const Pass& p : passes)
+            for (const Vec3* v : {&p.points.front(), &p.points.back()}) {
+                x0 = std::min(x0, v->x), x1 = std::max(x1, v->x);
+                y0 = std::min(y0, v->y), y1 = std::max(y1, v->y);
+            }
+        const double n = static_cast<double>(std::max<std::size_t>(1, passes.size()));
+        m_size = std::max({(x1 - x0) / std::sqrt(n), (y1 - y0) / std::sqrt(n), 1e-3});
+        m_x0 = x0, m_y0 = y0;
+        m_nx = static_cast<int>((x1 - x0) / m_size) + 1;
+        m_ny = static_cast<int>((y1 - y0) / m_size) + 1;
+        m_buckets.resize(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny));
+        for (std::size_t k = 0; k < passes.size(); ++k) {
+            add(passes[k].points.front(), {k, false});
+            if (reversible)
+                add(passes[k].points.back(), {k, true});
+        }
+    }
+
+    /// The nearest end of an unused pass to `p`; false when none is left.
+    bool nearest(const Vec3& p, const std::vector<char>& used, End& best) const
+    {
+        const int bx = cell(p.x, m_x0, m_nx), by = cell(p.y, m_y0, m_ny);
+        double best_d = std::numeric_limits<double>::infinity();
+        const int rings = std::max(m_nx, m_ny);
+        for (int k = 0; k <= rings; ++k) {
+            // Every end in ring k + 1 is at least k bucket sizes away.
+            if (best_d < (k - 1) * m_size)
+                break;
+            for (int y = by - k; y <= by + k; ++y)
+                for (int x = bx - k; x <= bx + k; x += (y == by - k || y == by + k) ? 1 : 2 * k) {
+                    if (x < 0 || y < 0 || x >= m_nx || y >= m_ny)
+                        continue;
+                    for (const End& e : bucket(x, y)) {
+                        if (used[e.pass])
+                            continue;
+                        const Pass& pass = m_passes[e.pass];
+                        const Vec3& q = e.at_end ? pass.points.back() : pass.points.front();
+                        const double d = std::hypot(q.x - p.x, q.y - p.y);
+                        if (d < best_d)
+                            best_d = d, best = e;
+                    }
+                    if (k == 0)
+                        break;
+                }
+        }
+        return std::isfinite(best_d);
+    }
+
+    /// Forgets the used ends of bucket (x, y)'s neighbourhood lazily.
+    void prune(const std::vector<char>& used)
+    {
+        for (auto& b : m_buckets)
+            std::erase_if(b, [&](const End& e) { return used[e.pass] != 0; });
+    }
+
+private:
+    int cell(double v, double v0, int n) const
+    {
+        return std::clamp(static_cast<int>((v - v0) / m_size), 0, n - 1);
+    }
+    void add(const Vec3& p, End e)
+    {
+        m_buckets[static_cast<std::size_t>(cell(p.y, m_y0, m_ny)) * static_cast<std::size_t>(m_nx) +
+                  static_cast<std::size_t>(cell(p.x, m_x0, m_nx))]
+            .push_back(e);
+    }
+    const std::vector<End>& bucket(int x, int y) const
+    {
+        return m_buckets[static_cast<std::size_t>(y) * static_cast<std::size_t>(m_nx) +
+                         static_cast<std::size_t>(x)];
+    }
+
+    const std::vector<Pass>& m_passes;
+    double m_x0 = 0, m_y0 = 0, m_size = 1;
+    int m_nx = 1, m_ny = 1;
+    std::vector<std::vector<End>> m_buckets;
+};
+
+} // namespace
+
+std::vector<Pass> order_nearest(std::vector<Pass> passes, bool reversible)
+{
+    std::erase_if(passes, [](const Pass& p) { return p.points.empty(); });
+    if (passes.size() < 3)
+        return passes;
+    EndBuckets buckets(passes, reversible);
+    std::vector<char> used(passes.size(), 0);
+    std::vector<Pass> out;
+    out.reserve(passes.size());
+    used[0] = 1;
+    out.push_back(std::move(passes[0]));
+    for (std::size_t n = 1; n < passes.size(); ++n) {
+        if (n % 256 == 0) // keeps the buckets of a finished area from slowing every query
+            buckets.prune(used);
+        EndBuckets::End next{0, false};
+        if (!buckets.nearest(out.back().points.back(), used, next))
+            break;
+        used[next.pass] = 1;
+        Pass pass = std::move(passes[next.pass]);
+        if (next.at_end)
+            std::reverse(pass.points.begin(), pass.points.end());
+        out.push_back(std::move(pass));
+    }
+    return out;
+}
+
+} // namespace basso::toolpath

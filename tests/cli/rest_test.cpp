@@ -1,0 +1,146 @@
+// Rest finishing from the command line: `basso mill --rest-from` and a job
+// operation with rest = true (on the stock the earlier operations left);
+// bad values exit 2 with one line naming the flag or key.
+#include "test_support.hpp"
+
+#include "basso/io/exr.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+
+using namespace basso;
+using test::run_basso;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p)
+{
+    return "'" + p.string() + "'";
+}
+
+/// A dome with fine ripples a large ball cannot follow, heights >= 0 mm.
+HeightField rippled(int n, double pixel)
+{
+    HeightField f(n, n, pixel, 0.0f);
+    f.set_pixel_known(true);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+            const double x = (c + 0.5) / n * 2 - 1, y = (r + 0.5) / n * 2 - 1;
+            const double d2 = x * x + y * y;
+            const double ripple = (x > 0 ? 0.4 : 0.0) * std::sin(40 * x) * std::cos(30 * y);
+            f.at(r, c) = d2 < 0.8 ? static_cast<float>(1.0 + std::sqrt(1 - d2) + ripple) : 0.0f;
+        }
+    return f;
+}
+
+/// "cut 1.234 m" of a mill summary, in m.
+double cut_m(const std::string& out)
+{
+    std::smatch m;
+    REQUIRE(std::regex_search(out, m, std::regex("cut ([0-9.]+) m")));
+    return std::stod(m[1]);
+}
+
+std::string job_text(const fs::path& relief, const std::string& third)
+{
+    return "post = \"linuxcnc\"\n[input]\nimage = \"" + relief.string() +
+           "\"\n[relief]\nmethod = \"linear\"\nwidth_mm = 12\ndepth_mm = 1.5\n"
+           "[[operation]]\ntype = \"finishing\"\ntool = \"ball:2\"\nstepover = 0.3\n"
+           "[[operation]]\ntype = \"finishing\"\ntool = \"ball:0.6\"\nstepover = 0.1\n" +
+           third;
+}
+
+void expect_broken_job(const std::string& text, const std::string& key)
+{
+    test::TempDir dir;
+    const fs::path job = dir / "job.toml";
+    test::write_file(job, text);
+    const auto run = run_basso("run " + q(job) + " -o " + q(dir / "out"));
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(run.err.find("'" + key + "'") != std::string::npos);
+    CHECK(!fs::exists(dir / "out"));
+}
+
+} // namespace
+
+TEST_CASE("mill --rest-from cuts only the rest region")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "in.exr", rippled(80, 0.15));
+    const std::string base = "-q mill " + q(dir / "in.exr") +
+                             " --post linuxcnc --tool ball:0.6 "
+                             "--stepover 0.1 -o ";
+    const auto full = run_basso(base + q(dir / "full.ngc"));
+    INFO(full.err);
+    REQUIRE(full.exit_code == 0);
+    const auto rest = run_basso(base + q(dir / "rest.ngc") + " --rest-from ball:3,ball:2");
+    INFO(rest.err);
+    REQUIRE(rest.exit_code == 0);
+    CHECK(rest.out.find("rest region") != std::string::npos);
+    CHECK(cut_m(rest.out) > 0);
+    CHECK(cut_m(rest.out) < 0.8 * cut_m(full.out));
+
+    for (const auto& [args, word] : std::vector<std::pair<std::string, std::string>>{
+             {"--rest-from ball:x", "--rest-from"},
+             {"--rest-from ball:2,", "--rest-from"},
+             {"--rest-from ball:2 --rest-min -1", "--rest-min"},
+             {"--rest-margin 0.2", "--rest-margin"},
+             {"--rest-from ball:2 --rough-tool flat:2", "--rest-from"}}) {
+        const auto bad = run_basso(base + q(dir / "bad.ngc") + " " + args);
+        INFO(args << "\nstderr: " << bad.err);
+        CHECK(bad.exit_code == 2);
+        CHECK(bad.err.find(word) != std::string::npos);
+        CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+        CHECK(!fs::exists(dir / "bad.ngc"));
+    }
+}
+
+TEST_CASE("a job operation with rest = true finishes what the earlier ones left")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "relief.exr", rippled(60, 0.2));
+    const std::string full = job_text(dir / "relief.exr", "");
+    // The same as a rest operation after the 2 mm ball alone.
+    std::string rest = full;
+    rest.replace(rest.rfind("stepover = 0.1\n"), 15, "stepover = 0.1\nrest = true\n");
+    test::write_file(dir / "full.toml", full);
+    test::write_file(dir / "rest.toml", rest);
+    const auto a = run_basso("-q run " + q(dir / "full.toml") + " -o " + q(dir / "a"));
+    const auto b = run_basso("-q run " + q(dir / "rest.toml") + " -o " + q(dir / "b"));
+    INFO(a.err << b.err);
+    REQUIRE(a.exit_code == 0);
+    REQUIRE(b.exit_code == 0);
+    const std::string ja = test::read_file(dir / "a" / "report.json");
+    const std::string jb = test::read_file(dir / "b" / "report.json");
+    CHECK(jb.find("\"rest_cells\"") != std::string::npos);
+    // The rest program is shorter than the full second pass.
+    CHECK(fs::file_size(dir / "b" / "rest.ngc") < fs::file_size(dir / "a" / "full.ngc"));
+}
+
+TEST_CASE("rest keys: bad values exit 2 naming the key")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "relief.exr", rippled(30, 0.4));
+    const std::string job = job_text(dir / "relief.exr", "");
+    const std::string first = "tool = \"ball:2\"\nstepover = 0.3\n";
+    auto with = [&](const std::string& after_first, const std::string& after_second) {
+        std::string text = job;
+        text.replace(text.find(first), first.size(), first + after_first);
+        text.replace(text.rfind("stepover = 0.1\n"), 15, "stepover = 0.1\n" + after_second);
+        return text;
+    };
+    expect_broken_job(with("rest = true\n", ""), "operation[1].rest");
+    expect_broken_job(with("", "rest = true\nrest_min_mm = -1\n"), "operation[2].rest_min_mm");
+    expect_broken_job(with("", "rest_margin_mm = 0.2\n"), "operation[2].rest_margin_mm");
+    expect_broken_job(with("", "rest = 3\n"), "operation[2].rest");
+    const std::string rough =
+        "[[operation]]\ntype = \"roughing\"\ntool = \"flat:2\"\n[[operation]]\n"
+        "type = \"finishing\"\ntool = \"ball:0.6\"\nrest = true\n";
+    expect_broken_job(job + rough, "operation[4].rest");
+}
