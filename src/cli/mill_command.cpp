@@ -324,10 +324,11 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                 file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0,
                 format_seconds(seconds).c_str(), o.output.c_str());
     if (job.rest.enabled)
-        std::printf("mill: rest region %zu of %zu cells (%.1f %%)\n", plan.stats.rest_cells,
-                    relief.size(),
+        std::printf("mill: rest region %zu of %zu cells (%.1f %%), %d links straight, %d lifted\n",
+                    plan.stats.rest_cells, relief.size(),
                     100.0 * static_cast<double>(plan.stats.rest_cells) /
-                        static_cast<double>(std::max<std::size_t>(1, relief.size())));
+                        static_cast<double>(std::max<std::size_t>(1, relief.size())),
+                    plan.stats.links.direct, plan.stats.links.stay_down);
     return 0;
 }
 

@@ -26,7 +26,32 @@ bool link_clears(const DropCutter& drop, const Vec3& a, const Vec3& b, const Lin
            link_clears(drop, m, b, p, depth + 1, max_depth);
 }
 
+/// The straight link a-b is on or above drop-cutter + offset - below.
+bool line_clears(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p,
+                 int depth)
+{
+    const double low = std::min(a.z, b.z);
+    if (low >= drop.segment_bound(a.x, a.y, b.x, b.y) + p.offset_mm - p.below_mm)
+        return true;
+    if (depth >= 6)
+        return false;
+    const Vec3 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
+    return line_clears(drop, a, m, p, depth + 1) && line_clears(drop, m, b, p, depth + 1);
+}
+
 } // namespace
+
+bool can_link_direct(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p)
+{
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (!(len <= p.direct_max_mm))
+        return false;
+    // Quick rejection where the line dips under the surface at its middle.
+    const double mz = 0.5 * (a.z + b.z);
+    if (mz < drop.at(0.5 * (a.x + b.x), 0.5 * (a.y + b.y)) + p.offset_mm - p.below_mm)
+        return false;
+    return line_clears(drop, a, b, p, 0);
+}
 
 bool can_stay_down(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p)
 {
@@ -94,11 +119,11 @@ struct Builder {
         return false;
     }
     void retract(const Vec3& a) { path.rapid({a.x, a.y, std::max(a.z, p.safe_z_mm)}); }
-    void stay_down(const Vec3& a, const Vec3& b)
+    void stay_down(const Vec3& a, const Vec3& b, double clearance)
     {
         set_feed(p.feed_mm_min);
-        path.line({a.x, a.y, a.z + p.clearance_mm});
-        path.line({b.x, b.y, b.z + p.clearance_mm});
+        path.line({a.x, a.y, a.z + clearance});
+        path.line({b.x, b.y, b.z + clearance});
         // Down onto the next pass at the plunge rate: it may meet material.
         set_feed(p.plunge_mm_min);
         path.line(b);
@@ -110,6 +135,22 @@ struct Builder {
             path.add(m);
     }
 };
+
+/// The lift of a stay-down link from a to b, 0 when it must retract. With
+/// direct links on (rest finishing: thousands of short links, each going
+/// down at the plunge rate) the lowest of 1/10, 1/4 and all of the
+/// clearance that can_stay_down proves; else the clearance.
+double stay_down_lift(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p)
+{
+    if (p.direct_max_mm > 0)
+        for (double share : {0.1, 0.25}) {
+            LinkParams low = p;
+            low.clearance_mm = share * p.clearance_mm;
+            if (can_stay_down(drop, a, b, low))
+                return low.clearance_mm;
+        }
+    return can_stay_down(drop, a, b, p) ? p.clearance_mm : 0.0;
+}
 
 } // namespace
 
@@ -125,8 +166,13 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
             ++local.retracts;
         } else {
             const Vec3 from = passes[k - 1].end();
-            if (can_stay_down(drop, from, pass.start, params)) {
-                b.stay_down(from, pass.start);
+            if (params.direct_max_mm > 0 && can_link_direct(drop, from, pass.start, params)) {
+                b.set_feed(params.feed_mm_min);
+                path.line(pass.start);
+                ++local.direct;
+            } else if (const double lift = stay_down_lift(drop, from, pass.start, params);
+                       lift > 0) {
+                b.stay_down(from, pass.start, lift);
                 ++local.stay_down;
             } else {
                 b.retract(from);
@@ -142,6 +188,7 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
         stats->retracts += local.retracts;
         stats->stay_down += local.stay_down;
         stats->ramps += local.ramps;
+        stats->direct += local.direct;
     }
 }
 

@@ -293,7 +293,10 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
     const std::vector<FittedPass> fitted = fit_all(passes, fit);
     stats.timings.fit_s += seconds_since(clock);
-    link_passes(op.path, fitted, drop, finish_link_params(job, relief), &stats.links);
+    LinkParams links = finish_link_params(job, relief);
+    if (region) // many short links between region pieces: cut straight across where safe
+        links.direct_max_mm = std::max(16.0 * job.stepover_mm, 4.0 * relief.pixel());
+    link_passes(op.path, fitted, drop, links, &stats.links);
     stats.timings.links_s += seconds_since(clock);
     stats.passes += passes.size();
     return op;

@@ -7,6 +7,7 @@
 #include "basso/core/error.hpp"
 #include "basso/morph/brute_force.hpp"
 #include "basso/toolpath/contour.hpp"
+#include "basso/toolpath/links.hpp"
 #include "basso/toolpath/plan.hpp"
 #include "basso/toolpath/raster.hpp"
 #include "basso/toolpath/rest.hpp"
@@ -298,4 +299,35 @@ TEST_CASE("plan_mill rest finishing cuts only the rest region, much less than a 
     job.rough_tool.reset();
     job.rest.min_mm = std::numeric_limits<double>::infinity();
     CHECK_THROWS_AS(validate_mill_job(job), InputError);
+}
+
+TEST_CASE("a straight link is allowed only where it stays on or above the drop-cutter")
+{
+    const HeightField relief = detailed_relief(40, 40, 0.1, 5);
+    const DropCutter drop(relief, tool::Cutter::tapered_ball(0.5, 10.0, 3.175));
+    LinkParams p;
+    p.direct_max_mm = 1.0;
+    p.below_mm = 0.0007;
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> u(0.5, 3.5), d(-0.4, 0.4);
+    int allowed = 0, refused = 0;
+    for (int k = 0; k < 400; ++k) {
+        const double ax = u(rng), ay = u(rng), bx = ax + d(rng), by = ay + d(rng);
+        // Ends on the surface (as pass ends are), lifted a little like raster points.
+        const Vec3 a{ax, ay, drop.at(ax, ay) + 0.0025}, b{bx, by, drop.at(bx, by) + 0.0025};
+        if (!can_link_direct(drop, a, b, p)) {
+            ++refused;
+            continue;
+        }
+        ++allowed;
+        for (double t = 0; t <= 1.0; t += 0.002) {
+            const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
+            REQUIRE(a.z + t * (b.z - a.z) >= drop.at(x, y) - p.below_mm - 1e-9);
+        }
+    }
+    INFO(allowed << " allowed, " << refused << " refused");
+    CHECK(allowed > 20);
+    CHECK(refused > 20);
+    p.direct_max_mm = 0.1; // longer links never go straight
+    CHECK(!can_link_direct(drop, {1, 1, 0}, {1.5, 1, 0}, p));
 }

@@ -24,7 +24,18 @@ struct LinkParams {
     /// A ramp may pass this far (mm) below drop-cutter + offset: the
     /// passes' own budget under the CL surface (10 % of the tolerance at most).
     double below_mm = 0.0007;
+    /// Links up to this long (XY, mm) may go straight from a to b at the feed
+    /// rate when that line is proven on or above drop-cutter + offset -
+    /// below_mm (can_link_direct); 0 = never. Rest finishing has many short
+    /// links, where lifting and plunging would cost more than cutting.
+    double direct_max_mm = 0.0;
 };
+
+/// Whether the straight feed move from `a` to `b` stays at least
+/// drop-cutter + p.offset_mm - p.below_mm at every XY: DropCutter::segment_bound
+/// of each piece against the line's lower end there, halving (to 1/64 of the
+/// link) where the bound is too coarse. False beyond p.direct_max_mm.
+bool can_link_direct(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p);
 
 /// A stay-down link from the end `a` of a pass to the start `b` of the next:
 /// up by the clearance, straight over, down onto b. Allowed when the
@@ -51,12 +62,14 @@ struct LinkStats {
     int retracts = 0;  ///< links through the safe height (the first approach included)
     int stay_down = 0; ///< links that stayed down
     int ramps = 0;     ///< entries after a retract that ramped instead of plunging
+    int direct = 0;    ///< links straight at the cutting height (LinkParams::direct_max_mm)
 };
 
 /// Appends `passes` to `path`, starting from the safe height: rapid over the
 /// first start (or its ramp's start), rapid down to Z0 + clearance (the
 /// stock top can be no higher), ramp down at min(feed, plunge / sin(ramp))
-/// or plunge at the plunge rate, cut at the feed rate, link, and end
+/// or plunge at the plunge rate, cut at the feed rate, link (straight when
+/// can_link_direct, else stay down when can_stay_down, else retract), and end
 /// retracted at the safe height. Feed rates are set as they change.
 void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const DropCutter& drop,
                  const LinkParams& params, LinkStats* stats = nullptr);
