@@ -9,6 +9,10 @@
 // the tapered case, on a COLS-wide relief of the same cell size (default 640).
 // `mill_bench plaque RELIEF.exr`: the planning of examples/plaque.toml's three
 // operations on that relief (e.g. `basso run`'s out/relief.exr at width_px 1600).
+// `mill_bench rest [N]`: on an N x N relief (default 1000) the tapered detail
+// pass over the whole relief, then as rest finishing after a ball 3.175
+// (rest region from the ball's opening; rest_s is its share of plan_s), on the
+// synthetic relief with fine ripples over one quarter.
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/io/exr.hpp"
@@ -22,6 +26,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 using namespace basso;
 
@@ -33,7 +38,9 @@ double now()
         .count();
 }
 
-HeightField synthetic(int rows, int cols, double pixel)
+/// `detail`: fine ripples (about 2 mm wavelength) over the north-east
+/// quarter, where a 3.175 mm ball cannot reach and a detail tool can.
+HeightField synthetic(int rows, int cols, double pixel, bool detail = false)
 {
     HeightField f(rows, cols, pixel, 0.0f);
     f.set_pixel_known(true);
@@ -43,6 +50,8 @@ HeightField synthetic(int rows, int cols, double pixel)
             const double d2 = x * x + y * y;
             f.at(r, c) = static_cast<float>(std::max(0.0, 3.0 * (1 - 4 * d2)) +
                                             0.4 * std::sin(40 * x) * std::cos(31 * y));
+            if (detail && x > 0 && y < 0) // row 0 is north
+                f.at(r, c) += static_cast<float>(0.15 * std::sin(400 * x) * std::cos(310 * y));
             f.at(r, c) = std::max(0.0f, f.at(r, c));
         }
     return f;
@@ -51,7 +60,9 @@ HeightField synthetic(int rows, int cols, double pixel)
 struct Case {
     tool::Cutter cutter = tool::Cutter::ball(3.175);
     double stepover_mm = 0.5;
-    bool machine_grid = false; ///< plan on toolpath::machine_grid (as basso mill does)
+    bool machine_grid = false;           ///< plan on toolpath::machine_grid (as basso mill does)
+    std::vector<tool::Cutter> rest_from; ///< rest finishing after these tools
+    bool detail = false;                 ///< synthetic(..., detail)
 };
 
 /// The planning of examples/plaque.toml's three operations (roughing flat 3.175 at
@@ -98,7 +109,7 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path();
     const auto exr = dir / "basso_mill_bench.exr";
-    io::write_exr(exr, synthetic(rows, cols, pixel));
+    io::write_exr(exr, synthetic(rows, cols, pixel, what.detail));
     const gcode::Post post = gcode::load_post("linuxcnc", {BASSO_SOURCE_POST_DIR});
     const double t0 = now();
     HeightField f = io::read_exr(exr);
@@ -114,6 +125,8 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
     job.finish_tool = what.cutter;
     job.stepover_mm = what.stepover_mm;
     job.tolerance_mm = 0.01;
+    job.rest.enabled = !what.rest_from.empty();
+    job.rest.from = what.rest_from;
     int refine = 1;
     if (what.machine_grid) {
         const toolpath::MachineGrid g =
@@ -136,11 +149,11 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
         "{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
         "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
         "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
-        "\"estimate_s\":%.4f,\"refine\":%d,\"line_spacing_mm\":%g,"
-        "\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
+        "\"estimate_s\":%.4f,\"rest_s\":%.4f,\"rest_cells\":%zu,\"refine\":%d,"
+        "\"line_spacing_mm\":%g,\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
         name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
-        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, refine, plan.stats.line_spacing_mm,
-        plan.stats.moves, files[0].text.size(), files[0].lines);
+        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, tm.rest_s, plan.stats.rest_cells, refine,
+        plan.stats.line_spacing_mm, plan.stats.moves, files[0].text.size(), files[0].lines);
     std::filesystem::remove(exr);
 }
 
@@ -163,6 +176,15 @@ int main(int argc, char** argv)
         const std::string name =
             "taper-detail-" + std::to_string(cols) + "x" + std::to_string(rows);
         run(name.c_str(), rows, cols, 80.0 / 640, false, taper);
+        return 0;
+    }
+    if (mode == "rest") {
+        const int n = argc > 2 ? std::stoi(argv[2]) : 1000;
+        const std::string size = std::to_string(n) + "x" + std::to_string(n);
+        taper.detail = true;
+        run(("taper-full-" + size).c_str(), n, n, 80.0 / 640, false, taper);
+        taper.rest_from = {tool::Cutter::ball(3.175)};
+        run(("taper-rest-" + size).c_str(), n, n, 80.0 / 640, false, taper);
         return 0;
     }
     const bool big = mode == "big";

@@ -33,7 +33,7 @@ bool line_clears(const DropCutter& drop, const Vec3& a, const Vec3& b, const Lin
     const double low = std::min(a.z, b.z);
     if (low >= drop.segment_bound(a.x, a.y, b.x, b.y) + p.offset_mm - p.below_mm)
         return true;
-    if (depth >= 6)
+    if (depth >= 5)
         return false;
     const Vec3 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
     return line_clears(drop, a, m, p, depth + 1) && line_clears(drop, m, b, p, depth + 1);

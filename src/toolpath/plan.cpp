@@ -295,7 +295,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     stats.timings.fit_s += seconds_since(clock);
     LinkParams links = finish_link_params(job, relief);
     if (region) // many short links between region pieces: cut straight across where safe
-        links.direct_max_mm = std::max(16.0 * job.stepover_mm, 4.0 * relief.pixel());
+        links.direct_max_mm = std::max(4.0 * job.stepover_mm, 4.0 * relief.pixel());
     link_passes(op.path, fitted, drop, links, &stats.links);
     stats.timings.links_s += seconds_since(clock);
     stats.passes += passes.size();

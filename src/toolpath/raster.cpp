@@ -2,6 +2,7 @@
 
 #include "basso/core/error.hpp"
 #include "basso/toolpath/grid_line.hpp"
+#include "basso/toolpath/rest.hpp"
 
 #include <omp.h>
 
@@ -72,12 +73,14 @@ std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const
                                                  const RestRegion* region)
 {
     auto spans = boundary.clip(ox, oy, f.ux, f.uy, f.t_min - 1e-9, f.t_max + 1e-9);
-    if (region) {
-        std::vector<std::pair<double, double>> inside;
-        for (const auto& [b0, b1] : spans)
-            for (const auto& s : region->clip(ox, oy, f.ux, f.uy, b0, b1))
-                inside.push_back(s);
-        spans = std::move(inside);
+    if (region) { // from the first to the last region cell: one profile, clipped after
+        std::vector<std::pair<double, double>> hulls;
+        for (const auto& [b0, b1] : spans) {
+            const auto inside = region->clip(ox, oy, f.ux, f.uy, b0, b1);
+            if (!inside.empty())
+                hulls.emplace_back(inside.front().first, inside.back().second);
+        }
+        spans = std::move(hulls);
     }
     if (reverse) {
         std::reverse(spans.begin(), spans.end());
@@ -87,11 +90,14 @@ std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const
     return spans;
 }
 
-std::vector<Pass> flatten(std::vector<std::vector<Pass>>& per_line)
+/// The lines' passes in order; with a region, their pieces in it. Profiling
+/// each region span on its own costs more than profiling across the gaps
+/// once (every profile call scans the footprint at both ends).
+std::vector<Pass> flatten(std::vector<std::vector<Pass>>& per_line, const RestRegion* region)
 {
     std::vector<Pass> out;
     for (auto& line : per_line)
-        for (auto& pass : line)
+        for (auto& pass : region ? clip_passes(line, *region) : line)
             out.push_back(std::move(pass));
     return out;
 }
@@ -119,7 +125,7 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
         }
         report(p, k, lines);
     }
-    return flatten(per_line);
+    return flatten(per_line, p.region);
 }
 
 /// The fixed coordinates of an axis raster's lines in normal order: every
@@ -178,7 +184,7 @@ std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
         }
         report(p, m, lines);
     }
-    return flatten(per_line);
+    return flatten(per_line, p.region);
 }
 
 /// 0..3 when angle_deg is a multiple of 90 deg, else -1.

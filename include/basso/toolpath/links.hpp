@@ -33,7 +33,7 @@ struct LinkParams {
 
 /// Whether the straight feed move from `a` to `b` stays at least
 /// drop-cutter + p.offset_mm - p.below_mm at every XY: DropCutter::segment_bound
-/// of each piece against the line's lower end there, halving (to 1/64 of the
+/// of each piece against the line's lower end there, halving (to 1/32 of the
 /// link) where the bound is too coarse. False beyond p.direct_max_mm.
 bool can_link_direct(const DropCutter& drop, const Vec3& a, const Vec3& b, const LinkParams& p);
 
