@@ -24,6 +24,8 @@ std::string JobOperation::label() const
         std::snprintf(angle, sizeof angle, " at %g deg", angle_deg);
         text += angle;
     }
+    if (rest)
+        text += " (rest)";
     return text;
 }
 
