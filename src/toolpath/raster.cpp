@@ -2,6 +2,7 @@
 
 #include "basso/core/error.hpp"
 #include "basso/toolpath/grid_line.hpp"
+#include "basso/toolpath/rest.hpp"
 
 #include <omp.h>
 
@@ -68,9 +69,19 @@ bool reversed_line(const RasterParams& p, int k)
 /// The spans of one line (origin o, direction u) in cutting order, each as
 /// its start and end parameter.
 std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const Frame& f,
-                                                 double ox, double oy, bool reverse)
+                                                 double ox, double oy, bool reverse,
+                                                 const RestRegion* region)
 {
     auto spans = boundary.clip(ox, oy, f.ux, f.uy, f.t_min - 1e-9, f.t_max + 1e-9);
+    if (region) { // from the first to the last region cell: one profile, clipped after
+        std::vector<std::pair<double, double>> hulls;
+        for (const auto& [b0, b1] : spans) {
+            const auto inside = region->clip(ox, oy, f.ux, f.uy, b0, b1);
+            if (!inside.empty())
+                hulls.emplace_back(inside.front().first, inside.back().second);
+        }
+        spans = std::move(hulls);
+    }
     if (reverse) {
         std::reverse(spans.begin(), spans.end());
         for (auto& s : spans)
@@ -79,11 +90,14 @@ std::vector<std::pair<double, double>> cut_spans(const Boundary& boundary, const
     return spans;
 }
 
-std::vector<Pass> flatten(std::vector<std::vector<Pass>>& per_line)
+/// The lines' passes in order; with a region, their pieces in it. Profiling
+/// each region span on its own costs more than profiling across the gaps
+/// once (every profile call scans the footprint at both ends).
+std::vector<Pass> flatten(std::vector<std::vector<Pass>>& per_line, const RestRegion* region)
 {
     std::vector<Pass> out;
     for (auto& line : per_line)
-        for (auto& pass : line)
+        for (auto& pass : region ? clip_passes(line, *region) : line)
             out.push_back(std::move(pass));
     return out;
 }
@@ -102,7 +116,7 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
     for (int k = 0; k < lines; ++k) {
         const double off = lines > 1 ? f.n_min + k * spacing : 0.5 * (f.n_min + f.n_max);
         const double ox = off * f.nx, oy = off * f.ny;
-        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, k))) {
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, k), p.region)) {
             Pass pass;
             pass.plane = plane;
             pass.points = drop_profile(drop, ox + t0 * f.ux, oy + t0 * f.uy, ox + t1 * f.ux,
@@ -111,7 +125,7 @@ std::vector<Pass> one_raster(const DropCutter& drop, const Boundary& boundary,
         }
         report(p, k, lines);
     }
-    return flatten(per_line);
+    return flatten(per_line, p.region);
 }
 
 /// The fixed coordinates of an axis raster's lines in normal order: every
@@ -162,7 +176,7 @@ std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
         const double c = coords[static_cast<std::size_t>(m)];
         const double ox = axis == GridAxis::x ? 0.0 : c, oy = axis == GridAxis::x ? c : 0.0;
         const double u = axis == GridAxis::x ? f.ux : f.uy; // along coordinate = t * u
-        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m))) {
+        for (auto [t0, t1] : cut_spans(boundary, f, ox, oy, reversed_line(p, m), p.region)) {
             Pass pass;
             pass.plane = plane;
             pass.points = grid.profile_at(c, t0 * u, t1 * u, p.profile);
@@ -170,7 +184,7 @@ std::vector<Pass> grid_raster(const DropCutter& drop, const Boundary& boundary,
         }
         report(p, m, lines);
     }
-    return flatten(per_line);
+    return flatten(per_line, p.region);
 }
 
 /// 0..3 when angle_deg is a multiple of 90 deg, else -1.
