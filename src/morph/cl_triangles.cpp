@@ -4,6 +4,7 @@
 #include "basso/morph/cl_triangles.hpp"
 
 #include "basso/morph/cl_surface.hpp"
+#include "basso/morph/contact_profile.hpp"
 
 #include "dilate.hpp"
 
@@ -18,122 +19,7 @@ namespace basso::morph {
 
 namespace {
 
-constexpr double infinity = std::numeric_limits<double>::infinity();
-constexpr double pi = 3.14159265358979323846;
-
-/// Slope of the arc r -> rc - sqrt(rc^2 - x^2) at x (+inf at x >= rc).
-double arc_slope(double rc, double x)
-{
-    const double under = rc * rc - x * x;
-    return under > 0.0 ? x / std::sqrt(under) : infinity;
-}
-
-/// The tool's profile along lines and rays: t(r) and t'(r), and the 1D
-/// maximisations the contacts need.
-class Profile {
-public:
-    explicit Profile(const tool::Cutter& cutter) : m_cutter(cutter), m_r(cutter.radius())
-    {
-        switch (cutter.shape()) {
-        case tool::Shape::bull:
-            m_arc = cutter.corner_radius();
-            m_flat = m_r - m_arc;
-            break;
-        case tool::Shape::vbit:
-            m_flat = cutter.tip_radius();
-            m_cone = 1.0 / std::tan(cutter.angle() * pi / 360.0);
-            break;
-        case tool::Shape::tapered_ball: {
-            const double a = cutter.angle() * pi / 180.0;
-            m_arc = cutter.tip_radius();
-            m_tangent = m_arc * std::cos(a);
-            m_cone = 1.0 / std::tan(a);
-            break;
-        }
-        default:
-            break;
-        }
-    }
-
-    double radius() const { return m_r; }
-    /// t(r), r clamped to [0, R] (rounding at the rim).
-    double t(double r) const { return m_cutter.height_at(std::min(r, m_r)); }
-
-    /// t'(r) for 0 <= r <= R (the right derivative at a kink).
-    double slope(double r) const
-    {
-        switch (m_cutter.shape()) {
-        case tool::Shape::flat:
-            return 0.0;
-        case tool::Shape::ball:
-            return arc_slope(m_r, r);
-        case tool::Shape::bull:
-            return r < m_flat ? 0.0 : arc_slope(m_arc, r - m_flat);
-        case tool::Shape::vbit:
-            return r < m_flat ? 0.0 : m_cone;
-        case tool::Shape::tapered_ball:
-            return r < m_tangent ? arc_slope(m_arc, r) : m_cone;
-        }
-        return 0.0;
-    }
-
-    /// argmax over |s| <= w = sqrt(R^2 - p^2) of m s - t(sqrt(s^2 + p^2)):
-    /// the best point of a line at distance p from the axis whose height
-    /// rises by m per mm (concave in s).
-    double along_line(double m, double p, double w) const
-    {
-        switch (m_cutter.shape()) {
-        case tool::Shape::flat:
-            return m > 0.0 ? w : m < 0.0 ? -w : 0.0;
-        case tool::Shape::ball:
-            // The ball cut by the line is a circle of radius w.
-            return m * w / std::sqrt(1.0 + m * m);
-        case tool::Shape::vbit:
-            if (m_flat == 0.0) {
-                const double q = m / m_cone;
-                if (std::abs(q) >= 1.0)
-                    return q > 0.0 ? w : -w;
-                return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
-            }
-            break;
-        default:
-            break;
-        }
-        // d/ds t(sqrt(s^2 + p^2)) = t'(rho) s / rho is non-decreasing: bisect
-        // for where it meets m.
-        double lo = -w, hi = w;
-        for (int i = 0; i < 40; ++i) {
-            const double mid = 0.5 * (lo + hi), rho = std::sqrt(mid * mid + p * p);
-            const double d = rho > 0.0 ? slope(rho) * (mid / rho) : 0.0;
-            (d < m ? lo : hi) = mid;
-        }
-        return 0.5 * (lo + hi);
-    }
-
-    /// argmax over 0 <= rho <= R of g rho - t(rho) (g >= 0): how far uphill
-    /// of the axis a plane of slope g touches.
-    double along_ray(double g) const
-    {
-        if (m_cutter.shape() == tool::Shape::flat)
-            return m_r;
-        if (m_cutter.shape() == tool::Shape::ball)
-            return m_r * g / std::sqrt(1.0 + g * g);
-        double lo = 0.0, hi = m_r;
-        for (int i = 0; i < 40; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            (slope(mid) < g ? lo : hi) = mid;
-        }
-        return 0.5 * (lo + hi);
-    }
-
-private:
-    tool::Cutter m_cutter;
-    double m_r;
-    double m_flat = 0.0;    // bull, vbit: radius of the flat tip
-    double m_arc = 0.0;     // bull: corner radius; tapered: ball radius
-    double m_tangent = 0.0; // tapered: radius where the cone starts
-    double m_cone = 0.0;    // vbit, tapered: slope of the cone
-};
+using Profile = ContactProfile;
 
 /// Scatters candidate tool-tip heights into one thread's buffer.
 class Scatter {

@@ -2,6 +2,7 @@
 
 #include "basso/core/error.hpp"
 #include "basso/morph/cl_surface.hpp"
+#include "basso/morph/cl_triangles.hpp"
 #include "basso/toolpath/profile.hpp"
 
 #include <algorithm>
@@ -200,8 +201,11 @@ std::vector<Pass> contour_passes(const DropCutter& drop, const Boundary& boundar
 {
     if (!(params.z_step_mm > 0) || !std::isfinite(params.z_step_mm))
         throw InputError("stepdown", "contour spacing must be > 0 mm");
-    const HeightField cl = morph::cl_surface(drop.relief(), drop.cutter());
-    const DropCutter level(drop.relief(), drop.cutter(), params.level_margin_mm);
+    // The drop-cutter at the cell centres, of the surface the drop-cutter models.
+    const HeightField cl = drop.surface() == Surface::triangles
+                               ? morph::cl_surface_triangles(drop.relief(), drop.cutter())
+                               : morph::cl_surface(drop.relief(), drop.cutter());
+    const DropCutter level(drop.relief(), drop.cutter(), params.level_margin_mm, drop.surface());
     const auto range = std::minmax_element(cl.heights().begin(), cl.heights().end());
     const double top = *range.second, floor = *range.first;
     std::vector<Pass> out;

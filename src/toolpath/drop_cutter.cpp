@@ -7,9 +7,13 @@
 
 namespace basso::toolpath {
 
-DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter, double rim_margin_mm)
+DropCutter::DropCutter(const HeightField& relief, const tool::Cutter& cutter, double rim_margin_mm,
+                       Surface surface)
     : m_relief(&relief), m_cutter(cutter)
 {
+    if (surface == Surface::triangles)
+        m_tri = std::make_shared<const morph::TriangleDrop>(relief, cutter,
+                                                            std::max(0.0, rim_margin_mm));
     const double r = cutter.radius() + std::max(0.0, rim_margin_mm);
     // The same rim slack as morph::Footprint, so a centre exactly on the rim counts.
     m_r2 = r * r * (1.0 + 1e-9);
@@ -81,7 +85,8 @@ double DropCutter::at(double x, double y) const noexcept
             best = std::max(best, h - t);
         }
     }
-    return best;
+    // The faces only where they beat the points: most blocks are pruned.
+    return m_tri ? m_tri->above(x, y, best).z : best;
 }
 
 double DropCutter::segment_bound(double ax, double ay, double bx, double by) const noexcept
@@ -117,7 +122,7 @@ double DropCutter::segment_bound(double ax, double ay, double bx, double by) con
             best = std::max(best, h - lift(d2, rad));
         }
     }
-    return best;
+    return m_tri ? m_tri->segment_bound(ax, ay, bx, by, best) : best;
 }
 
 } // namespace basso::toolpath

@@ -89,7 +89,8 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, double perp_mm) : m_g(g), m_perp(perp_mm)
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm)
+    : m_g(g), m_perp(perp_mm), m_tri(g.m_drop.triangles())
 {
     // The rows (lines of cells) whose centres can lie within reach: index u
     // counts them in increasing perpendicular coordinate, centre (u + 0.5) px.
@@ -272,8 +273,17 @@ GridLineScan::Hit GridLineScan::at(double s) const
     for (int jj = 0; jj < m_rows; ++jj)
         if (bound[jj] > best.z && jj != first)
             scan_row(jj, b, s, best);
+    if (m_tri) {
+        // The faces only where they beat the vertices (DropCutter::at).
+        const Vec3 q = point(s, 0.0);
+        const morph::TriangleDrop::Contact c = m_tri->above(q.x, q.y, best.z);
+        if (c.face.r >= 0) {
+            best.z = c.z;
+            best.face = c.face;
+        }
+    }
     if (!std::isfinite(best.z))
-        return {m_g.m_drop.floor_z(), -1, -1};
+        return {m_g.m_drop.floor_z(), -1, -1, {}};
     return best;
 }
 
@@ -296,7 +306,7 @@ void GridLineScan::scan_row(int jj, int b, double s, Hit& best) const
             continue;
         const double v = h - m_g.m_drop.lift_at(d2);
         if (v > best.z)
-            best = {v, p, a};
+            best = {v, p, a, {}};
     }
 }
 
@@ -310,6 +320,14 @@ double GridLineScan::contribution(int p, int a, double s) const
     if (!(h > minus_inf) || d2 > m_g.m_drop.reach2())
         return minus_inf;
     return h - m_g.m_drop.lift_at(d2);
+}
+
+double GridLineScan::winner(const Hit& h, double s) const
+{
+    if (h.face.r < 0)
+        return contribution(h.p, h.a, s);
+    const Vec3 q = point(s, 0.0);
+    return m_tri->face_at(h.face, q.x, q.y);
 }
 
 Vec3 GridLineScan::point(double s, double z) const

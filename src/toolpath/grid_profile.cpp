@@ -74,6 +74,56 @@ double GridLineScan::cell_dip(int p, int a, double s0, double s1, double z0, dou
 double GridLineScan::dip_bound(double s0, const Hit& h0, double s1, const Hit& h1,
                                double prune) const
 {
+    const double points = point_dip(s0, h0, s1, h1, prune);
+    if (!m_tri || points > prune)
+        return points;
+    return std::max(points, face_dip(s0, h0.z, s1, h1.z, prune));
+}
+
+double GridLineScan::face_dip(double s0, double z0, double s1, double z1, double prune) const
+{
+    if (!m_tri)
+        return minus_inf;
+    // A face above the chord by more than prune must beat its low end by that.
+    const Vec3 a = point(s0, 0.0), b = point(s1, 0.0);
+    m_tri->faces_near(a.x, a.y, b.x, b.y, std::min(z0, z1) + prune, m_faces);
+    const double len = s1 - s0, slope = (z1 - z0) / len;
+    double worst = minus_inf;
+    for (const auto& [face, bound] : m_faces) {
+        const auto g = [&](double s) {
+            const Vec3 q = point(s, 0.0);
+            return m_tri->face_at(face, q.x, q.y);
+        };
+        // Concave: under its bound, and under its secants just outside
+        // either end extended inwards.
+        double v[3] = {bound}, k[3] = {0.0};
+        int count = 1;
+        const double f0 = g(s0), f1 = g(s1);
+        if (f0 > minus_inf) {
+            const double fm = g(s0 - secant_mm);
+            if (fm > minus_inf) {
+                v[count] = f0;
+                k[count++] = (f0 - fm) / secant_mm;
+            }
+        }
+        if (f1 > minus_inf) {
+            const double fp = g(s1 + secant_mm);
+            if (fp > minus_inf) {
+                const double kk = (fp - f1) / secant_mm;
+                v[count] = f1 - kk * len;
+                k[count++] = kk;
+            }
+        }
+        worst = std::max(worst, min_lines_minus_chord(v, k, count, len, z0, slope));
+        if (worst > prune)
+            return worst;
+    }
+    return worst;
+}
+
+double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h1,
+                               double prune) const
+{
     // drop - chord over [s0, s1]: only rows and cells that can get more than
     // `prune` above the chord's lower end are bounded one by one.
     // Every contribution is monotone here, so no point is above max(z0, z1):
@@ -150,8 +200,8 @@ double GridLineScan::rise_bound(double s0, const Hit& h0, double s1, const Hit& 
     // through its values at s0 and s1. chord - that line is linear: 0 at its
     // own end, alpha (beta) at the other; the lower of the two peaks where
     // they cross, at alpha * beta / (alpha + beta).
-    const double f01 = contribution(h0.p, h0.a, s1); // cell winning at s0, seen at s1
-    const double f10 = contribution(h1.p, h1.a, s0);
+    const double f01 = winner(h0, s1); // what wins at s0, seen at s1
+    const double f10 = winner(h1, s0);
     const double alpha = f01 > minus_inf ? std::max(0.0, h1.z - f01) : plus_inf;
     const double beta = f10 > minus_inf ? std::max(0.0, h0.z - f10) : plus_inf;
     if (alpha == plus_inf)
@@ -186,12 +236,17 @@ struct GridRefiner {
         }
         const double z0 = h0.z, z1 = h1.z;
         if (s1 - s0 <= p.min_step_mm || depth > 40) {
-            // A jump the bisection could not resolve: go vertical on the low
-            // side (the drop-cutter here is <= max(z0, z1): no cell peaks inside).
-            if (z1 > z0 + p.below_mm)
-                out.push_back(line.point(s0, z1));
-            else if (z0 > z1 + p.below_mm)
-                out.push_back(line.point(s1, z0));
+            // A jump the bisection could not resolve: go over it at the
+            // higher end's height (no cell peaks inside), raised by what a
+            // face may peak above that (triangles), vertically on the low side.
+            double top = std::max(z0, z1);
+            const double faces = line.face_dip(s0, top, s1, top, 0.0);
+            if (faces > 0.0)
+                top += faces;
+            if (top > z0 + p.below_mm)
+                out.push_back(line.point(s0, top));
+            if (top > z1 + p.below_mm)
+                out.push_back(line.point(s1, top));
             out.push_back(line.point(s1, z1));
             return;
         }

@@ -21,9 +21,14 @@ namespace {
 /// is a single interval reaching the other end (the contributions falling
 /// from the free end stay below the level), found by bisection to 1e-4 mm.
 /// Both ends blocked counts as blocked (a gap narrower than a cell is left).
+/// On triangles a face may peak inside an interval (GridLineScan): there an
+/// interval counts as free only where GridLineScan::face_dip proves every
+/// face below the level, bisected down to 1e-4 mm (what it cannot prove is
+/// left as blocked).
 class LineScan {
 public:
-    LineScan(const GridRaster& grid, double y, double x0, double x1) : m_line(grid, y)
+    LineScan(const GridRaster& grid, double y, double x0, double x1)
+        : m_line(grid, y), m_triangles(grid.drop().surface() == Surface::triangles)
     {
         m_s.push_back(x0);
         const double px = grid.drop().relief().pixel();
@@ -45,6 +50,12 @@ public:
     std::vector<std::pair<double, double>> free_spans(double z, double allowance) const
     {
         std::vector<std::pair<double, double>> out;
+        if (m_triangles) {
+            for (std::size_t i = 1; i < m_s.size(); ++i)
+                face_spans(m_s[i - 1], m_z[i - 1] + allowance <= z, m_s[i], m_z[i] + allowance <= z,
+                           z - allowance, 0, out);
+            return out;
+        }
         bool open = false;
         double start = 0.0;
         for (std::size_t i = 0; i < m_s.size(); ++i) {
@@ -73,6 +84,26 @@ public:
     }
 
 private:
+    /// The free parts of [lo, hi] on triangles, appended to out (merged with
+    /// a span ending at lo).
+    void face_spans(double lo, bool lo_free, double hi, bool hi_free, double level, int depth,
+                    std::vector<std::pair<double, double>>& out) const
+    {
+        if (lo_free && hi_free && !(m_line.face_dip(lo, level, hi, level, 0.0) > 0.0)) {
+            if (!out.empty() && out.back().second == lo)
+                out.back().second = hi;
+            else if (hi > lo)
+                out.emplace_back(lo, hi);
+            return;
+        }
+        if ((!lo_free && !hi_free) || hi - lo <= 1e-4 || depth > 40)
+            return;
+        const double mid = 0.5 * (lo + hi);
+        const bool mid_free = m_line.at(mid).z <= level;
+        face_spans(lo, lo_free, mid, mid_free, level, depth + 1, out);
+        face_spans(mid, mid_free, hi, hi_free, level, depth + 1, out);
+    }
+
     /// The transition between lo and hi (one free at z, one not); returns the free side.
     double edge(double lo, double hi, bool lo_free, double z, double allowance) const
     {
@@ -85,6 +116,7 @@ private:
     }
 
     GridLineScan m_line;
+    bool m_triangles;
     std::vector<double> m_s, m_z; // samples and the exact drop-cutter there
 };
 

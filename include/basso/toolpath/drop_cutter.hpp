@@ -1,23 +1,36 @@
 #pragma once
-/// Exact drop-cutter against the cell-centre model of a relief.
+/// Exact drop-cutter against a relief: its cell-centre points or its
+/// triangulated surface.
 ///
-/// Model (ARCHITECTURE.md, morph contract): the relief is the set of its cell
-/// centres, cell (r, c) a point at (x_of(c), y_of(r), height) — every cell,
-/// background included (its stored height is the floor). Nothing exists
-/// outside the grid. The tool tip at XY p may go down to
+/// Surface::points (ARCHITECTURE.md, morph contract): the relief is the set
+/// of its cell centres, cell (r, c) a point at (x_of(c), y_of(r), height) —
+/// every cell, background included (its stored height is the floor). Nothing
+/// exists outside the grid. The tool tip at XY p may go down to
 ///
 ///   drop(p) = max over cells q with |q - p| <= R of  h(q) - t(|q - p|)
 ///
 /// which is exactly morph::cl_surface at cell centres, and exact (not
 /// interpolated) everywhere else. Cost O(R^2 / pixel^2) per point.
+///
+/// Surface::triangles: the triangulated height field relief.stl shows
+/// (morph::TriangleDrop: the cell centres as vertices, two triangles per
+/// 2 x 2 block): the maximum also over every edge and facet point within
+/// reach, which between cell centres lies above the points' drop by up to a
+/// cell's slope (0.017 mm on 0.2 mm cells of a smooth relief, more at steps).
+/// morph::cl_surface_triangles at cell centres. The relief's heights must be
+/// finite (the machine relief is).
 #include "basso/core/height_field.hpp"
+#include "basso/morph/triangle_drop.hpp"
 #include "basso/tool/cutter.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace basso::toolpath {
+
+enum class Surface { points, triangles };
 
 class DropCutter {
 public:
@@ -28,20 +41,28 @@ public:
     /// exact one at every point within the margin of p, so rounding the path's
     /// XY to the post's precision (<= margin) cannot gouge, even on walls and
     /// at jumps. margin 0: the exact drop-cutter above.
-    DropCutter(const HeightField& relief, const tool::Cutter& cutter, double rim_margin_mm = 0.0);
+    DropCutter(const HeightField& relief, const tool::Cutter& cutter, double rim_margin_mm = 0.0,
+               Surface surface = Surface::points);
 
-    /// Lowest tool-tip Z (mm) at machine XY (mm) that touches no cell;
-    /// -infinity when no cell lies within the cutter's radius.
+    /// Lowest tool-tip Z (mm) at machine XY (mm) that touches no cell (no
+    /// triangle); -infinity when nothing lies within the cutter's radius.
     double at(double x, double y) const noexcept;
 
     /// An upper bound of at() over the whole XY segment a-b: max over cells q
     /// within R of the segment of h(q) - t(dist(q, segment)) (t grows with
     /// distance, so no point of the segment can do better). Tight where the
     /// drop-cutter is highest at an end; shows a narrow peak that samples miss.
+    /// Triangles: also each block's highest vertex minus t at the block's
+    /// distance from the segment (TriangleDrop::segment_bound).
     double segment_bound(double ax, double ay, double bx, double by) const noexcept;
 
     const HeightField& relief() const noexcept { return *m_relief; }
     const tool::Cutter& cutter() const noexcept { return m_cutter; }
+    Surface surface() const noexcept { return m_tri ? Surface::triangles : Surface::points; }
+    /// The rim margin (mm) the constructor was given (>= 0).
+    double rim_margin() const noexcept { return m_margin; }
+    /// Surface::triangles: the faces' drop-cutter (same cutter and margin); else null.
+    const morph::TriangleDrop* triangles() const noexcept { return m_tri.get(); }
     /// Lowest relief height (mm): the floor.
     double floor_z() const noexcept { return m_floor; }
     /// Squared reach (mm^2): a cell counts when its squared XY distance from
@@ -55,6 +76,7 @@ public:
 private:
     const HeightField* m_relief;
     tool::Cutter m_cutter;
+    std::shared_ptr<const morph::TriangleDrop> m_tri; // Surface::triangles
     double lift(double d2, double rad) const noexcept
     {
         if (m_flat)

@@ -4,6 +4,14 @@
 // centre's along-coordinate (see grid_line.hpp), the exact drop-cutter
 // anywhere on the line, and rigorous bounds of how far a chord between two
 // samples can leave it. The line lies at any perpendicular coordinate.
+//
+// On Surface::triangles the drop is max(vertices, faces). The vertices keep
+// the row machinery above (their bounds hold for any chord: the faces only
+// raise the samples). A face's contribution along the line is concave but
+// may peak inside a bracket (diagonal edges, facets), so the faces are
+// bounded one by one where their block bound beats the chord's low end:
+// under the face's highest vertex minus t at its distance, and under its
+// secants just outside either end of the bracket.
 #include "basso/toolpath/grid_line.hpp"
 
 #include <limits>
@@ -21,6 +29,7 @@ public:
     struct Hit {
         double z = minus_inf;
         int p = -1, a = -1;
+        morph::TriangleDrop::Face face; ///< Surface::triangles: the face that wins, if one does
     };
 
     /// The line at fixed coordinate perp_mm (GridRaster::profile_at).
@@ -35,6 +44,14 @@ public:
     Hit at(double s) const;
     /// A cell's contribution h - t at s; -inf out of reach (p = -1: the floor).
     double contribution(int p, int a, double s) const;
+    /// The contribution at s of what wins in `h` (its face, else its cell):
+    /// concave in s and <= the drop-cutter.
+    double winner(const Hit& h, double s) const;
+    /// Surface::triangles: an upper bound of max over [s0, s1] of every face's
+    /// contribution minus the chord from (s0, z0) to (s1, z1), exact where it
+    /// matters: faces that cannot get more than `prune` above the chord are
+    /// not bounded one by one (the result is then <= prune). Points: -inf.
+    double face_dip(double s0, double z0, double s1, double z1, double prune) const;
     /// An upper bound of max over [s0, s1] (one bracket) of drop - chord.
     double dip_bound(double s0, const Hit& h0, double s1, const Hit& h1, double prune) const;
     /// An upper bound of max over [s0, s1] of chord - drop.
@@ -66,6 +83,9 @@ private:
     void row_range(int jj, int b, int& lo, int& hi) const;
     void scan_row(int jj, int b, double s, Hit& best) const;
     double cell_dip(int p, int a, double s0, double s1, double z0, double slope) const;
+    double point_dip(double s0, const Hit& h0, double s1, const Hit& h1, double prune) const;
+    const morph::TriangleDrop* m_tri = nullptr;
+    mutable std::vector<std::pair<morph::TriangleDrop::Face, double>> m_faces; // face_dip's scratch
 };
 
 } // namespace basso::toolpath

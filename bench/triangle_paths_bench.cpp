@@ -1,0 +1,72 @@
+// Cost of planning on the triangulated surface: a finishing grid raster
+// (toolpath::raster_passes on rows, tolerance 0.01 mm) on the cell-centre
+// points and on the triangles (DropCutter Surface::triangles), same relief
+// and cutter. One JSON line per case:
+//   {"bench":"triangle_paths","cutter":"ball:3.175","cells":...,"points_s":...,
+//    "triangles_s":...,"ratio":...}
+//   triangle_paths_bench [COLS]   (default 300: COLS x 0.8 COLS cells of 0.2 mm)
+#include "basso/toolpath/plan.hpp"
+#include "basso/toolpath/raster.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using namespace basso;
+using namespace basso::toolpath;
+
+namespace {
+
+/// Smooth bumps, a ridge and a step (machine Z <= 0).
+HeightField relief_of(int cols)
+{
+    const int rows = cols * 4 / 5;
+    HeightField f(rows, cols, 0.2, 0.0f);
+    f.set_pixel_known(true);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const double x = f.x_of(c), y = f.y_of(r), w = f.width_mm(), h = f.height_mm();
+            double z =
+                2.0 * std::exp(-((x - 0.3 * w) * (x - 0.3 * w) + (y - 0.5 * h) * (y - 0.5 * h)) /
+                               (0.02 * w * w));
+            z += 1.5 * std::max(0.0, 1.0 - std::fabs(x - 0.7 * w) / (0.08 * w));
+            if (y < 0.25 * h && x > 0.5 * w)
+                z += 1.0;
+            f.at(r, c) = static_cast<float>(z - 5.0);
+        }
+    return f;
+}
+
+double plan_seconds(const HeightField& relief, const tool::Cutter& cutter, Surface surface)
+{
+    const DropCutter drop(relief, cutter, 0.0, surface);
+    RasterParams r;
+    r.stepover_mm = 0.4;
+    r.on_grid = true;
+    r.profile = profile_params(0.01, relief.pixel());
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Pass> passes = raster_passes(drop, Boundary(relief, {}), r);
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return passes.empty() ? -1.0 : s;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const int cols = argc > 1 ? std::atoi(argv[1]) : 300;
+    const HeightField relief = relief_of(cols);
+    for (const std::string spec : {"ball:3.175", "flat:3.175", "taper:0.5:10"}) {
+        const tool::Cutter cutter = tool::parse_cutter_spec(spec, "bench");
+        const double points = plan_seconds(relief, cutter, Surface::points);
+        const double triangles = plan_seconds(relief, cutter, Surface::triangles);
+        std::printf("{\"bench\":\"triangle_paths\",\"cutter\":\"%s\",\"cells\":%zu,"
+                    "\"points_s\":%.4f,\"triangles_s\":%.4f,\"ratio\":%.2f}\n",
+                    spec.c_str(), relief.size(), points, triangles, triangles / points);
+        std::fflush(stdout);
+    }
+    return 0;
+}

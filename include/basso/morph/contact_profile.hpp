@@ -1,0 +1,46 @@
+#pragma once
+/// The cutter's profile as the contact solves of a drop-cutter on triangles
+/// need it (cl_triangles.hpp, triangle_drop.hpp): t(r), its slope, and the
+/// best point of a line and of a ray. Optionally grown sideways by a margin m
+/// (toolpath::DropCutter's rim margin): t_m(r) = t(max(0, r - m)) out to
+/// R + m, still convex and non-decreasing, so every solve below stays exact.
+#include "basso/tool/cutter.hpp"
+
+namespace basso::morph {
+
+class ContactProfile {
+public:
+    /// margin_mm >= 0 (negative counts as 0).
+    explicit ContactProfile(const tool::Cutter& cutter, double margin_mm = 0.0);
+
+    /// Reach (mm): the cutter's radius plus the margin.
+    double radius() const noexcept { return m_reach; }
+    /// t_m(r), r clamped to [0, radius()] (rounding at the rim).
+    double t(double r) const noexcept;
+    /// t_m'(r) for 0 <= r <= radius() (the right derivative at a kink).
+    double slope(double r) const noexcept;
+
+    /// argmax over |s| <= w (w <= sqrt(radius()^2 - p^2)) of
+    /// m s - t_m(sqrt(s^2 + p^2)): the best point of a line at distance p
+    /// from the axis whose height rises by m per mm (concave in s). Closed
+    /// form for flat, ball and sharp V-bit without margin, else bisection
+    /// to ~1e-12 of the chord.
+    double along_line(double m, double p, double w) const noexcept;
+
+    /// argmax over 0 <= rho <= radius() of g rho - t_m(rho) (g >= 0): how
+    /// far uphill of the axis a plane of slope g touches.
+    double along_ray(double g) const noexcept;
+
+private:
+    double base_slope(double r) const noexcept;
+    tool::Cutter m_cutter;
+    double m_r;             // the cutter's radius
+    double m_margin;        // sideways growth
+    double m_reach;         // m_r + m_margin
+    double m_flat = 0.0;    // bull, vbit: radius of the flat tip
+    double m_arc = 0.0;     // bull: corner radius; tapered: ball radius
+    double m_tangent = 0.0; // tapered: radius where the cone starts
+    double m_cone = 0.0;    // vbit, tapered: slope of the cone
+};
+
+} // namespace basso::morph

@@ -1,0 +1,89 @@
+#pragma once
+/// The exact drop-cutter on the triangulated height field at any XY, fast
+/// enough for toolpaths: the surface and CL_tri of brute_force.hpp (every cell
+/// centre a vertex, each 2 x 2 block split along the diagonal whose ends
+/// differ less, SW-NE on a tie; a non-finite height counts as 0), optionally
+/// with the cutter grown sideways by a margin (ContactProfile).
+///
+/// On one triangle h_lin - t(|s - p|) is concave, so its maximum over the
+/// triangle within reach is at a vertex, at the best point of an edge clipped
+/// to the disk (ContactProfile::along_line, then clamped: a concave function's
+/// maximum over an interval is its free maximum clamped into it) or at the
+/// facet point d* uphill of the axis (ContactProfile::along_ray), the axis
+/// itself on a level facet. Blocks are pruned by a bound: their highest
+/// vertex minus t at their box's distance from the axis.
+#include "basso/core/height_field.hpp"
+#include "basso/morph/contact_profile.hpp"
+#include "basso/tool/cutter.hpp"
+
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace basso::morph {
+
+class TriangleDrop {
+public:
+    static constexpr double minus_inf = -std::numeric_limits<double>::infinity();
+
+    /// One triangle of the surface: the block with NW corner (r, c), k = 0 or
+    /// 1 its two triangles; k = 2 the segment from (r, c) to the next centre
+    /// of a single-row or single-column field. r = -1: none.
+    struct Face {
+        int r = -1, c = 0, k = 0;
+    };
+    struct Contact {
+        double z = minus_inf; ///< tool tip height (mm)
+        Face face;            ///< a face that gives it (none: below `above`)
+    };
+
+    /// `field` (heights in mm) is kept by reference and must outlive this.
+    /// Throws as cl_surface for an empty field or a non-finite foreground height.
+    TriangleDrop(const HeightField& field, const tool::Cutter& cutter, double margin_mm = 0.0);
+
+    /// CL_tri at machine XY (x, y): -inf when no surface point is within reach.
+    double at(double x, double y) const { return above(x, y, minus_inf).z; }
+    /// The best face contact at (x, y) that is higher than `floor` (a known
+    /// lower bound, e.g. the vertices' drop-cutter): faces that cannot beat
+    /// it are skipped. z = floor and no face when none does.
+    Contact above(double x, double y, double floor) const;
+    /// One face's contribution at (x, y): max over the closed face within
+    /// reach of h_lin - t (-inf when out of reach). Concave in (x, y).
+    double face_at(const Face& f, double x, double y) const;
+    /// An upper bound of max over the faces of face_at along the XY segment
+    /// a-b, for the faces whose bound beats `floor` (the result is >= floor):
+    /// each face's highest vertex minus t at its block's distance from the
+    /// segment.
+    double segment_bound(double ax, double ay, double bx, double by, double floor) const;
+    /// The faces whose bound along the segment a-b (face_bound) beats
+    /// `floor`, with that bound, into `out` (cleared first).
+    void faces_near(double ax, double ay, double bx, double by, double floor,
+                    std::vector<std::pair<Face, double>>& out) const;
+    /// The same bound for one face.
+    double face_bound(const Face& f, double ax, double ay, double bx, double by) const;
+
+    const ContactProfile& profile() const noexcept { return m_profile; }
+    /// Surface height of vertex (r, c) (a non-finite height as 0).
+    double height(int r, int c) const
+    {
+        return m_h[static_cast<std::size_t>(r) * static_cast<std::size_t>(m_cols) +
+                   static_cast<std::size_t>(c)];
+    }
+
+private:
+    struct Box {
+        int r0, r1, c0, c1; // blocks whose NW corner is in these ranges
+    };
+    Box blocks_near(double x0, double y0, double x1, double y1) const;
+    template <class F> void faces_of(int r, int c, const F& f) const;
+    double face_local(const Face& f, double x, double y) const;
+
+    const HeightField* m_field;
+    std::vector<float> m_storage;
+    const float* m_h = nullptr;
+    int m_rows = 0, m_cols = 0;
+    ContactProfile m_profile;
+    double m_reach = 0.0;
+};
+
+} // namespace basso::morph

@@ -1,0 +1,329 @@
+// The exact drop-cutter on the triangulated height field at any XY
+// (triangle_drop.hpp): every face within reach maximised in closed form
+// (or by the profile's bisection), pruned by a per-block bound.
+#include "basso/morph/triangle_drop.hpp"
+
+#include "dilate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace basso::morph {
+
+namespace {
+
+constexpr double minus_inf = TriangleDrop::minus_inf;
+
+struct P2 {
+    double x = 0.0, y = 0.0;
+};
+
+/// |(x, y)| without std::hypot's care for overflow (millimetres never do):
+/// several times faster, and this is the inner loop.
+inline double norm(double x, double y)
+{
+    return std::sqrt(x * x + y * y);
+}
+
+/// Distance from point p to the segment a-b.
+double point_segment(P2 p, P2 a, P2 b)
+{
+    const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+    const double u =
+        l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    return norm(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+}
+
+/// Distance from the box [x0, x1] x [y0, y1] to the segment a-b: 0 when they
+/// meet (Liang-Barsky clip), else attained at an end of the segment or a
+/// corner of the box (two disjoint convex polygons).
+double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
+{
+    double u0 = 0.0, u1 = 1.0;
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    bool meets = true;
+    const auto clip = [&](double p, double q) {
+        if (p == 0.0) {
+            meets = meets && q >= 0.0;
+        } else if (p < 0.0) {
+            u0 = std::max(u0, q / p);
+        } else {
+            u1 = std::min(u1, q / p);
+        }
+    };
+    clip(-dx, a.x - x0);
+    clip(dx, x1 - a.x);
+    clip(-dy, a.y - y0);
+    clip(dy, y1 - a.y);
+    if (meets && u0 <= u1)
+        return 0.0;
+    const auto to_box = [&](P2 p) {
+        return norm(std::max({0.0, x0 - p.x, p.x - x1}), std::max({0.0, y0 - p.y, p.y - y1}));
+    };
+    return std::min({to_box(a), to_box(b), point_segment({x0, y0}, a, b),
+                     point_segment({x0, y1}, a, b), point_segment({x1, y0}, a, b),
+                     point_segment({x1, y1}, a, b)});
+}
+
+/// max over one closed triangle (a segment: {a, b, b}) within reach of the
+/// axis at the local origin of h_lin - t.
+class Solver {
+public:
+    explicit Solver(const ContactProfile& profile) : m_p(profile), m_r(profile.radius()) {}
+
+    double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    {
+        double best = minus_inf;
+        for (int i = 0; i < 3; ++i) {
+            const double d = norm(p[i].x, p[i].y);
+            if (d <= m_r * (1.0 + 1e-12))
+                best = std::max(best, z[i] - m_p.t(d));
+            best = std::max(best, edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3]));
+        }
+        return std::max(best, facet(p, z));
+    }
+
+private:
+    /// The segment a-b: its line at distance q from the axis, the foot of the
+    /// perpendicular at s = 0, a at s = sa; the best point of the chord of
+    /// the disk clamped into the segment (concave along the line).
+    double edge(P2 a, double za, P2 b, double zb) const
+    {
+        const double dx = b.x - a.x, dy = b.y - a.y, len = norm(dx, dy);
+        if (len == 0.0)
+            return minus_inf;
+        const double ex = dx / len, ey = dy / len;
+        const double sa = a.x * ex + a.y * ey, q = std::abs(a.x * ey - a.y * ex);
+        if (q > m_r)
+            return minus_inf;
+        const double w = std::sqrt(std::max(m_r * m_r - q * q, 0.0));
+        const double lo = std::max(sa, -w), hi = std::min(sa + len, w);
+        if (lo > hi)
+            return minus_inf;
+        const double m = (zb - za) / len;
+        const double s = std::clamp(m_p.along_line(m, q, w), lo, hi);
+        return za + (s - sa) * m - m_p.t(norm(s, q));
+    }
+
+    /// The facet's interior: the point d* uphill of the axis (the axis on a
+    /// level facet), when it lies in the triangle.
+    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    {
+        const double ux = p[1].x - p[0].x, uy = p[1].y - p[0].y;
+        const double vx = p[2].x - p[0].x, vy = p[2].y - p[0].y;
+        const double det = ux * vy - uy * vx;
+        if (det == 0.0)
+            return minus_inf;
+        const double dz1 = z[1] - z[0], dz2 = z[2] - z[0];
+        const double gx = (dz1 * vy - dz2 * uy) / det, gy = (dz2 * ux - dz1 * vx) / det;
+        const double g = norm(gx, gy);
+        double x = 0.0, y = 0.0, d = 0.0;
+        if (g > 0.0) {
+            d = m_p.along_ray(g);
+            x = d * gx / g;
+            y = d * gy / g;
+        }
+        const double wx = x - p[0].x, wy = y - p[0].y;
+        const double l1 = (wx * vy - wy * vx) / det, l2 = (ux * wy - uy * wx) / det;
+        if (!(l1 >= 0.0 && l2 >= 0.0 && l1 + l2 <= 1.0))
+            return minus_inf; // the best point is on an edge or a vertex
+        return z[0] + gx * wx + gy * wy - m_p.t(d);
+    }
+
+    const ContactProfile& m_p;
+    double m_r;
+};
+
+} // namespace
+
+TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter, double margin_mm)
+    : m_field(&field), m_rows(field.rows()), m_cols(field.cols()), m_profile(cutter, margin_mm)
+{
+    m_h = detail::material_heights(field, "drop cutter", m_storage);
+    m_reach = m_profile.radius() * (1.0 + 1e-12);
+}
+
+TriangleDrop::Box TriangleDrop::blocks_near(double x0, double y0, double x1, double y1) const
+{
+    const double px = m_field->pixel();
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    Box b;
+    b.c0 = static_cast<int>(std::max(0.0, std::floor(x0 / px - 0.5) - 1.0));
+    b.c1 = static_cast<int>(std::min(m_cols - 1.0 - dc, std::ceil(x1 / px - 0.5)));
+    b.r0 = static_cast<int>(std::max(0.0, std::floor(m_rows - 0.5 - y1 / px) - 1.0));
+    b.r1 = static_cast<int>(std::min(m_rows - 1.0 - dr, std::ceil(m_rows - 0.5 - y0 / px)));
+    if (dr == 0 && dc == 0)
+        b.r1 = b.r0 - 1; // a single vertex: no faces
+    return b;
+}
+
+template <class F> void TriangleDrop::faces_of(int r, int c, const F& f) const
+{
+    if (m_rows == 1 || m_cols == 1)
+        return f(Face{r, c, 2});
+    f(Face{r, c, 0});
+    f(Face{r, c, 1});
+}
+
+double TriangleDrop::face_local(const Face& f, double x, double y) const
+{
+    const HeightField& fld = *m_field;
+    std::array<int, 3> rr{}, cc{};
+    if (f.k == 2) {
+        const int r2 = m_rows == 1 ? f.r : f.r + 1, c2 = m_rows == 1 ? f.c + 1 : f.c;
+        rr = {f.r, r2, r2};
+        cc = {f.c, c2, c2};
+    } else {
+        // io's relief mesh: along the diagonal whose ends differ less.
+        const double nw = height(f.r, f.c), ne = height(f.r, f.c + 1);
+        const double sw = height(f.r + 1, f.c), se = height(f.r + 1, f.c + 1);
+        const int n = f.r, s = f.r + 1, w = f.c, e = f.c + 1;
+        if (std::abs(sw - ne) <= std::abs(nw - se)) {
+            rr = f.k == 0 ? std::array<int, 3>{s, s, n} : std::array<int, 3>{s, n, n};
+            cc = f.k == 0 ? std::array<int, 3>{w, e, e} : std::array<int, 3>{w, e, w};
+        } else {
+            rr = f.k == 0 ? std::array<int, 3>{s, s, n} : std::array<int, 3>{s, n, n};
+            cc = f.k == 0 ? std::array<int, 3>{w, e, w} : std::array<int, 3>{e, e, w};
+        }
+    }
+    std::array<P2, 3> p;
+    std::array<double, 3> z{};
+    for (int i = 0; i < 3; ++i) {
+        p[static_cast<std::size_t>(i)] = {fld.x_of(cc[static_cast<std::size_t>(i)]) - x,
+                                          fld.y_of(rr[static_cast<std::size_t>(i)]) - y};
+        z[static_cast<std::size_t>(i)] =
+            height(rr[static_cast<std::size_t>(i)], cc[static_cast<std::size_t>(i)]);
+    }
+    return Solver(m_profile).triangle(p, z);
+}
+
+double TriangleDrop::face_at(const Face& f, double x, double y) const
+{
+    return f.r < 0 ? minus_inf : face_local(f, x, y);
+}
+
+TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) const
+{
+    const HeightField& fld = *m_field;
+    const double reach = m_profile.radius();
+    const Box b = blocks_near(x - reach, y - reach, x + reach, y + reach);
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    Contact best{floor, {}};
+    for (int r = b.r0; r <= b.r1; ++r) {
+        const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+        const double by = std::max({0.0, ys - y, y - yn});
+        if (by > m_reach)
+            continue;
+        for (int c = b.c0; c <= b.c1; ++c) {
+            const double bx = std::max({0.0, fld.x_of(c) - x, x - fld.x_of(c + dc)});
+            const double near = norm(bx, by);
+            if (near > m_reach)
+                continue;
+            const double top = std::max(
+                {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
+            // No point of the block is higher or nearer the axis.
+            if (!(top - m_profile.t(near) > best.z))
+                continue;
+            faces_of(r, c, [&](const Face& f) {
+                const double v = face_local(f, x, y);
+                if (v > best.z)
+                    best = {v, f};
+            });
+        }
+    }
+    return best;
+}
+
+double TriangleDrop::face_bound(const Face& f, double ax, double ay, double bx, double by) const
+{
+    if (f.r < 0)
+        return minus_inf;
+    const HeightField& fld = *m_field;
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    const double d = box_segment(fld.x_of(f.c), fld.x_of(f.c + dc), fld.y_of(f.r + dr),
+                                 fld.y_of(f.r), {ax, ay}, {bx, by});
+    if (d > m_reach)
+        return minus_inf;
+    const double top = std::max({height(f.r, f.c), height(f.r, f.c + dc), height(f.r + dr, f.c),
+                                 height(f.r + dr, f.c + dc)});
+    return top - m_profile.t(d);
+}
+
+void TriangleDrop::faces_near(double ax, double ay, double bx, double by, double floor,
+                              std::vector<std::pair<Face, double>>& out) const
+{
+    out.clear();
+    const double reach = m_profile.radius();
+    const Box b = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
+                              std::max(ax, bx) + reach, std::max(ay, by) + reach);
+    for (int r = b.r0; r <= b.r1; ++r)
+        for (int c = b.c0; c <= b.c1; ++c) {
+            const double v = face_bound(Face{r, c, 0}, ax, ay, bx, by);
+            if (v > floor)
+                faces_of(r, c, [&](const Face& f) { out.emplace_back(f, v); });
+        }
+}
+
+double TriangleDrop::segment_bound(double ax, double ay, double bx, double by, double floor) const
+{
+    const double reach = m_profile.radius();
+    const Box b = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
+                              std::max(ax, bx) + reach, std::max(ay, by) + reach);
+    const double len = norm(bx - ax, by - ay);
+    const double ux = len > 0.0 ? (bx - ax) / len : 0.0, uy = len > 0.0 ? (by - ay) / len : 0.0;
+    // Secant length (mm) standing in for a tangent (as GridLineScan's).
+    constexpr double e = 1e-6;
+    double best = floor;
+    for (int r = b.r0; r <= b.r1; ++r)
+        for (int c = b.c0; c <= b.c1; ++c) {
+            const double bound = face_bound(Face{r, c, 0}, ax, ay, bx, by);
+            if (!(bound > best))
+                continue;
+            faces_of(r, c, [&](const Face& f) {
+                // The face's contribution g along the segment is concave:
+                // under the block bound and under its secants just outside
+                // either end, extended inwards; their lower envelope peaks at
+                // an end or where two of them cross. Tight as the segment
+                // shrinks, unlike the block bound alone.
+                const auto g = [&](double u) { return face_local(f, ax + u * ux, ay + u * uy); };
+                double v[3] = {bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
+                int n = 1;
+                const double g0 = g(0.0), g1 = g(len);
+                if (g0 > minus_inf) {
+                    const double gm = g(-e);
+                    if (gm > minus_inf) {
+                        v[n] = g0;
+                        k[n++] = (g0 - gm) / e;
+                    }
+                }
+                if (g1 > minus_inf) {
+                    const double gp = g(len + e);
+                    if (gp > minus_inf) {
+                        k[n] = (gp - g1) / e;
+                        v[n] = g1 - k[n] * len;
+                        ++n;
+                    }
+                }
+                const auto env = [&](double u) {
+                    double m = v[0] + k[0] * u;
+                    for (int i = 1; i < n; ++i)
+                        m = std::min(m, v[i] + k[i] * u);
+                    return m;
+                };
+                double top = std::max(env(0.0), env(len));
+                for (int i = 0; i < n; ++i)
+                    for (int j = i + 1; j < n; ++j)
+                        if (k[i] != k[j]) {
+                            const double u = (v[j] - v[i]) / (k[i] - k[j]);
+                            if (u > 0.0 && u < len)
+                                top = std::max(top, env(u));
+                        }
+                // Rounding of the secants' slopes: ~1e-8, over a segment.
+                best = std::max(best, std::min(bound, top + 1e-8 * (1.0 + len)));
+            });
+        }
+    return best;
+}
+
+} // namespace basso::morph
