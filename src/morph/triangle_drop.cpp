@@ -40,6 +40,12 @@ double point_segment(P2 p, P2 a, P2 b)
 /// corner of the box (two disjoint convex polygons).
 double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
 {
+    if (a.y == b.y || a.x == b.x) {
+        // Along an axis (every grid line): the gaps per axis are plain intervals.
+        const double gx = std::max({0.0, x0 - std::max(a.x, b.x), std::min(a.x, b.x) - x1});
+        const double gy = std::max({0.0, y0 - std::max(a.y, b.y), std::min(a.y, b.y) - y1});
+        return norm(gx, gy);
+    }
     double u0 = 0.0, u1 = 1.0;
     const double dx = b.x - a.x, dy = b.y - a.y;
     bool meets = true;
