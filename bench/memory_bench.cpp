@@ -12,6 +12,7 @@
 #include "basso/morph/cl_surface.hpp"
 #include "basso/relief/compress.hpp"
 #include "basso/sim/stock.hpp"
+#include "basso/tool/cutter.hpp"
 #include "basso/toolpath/plan.hpp"
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -93,16 +95,26 @@ int main()
                        "--depth", "3", "--stepover", "0.5", "--grid", std::to_string(grid), "-o",
                        (dir / "m.ngc").string()}));
     }
-    // The same relief finished at three stepovers: the raster's points.
-    for (double stepover : {0.1, 0.05, 0.02}) {
-        basso::toolpath::MillJob job;
-        job.stepover_mm = stepover;
-        print(
-            "mill", "stepover " + std::to_string(stepover).substr(0, 4) + " mm", 877000,
-            basso::toolpath::estimated_planning_bytes(877, 1000, 0.07716, job),
-            peak_mb({"-q", "mill", relief, "--post", "linuxcnc", "--tool", "ball:3.175", "--depth",
-                     "3", "--stepover", std::to_string(stepover), "-o", (dir / "m.ngc").string()}));
-    }
+    // The same relief finished at three stepovers (the raster's points), and
+    // with every other tool shape at two.
+    const std::vector<std::pair<const char*, std::vector<double>>> finishes = {
+        {"ball:3.175", {0.1, 0.05, 0.02}},
+        {"bull:3.175:0.5", {0.1, 0.05}},
+        {"taper:0.5:10", {0.1, 0.05}},
+        {"flat:3.175", {0.1, 0.05}},
+        {"vbit:6:60", {0.1, 0.05}}};
+    for (const auto& [spec, stepovers] : finishes)
+        for (double stepover : stepovers) {
+            basso::toolpath::MillJob job;
+            job.finish_tool = basso::tool::parse_cutter_spec(spec, "bench");
+            job.stepover_mm = stepover;
+            print(
+                "mill",
+                std::string(spec) + " stepover " + std::to_string(stepover).substr(0, 4) + " mm",
+                877000, basso::toolpath::estimated_planning_bytes(877, 1000, 0.07716, job),
+                peak_mb({"-q", "mill", relief, "--post", "linuxcnc", "--tool", spec, "--depth", "3",
+                         "--stepover", std::to_string(stepover), "-o", (dir / "m.ngc").string()}));
+        }
     const std::string program = (dir / "raster.nc").string();
     std::ofstream(program) << raster_program(84, 75);
     // A target of 0.1 mm cells over the whole stock.

@@ -323,7 +323,22 @@ double estimated_planning_bytes(int rows, int cols, double pixel_mm, const MillJ
         if (job.pattern == FinishPattern::cross)
             points += (along / job.stepover_mm + 1.0) * (across / px + 1.0);
     }
-    return estimated_planning_bytes(cells) + 50.0 * points;
+    const double per_point = [&] {
+        switch (job.finish_tool.shape()) {
+        case tool::Shape::ball:
+            return 50.0;
+        case tool::Shape::bull:
+            return 60.0;
+        case tool::Shape::tapered_ball:
+            return 200.0;
+        case tool::Shape::flat:
+            return 500.0;
+        case tool::Shape::vbit:
+            return 1500.0;
+        }
+        return 1500.0;
+    }();
+    return estimated_planning_bytes(cells) + per_point * points;
 }
 
 MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progress& progress)

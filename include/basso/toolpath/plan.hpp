@@ -123,12 +123,15 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job,
 /// plus the process's own ~10 MB), before the moves: a program's size is
 /// held against max_gcode_mb once it is planned.
 double estimated_planning_bytes(double cells);
-/// The same for planning `job` on a relief of rows x cols cells, with the raster finishing's
-/// profile points, all held until they are fitted: a line every stepover
-/// across the relief, a point every cell along it (50 B each, fitted to
-/// `basso mill` at stepovers 0.5 to 0.01 mm; the 3 mm ball's peak at 0.01 mm
-/// was 367 MB, the estimate 357 MB). A raster's fitted moves are fewer than
-/// its points, except where the tolerance keeps almost every point.
+/// The same for planning `job` on a relief of rows x cols cells, with
+/// the raster finishing's points: a line every stepover across the relief,
+/// a point every cell along it. What a point costs depends on how many moves
+/// the fit keeps and the bisection adds, which depends on the tool (measured
+/// with `basso mill` on the medallion relief at stepovers 0.1 and 0.05 mm,
+/// bench/memory_bench): 50 B for a ball, 60 for a bull nose, 200 for a
+/// tapered ball, 500 for a flat end mill (its staircase at walls) and
+/// 1500 for a V-bit (its sharp tip follows every sample, 3.7 moves a
+/// point). The program's size is then held against max_gcode_mb.
 double estimated_planning_bytes(int rows, int cols, double pixel_mm, const MillJob& job);
 
 /// Adds the toolpath's motions to stats.moves and their true path lengths
