@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <omp.h>
 
 namespace basso::sim {
@@ -47,6 +48,8 @@ struct BandState {
     HeightField& map;
     std::vector<std::int32_t>& owner;
     double bottom; // -thickness
+    double top;    // the highest cell of the band's rows before the sweep (they only get lower)
+    bool limit_reach;
     MotionMarks& marks;
     std::vector<double> scratch;
 };
@@ -104,16 +107,33 @@ std::vector<SegmentLinks> link_segments(const std::vector<Segment>& segments,
 // does must not decide whose line a warning names.
 constexpr double mark_tolerance = 1e-5;
 
+// mm added to the depth a segment can reach (Sweeper::reach): the sweep of
+// every cell left out is then above the highest cell by more than a rounding
+// error, so it cannot lower any.
+constexpr double reach_margin = 1e-6;
+
+// The radius of the part of the tool that can lower a cell no higher than
+// `top` on segment `s`; < 0 if the segment cannot lower any.
+double segment_reach(const Sweeper& sweeper, const Segment& s, double top, bool limit)
+{
+    if (!limit)
+        return sweeper.radius();
+    return sweeper.reach(top - std::min(s.z0, s.z1) + reach_margin);
+}
+
 // Sweeps segment `i` over rows [r0, r1) of the map.
 void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
                 const std::vector<SegmentLinks>& links, std::size_t i, int r0, int r1,
                 BandState& band)
 {
     const Segment& s = segments[i];
+    const double reach = segment_reach(sweeper, s, band.top, band.limit_reach);
+    if (reach < 0.0)
+        return;
     const double pixel = band.map.pixel();
     const int cols = band.map.cols();
     int row_first, row_last;
-    segment_rows(s, sweeper.radius(), band.map, r0, r1, row_first, row_last);
+    segment_rows(s, reach, band.map, r0, r1, row_first, row_last);
     if (row_first > row_last)
         return;
     const Sweeper::Frame f = sweeper.prepare(s);
@@ -144,6 +164,13 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
         double x_lo, x_hi;
         if (!sweeper.needed_row(f, link, y, x_lo, x_hi))
             continue;
+        double reach_lo, reach_hi; // only the cells within reach
+        if (reach < sweeper.radius()) {
+            if (!sweeper.footprint_row(f, y, reach, reach_lo, reach_hi))
+                continue;
+            x_lo = std::max(x_lo, reach_lo);
+            x_hi = std::min(x_hi, reach_hi);
+        }
         const int c0 = clamped_index(std::ceil(x_lo / pixel - 0.5), 0, cols);
         const int c1 = clamped_index(std::floor(x_hi / pixel - 0.5), -1, cols - 1);
         if (c1 < c0)
@@ -179,7 +206,8 @@ struct Run {
 };
 
 // Per band, the runs of segments that reach its rows, in program order.
-std::vector<std::vector<Run>> band_runs(const std::vector<Segment>& segments, double radius,
+std::vector<std::vector<Run>> band_runs(const std::vector<Segment>& segments,
+                                        const Sweeper& sweeper, double top, bool limit_reach,
                                         const HeightField& map, int bands)
 {
     const int rows = map.rows();
@@ -196,8 +224,11 @@ std::vector<std::vector<Run>> band_runs(const std::vector<Segment>& segments, do
     };
     std::vector<std::vector<Run>> runs(static_cast<std::size_t>(bands));
     for (std::size_t i = 0; i < segments.size(); ++i) {
+        const double reach = segment_reach(sweeper, segments[i], top, limit_reach);
+        if (reach < 0.0)
+            continue;
         int first, last;
-        segment_rows(segments[i], radius, map, 0, rows, first, last);
+        segment_rows(segments[i], reach, map, 0, rows, first, last);
         if (first > last)
             continue;
         for (int b = band_of(first); b <= band_of(last); ++b) {
@@ -211,25 +242,46 @@ std::vector<std::vector<Run>> band_runs(const std::vector<Segment>& segments, do
     return runs;
 }
 
+// rows [r0, r1) of the map: the highest cell.
+double highest(const HeightField& map, int r0, int r1)
+{
+    double top = -std::numeric_limits<double>::infinity();
+    for (int row = r0; row < r1; ++row) {
+        for (int c = 0; c < map.cols(); ++c)
+            top = std::max(top, static_cast<double>(map.at(row, c)));
+    }
+    return top;
+}
+
+// limit_reach: sweep only the cells within the segment's reach (Sweeper::reach).
 void sweep_all(const std::vector<Segment>& segments, const std::vector<SegmentLinks>& links,
-               const Sweeper& sweeper, HeightField& map, std::vector<std::int32_t>& owner,
-               double bottom, std::vector<MotionMarks>& marks, const Progress& progress)
+               const Sweeper& sweeper, bool limit_reach, HeightField& map,
+               std::vector<std::int32_t>& owner, double bottom, std::vector<MotionMarks>& marks,
+               const Progress& progress)
 {
     const int rows = map.rows();
     const int threads = std::max(1, omp_get_max_threads());
     const int bands = band_count(rows, threads);
     const std::size_t motions = marks.front().removed.size();
     marks.assign(static_cast<std::size_t>(threads), MotionMarks(motions));
-    const std::vector<std::vector<Run>> runs = band_runs(segments, sweeper.radius(), map, bands);
+    auto band_row = [&](int b) {
+        return static_cast<int>(static_cast<long long>(rows) * b / bands);
+    };
+    std::vector<double> band_top(static_cast<std::size_t>(bands));
+    for (int b = 0; b < bands; ++b)
+        band_top[static_cast<std::size_t>(b)] = highest(map, band_row(b), band_row(b + 1));
+    const double top = band_top.empty() ? 0.0 : *std::max_element(band_top.begin(), band_top.end());
+    const std::vector<std::vector<Run>> runs =
+        band_runs(segments, sweeper, top, limit_reach, map, bands);
     std::atomic<int> done{0};
 #pragma omp parallel num_threads(threads)
     {
         MotionMarks& mine = marks[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
         for (int b = 0; b < bands; ++b) {
-            const int r0 = static_cast<int>(static_cast<long long>(rows) * b / bands);
-            const int r1 = static_cast<int>(static_cast<long long>(rows) * (b + 1) / bands);
-            BandState state{map, owner, bottom, mine, {}};
+            const int r0 = band_row(b), r1 = band_row(b + 1);
+            BandState state{map,         owner, bottom, band_top[static_cast<std::size_t>(b)],
+                            limit_reach, mine,  {}};
             for (const Run& run : runs[static_cast<std::size_t>(b)])
                 for (std::size_t i = run.first; i < run.last; ++i)
                     sweep_rows(sweeper, segments, links, i, r0, r1, state);
@@ -270,7 +322,8 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     const std::vector<SegmentLinks> links = options.whole_footprints
                                                 ? std::vector<SegmentLinks>{}
                                                 : link_segments(segments, program, bottom);
-    sweep_all(segments, links, Sweeper(cutter), result.cut, result.owner, bottom, marks, progress);
+    sweep_all(segments, links, Sweeper(cutter), !options.whole_footprints, result.cut, result.owner,
+              bottom, marks, progress);
 
     double removed = 0.0;
     for (float& h : result.cut.heights()) {

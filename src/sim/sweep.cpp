@@ -238,9 +238,36 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
     }
 }
 
-bool Sweeper::footprint_row(const Frame& f, double y, double& lo, double& hi) const
+double Sweeper::reach(double depth) const
 {
-    const double r = m_radius;
+    if (!(depth >= 0.0))
+        return -1.0;
+    for (const Piece& p : m_pieces) {
+        const double h_hi = height(p.r_hi);
+        if (h_hi <= depth)
+            continue;                    // the whole piece is within reach
+        const double e = depth - p.h_lo; // >= 0: the previous piece ends at h_lo
+        double r = p.r_hi;
+        switch (p.kind) {
+        case Kind::flat: // t = h_lo <= depth on the whole piece
+            break;
+        case Kind::sphere: // a - sqrt(a^2 - r^2) = e
+            r = std::sqrt(std::max(0.0, e * (2.0 * p.a - e)));
+            break;
+        case Kind::cone:
+            r = p.r_lo + e / p.a;
+            break;
+        case Kind::torus: // h_lo + a - sqrt(a^2 - (r - b)^2) = depth
+            r = p.b + std::sqrt(std::max(0.0, e * (2.0 * p.a - e)));
+            break;
+        }
+        return std::clamp(r, p.r_lo, p.r_hi);
+    }
+    return m_radius;
+}
+
+bool Sweeper::footprint_row(const Frame& f, double y, double r, double& lo, double& hi) const
+{
     lo = infinity;
     hi = -infinity;
     const double ends[2][2] = {{f.x0, f.y0}, {f.x1, f.y1}};

@@ -29,7 +29,10 @@ struct SimOptions {
     /// Sweep every segment over its whole footprint. By default a segment of a
     /// chain (its start is the previous segment's end) sweeps only the cells
     /// its neighbours do not already cut as low (Sweeper::needed_row), which
-    /// gives the same surface; this is the brute-force reference of the tests.
+    /// gives the same surface; and only the cells within the segment's reach
+    /// of the highest material (Sweeper::reach: a tapered ball 3 mm deep
+    /// touches the stock with a fraction of its shank's disc). With this, every
+    /// segment sweeps its tool's whole disc: the brute-force reference of the tests.
     bool whole_footprints = false;
 };
 

@@ -19,6 +19,13 @@
 /// that holds them; every cell outside it is cut at least as low by a
 /// neighbour, so sweeping only that range gives the same surface as sweeping
 /// every footprint.
+///
+/// Reach. A tool whose tip goes no lower than z_low cuts nothing above
+/// z_low + t(rho) at distance rho from its axis: where the material is no
+/// higher than `top`, only the cells within reach(top - z_low) of the segment
+/// can be lowered (the tapered ball's 6.35 mm shank touches a stock 3 mm deep
+/// with its 1.6 mm tip). The simulator sweeps only those (footprint_row with
+/// that radius): the same surface, every other cell's sweep is above `top`.
 #include "basso/tool/cutter.hpp"
 
 #include <vector>
@@ -63,7 +70,18 @@ public:
 
     /// The x range [lo, hi] of the swept footprint (the XY stadium of radius R
     /// around the segment) on the line Y = y; false if it misses the line.
-    bool footprint_row(const Frame& f, double y, double& lo, double& hi) const;
+    bool footprint_row(const Frame& f, double y, double& lo, double& hi) const
+    {
+        return footprint_row(f, y, m_radius, lo, hi);
+    }
+    /// The same for the stadium of radius `radius` (<= radius()).
+    bool footprint_row(const Frame& f, double y, double radius, double& lo, double& hi) const;
+
+    /// The largest distance from the axis where the tool surface is at most
+    /// `depth` above the tip: the largest rho <= radius() with t(rho) <= depth
+    /// (the whole radius once depth >= t(radius())); -1 when depth < 0. Closed
+    /// form per profile piece. t(rho) > depth beyond it.
+    double reach(double depth) const;
 
     /// How a segment is linked to its neighbours in program order.
     struct Links {
