@@ -1,6 +1,7 @@
 // Simulator benchmark: raster finishing programs swept with a ball nose, and
 // fine-grid finishing rasters (a move every 0.05 mm cell, along X and along Y,
-// a ball nose and a tapered ball) as a relief job at 0.05 mm writes them.
+// a ball nose and a tapered ball) as a relief job at 0.05 mm writes them, and
+// a tapered-ball detail pass at stepover 0.12 mm on 0.125 mm cells (detail_taper).
 // Prints one JSON line per measurement on stdout:
 //   {"bench":"sim","case":...,"moves":...,"cells":...,"parse_s":...,"sim_s":...,"whole_s":...}
 // "whole_s" runs the `basso simulate` process (read program, parse, simulate,
@@ -118,5 +119,9 @@ int main(int argc, char** argv)
     run_case("fine_y", 0.05, 800, 700, 100, 700, false, "ball:3.175", true);
     if (big)
         run_case("fine_x_taper", 0.05, 800, 700, 87, 800, false, "taper:0.5:5:3.175");
+    // Issue 13's detail pass: 80 x 70.25 mm at 0.125 mm, stepover 0.12 mm, a
+    // move every cell, a tapered ball on a 6.35 mm shank (the cone reaches the
+    // 0..-3 mm relief with a fraction of the shank's disc).
+    run_case("detail_taper", 0.125, 640, 562, 585, 640, false, "taper:0.5:10");
     return 0;
 }

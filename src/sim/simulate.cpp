@@ -162,15 +162,8 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
     for (int row = row_first; row <= row_last; ++row) {
         const double y = band.map.y_of(row);
         double x_lo, x_hi;
-        if (!sweeper.needed_row(f, link, y, x_lo, x_hi))
+        if (!sweeper.needed_row(f, link, y, x_lo, x_hi, reach)) // only the cells within reach
             continue;
-        double reach_lo, reach_hi; // only the cells within reach
-        if (reach < sweeper.radius()) {
-            if (!sweeper.footprint_row(f, y, reach, reach_lo, reach_hi))
-                continue;
-            x_lo = std::max(x_lo, reach_lo);
-            x_hi = std::min(x_hi, reach_hi);
-        }
         const int c0 = clamped_index(std::ceil(x_lo / pixel - 0.5), 0, cols);
         const int c1 = clamped_index(std::floor(x_hi / pixel - 0.5), -1, cols - 1);
         if (c1 < c0)

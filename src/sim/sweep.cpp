@@ -84,6 +84,9 @@ Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
     for (Piece& p : m_pieces)
         p.h_lo = cutter.height_at(p.r_lo);
     m_ball = cutter.shape() == tool::Shape::ball;
+    m_cone = !m_pieces.empty() && m_pieces.back().kind == Kind::cone &&
+             (m_pieces.size() == 1 || (m_pieces.size() == 2 && (m_pieces[0].kind == Kind::sphere ||
+                                                                m_pieces[0].kind == Kind::flat)));
 }
 
 // t(rho) from the pieces (Cutter::height_at recomputes the shape's
@@ -211,6 +214,72 @@ double Sweeper::lowest_tip(const Frame& f, double qx, double qy) const
 void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double step, int n,
                               double* out) const
 {
+    if (m_cone && f.length > 0.0) {
+        // lowest_tip with best_offset and height written out for a sphere or
+        // flat tip and a cone (tapered ball, V-bit) or a sharp cone: the same operations in
+        // the same order, without the loops over the pieces.
+        const Piece &p0 = m_pieces.front(), &p1 = m_pieces.back(); // p0 = p1: a sharp V
+        const bool sphere = p0.kind == Kind::sphere;
+        // the tip's radius; -1 without a tip (every rho is on the cone)
+        const double radius = m_radius, r2 = radius * radius,
+                     rt = m_pieces.size() == 2 ? p0.r_hi : -1.0;
+        const double m = std::abs(f.slope), m_term = 1.0 + m * m;
+        const double cone_root = p1.a <= m ? 0.0 : std::sqrt(p1.a * p1.a - m * m);
+        const double dy = y - f.y0;
+        for (int i = 0; i < n; ++i) {
+            const double dx = (x_first + i * step) - f.x0;
+            const double along = dx * f.ux + dy * f.uy;
+            const double v = dy * f.ux - dx * f.uy;
+            const double v2 = v * v;
+            if (v2 > r2) {
+                out[i] = infinity;
+                continue;
+            }
+            const double w = std::sqrt(r2 - v2);
+            const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
+            if (lo > hi) {
+                out[i] = infinity;
+                continue;
+            }
+            double a = 0.0;
+            if (f.slope != 0.0) {
+                const double av = std::abs(v);
+                double alpha = -1.0;
+                if (rt > av) {
+                    const double r_lo = std::max(p0.r_lo, av);
+                    const double lo0 = std::sqrt(r_lo * r_lo - av * av);
+                    const double hi0 = std::sqrt(rt * rt - av * av);
+                    const double root =
+                        sphere ? m * std::sqrt(std::max(0.0, p0.a * p0.a - av * av) / m_term)
+                               : infinity;
+                    if (root <= hi0)
+                        alpha = std::max(root, lo0);
+                }
+                if (alpha < 0.0 && radius > av) {
+                    const double r_lo = std::max(p1.r_lo, av);
+                    const double lo1 = std::sqrt(r_lo * r_lo - av * av);
+                    const double hi1 = std::sqrt(p1.r_hi * p1.r_hi - av * av);
+                    const double root = p1.a <= m ? infinity : m * av / cone_root;
+                    if (root <= hi1)
+                        alpha = std::max(root, lo1);
+                }
+                if (alpha < 0.0)
+                    alpha = std::sqrt(std::max(0.0, r2 - av * av));
+                a = f.slope > 0.0 ? -alpha : alpha;
+            }
+            a = std::clamp(a, lo, hi);
+            const double rho = std::min(std::sqrt(a * a + v2), radius);
+            double t;
+            if (rho > rt)
+                t = p1.h_lo + (rho - p1.r_lo) * p1.a;
+            else if (sphere)
+                t = p0.a - std::sqrt(std::max(0.0, p0.a * p0.a - rho * rho));
+            else
+                t = p0.h_lo;
+            out[i] = f.z0 + f.slope * (along + a) + t;
+        }
+        return;
+    }
     if (!m_ball || f.length == 0.0) {
         for (int i = 0; i < n; ++i)
             out[i] = lowest_tip(f, x_first + i * step, y);
@@ -348,9 +417,10 @@ void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& l
     }
 }
 
-bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const
+bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi,
+                         double radius) const
 {
-    if (!footprint_row(f, y, lo, hi))
+    if (!footprint_row(f, y, radius, lo, hi))
         return false;
     if (f.length == 0.0 || !(links.start_shared || links.end_shared))
         return true;

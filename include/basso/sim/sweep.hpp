@@ -101,7 +101,15 @@ public:
     /// shared end, at that end for both this segment and links.next. The whole
     /// footprint row for a plunge or a segment without shared ends. False if
     /// there is no such cell on the line.
-    bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const;
+    bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const
+    {
+        return needed_row(f, links, y, lo, hi, m_radius);
+    }
+    /// needed_row inside the stadium of radius `radius` (<= radius(); the cells
+    /// within a segment's reach): [lo, hi] holds every cell of needed_row's
+    /// range that footprint_row with `radius` holds.
+    bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi,
+                    double radius) const;
 
     /// A Y range [y_lo, y_hi] (mm) that holds every line Y = y on which
     /// needed_row finds cells: the rows of the needed region, computed once
@@ -140,6 +148,7 @@ private:
 
     double m_radius = 0;
     bool m_ball = false; // one sphere piece: the hot path of most finishing programs
+    bool m_cone = false; // a cone, after a sphere or flat tip or none: tapered ball, V-bit
     std::vector<Piece> m_pieces;
 };
 
