@@ -244,27 +244,23 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
             double a = 0.0;
             if (f.slope != 0.0) {
                 const double av = std::abs(v);
-                double alpha = -1.0;
+                // The tip's range of offsets is [0, hi0] (its r_lo is 0: the
+                // lower end is sqrt(v^2 - v^2) = 0), the cone's [hi0 or 0, w]
+                // (its r_hi is the radius): the same values as best_offset's.
+                double alpha = -1.0, lo1 = 0.0;
                 if (rt > av) {
-                    const double r_lo = std::max(p0.r_lo, av);
-                    const double lo0 = std::sqrt(r_lo * r_lo - av * av);
                     const double hi0 = std::sqrt(rt * rt - av * av);
+                    lo1 = hi0;
                     const double root =
                         sphere ? m * std::sqrt(std::max(0.0, p0.a * p0.a - av * av) / m_term)
                                : infinity;
                     if (root <= hi0)
-                        alpha = std::max(root, lo0);
+                        alpha = std::max(root, 0.0);
                 }
-                if (alpha < 0.0 && radius > av) {
-                    const double r_lo = std::max(p1.r_lo, av);
-                    const double lo1 = std::sqrt(r_lo * r_lo - av * av);
-                    const double hi1 = std::sqrt(p1.r_hi * p1.r_hi - av * av);
+                if (alpha < 0.0) {
                     const double root = p1.a <= m ? infinity : m * av / cone_root;
-                    if (root <= hi1)
-                        alpha = std::max(root, lo1);
+                    alpha = root <= w ? std::max(root, lo1) : w;
                 }
-                if (alpha < 0.0)
-                    alpha = std::sqrt(std::max(0.0, r2 - av * av));
                 a = f.slope > 0.0 ? -alpha : alpha;
             }
             a = std::clamp(a, lo, hi);
