@@ -84,6 +84,9 @@ Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
     for (Piece& p : m_pieces)
         p.h_lo = cutter.height_at(p.r_lo);
     m_ball = cutter.shape() == tool::Shape::ball;
+    m_cone = !m_pieces.empty() && m_pieces.back().kind == Kind::cone &&
+             (m_pieces.size() == 1 || (m_pieces.size() == 2 && (m_pieces[0].kind == Kind::sphere ||
+                                                                m_pieces[0].kind == Kind::flat)));
 }
 
 // t(rho) from the pieces (Cutter::height_at recomputes the shape's
@@ -211,6 +214,68 @@ double Sweeper::lowest_tip(const Frame& f, double qx, double qy) const
 void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double step, int n,
                               double* out) const
 {
+    if (m_cone && f.length > 0.0) {
+        // lowest_tip with best_offset and height written out for a sphere or
+        // flat tip and a cone (tapered ball, V-bit) or a sharp cone: the same operations in
+        // the same order, without the loops over the pieces.
+        const Piece &p0 = m_pieces.front(), &p1 = m_pieces.back(); // p0 = p1: a sharp V
+        const bool sphere = p0.kind == Kind::sphere;
+        // the tip's radius; -1 without a tip (every rho is on the cone)
+        const double radius = m_radius, r2 = radius * radius,
+                     rt = m_pieces.size() == 2 ? p0.r_hi : -1.0;
+        const double m = std::abs(f.slope), m_term = 1.0 + m * m;
+        const double cone_root = p1.a <= m ? 0.0 : std::sqrt(p1.a * p1.a - m * m);
+        const double dy = y - f.y0;
+        for (int i = 0; i < n; ++i) {
+            const double dx = (x_first + i * step) - f.x0;
+            const double along = dx * f.ux + dy * f.uy;
+            const double v = dy * f.ux - dx * f.uy;
+            const double v2 = v * v;
+            if (v2 > r2) {
+                out[i] = infinity;
+                continue;
+            }
+            const double w = std::sqrt(r2 - v2);
+            const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
+            if (lo > hi) {
+                out[i] = infinity;
+                continue;
+            }
+            double a = 0.0;
+            if (f.slope != 0.0) {
+                const double av = std::abs(v);
+                // The tip's range of offsets is [0, hi0] (its r_lo is 0: the
+                // lower end is sqrt(v^2 - v^2) = 0), the cone's [hi0 or 0, w]
+                // (its r_hi is the radius): the same values as best_offset's.
+                double alpha = -1.0, lo1 = 0.0;
+                if (rt > av) {
+                    const double hi0 = std::sqrt(rt * rt - av * av);
+                    lo1 = hi0;
+                    const double root =
+                        sphere ? m * std::sqrt(std::max(0.0, p0.a * p0.a - av * av) / m_term)
+                               : infinity;
+                    if (root <= hi0)
+                        alpha = std::max(root, 0.0);
+                }
+                if (alpha < 0.0) {
+                    const double root = p1.a <= m ? infinity : m * av / cone_root;
+                    alpha = root <= w ? std::max(root, lo1) : w;
+                }
+                a = f.slope > 0.0 ? -alpha : alpha;
+            }
+            a = std::clamp(a, lo, hi);
+            const double rho = std::min(std::sqrt(a * a + v2), radius);
+            double t;
+            if (rho > rt)
+                t = p1.h_lo + (rho - p1.r_lo) * p1.a;
+            else if (sphere)
+                t = p0.a - std::sqrt(std::max(0.0, p0.a * p0.a - rho * rho));
+            else
+                t = p0.h_lo;
+            out[i] = f.z0 + f.slope * (along + a) + t;
+        }
+        return;
+    }
     if (!m_ball || f.length == 0.0) {
         for (int i = 0; i < n; ++i)
             out[i] = lowest_tip(f, x_first + i * step, y);
@@ -238,9 +303,36 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
     }
 }
 
-bool Sweeper::footprint_row(const Frame& f, double y, double& lo, double& hi) const
+double Sweeper::reach(double depth) const
 {
-    const double r = m_radius;
+    if (!(depth >= 0.0))
+        return -1.0;
+    for (const Piece& p : m_pieces) {
+        const double h_hi = height(p.r_hi);
+        if (h_hi <= depth)
+            continue;                    // the whole piece is within reach
+        const double e = depth - p.h_lo; // >= 0: the previous piece ends at h_lo
+        double r = p.r_hi;
+        switch (p.kind) {
+        case Kind::flat: // t = h_lo <= depth on the whole piece
+            break;
+        case Kind::sphere: // a - sqrt(a^2 - r^2) = e
+            r = std::sqrt(std::max(0.0, e * (2.0 * p.a - e)));
+            break;
+        case Kind::cone:
+            r = p.r_lo + e / p.a;
+            break;
+        case Kind::torus: // h_lo + a - sqrt(a^2 - (r - b)^2) = depth
+            r = p.b + std::sqrt(std::max(0.0, e * (2.0 * p.a - e)));
+            break;
+        }
+        return std::clamp(r, p.r_lo, p.r_hi);
+    }
+    return m_radius;
+}
+
+bool Sweeper::footprint_row(const Frame& f, double y, double r, double& lo, double& hi) const
+{
     lo = infinity;
     hi = -infinity;
     const double ends[2][2] = {{f.x0, f.y0}, {f.x1, f.y1}};
@@ -321,9 +413,10 @@ void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& l
     }
 }
 
-bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi) const
+bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi,
+                         double radius) const
 {
-    if (!footprint_row(f, y, lo, hi))
+    if (!footprint_row(f, y, radius, lo, hi))
         return false;
     if (f.length == 0.0 || !(links.start_shared || links.end_shared))
         return true;
