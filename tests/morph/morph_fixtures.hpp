@@ -4,6 +4,7 @@
 #include "basso/core/height_field.hpp"
 #include "basso/morph/testing.hpp"
 #include "basso/tool/cutter.hpp"
+#include "test_cutters.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -30,18 +31,6 @@ inline double max_difference(const HeightField& a, const HeightField& b)
             std::max(worst, std::isfinite(x) && std::isfinite(y) ? std::abs(double(x) - y) : 1e30);
     }
     return worst;
-}
-
-/// Every shape, scaled so that its radius is `radius_mm`.
-inline std::vector<tool::Cutter> cutters_of_radius(double radius_mm)
-{
-    const double d = 2.0 * radius_mm;
-    return {tool::Cutter::flat(d),
-            tool::Cutter::ball(d),
-            tool::Cutter::bull(d, 0.4 * radius_mm),
-            tool::Cutter::vbit(d, 60.0),
-            tool::Cutter::vbit(d, 120.0, 0.3 * d),
-            tool::Cutter::tapered_ball(0.5 * d, 12.0, d)};
 }
 
 /// Selects an envelope code (testing::use_envelope_code) for its lifetime;

@@ -114,34 +114,6 @@ std::string random_program(std::mt19937& rng)
     return text;
 }
 
-// The lowest tip of motion `index` at (qx, qy): its segments as the
-// simulator splits them.
-double motion_lowest(const gcode::Program& program, std::size_t index, const Sweeper& sweeper,
-                     double tolerance, double qx, double qy)
-{
-    const gcode::Motion& m = program.motions[index];
-    double best = std::numeric_limits<double>::infinity();
-    auto sweep = [&](const Vec3& a, const Vec3& b) {
-        const Sweeper::Frame f = Sweeper::frame({a.x, a.y, a.z, b.x, b.y, b.z, 0});
-        best = std::min(best, sweeper.lowest_tip(f, qx, qy));
-    };
-    if (m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed) {
-        sweep(m.start, m.end);
-        return best;
-    }
-    Vec3 previous = m.start;
-    for (const Vec3& p : gcode::linearize(m, tolerance, 1 << 20)) {
-        sweep(previous, p);
-        previous = p;
-    }
-    return best;
-}
-
-bool same_height(float a, float b)
-{
-    return std::abs(static_cast<double>(a) - b) <= 1e-9 || std::nextafter(a, b) == b;
-}
-
 } // namespace
 
 TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", "[chain]")
@@ -150,7 +122,6 @@ TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", 
     const StockSpec stock = stock_spec(12, 10, 2, 0.05);
     int program_number = 0;
     for (const tool::Cutter& cutter : all_cutters()) {
-        const Sweeper sweeper(cutter);
         for (int trial = 0; trial < 4; ++trial, ++program_number) {
             const std::string text = random_program(rng);
             INFO(cutter.describe() << ", program " << program_number << ":\n" << text);
@@ -159,40 +130,7 @@ TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", 
             whole.whole_footprints = true;
             const SimResult fast = simulate(program, cutter, stock);
             const SimResult reference = simulate(program, cutter, stock, whole);
-            REQUIRE(fast.cut.size() == reference.cut.size());
-            std::size_t differences = 0;
-            for (std::size_t i = 0; i < fast.cut.size(); ++i) {
-                const float a = fast.cut.heights()[i], b = reference.cut.heights()[i];
-                if (!same_height(a, b)) {
-                    if (differences++ < 5)
-                        FAIL_CHECK("cell " << i << ": " << a << " instead of " << b);
-                    continue;
-                }
-                if (fast.owner[i] == reference.owner[i])
-                    continue;
-                // A tie: both motions cut the cell to its height (a level
-                // chain of a flat-bottomed tool ties on every cell; the last
-                // segment evaluated there owns them).
-                REQUIRE(fast.owner[i] >= 0);
-                REQUIRE(reference.owner[i] >= 0);
-                const int row = static_cast<int>(i / static_cast<std::size_t>(fast.cut.cols()));
-                const int col = static_cast<int>(i % static_cast<std::size_t>(fast.cut.cols()));
-                const double qx = (col + 0.5) * stock.pixel, qy = fast.cut.y_of(row);
-                for (const std::int32_t m : {fast.owner[i], reference.owner[i]}) {
-                    const double z = motion_lowest(program, static_cast<std::size_t>(m), sweeper,
-                                                   SimOptions{}.arc_tolerance, qx, qy);
-                    CHECK(std::abs(std::max(z, -stock.thickness) - a) <= 2e-6);
-                }
-            }
-            CHECK(differences == 0);
-            // The same warnings, on the same lines.
-            for (int kind = 0; kind < 5; ++kind)
-                CHECK(fast.stats.warning_counts[kind] == reference.stats.warning_counts[kind]);
-            REQUIRE(fast.warnings.size() == reference.warnings.size());
-            for (std::size_t w = 0; w < fast.warnings.size(); ++w) {
-                CHECK(fast.warnings[w].kind == reference.warnings[w].kind);
-                CHECK(fast.warnings[w].line == reference.warnings[w].line);
-            }
+            test::check_same_cut(program, cutter, stock, fast, reference);
         }
     }
 }

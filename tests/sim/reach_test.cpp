@@ -64,11 +64,6 @@ std::string random_program(std::mt19937& rng, double z_lo, double z_hi)
     return text;
 }
 
-bool same_height(float a, float b)
-{
-    return std::abs(static_cast<double>(a) - b) <= 1e-9 || std::nextafter(a, b) == b;
-}
-
 // Fast against whole footprints, cell by cell: heights, and owners but for ties.
 void compare(const gcode::Program& program, const tool::Cutter& cutter, const StockSpec& stock,
              const HeightField* start)
@@ -79,38 +74,7 @@ void compare(const gcode::Program& program, const tool::Cutter& cutter, const St
     whole.whole_footprints = true;
     const SimResult fast = simulate(program, cutter, stock, fast_options);
     const SimResult reference = simulate(program, cutter, stock, whole);
-    REQUIRE(fast.cut.size() == reference.cut.size());
-    const Sweeper sweeper(cutter);
-    std::size_t differences = 0, cut = 0;
-    for (std::size_t i = 0; i < fast.cut.size(); ++i) {
-        const float a = fast.cut.heights()[i], b = reference.cut.heights()[i];
-        cut += reference.owner[i] >= 0;
-        if (!same_height(a, b)) {
-            if (differences++ < 5)
-                FAIL_CHECK("cell " << i << ": " << a << " instead of " << b);
-            continue;
-        }
-        if (fast.owner[i] == reference.owner[i])
-            continue;
-        // A tie: both motions (one G0/G1 segment each) cut the cell to its height.
-        REQUIRE(fast.owner[i] >= 0);
-        REQUIRE(reference.owner[i] >= 0);
-        const int row = static_cast<int>(i / static_cast<std::size_t>(fast.cut.cols()));
-        const int col = static_cast<int>(i % static_cast<std::size_t>(fast.cut.cols()));
-        const double qx = (col + 0.5) * stock.pixel, qy = fast.cut.y_of(row);
-        for (const std::int32_t m : {fast.owner[i], reference.owner[i]}) {
-            const gcode::Motion& motion = program.motions[static_cast<std::size_t>(m)];
-            const Sweeper::Frame f = Sweeper::frame({motion.start.x, motion.start.y, motion.start.z,
-                                                     motion.end.x, motion.end.y, motion.end.z, 0});
-            const double z = sweeper.lowest_tip(f, qx, qy);
-            CHECK(std::abs(std::max(z, -stock.thickness) - a) <= 2e-6);
-        }
-    }
-    CHECK(differences == 0);
-    CHECK(cut > 0);
-    CHECK(fast.stats.removed_mm3 == Approx(reference.stats.removed_mm3).epsilon(1e-9));
-    for (int kind = 0; kind < 5; ++kind)
-        CHECK(fast.stats.warning_counts[kind] == reference.stats.warning_counts[kind]);
+    CHECK(test::check_same_cut(program, cutter, stock, fast, reference) > 0);
 }
 
 } // namespace

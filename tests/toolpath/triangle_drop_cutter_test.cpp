@@ -20,7 +20,7 @@ TEST_CASE("triangle drop cutter equals the brute-force drop on triangles at rand
     for (std::uint32_t seed = 1; seed <= 4; ++seed) {
         const HeightField f = test::faceted_relief(seed, 17 + static_cast<int>(seed), 19, 0.2);
         for (double radius : {0.13, 0.5, 1.1})
-            for (const tool::Cutter& cutter : test::every_shape(radius)) {
+            for (const tool::Cutter& cutter : test::cutters_of_radius(radius)) {
                 INFO("seed " << seed << ", " << cutter.describe());
                 const toolpath::DropCutter drop(f, cutter, 0.0, toolpath::Surface::triangles);
                 const toolpath::DropCutter points(f, cutter);
@@ -43,7 +43,7 @@ TEST_CASE("triangle drop cutter equals the brute-force drop on triangles at rand
 TEST_CASE("triangle drop cutter at cell centres is the triangle CL surface")
 {
     const HeightField f = test::faceted_relief(9, 21, 23, 0.15);
-    for (const tool::Cutter& cutter : test::every_shape(0.7)) {
+    for (const tool::Cutter& cutter : test::cutters_of_radius(0.7)) {
         INFO(cutter.describe());
         const HeightField cl = morph::cl_surface_triangles(f, cutter);
         const toolpath::DropCutter drop(f, cutter, 0.0, toolpath::Surface::triangles);
@@ -59,7 +59,7 @@ TEST_CASE("triangle drop cutter with a rim margin covers every point within the 
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const HeightField f = test::faceted_relief(5, 19, 19, 0.2);
     const double margin = 0.05;
-    for (const tool::Cutter& cutter : test::every_shape(0.6)) {
+    for (const tool::Cutter& cutter : test::cutters_of_radius(0.6)) {
         INFO(cutter.describe());
         const toolpath::DropCutter drop(f, cutter, margin, toolpath::Surface::triangles);
         for (int q = 0; q < 30; ++q) {
@@ -81,7 +81,7 @@ TEST_CASE("triangle segment bound is above the triangle drop all along the segme
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const HeightField f = test::faceted_relief(3, 18, 20, 0.2);
-    for (const tool::Cutter& cutter : test::every_shape(0.55)) {
+    for (const tool::Cutter& cutter : test::cutters_of_radius(0.55)) {
         INFO(cutter.describe());
         const toolpath::DropCutter drop(f, cutter, 0.0, toolpath::Surface::triangles);
         for (int q = 0; q < 12; ++q) {

@@ -3,6 +3,7 @@
 // (morph::brute_force_triangle_drop): steps, slopes and noise, every shape.
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
+#include "test_cutters.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -10,18 +11,6 @@
 #include <vector>
 
 namespace basso::test {
-
-/// Every cutter shape basso knows, of one radius.
-inline std::vector<tool::Cutter> every_shape(double radius_mm)
-{
-    const double d = 2.0 * radius_mm;
-    return {tool::Cutter::flat(d),
-            tool::Cutter::ball(d),
-            tool::Cutter::bull(d, 0.4 * radius_mm),
-            tool::Cutter::vbit(d, 60.0),
-            tool::Cutter::vbit(d, 120.0, 0.3 * d),
-            tool::Cutter::tapered_ball(0.5 * d, 12.0, d)};
-}
 
 /// A seeded relief in machine Z (<= 0): a tilted plane, a raised block with
 /// vertical steps, a ridge and noise.

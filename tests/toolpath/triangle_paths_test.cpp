@@ -53,7 +53,7 @@ std::vector<Pass> grid_raster(const DropCutter& drop, double angle, double tol)
 
 TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dense samples")
 {
-    const tool::Cutter cutter = GENERATE(from_range(test::every_shape(0.7)));
+    const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
     const std::uint32_t seed = GENERATE(1u, 2u);
     const HeightField relief = test::faceted_relief(seed, 30, 34, 0.13);
     const DropCutter drop(relief, cutter, 0.0, Surface::triangles);
@@ -113,7 +113,7 @@ TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dens
 TEST_CASE("grid rasters on triangles keep the rule and planned on points would not")
 {
     const double tol = 0.01;
-    const tool::Cutter cutter = GENERATE(from_range(test::every_shape(0.6)));
+    const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.6)));
     const double angle = GENERATE(0.0, 90.0);
     const HeightField relief = test::faceted_relief(7, 12, 15, 0.2);
     const DropCutter tri(relief, cutter, 0.0, Surface::triangles);
