@@ -15,15 +15,11 @@
 #include <string>
 
 using namespace basso;
+using test::quoted;
 using test::run_basso;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string q(const fs::path& p)
-{
-    return "'" + p.string() + "'";
-}
 
 /// A dome, 20 x 20 mm, heights 0..2 mm.
 HeightField dome()
@@ -63,13 +59,15 @@ std::string header_time(const std::string& program)
 std::pair<std::string, double> mill_and_simulate(const test::TempDir& dir, const std::string& post,
                                                  const std::string& sim_args)
 {
-    const auto mill = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "out.ngc") +
-                                " --post " + post + " --tool ball:2 --stepover 25% --depth 2");
+    const auto mill =
+        run_basso("-q mill " + quoted(dir / "in.exr") + " -o " + quoted(dir / "out.ngc") +
+                  " --post " + post + " --tool ball:2 --stepover 25% --depth 2");
     INFO(mill.err);
     REQUIRE(mill.exit_code == 0);
-    const auto sim = run_basso("-q simulate " + q(dir / "out.ngc") +
-                               " --tool ball:2 --stock 20x20x5 --pixel 0.25 -o " +
-                               q(dir / "cut.exr") + " --report " + q(dir / "r.json") + sim_args);
+    const auto sim =
+        run_basso("-q simulate " + quoted(dir / "out.ngc") +
+                  " --tool ball:2 --stock 20x20x5 --pixel 0.25 -o " + quoted(dir / "cut.exr") +
+                  " --report " + quoted(dir / "r.json") + sim_args);
     INFO(sim.err);
     REQUIRE(sim.exit_code == 0);
     const std::string report = test::read_file(dir / "r.json");
@@ -91,7 +89,7 @@ TEST_CASE("mill's G-code header gives the simulation's time, with the post's [ma
                      "inherits = \"linuxcnc\"\nname = \"slow\"\n[machine]\nrapid_mm_min = 1000\n"
                      "acceleration_mm_s2 = 20\njunction_deviation_mm = 0.002\n");
     const auto [slow_header, slow] = mill_and_simulate(
-        dir, q(dir / "slow.toml"), " --rapid 1000 --accel 20 --junction-deviation 0.002");
+        dir, quoted(dir / "slow.toml"), " --rapid 1000 --accel 20 --junction-deviation 0.002");
     CHECK(slow > simulated * 1.2);
     CHECK(slow_header == gcode::format_duration(slow));
 }
@@ -107,7 +105,7 @@ TEST_CASE("run's report: each operation's estimate is its simulated time, [machi
         "[[operation]]\ntype = \"finishing\"\ntool = \"ball:3\"\n"
         "stepover = 1.5\n";
     test::write_file(dir / "job.toml", job);
-    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(dir / "job.toml") + " -o " + quoted(dir / "out"));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
     const std::string report = test::read_file(dir / "out" / "report.json");
@@ -121,7 +119,8 @@ TEST_CASE("run's report: each operation's estimate is its simulated time, [machi
     std::string fast = job;
     fast.replace(fast.find("= 50"), 4, "= 5000");
     test::write_file(dir / "fast.toml", fast);
-    const auto run2 = run_basso("-q run " + q(dir / "fast.toml") + " -o " + q(dir / "out2"));
+    const auto run2 =
+        run_basso("-q run " + quoted(dir / "fast.toml") + " -o " + quoted(dir / "out2"));
     REQUIRE(run2.exit_code == 0);
     const std::string report2 = test::read_file(dir / "out2" / "report.json");
     CHECK(json_number_after(report2, "operations", "estimated_s") < estimated);
@@ -129,7 +128,8 @@ TEST_CASE("run's report: each operation's estimate is its simulated time, [machi
     std::string bad = job;
     bad.replace(bad.find("acceleration_mm_s2"), 18, "accel");
     test::write_file(dir / "bad.toml", bad);
-    const auto run3 = run_basso("-q run " + q(dir / "bad.toml") + " -o " + q(dir / "out3"));
+    const auto run3 =
+        run_basso("-q run " + quoted(dir / "bad.toml") + " -o " + quoted(dir / "out3"));
     CHECK(run3.exit_code == 2);
     CHECK(run3.err.find("'machine.accel'") != std::string::npos);
 }

@@ -12,15 +12,11 @@
 #include <regex>
 
 using namespace basso;
+using test::quoted;
 using test::run_basso;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string q(const fs::path& p)
-{
-    return "'" + p.string() + "'";
-}
 
 /// A dome with fine ripples a large ball cannot follow, heights >= 0 mm.
 HeightField rippled(int n, double pixel)
@@ -59,7 +55,7 @@ void expect_broken_job(const std::string& text, const std::string& key)
     test::TempDir dir;
     const fs::path job = dir / "job.toml";
     test::write_file(job, text);
-    const auto run = run_basso("run " + q(job) + " -o " + q(dir / "out"));
+    const auto run = run_basso("run " + quoted(job) + " -o " + quoted(dir / "out"));
     INFO(run.err);
     CHECK(run.exit_code == 2);
     CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
@@ -73,13 +69,13 @@ TEST_CASE("mill --rest-from cuts only the rest region")
 {
     test::TempDir dir;
     io::write_exr(dir / "in.exr", rippled(80, 0.15));
-    const std::string base = "-q mill " + q(dir / "in.exr") +
+    const std::string base = "-q mill " + quoted(dir / "in.exr") +
                              " --post linuxcnc --tool ball:0.6 "
                              "--stepover 0.1 -o ";
-    const auto full = run_basso(base + q(dir / "full.ngc"));
+    const auto full = run_basso(base + quoted(dir / "full.ngc"));
     INFO(full.err);
     REQUIRE(full.exit_code == 0);
-    const auto rest = run_basso(base + q(dir / "rest.ngc") + " --rest-from ball:3,ball:2");
+    const auto rest = run_basso(base + quoted(dir / "rest.ngc") + " --rest-from ball:3,ball:2");
     INFO(rest.err);
     REQUIRE(rest.exit_code == 0);
     CHECK(rest.out.find("rest region") != std::string::npos);
@@ -92,7 +88,7 @@ TEST_CASE("mill --rest-from cuts only the rest region")
              {"--rest-from ball:2 --rest-min -1", "--rest-min"},
              {"--rest-margin 0.2", "--rest-margin"},
              {"--rest-from ball:2 --rough-tool flat:2", "--rest-from"}}) {
-        const auto bad = run_basso(base + q(dir / "bad.ngc") + " " + args);
+        const auto bad = run_basso(base + quoted(dir / "bad.ngc") + " " + args);
         INFO(args << "\nstderr: " << bad.err);
         CHECK(bad.exit_code == 2);
         CHECK(bad.err.find(word) != std::string::npos);
@@ -111,8 +107,8 @@ TEST_CASE("a job operation with rest = true finishes what the earlier ones left"
     rest.replace(rest.rfind("stepover = 0.1\n"), 15, "stepover = 0.1\nrest = true\n");
     test::write_file(dir / "full.toml", full);
     test::write_file(dir / "rest.toml", rest);
-    const auto a = run_basso("-q run " + q(dir / "full.toml") + " -o " + q(dir / "a"));
-    const auto b = run_basso("-q run " + q(dir / "rest.toml") + " -o " + q(dir / "b"));
+    const auto a = run_basso("-q run " + quoted(dir / "full.toml") + " -o " + quoted(dir / "a"));
+    const auto b = run_basso("-q run " + quoted(dir / "rest.toml") + " -o " + quoted(dir / "b"));
     INFO(a.err << b.err);
     REQUIRE(a.exit_code == 0);
     REQUIRE(b.exit_code == 0);
@@ -155,7 +151,8 @@ TEST_CASE("the plaque rest example runs (reduced) and its rest pass is the short
     for (const std::string key : {"mesh = \"", "tools = \""})
         text.insert(text.find(key) + key.size(), examples.string() + "/");
     test::write_file(dir / "plaque_rest.toml", text);
-    const auto run = run_basso("-q run " + q(dir / "plaque_rest.toml") + " -o " + q(dir / "out"));
+    const auto run =
+        run_basso("-q run " + quoted(dir / "plaque_rest.toml") + " -o " + quoted(dir / "out"));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
     const std::string json = test::read_file(dir / "out" / "report.json");

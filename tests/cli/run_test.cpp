@@ -18,17 +18,13 @@
 #include <vector>
 
 using namespace basso;
+using test::quoted;
 using test::run_basso;
 namespace fs = std::filesystem;
 
 namespace {
 
 const fs::path examples = fs::path(BASSO_SOURCE_DIR) / "examples";
-
-std::string q(const fs::path& p)
-{
-    return "'" + p.string() + "'";
-}
 
 /// A number from report.json: the first `"key":value` after `after`.
 double report_number(const std::string& json, const std::string& after, const std::string& key)
@@ -69,7 +65,7 @@ TEST_CASE("the plaque example runs and does not gouge")
                                            {{"width_px = 400", "width_px = 200"},
                                             {"stepover = 0.4", "stepover = 0.8"},
                                             {"stepover = 0.4", "stepover = 0.8"}});
-    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(job) + " -o " + quoted(dir / "out"));
     auto files = common_outputs;
     files.push_back("plaque.ngc");
     expect_ran(run, dir / "out", files);
@@ -89,7 +85,7 @@ TEST_CASE("the coin die example runs and does not gouge")
                                            {{"width_px = 340", "width_px = 136"},
                                             {"stepover = 0.2", "stepover = 0.5"},
                                             {"stepover = 0.2", "stepover = 0.5"}});
-    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(job) + " -o " + quoted(dir / "out"));
     auto files = common_outputs;
     files.push_back("coin_die.tap");
     expect_ran(run, dir / "out", files);
@@ -104,7 +100,7 @@ TEST_CASE("the depth-image example runs, one file per tool for GRBL")
     const fs::path job = test::example_job(
         dir, "rosette.toml",
         {{"width_px = 300", "width_px = 100"}, {"stepover = 0.4", "stepover = 1.2"}});
-    const auto run = run_basso("-q run " + q(job) + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(job) + " -o " + quoted(dir / "out"));
     auto files = common_outputs;
     files.push_back("rosette_T1.nc");
     files.push_back("rosette_T2.nc");
@@ -138,7 +134,7 @@ void expect_broken(const std::string& job_text, const std::string& key)
     test::TempDir dir;
     const fs::path job = dir / "job.toml";
     test::write_file(job, job_text);
-    const auto run = run_basso("run " + q(job) + " -o " + q(dir / "out"));
+    const auto run = run_basso("run " + quoted(job) + " -o " + quoted(dir / "out"));
     INFO(run.err);
     CHECK(run.exit_code == 2);
     CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
@@ -167,7 +163,7 @@ TEST_CASE("the small job runs")
 {
     test::TempDir dir;
     test::write_file(dir / "job.toml", small_job());
-    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(dir / "job.toml") + " -o " + quoted(dir / "out"));
     INFO(run.err);
     CHECK(run.exit_code == 0);
     CHECK(fs::exists(dir / "out" / "job.nc"));
@@ -231,7 +227,7 @@ TEST_CASE("a job that fails on valid input leaves nothing behind")
     // toolpaths are planned, after the relief is made.
     const std::string job = small_job() + "[boundary]\nshape = \"circle\"\ndiameter_mm = 500\n";
     test::write_file(dir / "job.toml", job);
-    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(dir / "job.toml") + " -o " + quoted(dir / "out"));
     INFO(run.err);
     CHECK(run.exit_code == 2);
     CHECK(run.err.find("boundary") != std::string::npos);
@@ -306,13 +302,13 @@ TEST_CASE("basso run cuts at the feeds basso mill cuts at, ramps included")
                     rough + "[[operation]]\ntype = \"finishing\"");
     text = replaced(text, "\"grbl\"", "\"linuxcnc\"");
     test::write_file(dir / "job.toml", text);
-    const auto run = run_basso("-q run " + q(dir / "job.toml") + " -o " + q(dir / "out"));
+    const auto run = run_basso("-q run " + quoted(dir / "job.toml") + " -o " + quoted(dir / "out"));
     INFO(text << "\n" << run.err);
     REQUIRE(run.exit_code == 0);
-    const auto mill =
-        run_basso("-q mill " + q(dir / "out" / "relief.exr") + " -o " + q(dir / "mill.ngc") +
-                  " --post linuxcnc --tool flat:2 --stepover 1.5 --rough-tool "
-                  "flat:3 --stepdown 0.5 --feed 5000 --plunge 300");
+    const auto mill = run_basso("-q mill " + quoted(dir / "out" / "relief.exr") + " -o " +
+                                quoted(dir / "mill.ngc") +
+                                " --post linuxcnc --tool flat:2 --stepover 1.5 --rough-tool "
+                                "flat:3 --stepdown 0.5 --feed 5000 --plunge 300");
     INFO(mill.err);
     REQUIRE(mill.exit_code == 0);
     const std::vector<double> from_run = feed_words(test::read_file(dir / "out" / "job.ngc"));

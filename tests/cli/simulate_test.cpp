@@ -8,14 +8,10 @@
 #include <string>
 
 using namespace basso;
+using basso::test::quoted;
 using basso::test::run_basso;
 
 namespace {
-
-std::string quoted(const std::filesystem::path& p)
-{
-    return "'" + p.string() + "'";
-}
 
 const char* groove = "G21 G90\nG0 Z5\nS10000 M3\nG0 X2 Y5\nG1 Z-1 F300\nG1 X18\nG0 Z5\nM30\n";
 

@@ -49,6 +49,12 @@ struct RunResult {
 /// Runs `basso <args>` through /bin/sh (quote as needed) with stdin closed.
 RunResult run_basso(const std::string& args);
 
+/// `path` in single quotes, for run_basso's shell (paths hold no quotes).
+inline std::string quoted(const std::filesystem::path& path)
+{
+    return "'" + path.string() + "'";
+}
+
 /// Reads a whole file as bytes ("" if it does not exist).
 std::string read_file(const std::filesystem::path& path);
 /// Writes bytes to a file (plain, not atomic: for fixtures).
