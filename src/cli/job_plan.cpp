@@ -78,6 +78,7 @@ toolpath::MillJob mill_job(const JobSpec& spec, std::size_t k, double thickness)
     job.finish_tool = finish.tool.cutter;
     job.stock_depth_mm = thickness;
     job.stepover_mm = finish.stepover_mm;
+    job.scallop_mm = finish.scallop_mm;
     job.angle_deg = finish.angle_deg;
     job.pattern = finish.pattern;
     job.climb = finish.climb;
@@ -132,6 +133,7 @@ std::string job_key(const std::string& setting, const JobSpec& spec, std::size_t
     const std::string& rough = rough_op ? rough_op->key : finish;
     const std::map<std::string, std::string, std::less<>> keys = {
         {"stepover", finish + ".stepover"},
+        {"scallop", finish + ".scallop_mm"},
         {"finish tool", finish + ".tool"},
         {"angle", finish + ".angle_deg"},
         {"pattern", finish + ".strategy"},

@@ -7,6 +7,7 @@
 #include "basso/core/units.hpp"
 #include "basso/io/depth_image.hpp"
 #include "basso/io/rasterize.hpp"
+#include "basso/toolpath/scallop.hpp"
 
 #include <cmath>
 #include <limits>
@@ -297,13 +298,32 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
     }
     const double percent =
         rough ? toolpath::default_rough_stepover_percent : toolpath::default_stepover_percent;
-    const std::string stepover = t.text_or_number("stepover").value_or(number_text(percent) + "%");
-    try {
-        op.stepover_mm =
-            parse_length_or_percent(stepover, "stepover").resolve(op.tool.cutter.diameter());
-        gcode::require_writable_stepover(m_job.post, op.stepover_mm);
-    } catch (const InputError& e) {
-        t.fail("stepover", e.problem());
+    const auto given_stepover = t.text_or_number("stepover");
+    if (const auto scallop = t.positive("scallop_mm")) {
+        if (rough)
+            t.fail("scallop_mm", "is for finishing; roughing takes a stepover");
+        if (given_stepover)
+            t.fail("scallop_mm", "give either scallop_mm or stepover, not both");
+        try {
+            op.stepover_mm = toolpath::stepover_for_scallop(op.tool.cutter, *scallop);
+            op.scallop_mm = *scallop;
+        } catch (const InputError& e) {
+            t.fail("scallop_mm", e.problem());
+        }
+        try {
+            gcode::require_writable_stepover(m_job.post, op.stepover_mm);
+        } catch (const InputError& e) {
+            t.fail("scallop_mm", e.problem());
+        }
+    } else {
+        const std::string stepover = given_stepover.value_or(number_text(percent) + "%");
+        try {
+            op.stepover_mm =
+                parse_length_or_percent(stepover, "stepover").resolve(op.tool.cutter.diameter());
+            gcode::require_writable_stepover(m_job.post, op.stepover_mm);
+        } catch (const InputError& e) {
+            t.fail("stepover", e.problem());
+        }
     }
     op.stepdown_mm = t.positive("stepdown_mm");
     if (const auto allowance = t.positive("allowance_mm", true)) {

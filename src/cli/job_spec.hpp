@@ -29,6 +29,7 @@ struct JobOperation {
     double angle_deg = 0.0;
     bool climb = true;
     double stepover_mm = 0.0;          ///< resolved (percent of the tool diameter allowed)
+    double scallop_mm = 0.0;           ///< > 0: scallop_mm gave the stepover (toolpath/scallop.hpp)
     std::optional<double> stepdown_mm; ///< none: plan_mill's default (MillJob::stepdown_mm)
     double allowance_mm = toolpath::default_allowance_mm; ///< roughing
     toolpath::CuttingData cutting; ///< resolved (job, else tool library, else default)

@@ -12,6 +12,7 @@
 #include "basso/morph/resample.hpp"
 #include "basso/tool/tool_library.hpp"
 #include "basso/toolpath/plan.hpp"
+#include "basso/toolpath/scallop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -28,7 +29,7 @@ struct MillOptions {
     std::string input, output, post, tool, tools, rough_tool, rest_from;
     GridSizeOptions grid;
     std::optional<double> depth, stepdown, allowance, feed, plunge, rpm, safe_z, grid_mm, ramp;
-    std::optional<double> rest_min, rest_margin;
+    std::optional<double> rest_min, rest_margin, scallop;
     std::string stepover = number_text(toolpath::default_stepover_percent) + "%";
     double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
     double max_gcode_mb = default_max_gcode_mb;
@@ -40,6 +41,7 @@ struct MillOptions {
 /// What plan_mill and the other library calls name -> this command's options.
 const SettingNames mill_flags = {
     {"stepover", "--stepover"},
+    {"scallop", "--scallop"},
     {"rough stepover", "--rough-tool"},
     {"rough tool", "--rough-tool"},
     {"finish tool", "--tool"},
@@ -89,9 +91,15 @@ void add_options(CLI::App& app, MillOptions& o)
                    "roughing cutter (flat or ball): constant-Z layers before finishing");
     o.grid.add_to(app);
     app.add_option("--depth", o.depth, "rescale the relief to this depth in mm");
-    app.add_option("--stepover", o.stepover,
-                   with_default("finishing stepover in mm or N% of the tool diameter",
-                                default_stepover_percent, "%"));
+    CLI::Option* stepover =
+        app.add_option("--stepover", o.stepover,
+                       with_default("finishing stepover in mm or N% of the tool diameter",
+                                    default_stepover_percent, "%"));
+    app.add_option("--scallop", o.scallop,
+                   "finishing scallop (cusp) height in mm instead of a stepover: ball, bull, "
+                   "taper and vbit; lines 2 * r(MM) apart, r the tool's radius at that height "
+                   "(the flat-ground rule)")
+        ->excludes(stepover);
     app.add_option("--stepdown", o.stepdown,
                    "roughing layer depth in mm (default " +
                        number_text(100 * default_rough_stepdown_fraction) +
@@ -252,8 +260,15 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
     job.name = std::filesystem::path(o.input).stem().string();
     job.finish_tool = t.finish.cutter;
     job.finish_description = t.finish.cutter.describe();
-    job.stepover_mm =
-        parse_length_or_percent(o.stepover, "--stepover").resolve(t.finish.cutter.diameter());
+    if (o.scallop) {
+        job.scallop_mm = *o.scallop;
+        job.stepover_mm = naming_settings(mill_flags, [&] {
+            return toolpath::stepover_for_scallop(t.finish.cutter, *o.scallop);
+        });
+    } else {
+        job.stepover_mm =
+            parse_length_or_percent(o.stepover, "--stepover").resolve(t.finish.cutter.diameter());
+    }
     job.tolerance_mm = o.tolerance;
     job.angle_deg = o.angle;
     job.pattern = naming_settings(mill_flags, [&] { return toolpath::parse_pattern(o.pattern); });
@@ -296,7 +311,9 @@ std::size_t write_programs(const MillOptions& o, const toolpath::Program& progra
     for (const auto& f : files)
         total += static_cast<double>(f.text.size());
     check_program_size(total, o.max_gcode_mb, "--max-gcode-mb",
-                       "--tolerance " + number_text(o.tolerance) + " mm, --stepover " + o.stepover,
+                       "--tolerance " + number_text(o.tolerance) + " mm, " +
+                           (o.scallop ? "--scallop " + number_text(*o.scallop) + " mm"
+                                      : "--stepover " + o.stepover),
                        quiet);
     const auto paths = gcode::gcode_file_paths(o.output, files);
     std::size_t bytes = 0;
@@ -323,6 +340,11 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
         gcode::require_writable_stepover(post, job.stepover_mm);
     });
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
+    if (job.scallop_mm > 0 && !global.quiet)
+        std::fprintf(stderr,
+                     "mill: --scallop %s mm: raster lines %s mm apart (flat-ground rule: no "
+                     "extra passes on steep ground)\n",
+                     number_text(job.scallop_mm).c_str(), number_text(job.stepover_mm).c_str());
     const HeightField relief = load_relief(o, job, global);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));

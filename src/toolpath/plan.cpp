@@ -177,6 +177,14 @@ std::string grid_comment(double grid_mm, double spacing_mm)
     return text;
 }
 
+std::string scallop_comment(double scallop_mm, double stepover_mm)
+{
+    char text[120];
+    std::snprintf(text, sizeof text, "scallop %.6g mm: stepover %.6g mm (flat-ground rule)",
+                  scallop_mm, stepover_mm);
+    return text;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point& t)
 {
     const auto now = std::chrono::steady_clock::now();
@@ -289,6 +297,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     }
     Operation op{"finishing " + job.finish_tool.describe(),
                  operation_start(tool, job.finish_cutting.rpm)};
+    if (job.scallop_mm > 0)
+        op.path.comment(scallop_comment(job.scallop_mm, job.stepover_mm));
     if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
     const std::vector<FittedPass> fitted = fit_all(passes, fit);

@@ -34,6 +34,9 @@ struct MillJob {
     double stock_depth_mm = 0.0;    ///< 0: from the relief (-min Z)
     double stepover_mm = 0.3175;    ///< finishing; at most the finishing tool's diameter
     double rough_stepover_mm = 0.0; ///< 0: default_rough_stepover_percent of the roughing tool
+    /// > 0: the stepover came from this scallop height (stepover_for_scallop,
+    /// scallop.hpp); the program says so. 0: the stepover was given.
+    double scallop_mm = 0.0;
     /// Roughing layers; contour Z spacing. Not given: default_rough_stepdown_fraction
     /// of the roughing tool's diameter, else default_contour_stepdown_fraction
     /// of the stepover.
