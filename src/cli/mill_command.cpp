@@ -337,13 +337,19 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     toolpath::MillJob job = make_job(o, tools); // checked before the relief is loaded
     naming_settings(mill_flags, [&] {
         gcode::require_writable_tolerance(post, job.tolerance_mm);
-        gcode::require_writable_stepover(post, job.stepover_mm);
+        try {
+            gcode::require_writable_stepover(post, job.stepover_mm);
+        } catch (const InputError& e) {
+            if (!o.scallop)
+                throw;
+            throw InputError("scallop", e.problem()); // the stepover came from it
+        }
     });
     job.splines = post.splines.mode == gcode::SplineMode::g5; // contours: G5 where the post has it
     if (job.scallop_mm > 0 && !global.quiet)
         std::fprintf(stderr,
-                     "mill: --scallop %s mm: raster lines %s mm apart (flat-ground rule: no "
-                     "extra passes on steep ground)\n",
+                     "mill: --scallop %s mm: raster lines %s mm apart on flat ground, a cross "
+                     "pass where steeper\n",
                      number_text(job.scallop_mm).c_str(), number_text(job.stepover_mm).c_str());
     const HeightField relief = load_relief(o, job, global);
     const auto range = std::minmax_element(relief.heights().begin(), relief.heights().end());
@@ -376,6 +382,13 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                 plan.stats.links.retracts, plan.stats.seconds / 60.0, file_count,
                 file_count == 1 ? "" : "s", static_cast<double>(bytes) / 1000.0,
                 format_seconds(seconds).c_str(), o.output.c_str());
+    if (job.scallop_mm > 0)
+        std::printf("mill: scallop %s mm: lines %s mm apart, steep cross pass on %zu of %zu cells "
+                    "(%.1f %%)\n",
+                    number_text(job.scallop_mm).c_str(), number_text(job.stepover_mm).c_str(),
+                    plan.stats.steep_cells, relief.size(),
+                    100.0 * static_cast<double>(plan.stats.steep_cells) /
+                        static_cast<double>(std::max<std::size_t>(1, relief.size())));
     if (job.rest.enabled)
         std::printf("mill: rest region %zu of %zu cells (%.1f %%), %d links straight, %d lifted\n",
                     plan.stats.rest_cells, relief.size(),

@@ -3,8 +3,10 @@
 #include "basso/core/error.hpp"
 #include "basso/core/linearize.hpp"
 #include "basso/core/units.hpp"
+#include "basso/morph/cl_surface.hpp"
 #include "basso/toolpath/contour.hpp"
 #include "basso/toolpath/roughing.hpp"
+#include "basso/toolpath/scallop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -177,11 +179,16 @@ std::string grid_comment(double grid_mm, double spacing_mm)
     return text;
 }
 
-std::string scallop_comment(double scallop_mm, double stepover_mm)
+std::string scallop_comment(double scallop_mm, double stepover_mm, std::size_t steep,
+                            std::size_t cells)
 {
-    char text[120];
-    std::snprintf(text, sizeof text, "scallop %.6g mm: stepover %.6g mm (flat-ground rule)",
-                  scallop_mm, stepover_mm);
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "scallop %.6g mm: stepover %.6g mm, steep cross pass on %zu of %zu cells "
+                  "(%.1f %%)",
+                  scallop_mm, stepover_mm, steep, cells,
+                  100.0 * static_cast<double>(steep) /
+                      static_cast<double>(std::max<std::size_t>(1, cells)));
     return text;
 }
 
@@ -281,6 +288,27 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         r.region = region;
         passes = raster_passes(drop, boundary, r);
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
+        if (job.scallop_mm > 0 && !region && job.pattern != FinishPattern::cross) {
+            // Steep and shallow: a cross pass where the slope across these
+            // lines raises the cusp above scallop + tolerance (scallop.hpp).
+            const RestRegion steep =
+                RestRegion(relief.rows(), relief.cols(), relief.pixel(),
+                           steep_cells(morph::cl_surface(relief, job.finish_tool), job.finish_tool,
+                                       stats.line_spacing_mm, job.scallop_mm + job.tolerance_mm,
+                                       job.angle_deg))
+                    .grown(rest_default_margin(job.finish_tool));
+            stats.steep_cells = steep.count();
+            if (!steep.empty()) {
+                RasterParams cross = r;
+                cross.angle_deg = job.angle_deg + 90.0;
+                cross.region = &steep;
+                cross.progress = {};
+                std::vector<Pass> more = order_nearest(raster_passes(drop, boundary, cross),
+                                                       job.pattern == FinishPattern::zigzag);
+                passes.insert(passes.end(), std::make_move_iterator(more.begin()),
+                              std::make_move_iterator(more.end()));
+            }
+        }
     }
     if (region) // a zigzag line may be cut either way; contours and one-way lines keep theirs
         passes = order_nearest(std::move(passes), job.pattern == FinishPattern::zigzag ||
@@ -298,7 +326,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     Operation op{"finishing " + job.finish_tool.describe(),
                  operation_start(tool, job.finish_cutting.rpm)};
     if (job.scallop_mm > 0)
-        op.path.comment(scallop_comment(job.scallop_mm, job.stepover_mm));
+        op.path.comment(
+            scallop_comment(job.scallop_mm, job.stepover_mm, stats.steep_cells, relief.size()));
     if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
     const std::vector<FittedPass> fitted = fit_all(passes, fit);

@@ -34,4 +34,33 @@ double scallop_for_stepover(const tool::Cutter& cutter, double stepover_mm)
     return cutter.height_at(0.5 * std::abs(stepover_mm));
 }
 
+std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter& cutter,
+                                       double stepover_mm, double allowed_mm, double angle_deg)
+{
+    if (!(stepover_mm > 0.0) || !std::isfinite(stepover_mm) || !(allowed_mm > 0.0))
+        throw InputError("scallop", "the stepover and the allowed cusp must be > 0");
+    const double a = angle_deg * std::acos(-1.0) / 180.0;
+    const double nx = -std::sin(a), ny = std::cos(a); // across the lines, in X and Y
+    const int rows = cl.rows(), cols = cl.cols();
+    const double px = cl.pixel();
+    const auto height = [&](int r, int c) {
+        const double z = cl.at(r, c);
+        return std::isfinite(z) ? z : 0.0;
+    };
+    std::vector<unsigned char> out(cl.size(), 0);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const int c0 = std::max(0, c - 1), c1 = std::min(cols - 1, c + 1);
+            const int r0 = std::max(0, r - 1), r1 = std::min(rows - 1, r + 1);
+            // Row 0 is north: Y grows as r falls.
+            const double gx = c1 > c0 ? (height(r, c1) - height(r, c0)) / ((c1 - c0) * px) : 0.0;
+            const double gy = r1 > r0 ? (height(r0, c) - height(r1, c)) / ((r1 - r0) * px) : 0.0;
+            const double g = gx * nx + gy * ny;
+            const double stretch = std::sqrt(1.0 + g * g);
+            out[cl.index(r, c)] =
+                scallop_for_stepover(cutter, stepover_mm * stretch) * stretch > allowed_mm;
+        }
+    return out;
+}
+
 } // namespace basso::toolpath

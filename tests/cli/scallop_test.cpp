@@ -38,6 +38,14 @@ HeightField dome(int n, double pixel)
     return f;
 }
 
+/// "cut 1.234 m" of a mill summary, in m.
+double cut_m(const std::string& out)
+{
+    const auto at = out.find("cut ");
+    REQUIRE(at != std::string::npos);
+    return std::stod(out.substr(at + 4));
+}
+
 std::string read_text(const fs::path& p)
 {
     std::ifstream in(p);
@@ -67,13 +75,11 @@ TEST_CASE("mill --scallop plans lines 2 * r(h) apart and says so")
     // Ball radius 1: 2 * sqrt(2 * 1 * 0.01 - 0.01^2) = 0.282135 mm.
     CHECK(run.err.find("--scallop 0.01 mm: raster lines 0.282") != std::string::npos);
     CHECK(read_text(dir / "s.ngc").find("scallop 0.01 mm: stepover 0.282") != std::string::npos);
-    // The same program as the stepover it stands for.
-    const auto same = run_basso("-q " + base + q(dir / "t.ngc") + " --stepover 0.2821347195");
-    REQUIRE(same.exit_code == 0);
-    const auto summary = [](const std::string& out) { // passes .. cut length
-        return out.substr(0, out.find(" retracts"));
-    };
-    CHECK(summary(same.out) == summary(run.out));
+    CHECK(run.out.find("steep cross pass on") != std::string::npos);
+    // The dome's flanks get the cross pass: more cut than the plain raster.
+    const auto plain = run_basso("-q " + base + q(dir / "t.ngc") + " --stepover 0.2821347195");
+    REQUIRE(plain.exit_code == 0);
+    CHECK(cut_m(run.out) > cut_m(plain.out));
 }
 
 TEST_CASE("mill --scallop: bad values and a flat end mill exit 2 naming --scallop")
@@ -95,7 +101,7 @@ TEST_CASE("mill --scallop: bad values and a flat end mill exit 2 naming --scallo
     }
 }
 
-TEST_CASE("job scallop_mm gives the stepover; a flat tool, 0 or a stepover too exit 2")
+TEST_CASE("job scallop_mm gives the stepover, a flat tool or 0 or a stepover too exit 2")
 {
     test::TempDir dir;
     io::write_exr(dir / "in.exr", dome(20, 0.4));

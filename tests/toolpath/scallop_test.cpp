@@ -2,6 +2,7 @@
 // tool profiles s apart, sampled finely across the cuts, for random heights
 // and every shape that leaves a scallop.
 #include "basso/core/error.hpp"
+#include "basso/toolpath/plan.hpp"
 #include "basso/toolpath/scallop.hpp"
 
 #include <catch2/catch.hpp>
@@ -85,4 +86,92 @@ TEST_CASE("stepover_for_scallop rejects a flat end mill and non-positive heights
     } catch (const InputError& e) {
         CHECK(e.source() == "scallop");
     }
+}
+
+TEST_CASE("steep_cells marks where the along-surface spacing's cusp exceeds the allowance",
+          "[scallop]")
+{
+    // Seeded random relief: a few random bumps; brute force: the slope across
+    // the lines by differences along the grid axis (rasters along X or Y), the
+    // cusp by sampling the two profiles.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const int n = 24;
+    const double px = 0.25;
+    HeightField f(n, n, px, 0.0f);
+    for (int k = 0; k < 4; ++k) {
+        const double cx = u(rng) * n, cy = u(rng) * n, s = 2 + 4 * u(rng), h = 3 * u(rng);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c)
+                f.at(r, c) += static_cast<float>(
+                    h * std::exp(-((c - cx) * (c - cx) + (r - cy) * (r - cy)) / (s * s)));
+    }
+    const std::vector<tool::Cutter> cutters = {
+        tool::Cutter::ball(3.0), tool::Cutter::bull(4.0, 1.0), tool::Cutter::vbit(6.0, 90.0),
+        tool::Cutter::tapered_ball(0.5, 10.0, 3.175)};
+    for (const auto& c : cutters)
+        for (const double angle : {0.0, 90.0}) {
+            const double h = 0.01;
+            const double s = stepover_for_scallop(c, h);
+            const auto steep = steep_cells(f, c, s, 2 * h, angle);
+            std::size_t marked = 0;
+            for (int r = 0; r < n; ++r)
+                for (int col = 0; col < n; ++col) {
+                    double g = 0.0;
+                    if (angle == 0.0) { // lines along X: across is +Y = up the rows
+                        const int r0 = std::max(0, r - 1), r1 = std::min(n - 1, r + 1);
+                        g = (double(f.at(r0, col)) - double(f.at(r1, col))) / ((r1 - r0) * px);
+                    } else { // lines along Y: across is -X
+                        const int c0 = std::max(0, col - 1), c1 = std::min(n - 1, col + 1);
+                        g = -(double(f.at(r, c1)) - double(f.at(r, c0))) / ((c1 - c0) * px);
+                    }
+                    const double stretch = std::sqrt(1 + g * g);
+                    const double along = s * stretch;
+                    const bool brute =
+                        along > c.diameter() || brute_cusp(c, along) * stretch > 2 * h;
+                    INFO(c.describe()
+                         << " angle " << angle << " cell " << r << "," << col << " g " << g);
+                    CHECK(bool(steep[f.index(r, col)]) == brute);
+                    marked += brute;
+                }
+            CHECK(marked > 0);        // the bumps are steep somewhere
+            CHECK(marked < f.size()); // and flat elsewhere
+        }
+    // A plane sloping along the lines only is never steep.
+    HeightField ramp(8, 8, 0.5, 0.0f);
+    for (int r = 0; r < 8; ++r)
+        for (int col = 0; col < 8; ++col)
+            ramp.at(r, col) = static_cast<float>(col);
+    const auto ball = tool::Cutter::ball(3.0);
+    const double s = stepover_for_scallop(ball, 0.01);
+    for (const unsigned char v : steep_cells(ramp, ball, s, 0.011, 0.0))
+        CHECK(v == 0);
+    for (const unsigned char v : steep_cells(ramp, ball, s, 0.011, 90.0))
+        CHECK(v == 1);
+}
+
+TEST_CASE("plan_mill with a scallop adds a cross pass on ground steep across the lines only",
+          "[scallop]")
+{
+    // Two ramps: one rising across the X raster (north-south), one along it.
+    const int n = 40;
+    const double px = 0.25;
+    HeightField across(n, n, px, 0.0f), along(n, n, px, 0.0f);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+            across.at(r, c) = static_cast<float>(-1.2 * px * r);
+            along.at(r, c) = static_cast<float>(-1.2 * px * c);
+        }
+    MillJob job;
+    job.finish_tool = tool::Cutter::ball(2.0);
+    job.scallop_mm = 0.01;
+    job.stepover_mm = stepover_for_scallop(job.finish_tool, job.scallop_mm);
+    const MillPlan flat = plan_mill(along, job);
+    const MillPlan steep = plan_mill(across, job);
+    // The CL follows the ramp inside (slope 1.2 across: a cusp of about 3.8 h >
+    // h + tolerance); near the stock edges the CL flattens over the rim.
+    CHECK(steep.stats.steep_cells > across.size() / 2);
+    CHECK(steep.stats.passes > flat.stats.passes);
+    CHECK(flat.stats.steep_cells < along.size() / 4);
+    CHECK(steep.stats.cut_length_mm > 1.5 * flat.stats.cut_length_mm);
 }

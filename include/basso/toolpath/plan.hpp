@@ -35,7 +35,10 @@ struct MillJob {
     double stepover_mm = 0.3175;    ///< finishing; at most the finishing tool's diameter
     double rough_stepover_mm = 0.0; ///< 0: default_rough_stepover_percent of the roughing tool
     /// > 0: the stepover came from this scallop height (stepover_for_scallop,
-    /// scallop.hpp); the program says so. 0: the stepover was given.
+    /// scallop.hpp); the program says so. Raster finishing (zigzag, oneway,
+    /// not rest) then adds a pass at angle + 90 deg, clipped to the steep
+    /// cells (steep_cells with an allowance of scallop + tolerance on the CL
+    /// surface, grown by the tool's tip radius). 0: the stepover was given.
     double scallop_mm = 0.0;
     /// Roughing layers; contour Z spacing. Not given: default_rough_stepdown_fraction
     /// of the roughing tool's diameter, else default_contour_stepdown_fraction
@@ -98,6 +101,9 @@ struct MillStats {
     double grid_mm = 0.0;         ///< the machine grid's pixel (the relief's as given)
     double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
     std::size_t rest_cells = 0;   ///< rest finishing: cells of the grown rest region
+    /// Scallop finishing (MillJob::scallop_mm): cells of the grown steep region
+    /// that got the cross pass (scallop.hpp steep_cells).
+    std::size_t steep_cells = 0;
     MillTimings timings;
     LinkStats links;
 };

@@ -9,8 +9,12 @@
 /// s = 2 * t^-1(h) = 2 * Cutter::radius_at(h): ball 2*sqrt(2Rh - h^2), bull
 /// its flat plus the corner's, V-bit its flat tip plus 2*h*tan(half angle),
 /// tapered ball its tip ball's, then the cone's. On ground that slopes across
-/// the raster the cusp is larger (see the README: the flat-ground rule only).
+/// the raster the cusp is larger: steep_cells says where (mill does not yet
+/// add passes there: the README states the flat-ground rule only).
+#include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
+
+#include <vector>
 
 namespace basso::toolpath {
 
@@ -24,5 +28,21 @@ double stepover_for_scallop(const tool::Cutter& cutter, double scallop_mm);
 /// The cusp height (mm) two flat-ground passes `stepover_mm` apart leave:
 /// t(stepover / 2), +infinity beyond the diameter.
 double scallop_for_stepover(const tool::Cutter& cutter, double stepover_mm);
+
+/// Steep cells for the scallop rule: 1 where raster lines `stepover_mm` apart
+/// in XY, running at `angle_deg` from +X, leave a cusp above `allowed_mm` on
+/// the CL surface `cl` (the surface the tool's tip follows, on the relief's
+/// grid). The rule: on a slope of gradient g across the lines the cuts are
+/// d = s * sqrt(1 + g^2) apart along the surface; a ball leaves a cusp
+/// t(d / 2) normal to a plane, t(d / 2) * sqrt(1 + g^2) vertically, and that
+/// vertical cusp is taken for every shape (exact for a ball on a plane, an
+/// estimate for the others). g is the CL's gradient (central differences,
+/// one-sided at the border) dotted with the across direction (-sin a, cos a).
+/// A cell is steep iff that cusp exceeds allowed_mm (+infinity when d is
+/// beyond the diameter). Background cells count like foreground ones (the CL surface
+/// covers them too). Throws InputError("scallop", ...) for a non-positive
+/// stepover or allowance.
+std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter& cutter,
+                                       double stepover_mm, double allowed_mm, double angle_deg);
 
 } // namespace basso::toolpath
