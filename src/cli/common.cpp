@@ -166,6 +166,12 @@ void check_program_size(double bytes, double max_mb, const std::string& setting,
                      drivers.c_str());
 }
 
+std::string cells_text(double cols, double rows)
+{
+    return std::to_string(static_cast<long long>(cols)) + " x " +
+           std::to_string(static_cast<long long>(rows)) + " cells";
+}
+
 std::string coarser_pixel(double pixel_mm, double share)
 {
     const double p = pixel_mm / std::sqrt(std::max(share, 1e-12));

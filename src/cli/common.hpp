@@ -105,6 +105,9 @@ void check_program_size(double bytes, double max_mb, const std::string& setting,
 /// Default limit of a program's size (MB): --max-gcode-mb, max_gcode_mb.
 constexpr double default_max_gcode_mb = 2000.0;
 
+/// "COLS x ROWS cells", for the memory messages.
+std::string cells_text(double cols, double rows);
+
 /// The cell size (mm, two significant figures, rounded up) at which a grid
 /// of `pixel_mm` cells has `share` of its cells: pixel / sqrt(share).
 std::string coarser_pixel(double pixel_mm, double share);

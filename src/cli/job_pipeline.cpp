@@ -67,12 +67,6 @@ void require_job_memory(const JobSpec& job, const Progress& progress, double byt
     }
 }
 
-std::string cells_text(double cols, double rows)
-{
-    return std::to_string(static_cast<long long>(cols)) + " x " +
-           std::to_string(static_cast<long long>(rows)) + " cells";
-}
-
 /// Before the relief is made, from its size (rows x cols cells of pixel_mm):
 /// the job's machine grid and its simulation, beside what is still held
 /// then (the relief, its machine copy: 10 B a cell, and the grid), must fit

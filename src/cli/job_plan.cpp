@@ -113,14 +113,8 @@ void require_plan_memory(const JobSpec& spec, std::size_t k, int rows, int cols,
     const std::string key = spec.operations.at(k).key + ".stepover";
     const toolpath::MillJob job = mill_job(spec, k, 1.0);
     try {
-        require_memory({spec.max_memory_gb, progress.silent()},
-                       toolpath::estimated_planning_bytes(rows, cols, pixel_mm, job), key,
-                       "planning lines " + number_text(job.stepover_mm) + " mm apart on " +
-                           std::to_string(cols) + " x " + std::to_string(rows) + " cells",
-                       [&](double share) {
-                           return "a stepover of " + number_text(job.stepover_mm / share) +
-                                  " mm or more fits";
-                       });
+        require_planning_memory({spec.max_memory_gb, progress.silent()}, rows, cols, pixel_mm, job,
+                                key);
     } catch (const InputError& e) {
         throw InputError(spec.file.string(), "", "key '" + key + "': " + e.problem());
     }

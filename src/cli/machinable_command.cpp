@@ -76,8 +76,7 @@ void check_memory(const MachinableOptions& o, const MemoryBudget& budget,
                   const tool::Cutter& cutter, double rows, double cols, double pixel_mm)
 {
     const double reach = std::ceil(0.5 * cutter.diameter() / pixel_mm);
-    const std::string cells = std::to_string(static_cast<long long>(cols)) + " x " +
-                              std::to_string(static_cast<long long>(rows)) + " cells";
+    const std::string cells = cells_text(cols, rows);
     require_memory(budget, morph::estimated_machinable_bytes(rows, cols, reach),
                    o.resample ? "--resample" : o.input,
                    "opening a grid of " + number_text(pixel_mm) + " mm cells (" + cells + ")",

@@ -206,8 +206,7 @@ void check_grid_memory(const MemoryBudget& budget, double rows, double cols, dou
 {
     require_memory(budget, toolpath::estimated_planning_bytes(rows * cols), "--grid",
                    "a machine grid of " + number_text(grid_mm) + " mm cells (" +
-                       std::to_string(static_cast<long long>(cols)) + " x " +
-                       std::to_string(static_cast<long long>(rows)) + " cells)",
+                       cells_text(cols, rows) + ")",
                    [&](double share) {
                        return "cells of " + coarser_pixel(grid_mm, share) + " mm or larger fit";
                    });
@@ -356,15 +355,8 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
     const double depth = std::max(1e-3, static_cast<double>(*range.second - *range.first));
     check_flutes(o, tools, depth);
     job.stock_depth_mm = depth;
-    require_memory(
-        {global.max_memory_gb, global.quiet},
-        toolpath::estimated_planning_bytes(relief.rows(), relief.cols(), relief.pixel(), job),
-        "--stepover",
-        "planning lines " + number_text(job.stepover_mm) + " mm apart on " +
-            std::to_string(relief.cols()) + " x " + std::to_string(relief.rows()) + " cells",
-        [&](double share) {
-            return "a stepover of " + number_text(job.stepover_mm / share) + " mm or more fits";
-        });
+    require_planning_memory({global.max_memory_gb, global.quiet}, relief.rows(), relief.cols(),
+                            relief.pixel(), job, "--stepover");
     toolpath::MillPlan plan = naming_settings(mill_flags, [&] {
         return toolpath::plan_mill(relief, job, console_progress(global.quiet));
     });

@@ -24,6 +24,17 @@ double estimate_seconds(const toolpath::Program& program, const gcode::Post& pos
     return seconds;
 }
 
+void require_planning_memory(const MemoryBudget& budget, int rows, int cols, double pixel_mm,
+                             const toolpath::MillJob& job, const std::string& setting)
+{
+    require_memory(
+        budget, toolpath::estimated_planning_bytes(rows, cols, pixel_mm, job), setting,
+        "planning lines " + number_text(job.stepover_mm) + " mm apart on " + cells_text(cols, rows),
+        [&](double share) {
+            return "a stepover of " + number_text(job.stepover_mm / share) + " mm or more fits";
+        });
+}
+
 HeightField place_relief(const HeightField& relief, bool die)
 {
     HeightField out = relief;

@@ -7,6 +7,10 @@
 #include "basso/tool/cutter.hpp"
 #include "basso/toolpath/toolpath.hpp"
 
+#include "common.hpp"
+
+#include "basso/toolpath/plan.hpp"
+
 #include <string>
 
 namespace basso::cli {
@@ -35,5 +39,12 @@ double estimate_seconds(const toolpath::Program& program, const gcode::Post& pos
 /// relief, one image pixel per cell, and writes it as PNG. Throws InputError.
 void write_toolpath_png(const std::string& path, const HeightField& relief_z,
                         const toolpath::Program& program);
+
+/// Planning `job` on a machine grid of rows x cols cells of pixel_mm must
+/// fit `budget` (toolpath::estimated_planning_bytes: the stepover sets how
+/// many raster points are held); throws InputError(setting, ...) saying
+/// which stepover would fit.
+void require_planning_memory(const MemoryBudget& budget, int rows, int cols, double pixel_mm,
+                             const toolpath::MillJob& job, const std::string& setting);
 
 } // namespace basso::cli

@@ -15,12 +15,6 @@ namespace basso::cli {
 
 namespace {
 
-std::string cells_text(double rows, double cols)
-{
-    return std::to_string(static_cast<long long>(cols)) + " x " +
-           std::to_string(static_cast<long long>(rows)) + " cells";
-}
-
 /// The relief of a rows x cols grid must fit the memory budget. `setting`
 /// says what made it that big: "width" (columns), "pixel" (mm) or the input
 /// file (an image's own grid).
@@ -30,7 +24,7 @@ void check_relief_memory(const ReliefInputOptions& options, double rows, double 
     if (!options.relief_bytes)
         return;
     const double bytes = options.relief_bytes(rows * cols);
-    const std::string cells = cells_text(rows, cols);
+    const std::string cells = cells_text(cols, rows);
     if (options.grid.pixel_mm && !options.width_px) {
         require_memory(
             options.memory, bytes, "pixel",
