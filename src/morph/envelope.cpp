@@ -1,4 +1,5 @@
 #include "envelope.hpp"
+#include "direct.hpp"
 #include "envelope_simd.hpp"
 
 #include <algorithm>
@@ -182,6 +183,40 @@ void RowEnvelopes::sweep(const float* f, int shift, const Lane& lane, int a, int
 
 void RowEnvelopes::accumulate(const float* f, int n, int shift, const std::vector<Lane>& lanes,
                               int x_begin, int x_end, int source_base)
+{
+    // Narrow kernels directly, the others through their envelopes.
+    m_rest.clear();
+    const int w_max = direct_max_w();
+    int w_direct = -1;
+    for (const Lane& lane : lanes)
+        if (lane.kernel->w <= w_max)
+            w_direct = std::max(w_direct, lane.kernel->w);
+        else
+            m_rest.push_back(lane);
+    if (w_direct >= 0 && x_begin < x_end) {
+        // The sources every direct cell reaches, -inf where there is no
+        // material (or NaN) and beyond the row.
+        const int j_lo = x_begin - shift - w_direct;
+        const int count = x_end - x_begin + 2 * w_direct;
+        m_padded.resize(static_cast<std::size_t>(count + direct_padding));
+        for (int i = 0; i < count + direct_padding; ++i) {
+            const int j = j_lo + i;
+            const float v = j >= 0 && j < n ? f[j] : -std::numeric_limits<float>::infinity();
+            m_padded[static_cast<std::size_t>(i)] = v > -std::numeric_limits<float>::infinity()
+                                                        ? v
+                                                        : -std::numeric_limits<float>::infinity();
+        }
+        for (const Lane& lane : lanes)
+            if (lane.kernel->w <= w_max)
+                direct_row(DirectRow{m_padded.data(), j_lo, shift, lane.kernel->g, lane.kernel->w,
+                                     x_begin, x_end, lane.first, lane.second, source_base,
+                                     lane.live, lane.live_origin, lane.live_chunks});
+    }
+    envelopes(f, n, shift, m_rest, x_begin, x_end, source_base);
+}
+
+void RowEnvelopes::envelopes(const float* f, int n, int shift, const std::vector<Lane>& lanes,
+                             int x_begin, int x_end, int source_base)
 {
     const std::size_t lane_count = lanes.size();
     if (lane_count == 0)

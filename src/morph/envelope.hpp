@@ -9,7 +9,8 @@
 // moves right with x: the upper envelope is built with a stack in the manner
 // of Felzenszwalb & Huttenlocher's distance transform, O(n) pushes and pops
 // plus one crossing search per source. Sources that are -inf or NaN hold no
-// material and are skipped.
+// material and are skipped. Kernels up to direct_max_w() cells wide skip the
+// stack and are computed directly (direct.hpp), which is faster there.
 #include <cstdint>
 #include <vector>
 
@@ -88,6 +89,9 @@ public:
                     int x_end, int source_base);
 
 private:
+    /// accumulate for lanes whose kernels are wider than direct_max_w.
+    void envelopes(const float* f, int n, int shift, const std::vector<Lane>& lanes, int x_begin,
+                   int x_end, int source_base);
     /// The envelope of each lane from first_lane on into m_source (sources
     /// left to right) and m_start (where each starts to win), m_count
     /// entries, lane a at a * m_capacity.
@@ -105,6 +109,8 @@ private:
     std::vector<int> m_count;
     std::vector<int> m_j_begin;
     std::vector<int> m_j_end;
+    std::vector<Lane> m_rest;    // the lanes of the envelopes
+    std::vector<float> m_padded; // the sources of the direct lanes
 };
 
 } // namespace basso::morph::detail

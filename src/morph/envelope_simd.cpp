@@ -4,13 +4,7 @@
 // masked-out lanes gather from an index that is always valid, and scatter
 // one entry past their stack top (the padding of envelope_simd.hpp).
 
-// SSSE3 adds nothing over SSE4 here, AVX3_DL nothing over AVX3: not built.
-// SVE and RVV vectors are sizeless (no members of structs, as Group's): Arm
-// runs NEON.
-#ifndef HWY_DISABLED_TARGETS
-#define HWY_DISABLED_TARGETS                                                                       \
-    (HWY_SSSE3 | HWY_AVX3_DL | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | HWY_RVV)
-#endif
+#include "simd_targets.hpp"
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "morph/envelope_simd.cpp"

@@ -1,12 +1,14 @@
-// The envelope has two builds and two sweeps: scalar, and SIMD (Highway, one
-// row kernel per lane: 8 on AVX2, 16 on AVX-512) for each target the
-// processor has. cl_surface_test.cpp runs whichever this machine picks;
-// here each is forced in its own test case (the SIMD one, tagged [simd],
-// runs every target this processor has and warns about the others) and
-// checked against brute force and, bit for bit, against the scalar code,
-// on the cases where they differ most: many
-// row kernels (large R), pruned blocks (a dome on a floor), rough fields (many crossings corrected
-// by search), NaN-free background holes.
+// The row transform has three codes: the envelopes (scalar, and SIMD with
+// Highway, one row kernel per lane: 8 on AVX2, 16 on AVX-512, for each
+// target the processor has) and the direct transform (2w + 1 taps a cell,
+// scalar and SIMD), which by default takes every kernel up to 100 cells
+// wide. cl_surface_test.cpp runs whichever this machine picks; here each is
+// forced in its own test case (the SIMD ones, tagged [simd], run every
+// target this processor has and warn about the others) and checked against
+// brute force and, bit for bit, SIMD against scalar, on the cases where they
+// differ most: many row kernels (large R), pruned blocks (a dome on a
+// floor), rough fields (many crossings corrected by search), NaN-free
+// background holes.
 #include "basso/morph/brute_force.hpp"
 #include "basso/morph/cl_surface.hpp"
 
@@ -22,6 +24,7 @@
 using basso::HeightField;
 using basso::tool::Cutter;
 namespace morph = basso::morph;
+using basso::test::DirectLimit;
 using basso::test::max_difference;
 
 namespace {
@@ -65,17 +68,49 @@ void check_against_brute_force()
 
 TEST_CASE("scalar envelopes match brute force", "[cl_surface][envelope]")
 {
+    const DirectLimit envelopes(DirectLimit::envelopes_only);
     basso::test::on_scalar_envelopes(check_against_brute_force);
 }
 
 TEST_CASE("SIMD envelopes match brute force, every target", "[cl_surface][envelope][simd]")
 {
+    const DirectLimit envelopes(DirectLimit::envelopes_only);
     basso::test::on_simd_envelopes(check_against_brute_force);
 }
 
-TEST_CASE("SIMD envelopes give the scalar code's heights bit for bit, every target",
-          "[cl_surface][envelope][simd]")
+TEST_CASE("scalar direct transforms match brute force", "[cl_surface][direct]")
 {
+    const DirectLimit direct(DirectLimit::direct_only);
+    basso::test::on_scalar_envelopes(check_against_brute_force);
+}
+
+TEST_CASE("SIMD direct transforms match brute force, every target", "[cl_surface][direct][simd]")
+{
+    const DirectLimit direct(DirectLimit::direct_only);
+    basso::test::on_simd_envelopes(check_against_brute_force);
+}
+
+TEST_CASE("the default limit mixes direct and envelope kernels and matches brute force",
+          "[cl_surface][direct]")
+{
+    // R = 104 cells: the kernels of |dy| < 29 are wider than 100 cells.
+    const double pixel = 0.1;
+    const HeightField field = test_field(150, 61, pixel, 104);
+    for (const Cutter& cutter : {Cutter::ball(20.8), Cutter::vbit(20.8, 90.0)}) {
+        INFO(cutter.spec());
+        const morph::Machinable both = morph::machinable(field, cutter);
+        CHECK(max_difference(both.cl, morph::brute_force_cl_surface(field, cutter)) < 1e-5);
+        CHECK(max_difference(both.opened, morph::brute_force_opening(field, cutter)) < 1e-5);
+    }
+}
+
+namespace {
+
+/// The SIMD code of every target against the scalar code, bit for bit, with
+/// kernels up to `direct_limit` cells wide computed directly.
+void check_simd_against_scalar(int direct_limit)
+{
+    const DirectLimit limit(direct_limit);
     // Rough fields (many crossings near cell boundaries, corrected by search),
     // every shape, R up to 60 cells (several SIMD groups and a remainder).
     const double pixel = 0.1;
@@ -110,4 +145,18 @@ TEST_CASE("SIMD envelopes give the scalar code's heights bit for bit, every targ
             CHECK(max_difference(morph::cl_surface(c.field, c.cutter, 7), c.cl_margin) == 0.0);
         }
     });
+}
+
+} // namespace
+
+TEST_CASE("SIMD envelopes give the scalar code's heights bit for bit, every target",
+          "[cl_surface][envelope][simd]")
+{
+    check_simd_against_scalar(DirectLimit::envelopes_only);
+}
+
+TEST_CASE("SIMD direct transforms give the scalar code's heights bit for bit, every target",
+          "[cl_surface][direct][simd]")
+{
+    check_simd_against_scalar(DirectLimit::direct_only);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Fixtures shared by the morph tests: comparing two height fields, the
-// cutter shapes at one radius, and the scalar / SIMD envelope paths.
+// cutter shapes at one radius, the scalar / SIMD envelope paths and the
+// direct transform's limit.
 #include "basso/core/height_field.hpp"
 #include "basso/morph/testing.hpp"
 #include "basso/tool/cutter.hpp"
@@ -43,6 +44,21 @@ struct EnvelopeCode {
     ~EnvelopeCode() { morph::testing::use_envelope_code("best"); }
     EnvelopeCode(const EnvelopeCode&) = delete;
     EnvelopeCode& operator=(const EnvelopeCode&) = delete;
+};
+
+/// Computes row kernels up to `half_width` cells directly for its lifetime
+/// (testing::set_direct_max_w; 0: every kernel through the envelopes, a
+/// large value: every kernel directly); the previous limit again after.
+struct DirectLimit {
+    static constexpr int envelopes_only = 0;
+    static constexpr int direct_only = 1 << 20;
+    explicit DirectLimit(int half_width) : m_old(morph::testing::set_direct_max_w(half_width)) {}
+    ~DirectLimit() { morph::testing::set_direct_max_w(m_old); }
+    DirectLimit(const DirectLimit&) = delete;
+    DirectLimit& operator=(const DirectLimit&) = delete;
+
+private:
+    int m_old;
 };
 
 /// Runs `check` on the scalar envelope code and CHECKs that no SIMD code ran.

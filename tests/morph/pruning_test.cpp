@@ -21,6 +21,7 @@ using basso::HeightField;
 using basso::tool::Cutter;
 namespace morph = basso::morph;
 using basso::test::cutters_of_radius;
+using basso::test::DirectLimit;
 using basso::test::max_difference;
 
 namespace {
@@ -96,12 +97,28 @@ void check_pruned_against_brute_force()
 TEST_CASE("seeded and pruned dilation matches brute force for large R (scalar)",
           "[cl_surface][pruning]")
 {
+    const DirectLimit envelopes(DirectLimit::envelopes_only);
     basso::test::on_scalar_envelopes(check_pruned_against_brute_force);
 }
 
 TEST_CASE("seeded and pruned dilation matches brute force for large R (SIMD, every target)",
           "[cl_surface][pruning][simd]")
 {
+    const DirectLimit envelopes(DirectLimit::envelopes_only);
+    basso::test::on_simd_envelopes(check_pruned_against_brute_force);
+}
+
+TEST_CASE("pruned direct transforms match brute force for large R (scalar)",
+          "[cl_surface][pruning][direct]")
+{
+    const DirectLimit direct(DirectLimit::direct_only);
+    basso::test::on_scalar_envelopes(check_pruned_against_brute_force);
+}
+
+TEST_CASE("pruned direct transforms match brute force for large R (SIMD, every target)",
+          "[cl_surface][pruning][direct][simd]")
+{
+    const DirectLimit direct(DirectLimit::direct_only);
     basso::test::on_simd_envelopes(check_pruned_against_brute_force);
 }
 

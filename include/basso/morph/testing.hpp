@@ -34,4 +34,10 @@ std::string envelope_code();
 std::string simd_ran();
 void reset_simd_ran() noexcept;
 
+/// Row kernels up to this half-width (cells) skip the envelopes and are
+/// computed directly, 2w + 1 taps a cell (default 100): 0 runs every kernel
+/// through the envelopes, a large value every kernel directly. Returns the
+/// previous value.
+int set_direct_max_w(int half_width) noexcept;
+
 } // namespace basso::morph::testing
