@@ -128,6 +128,25 @@ void operations_json(std::ostringstream& o, const JobSpec& job, const JobResult&
     o << "],";
 }
 
+/// {"shade_gain":..,"shade_fidelity":..} or null when the silhouette is too
+/// small to measure.
+std::string detail_json(const relief::DetailMeasure& d)
+{
+    if (!d.valid())
+        return "null";
+    std::ostringstream o;
+    o << "{\"shade_gain\":" << num(d.shade_gain) << ",\"shade_fidelity\":" << num(d.shade_fidelity)
+      << ",\"cells\":" << d.cells << "}";
+    return o.str();
+}
+
+/// The cut's shade gain as a fraction of the relief's.
+double detail_kept(const JobResult& r)
+{
+    return r.relief_detail.shade_gain > 0 ? r.cut_detail.shade_gain / r.relief_detail.shade_gain
+                                          : 0.0;
+}
+
 } // namespace
 
 std::string job_report_json(const JobSpec& job, const JobResult& r,
@@ -159,6 +178,9 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
         length += op.plan.cut_length_mm;
     }
     o << "],\"deviation\":" << deviation_json(r.final_deviation)
+      << ",\"detail\":{\"relief\":" << detail_json(r.relief_detail)
+      << ",\"cut\":" << detail_json(r.cut_detail) << ",\"cut_keeps\":"
+      << (r.relief_detail.valid() && r.cut_detail.valid() ? num(detail_kept(r)) : "null") << "}"
       << ",\"total\":{\"estimated_s\":" << num(estimated)
       << ",\"simulated_accelerated_s\":" << num(simulated) << ",\"cut_length_mm\":" << num(length)
       << "},\"steps\":[";
@@ -198,6 +220,11 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                 d.max_gouge, d.gouged_cells, job.tolerance_mm, d.max_leftover,
                 d.cells ? 100.0 * double(d.leftover_cells) / double(d.cells) : 0.0,
                 job.tolerance_mm);
+    if (r.relief_detail.valid() && r.cut_detail.valid())
+        std::printf("  detail: relief shade gain %.2f (linear relief 1), fidelity %.2f; cut shade "
+                    "gain %.2f (%.0f %% of the relief's), fidelity %.2f\n",
+                    r.relief_detail.shade_gain, r.relief_detail.shade_fidelity,
+                    r.cut_detail.shade_gain, 100.0 * detail_kept(r), r.cut_detail.shade_fidelity);
     std::string steps;
     double total = 0.0;
     for (const StepTime& s : r.steps) {

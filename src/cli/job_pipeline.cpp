@@ -109,7 +109,8 @@ void check_later_steps(const JobSpec& job, const Progress& progress, double rows
                        "simulating on " + cells_text(stock.cols(), stock.rows()), stock.pixel);
 }
 
-HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats)
+HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats,
+                        HeightField& source)
 {
     try {
         ReliefInputOptions input_options = job.input;
@@ -126,7 +127,10 @@ HeightField make_relief(const JobSpec& job, const Progress& progress, relief::Re
                 job.file.string(), "",
                 "key 'relief.width_mm': " + job.input.path.string() +
                     " does not say its pixel size: give relief.width_mm or input.pixel_mm");
-        return relief::compress(input, job.relief, progress, &stats);
+        HeightField relief = relief::compress(input, job.relief, progress, &stats);
+        source = std::move(input);
+        source.set_pixel(relief.pixel());
+        return relief;
     } catch (const InputError& e) {
         rethrow_for_job(e, job);
     }
@@ -277,7 +281,7 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     JobResult r;
     StepClock clock(r.steps);
     progress.update("run: relief", 0.0);
-    r.relief = make_relief(job, progress, r.relief_stats);
+    r.relief = make_relief(job, progress, r.relief_stats, r.source);
     clock.lap("relief");
     r.relief_z = machine_relief(job, r.relief);
     const double thickness =
@@ -317,6 +321,12 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     simulation.run_to(r.planned.operation_programs, r.planned.operation_programs.size());
     r.final_deviation = r.operations.back().after;
     clock.lap("simulation");
+    // The source placed as the relief is (mirrored for a die), its heights
+    // rescaled by the measure itself.
+    const HeightField source_z = machine_relief(job, r.source);
+    r.relief_detail = relief::measure_detail(r.relief_z, source_z);
+    r.cut_detail = relief::measure_detail(*simulation.stock_on_relief_grid(), source_z);
+    clock.lap("detail measure");
     return r;
 }
 

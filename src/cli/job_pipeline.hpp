@@ -9,6 +9,7 @@
 #include "basso/core/progress.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/relief/compress.hpp"
+#include "basso/relief/detail.hpp"
 #include "basso/sim/deviation.hpp"
 #include "basso/sim/simulate.hpp"
 
@@ -44,6 +45,7 @@ struct StepTime {
 
 struct JobResult {
     HeightField relief; ///< heights in mm (background 0) on the relief grid
+    HeightField source; ///< the depth map the relief was made from, on the relief grid
     relief::ReliefStats relief_stats;
     HeightField relief_z; ///< machine Z on the machine grid (padded to the stock)
     sim::StockSpec stock;
@@ -55,6 +57,9 @@ struct JobResult {
     DeviationSummary final_deviation;
     std::vector<OperationResult> operations;
     std::vector<StepTime> steps;
+    /// Fine detail (relief/detail.hpp) of the relief and of the final cut,
+    /// both against the source, on the machine grid.
+    relief::DetailMeasure relief_detail, cut_detail;
 };
 
 /// Runs the whole job in memory. Throws InputError (naming the job file and

@@ -10,6 +10,7 @@
 #include "basso/io/preview.hpp"
 #include "basso/io/stl_export.hpp"
 #include "basso/relief/compress.hpp"
+#include "basso/relief/detail.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -173,6 +174,12 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
                 relief::method_name(params.method), result.cols(), result.rows(), result.pixel(),
                 result.width_mm(), result.height_mm(), stats.output_range, stats.achieved_ratio,
                 format_seconds(seconds).c_str(), o.output.c_str());
+    HeightField source = input;
+    source.set_pixel(result.pixel());
+    const relief::DetailMeasure detail = relief::measure_detail(result, source);
+    if (detail.valid())
+        std::printf("detail: shade gain %.2f (linear relief 1), shade fidelity %.2f\n",
+                    detail.shade_gain, detail.shade_fidelity);
     return 0;
 }
 

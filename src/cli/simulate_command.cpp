@@ -9,6 +9,7 @@
 #include "basso/io/exr.hpp"
 #include "basso/io/png.hpp"
 #include "basso/io/preview.hpp"
+#include "basso/relief/detail.hpp"
 #include "basso/sim/deviation.hpp"
 #include "basso/sim/report.hpp"
 #include "basso/sim/simulate.hpp"
@@ -108,7 +109,31 @@ std::string read_program(const std::string& path)
     return text.str();
 }
 
-void print_summary(const sim::SimResult& r, const sim::Deviation* d, bool quiet)
+/// The cut on the target's grid (target + leftover - gouge) against the
+/// target as the source: how much of the target's fine detail it keeps.
+/// `silhouette`: the target relief's foreground mask.
+relief::DetailMeasure cut_detail(const HeightField& target,
+                                 const std::vector<std::uint8_t>& silhouette,
+                                 const sim::Deviation& d)
+{
+    HeightField source = target, cut = target;
+    source.mask() = silhouette;
+    for (std::size_t i = 0; i < cut.size(); ++i)
+        cut.heights()[i] += d.leftover.heights()[i] - d.gouge.heights()[i];
+    return relief::measure_detail(cut, source);
+}
+
+std::string detail_json(const relief::DetailMeasure& m)
+{
+    if (!m.valid())
+        return "\"detail\": null";
+    return "\"detail\": {\"shade_gain\": " + number_text(m.shade_gain) +
+           ", \"shade_fidelity\": " + number_text(m.shade_fidelity) +
+           ", \"cells\": " + std::to_string(m.cells) + "}";
+}
+
+void print_summary(const sim::SimResult& r, const sim::Deviation* d,
+                   const relief::DetailMeasure& detail, bool quiet)
 {
     const sim::TimeEstimate& t = r.stats.time;
     std::printf("simulated %zu motions (%zu segments) on %d x %d cells\n", r.stats.motions,
@@ -120,6 +145,9 @@ void print_summary(const sim::SimResult& r, const sim::Deviation* d, bool quiet)
     if (d)
         std::printf("deviation: max gouge %.4f mm (%zu cells, %zu lines), max leftover %.4f mm\n",
                     d->max_gouge, d->gouged_cells, d->lines.size(), d->max_leftover);
+    if (detail.valid())
+        std::printf("detail: the cut's shade gain is %.2f of the target's, fidelity %.2f\n",
+                    detail.shade_gain, detail.shade_fidelity);
     if (quiet)
         return;
     for (std::size_t i = 0; i < r.warnings.size() && i < 10; ++i)
@@ -135,8 +163,10 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     const tool::Cutter cutter = tool::parse_cutter_spec(o.tool, "--tool");
     sim::StockSpec stock = sim::parse_stock_size(o.stock, "--stock");
     std::optional<HeightField> target;
+    std::vector<std::uint8_t> silhouette; // the target's foreground
     if (!o.target.empty()) {
         const HeightField relief = io::read_exr(o.target);
+        silhouette = relief.mask();
         target = naming_settings({{"depth", "--depth"}, {"target", "--target"}},
                                  [&] { return sim::place_target(relief, *o.depth); });
         if (!relief.pixel_known() && !o.pixel)
@@ -165,6 +195,8 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     if (target)
         deviation = std::make_unique<sim::Deviation>(
             sim::compare_with_target(result, program, *target, o.tolerance));
+    const relief::DetailMeasure detail =
+        deviation ? cut_detail(*target, silhouette, *deviation) : relief::DetailMeasure{};
 
     io::write_exr(o.output, result.cut);
     if (!o.png.empty()) {
@@ -182,11 +214,12 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
             io::write_exr(o.leftover_map, deviation->leftover);
     }
     if (!o.report.empty()) {
-        const sim::ReportInput input{o.program, &result,         &cutter, &stock,
-                                     &options,  deviation.get(), 200};
+        sim::ReportInput input{
+            o.program, &result,         &cutter, &stock,
+            &options,  deviation.get(), 200,     deviation ? detail_json(detail) : ""};
         write_text_file(o.report, sim::report_json(input));
     }
-    print_summary(result, deviation.get(), global.quiet);
+    print_summary(result, deviation.get(), detail, global.quiet);
     return 0;
 }
 

@@ -86,6 +86,8 @@ std::string report_json(const ReportInput& in)
     write_warnings(out, r);
     if (in.deviation)
         write_deviation(out, *in.deviation, in.max_gouge_lines);
+    if (!in.extra_json.empty())
+        out << ",\n  " << in.extra_json;
     out << "\n}\n";
     return out.str();
 }

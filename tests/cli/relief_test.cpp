@@ -53,6 +53,7 @@ TEST_CASE("relief of a depth image writes every requested output")
     INFO(result.err);
     REQUIRE(result.exit_code == 0);
     CHECK(result.out.find("depth 3 mm") != std::string::npos);
+    CHECK(result.out.find("detail: shade gain ") != std::string::npos);
     CHECK(dir.listing() == "in.exr\nout.exr\np.png\nr.stl\nr16.png\n");
     const HeightField relief = io::read_depth_image(dir / "out.exr");
     CHECK(relief.rows() == 64);
@@ -75,6 +76,9 @@ TEST_CASE("relief of a mesh in every format, linear method, ratio")
     const HeightField relief = io::read_depth_image(dir / "out.pfm");
     CHECK(relief.cols() == 50);
     CHECK(relief.foreground_range().span() == Approx(3.0).epsilon(0.06));
+    // A linear relief is the yardstick of the detail measure.
+    CHECK(result.out.find("detail: shade gain 1.00 (linear relief 1), shade fidelity 1.00") !=
+          std::string::npos);
 }
 
 TEST_CASE("bad relief parameters exit 2 with one line and leave no file")

@@ -76,6 +76,13 @@ TEST_CASE("the plaque example runs and does not gouge")
     CHECK(report_number(report, "operations", "cut_length_mm") > 0);
     CHECK(run.out.find("roughing flat-3.175") != std::string::npos);
     CHECK(run.out.find("deviation: max gouge") != std::string::npos);
+    // The gradient relief shows more fine detail than a linear one; the cut
+    // keeps some of it.
+    CHECK(report_number(report, "detail", "shade_gain") > 1.5);
+    CHECK(report_number(report, "detail", "shade_fidelity") > 0.5);
+    CHECK(report_number(report, "cut", "shade_fidelity") > 0.3);
+    CHECK(report_number(report, "detail", "cut_keeps") > 0.5);
+    CHECK(run.out.find("detail: relief shade gain") != std::string::npos);
 }
 
 TEST_CASE("the coin die example runs and does not gouge")

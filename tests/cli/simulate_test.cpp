@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 using namespace basso;
@@ -132,4 +133,46 @@ TEST_CASE("foreign programs simulate cleanly")
         CHECK(report.find("\"rapid_cut\": 0, \"below_stock\": 0, \"spindle_off\": 0") !=
               std::string::npos);
     }
+}
+
+TEST_CASE("simulate --target measures the detail the cut keeps")
+{
+    // A dome with fine ripples in a disc, 40 x 30 mm at 0.2 mm.
+    test::TempDir dir;
+    HeightField relief(150, 200, 0.2, 0.0f);
+    relief.set_pixel_known(true);
+    for (int r = 0; r < 150; ++r)
+        for (int c = 0; c < 200; ++c) {
+            const double dx = (c - 100) / 70.0, dy = (r - 75) / 70.0, d2 = dx * dx + dy * dy;
+            relief.set_foreground(r, c, d2 < 1.0);
+            if (d2 < 1.0)
+                relief.at(r, c) = static_cast<float>(2.0 * std::sqrt(1.0 - d2) +
+                                                     0.15 * std::sin(0.6 * c) * std::sin(0.5 * r));
+        }
+    io::write_exr(dir / "target.exr", relief);
+    auto fidelity = [&](const std::string& tool, const std::string& stepover) {
+        const auto mill =
+            run_basso("-q mill " + quoted(dir / "target.exr") + " -o " + quoted(dir / "p.nc") +
+                      " --post linuxcnc --tool " + tool + " --depth 2 --stepover " + stepover);
+        INFO(mill.err);
+        REQUIRE(mill.exit_code == 0);
+        const auto sim = run_basso("simulate " + quoted(dir / "p.nc") + " --tool " + tool +
+                                   " --stock 40x30x4 -o " + quoted(dir / "cut.exr") + " --target " +
+                                   quoted(dir / "target.exr") + " --depth 2" + " --report " +
+                                   quoted(dir / "r.json"));
+        INFO(sim.err);
+        REQUIRE(sim.exit_code == 0);
+        CHECK(sim.out.find("detail: the cut's shade gain is ") != std::string::npos);
+        const std::string report = test::read_file(dir / "r.json");
+        const auto at = report.find("\"detail\": {\"shade_gain\": ");
+        REQUIRE(at != std::string::npos);
+        const auto f = report.find("\"shade_fidelity\": ", at);
+        REQUIRE(f != std::string::npos);
+        return std::stod(report.substr(f + 18));
+    };
+    // A 1 mm ball follows the 2 mm ripples; a 6 mm flat end mill cannot.
+    const double fine = fidelity("ball:1", "0.2");
+    const double coarse = fidelity("flat:6", "2");
+    CHECK(fine > 0.6);
+    CHECK(coarse < fine - 0.2);
 }

@@ -16,6 +16,9 @@ struct ReportInput {
     const SimOptions* options = nullptr;  ///< required
     const Deviation* deviation = nullptr; ///< optional
     std::size_t max_gouge_lines = 200;    ///< longest list of gouging lines written
+    /// Members appended to the report's object as they are (`"key": value`,
+    /// comma-separated, no trailing comma), for what other modules measure.
+    std::string extra_json;
 };
 
 /// The report as a JSON object (UTF-8 text, keys in a fixed order; lengths
