@@ -5,7 +5,7 @@
 #include "basso/core/error.hpp"
 #include "basso/core/output_file.hpp"
 #include "basso/core/units.hpp"
-#include "basso/gcode/parser.hpp"
+#include "basso/gcode/interp.hpp"
 #include "basso/io/exr.hpp"
 #include "basso/io/png.hpp"
 #include "basso/io/preview.hpp"
@@ -14,12 +14,14 @@
 #include "basso/sim/simulate.hpp"
 #include "basso/tool/cutter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace basso::cli {
 
@@ -40,18 +42,31 @@ struct SimulateOptions {
     std::string leftover_map;
     double tolerance = 0.01;
     sim::TimeOptions time;
+    gcode::InterpOptions interp;
+    std::string subroutine_path;
+    bool canon = false;
 };
 
 void add_options(CLI::App& app, SimulateOptions& o)
 {
     app.add_option("PROGRAM", o.program, "G-code program (LinuxCNC, GRBL, Mach3, Fanuc style)")
         ->required();
-    app.add_option("--tool", o.tool, "cutter SPEC: flat:D ball:D bull:D:r vbit:D:ANGLE taper:...")
-        ->required();
-    app.add_option("--stock", o.stock, "stock WxHxT in mm; X0 Y0 at its lower left, Z0 on top")
-        ->required();
+    app.add_option("--tool", o.tool,
+                   "cutter SPEC: flat:D ball:D bull:D:r vbit:D:ANGLE taper:... "
+                   "(required)");
+    app.add_option("--stock", o.stock,
+                   "stock WxHxT in mm; X0 Y0 at its lower left, Z0 on top (required)");
     app.add_option("--pixel", o.pixel, "z-map cell size in mm (default: the target's, else 0.1)");
-    app.add_option("-o,--output", o.output, "cut surface (.exr, heights in mm)")->required();
+    app.add_option("-o,--output", o.output, "cut surface (.exr, heights in mm) (required)");
+    app.add_option("--subroutine-path", o.subroutine_path,
+                   "folders (DIR[:DIR]) searched for NAME.ngc subroutine files after the "
+                   "program's own");
+    app.add_option("--max-blocks", o.interp.max_blocks,
+                   "stop a program after this many blocks, as an endless loop (default 10000000)")
+        ->check(CLI::PositiveNumber);
+    // For the differential tests against LinuxCNC's rs274 -g: the canonical
+    // motion, one call a line, and nothing simulated.
+    app.add_flag("--canon", o.canon, "print the canonical motion and stop")->group("");
     app.add_option("--target", o.target, "relief the program should cut (.exr)");
     app.add_option("--depth", o.depth, "relief depth in mm, placed as basso mill places it");
     app.add_option("--png", o.png, "shaded preview of the cut (.png)");
@@ -73,6 +88,10 @@ void add_options(CLI::App& app, SimulateOptions& o)
 
 void check_options(const SimulateOptions& o)
 {
+    for (const auto& [value, name] : {std::pair{&o.tool, "--tool"}, std::pair{&o.stock, "--stock"},
+                                      std::pair{&o.output, "--output"}})
+        if (value->empty())
+            throw InputError(name, "is required");
     check_output(o.output, {".exr"});
     for (const std::string* png : {&o.png, &o.heatmap})
         if (!png->empty())
@@ -129,8 +148,25 @@ void print_summary(const sim::SimResult& r, const sim::Deviation* d, bool quiet)
                      r.warnings.size() - 10);
 }
 
+gcode::Program read_and_interpret(SimulateOptions o)
+{
+    for (std::size_t start = 0; start < o.subroutine_path.size();) {
+        const std::size_t colon =
+            std::min(o.subroutine_path.find(':', start), o.subroutine_path.size());
+        if (colon > start)
+            o.interp.subroutine_path.push_back(o.subroutine_path.substr(start, colon - start));
+        start = colon + 1;
+    }
+    return gcode::interpret(read_program(o.program), o.program, o.interp);
+}
+
 int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
 {
+    if (o.canon) {
+        const std::string text = gcode::canonical_text(read_and_interpret(o));
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return 0;
+    }
     check_options(o);
     const tool::Cutter cutter = tool::parse_cutter_spec(o.tool, "--tool");
     sim::StockSpec stock = sim::parse_stock_size(o.stock, "--stock");
@@ -154,7 +190,7 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
                    [&](double share) {
                        return "cells of " + coarser_pixel(stock.pixel, share) + " mm or larger fit";
                    });
-    const gcode::Program program = gcode::parse_program(read_program(o.program), o.program);
+    const gcode::Program program = read_and_interpret(o);
 
     sim::SimOptions options;
     options.time = o.time;

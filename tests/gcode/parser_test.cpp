@@ -158,7 +158,10 @@ TEST_CASE("errors name the line and the word")
     CHECK(error_of("G1 X1\n") == "p.nc:line 1: G1 with no feed rate (F) set");
     CHECK(error_of("G1 X1 F0\n") == "p.nc:line 1: feed rate must be > 0 (F0)");
     CHECK(error_of("\n\nG0 X1 A3\n") == "p.nc:line 3: unsupported word A3");
-    CHECK(error_of("G0 X#1\n").find("line 1: word X has no number") != std::string::npos);
+    CHECK(error_of("G0 Xu\n").find("line 1: word X has no number (found 'u')") !=
+          std::string::npos);
+    CHECK(error_of("G0 X#<depth>\n") ==
+          "p.nc:line 1: unknown parameter #<depth> read before it was set");
     CHECK(error_of("(unclosed\n") == "p.nc:line 1: comment '(' is not closed on this line");
     CHECK(error_of("G0 G1 X1 F1\n").find("two words of one modal group") != std::string::npos);
     CHECK(error_of("G0 X1 X2\n").find("appears twice") != std::string::npos);
@@ -174,7 +177,8 @@ TEST_CASE("errors name the line and the word")
     CHECK(error_of("G18 F1\nG5 X1 I1 J1 P1 Q1\n").find("XY plane") != std::string::npos);
     CHECK(error_of("F1\nG5 X1 P1 Q1\n").find("must follow another G5") != std::string::npos);
     CHECK(error_of("G0 X1 I1\n").find("word I1 has no command") != std::string::npos);
-    CHECK(error_of("M98 P1\n") == "p.nc:line 1: unsupported word M98");
+    CHECK(error_of("M98 P1\n") == "p.nc:line 1: M98 P1: no subprogram O1 in the program");
+    CHECK(error_of("G0 X1 M98 P1\n") == "p.nc:line 1: unsupported word M98");
     CHECK(error_of("G1 X1e3 F1\n") == "p.nc:line 1: unsupported word E3");
     CHECK(error_of("G4 P-1\n").find("dwell out of range") != std::string::npos);
 }

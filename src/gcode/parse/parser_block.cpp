@@ -101,18 +101,18 @@ bool Block::has_m(int code) const
     return std::find(m_codes.begin(), m_codes.end(), code) != m_codes.end();
 }
 
-void Interpreter::fail(const std::string& problem) const
+void Machine::fail(const std::string& problem) const
 {
-    throw InputError(m_source, line_label(m_line), problem);
+    throw InputError(*m_source, line_label(m_line), problem);
 }
 
-void Interpreter::check_g(int code, const std::string& text) const
+void Machine::check_g(int code, const std::string& text) const
 {
     if (g_group(code) < 0)
         fail("unsupported word " + text);
 }
 
-Block Interpreter::collect(const std::vector<Word>& words, int line_number) const
+Block Machine::collect(const std::vector<Word>& words, int line_number) const
 {
     Block block;
     block.line = line_number;
@@ -155,7 +155,7 @@ Block Interpreter::collect(const std::vector<Word>& words, int line_number) cons
     return block;
 }
 
-void Interpreter::execute(const std::vector<Word>& words, int line_number)
+void Machine::execute(const std::vector<Word>& words, int line_number)
 {
     m_line = line_number;
     Block block = collect(words, line_number);
@@ -169,7 +169,7 @@ void Interpreter::execute(const std::vector<Word>& words, int line_number)
 
 // Everything that changes state but does not move, in RS274/NGC order
 // (units first, so that F is read in the units of its own block).
-void Interpreter::apply_settings(Block& block)
+void Machine::apply_settings(Block& block)
 {
     if (block.has_g(200) || block.has_g(210)) {
         m_inches = block.has_g(200);
@@ -237,7 +237,7 @@ void Interpreter::apply_settings(Block& block)
     }
 }
 
-void Interpreter::apply_m_codes(const Block& block)
+void Machine::apply_m_codes(const Block& block)
 {
     for (const int code : block.m_codes) {
         if (code == 6) {
@@ -249,12 +249,10 @@ void Interpreter::apply_m_codes(const Block& block)
     }
 }
 
-void Interpreter::run_motion(Block& block)
+void Machine::run_motion(Block& block)
 {
-    if (block.has_g(40)) {
-        dwell(block);
-        return;
-    }
+    if (block.has_g(40))
+        dwell(block); // before the motion of its block, as LinuxCNC orders them
     int motion = m_motion;
     for (const int code : block.g_codes)
         if (g_group(code) == 1)
@@ -264,10 +262,13 @@ void Interpreter::run_motion(Block& block)
         return;
     }
     if (!block.has_axis()) {
+        const bool offsets = block.has('I') || block.has('J') || block.has('K');
+        // Centre offsets and no end point: a full circle (LinuxCNC's reading).
+        if ((motion == 20 || motion == 30) && offsets && !block.has('R'))
+            return arc(block, motion == 20);
         if (motion == 20 || motion == 30 || motion == 50) {
             const bool explicit_code = block.has_g(motion);
-            if (explicit_code || block.has('I') || block.has('J') || block.has('K') ||
-                block.has('R'))
+            if (explicit_code || offsets || block.has('R'))
                 fail("G" + std::to_string(motion / 10) + " without an end point (X Y Z)");
         }
         return;
@@ -293,7 +294,7 @@ void Interpreter::run_motion(Block& block)
     }
 }
 
-void Interpreter::check_unused(const Block& block) const
+void Machine::check_unused(const Block& block) const
 {
     for (int i = 0; i < 26; ++i)
         if (block.values[i] && !block.used[i])

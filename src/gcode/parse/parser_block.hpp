@@ -30,14 +30,32 @@ struct Block {
     bool has_m(int code) const;
 };
 
-class Interpreter {
+/// The modal state machine: executes one block's words in RS274/NGC order
+/// and appends the canonical motions to its program.
+class Machine {
 public:
-    explicit Interpreter(const std::string& source) : m_source(source) {}
+    explicit Machine(const std::string& source) : m_source(&source) {}
 
     void execute(const std::vector<Word>& words, int line_number);
     bool finished() const noexcept { return m_finished; }
+    void finish() noexcept { m_finished = true; }
     void reserve(std::size_t motions) { m_program.motions.reserve(motions); }
     Program take_program() { return std::move(m_program); }
+    /// The file that later messages name (a subroutine's file while it runs).
+    void set_source(const std::string& source) noexcept { m_source = &source; }
+    void set_line(int line) noexcept { m_line = line; }
+
+    // State that parameters (#5400, #5420.., #<_x>, ...) read.
+    const Vec3& position() const noexcept { return m_pos; } ///< mm
+    bool inches() const noexcept { return m_inches; }
+    bool incremental() const noexcept { return m_incremental; }
+    Plane plane() const noexcept { return m_plane; }
+    int motion_mode() const noexcept { return m_motion; } ///< G code x 10, -1 after G80
+    double feed() const noexcept { return m_feed; }       ///< mm/min
+    double rpm() const noexcept { return m_rpm; }
+    int tool() const noexcept { return m_tool; }
+    int next_tool() const noexcept { return m_next_tool; }
+    bool spindle_on() const noexcept { return m_spindle == 3 || m_spindle == 4; }
 
 private:
     [[noreturn]] void fail(const std::string& problem) const;
@@ -59,7 +77,7 @@ private:
     void dwell(Block& block);
     void machine_retract(Block& block, bool home);
 
-    const std::string& m_source;
+    const std::string* m_source;
     Program m_program;
     int m_line = 0;
     bool m_finished = false;

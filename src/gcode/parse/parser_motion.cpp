@@ -7,7 +7,7 @@
 
 namespace basso::gcode::detail {
 
-double Interpreter::length(double value) const
+double Machine::length(double value) const
 {
     const double mm = value * (m_inches ? 25.4 : 1.0);
     if (!(std::abs(mm) <= max_coordinate_mm))
@@ -15,7 +15,7 @@ double Interpreter::length(double value) const
     return mm;
 }
 
-Vec3 Interpreter::target(Block& block) const
+Vec3 Machine::target(Block& block) const
 {
     Vec3 p = m_pos;
     double* axes[3] = {&p.x, &p.y, &p.z};
@@ -31,7 +31,7 @@ Vec3 Interpreter::target(Block& block) const
     return p;
 }
 
-Motion Interpreter::base_motion(MotionKind kind) const
+Motion Machine::base_motion(MotionKind kind) const
 {
     Motion m;
     m.kind = kind;
@@ -46,7 +46,7 @@ Motion Interpreter::base_motion(MotionKind kind) const
     return m;
 }
 
-void Interpreter::push(Motion motion)
+void Machine::push(Motion motion)
 {
     m_pos = motion.end;
     m_highest_z = std::max(m_highest_z, m_pos.z);
@@ -57,7 +57,7 @@ void Interpreter::push(Motion motion)
     m_program.motions.push_back(motion);
 }
 
-void Interpreter::straight(Block& block, bool rapid)
+void Machine::straight(Block& block, bool rapid)
 {
     Motion m = base_motion(rapid ? MotionKind::rapid : MotionKind::feed);
     m.end = target(block);
@@ -68,7 +68,7 @@ void Interpreter::straight(Block& block, bool rapid)
     push(m);
 }
 
-void Interpreter::arc(Block& block, bool clockwise)
+void Machine::arc(Block& block, bool clockwise)
 {
     const std::string name = clockwise ? "G2" : "G3";
     if (!(m_feed > 0.0))
@@ -117,7 +117,7 @@ void Interpreter::arc(Block& block, bool clockwise)
     push(m);
 }
 
-void Interpreter::spline(Block& block)
+void Machine::spline(Block& block)
 {
     if (m_plane != Plane::xy)
         fail("G5 is only allowed in the XY plane (G17)");
@@ -146,7 +146,7 @@ void Interpreter::spline(Block& block)
     push(m);
 }
 
-void Interpreter::dwell(Block& block)
+void Machine::dwell(Block& block)
 {
     if (!block.has('P'))
         fail("G4 needs P (seconds)");
@@ -161,7 +161,7 @@ void Interpreter::dwell(Block& block)
 
 // G53 and G28 name machine positions the program does not define; the one
 // safe reading is "up, out of the way" (what CAM posts use them for).
-void Interpreter::machine_retract(Block& block, bool home)
+void Machine::machine_retract(Block& block, bool home)
 {
     const std::string name = home ? "G28" : "G53";
     if (!home && m_motion != 0 && m_motion != 10)
