@@ -183,16 +183,15 @@ void Interpreter::set_parameters()
 
 double Interpreter::numbered(int index)
 {
-    const double scale = m_machine.inches() ? 1.0 / 25.4 : 1.0;
     switch (index) {
     case 5400:
         return m_machine.tool();
     case 5420:
-        return m_machine.position().x * scale;
+        return m_machine.units_position().x;
     case 5421:
-        return m_machine.position().y * scale;
+        return m_machine.units_position().y;
     case 5422:
-        return m_machine.position().z * scale;
+        return m_machine.units_position().z;
     default:
         if (index > 5422 && index <= 5428)
             return 0.0; // A B C U V W do not move
@@ -208,9 +207,9 @@ double system_parameter(const Machine& m, std::string_view name)
     const double scale = m.inches() ? 1.0 / 25.4 : 1.0;
     const int plane = m.plane() == Plane::xy ? 170 : m.plane() == Plane::zx ? 180 : 190;
     const std::pair<std::string_view, double> table[] = {
-        {"_x", m.position().x * scale},
-        {"_y", m.position().y * scale},
-        {"_z", m.position().z * scale},
+        {"_x", m.units_position().x},
+        {"_y", m.units_position().y},
+        {"_z", m.units_position().z},
         {"_metric", m.inches() ? 0.0 : 1.0},
         {"_imperial", m.inches() ? 1.0 : 0.0},
         {"_absolute", m.incremental() ? 0.0 : 1.0},

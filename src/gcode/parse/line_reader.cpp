@@ -30,7 +30,19 @@ std::string shown(char c)
     return std::string("byte 0x") + hex[u >> 4] + hex[u & 15];
 }
 
-constexpr double degrees = 180.0 / std::numbers::pi;
+// LinuxCNC converts angles with M_PIl, in long double: so does this, so
+// that FIX[SIN[..]] and the like round the same way.
+constexpr long double pi_l = std::numbers::pi_v<long double>;
+
+double to_degrees(double radians)
+{
+    return static_cast<double>((radians * 180.0) / pi_l);
+}
+
+long double to_radians(double degrees)
+{
+    return (degrees * pi_l) / 180.0L;
+}
 
 // Operators by precedence level (LinuxCNC's precedence(): 2 logic,
 // 3 comparison, 4 plus-like, 5 times-like, 6 power), all left-associative.
@@ -42,9 +54,11 @@ constexpr Operator operators[] = {{"**", 5}, {"*", 4},  {"/", 4},   {"mod", 4}, 
                                   {"-", 3},  {"eq", 2}, {"ne", 2},  {"gt", 2},  {"ge", 2},
                                   {"lt", 2}, {"le", 2}, {"and", 1}, {"or", 1},  {"xor", 1}};
 
+// EQ and NE as LinuxCNC 2.9 (Debian 12's rs274) compares: within its
+// TOLERANCE_EQUAL of 0.0001; LE and GE compare exactly there.
 bool close_enough(double a, double b)
 {
-    return std::fabs(a - b) < 1e-6; // LinuxCNC's TOLERANCE_EQUAL
+    return std::fabs(a - b) < 1e-4;
 }
 
 } // namespace
@@ -199,11 +213,11 @@ double LineReader::binary(int level)
         } else if (t == "gt") {
             left = left > right ? 1.0 : 0.0;
         } else if (t == "ge") {
-            left = close_enough(left, right) || left >= right ? 1.0 : 0.0;
+            left = left >= right ? 1.0 : 0.0;
         } else if (t == "lt") {
             left = left < right ? 1.0 : 0.0;
         } else if (t == "le") {
-            left = close_enough(left, right) || left <= right ? 1.0 : 0.0;
+            left = left <= right ? 1.0 : 0.0;
         } else if (t == "and") {
             left = left != 0.0 && right != 0.0 ? 1.0 : 0.0;
         } else if (t == "or") {
@@ -246,21 +260,21 @@ double LineReader::function(char what)
         if (peek() != '/' || m_text.substr(m_pos + 1, 1) != "[")
             fail("atan needs two arguments: atan[y]/[x]");
         ++m_pos;
-        return std::atan2(x, expression()) * degrees;
+        return to_degrees(std::atan2(x, expression()));
     }
     if (name == "abs")
         return std::fabs(x);
     if (name == "acos" || name == "asin") {
         if (x < -1.0 || x > 1.0)
             fail("argument to " + std::string(name) + " out of range");
-        return (name == "acos" ? std::acos(x) : std::asin(x)) * degrees;
+        return to_degrees(name == "acos" ? std::acos(x) : std::asin(x));
     }
     if (name == "cos")
-        return std::cos(x / degrees);
+        return static_cast<double>(std::cos(to_radians(x)));
     if (name == "sin")
-        return std::sin(x / degrees);
+        return static_cast<double>(std::sin(to_radians(x)));
     if (name == "tan")
-        return std::tan(x / degrees);
+        return static_cast<double>(std::tan(to_radians(x)));
     if (name == "exp")
         return std::exp(x);
     if (name == "fix")

@@ -158,6 +158,7 @@ Block Machine::collect(const std::vector<Word>& words, int line_number) const
 void Machine::execute(const std::vector<Word>& words, int line_number)
 {
     m_line = line_number;
+    m_target_pending = false;
     Block block = collect(words, line_number);
     apply_settings(block);
     apply_m_codes(block);
@@ -172,7 +173,12 @@ void Machine::execute(const std::vector<Word>& words, int line_number)
 void Machine::apply_settings(Block& block)
 {
     if (block.has_g(200) || block.has_g(210)) {
-        m_inches = block.has_g(200);
+        const bool inches = block.has_g(200);
+        if (inches != m_inches) { // LinuxCNC converts its position
+            const double f = inches ? 1.0 / 25.4 : 25.4;
+            m_units_pos = {m_units_pos.x * f, m_units_pos.y * f, m_units_pos.z * f};
+        }
+        m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
     }
     if (block.has('F')) {

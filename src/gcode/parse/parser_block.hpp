@@ -47,6 +47,8 @@ public:
 
     // State that parameters (#5400, #5420.., #<_x>, ...) read.
     const Vec3& position() const noexcept { return m_pos; } ///< mm
+    /// The position in program units, as LinuxCNC keeps it (#5420 ...).
+    const Vec3& units_position() const noexcept { return m_units_pos; }
     bool inches() const noexcept { return m_inches; }
     bool incremental() const noexcept { return m_incremental; }
     Plane plane() const noexcept { return m_plane; }
@@ -94,6 +96,9 @@ private:
     int m_tool = 0;
     int m_next_tool = 0;
     Vec3 m_pos;
+    Vec3 m_units_pos;                      // m_pos in program units
+    mutable Vec3 m_target_units;           // the last target(), in program units
+    mutable bool m_target_pending = false; // push() takes m_target_units
     double m_highest_z = 0.0;
     bool m_spline_chain = false; // the last motion was a G5
     Vec3 m_spline_tangent;       // end minus second control point of that G5

@@ -15,19 +15,27 @@ double Machine::length(double value) const
     return mm;
 }
 
+// In program units first, as LinuxCNC keeps its position, so that G91 steps
+// in inches and #5420.. read back exactly what it reads.
 Vec3 Machine::target(Block& block) const
 {
-    Vec3 p = m_pos;
-    double* axes[3] = {&p.x, &p.y, &p.z};
+    Vec3 u = m_units_pos;
+    double* axes[3] = {&u.x, &u.y, &u.z};
     const char letters[3] = {'X', 'Y', 'Z'};
     for (int i = 0; i < 3; ++i) {
         if (!block.has(letters[i]))
             continue;
-        const double v = length(block.take(letters[i]));
+        const double v = block.take(letters[i]);
+        length(v); // range check
         *axes[i] = m_incremental ? *axes[i] + v : v;
-        if (!(std::abs(*axes[i]) <= max_coordinate_mm))
-            fail(std::string("position out of range on ") + letters[i]);
     }
+    m_target_units = u;
+    m_target_pending = true;
+    const double scale = m_inches ? 25.4 : 1.0;
+    const Vec3 p{u.x * scale, u.y * scale, u.z * scale};
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
+            fail(std::string("position out of range on ") + letters[i]);
     return p;
 }
 
@@ -49,6 +57,10 @@ Motion Machine::base_motion(MotionKind kind) const
 void Machine::push(Motion motion)
 {
     m_pos = motion.end;
+    const double scale = m_inches ? 25.4 : 1.0;
+    m_units_pos =
+        m_target_pending ? m_target_units : Vec3{m_pos.x / scale, m_pos.y / scale, m_pos.z / scale};
+    m_target_pending = false;
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
     if (m_spline_chain)
@@ -176,6 +188,7 @@ void Machine::machine_retract(Block& block, bool home)
     }
     if (block.has('Z'))
         block.take('Z');
+    m_target_pending = false;
     Motion up = base_motion(MotionKind::rapid);
     up.end.z = std::max({m_highest_z, m_pos.z, 0.0});
     m_program.machine_moves.push_back(m_line);

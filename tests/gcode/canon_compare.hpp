@@ -1,0 +1,215 @@
+#pragma once
+/// Comparing basso's canonical motion (gcode::Program) with what LinuxCNC's
+/// `rs274 -g` prints for the same program, move by move, in mm (header-only:
+/// the test glob compiles *_test.cpp files only).
+#include "rs274_support.hpp"
+
+#include "basso/gcode/parser.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace basso::test {
+
+/// One motion in mm: rapid 'r', feed 'f', arc 'a', dwell 'd'.
+struct CanonMove {
+    char kind = 'r';
+    Vec3 end;
+    Plane plane = Plane::xy;
+    double centre_u = 0.0, centre_v = 0.0; ///< arcs: the centre in the plane's axes
+    int turns = 0;                         ///< arcs: + counter-clockwise, - clockwise
+    double seconds = 0.0;                  ///< dwells
+    int line = 0;                          ///< basso's moves: the program's line
+};
+
+inline Vec3 from_axes(double first, double second, double axis, Plane plane)
+{
+    switch (plane) {
+    case Plane::zx:
+        return {second, axis, first};
+    case Plane::yz:
+        return {axis, first, second};
+    default:
+        return {first, second, axis};
+    }
+}
+
+/// Straight moves shorter than `tolerance` (mm, along every axis) are
+/// dropped from both lists: rs274 prints moves of length 0 that basso drops,
+/// and basso keeps moves of 1e-15 mm that rs274 prints as length 0 (and in
+/// inches its 4 decimals make moves of 0.001 mm of none).
+inline bool null_move(const Vec3& a, const Vec3& b, double tolerance)
+{
+    return std::fabs(a.x - b.x) <= tolerance && std::fabs(a.y - b.y) <= tolerance &&
+           std::fabs(a.z - b.z) <= tolerance;
+}
+
+/// rs274's motion in mm, without null moves.
+inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, double tolerance)
+{
+    std::vector<CanonMove> out;
+    double scale = 1.0;
+    Plane plane = Plane::xy;
+    Vec3 at;
+    for (const Canon& c : commands) {
+        const auto word = [&](const char* w) {
+            return !c.words.empty() && c.words[0].find(w) != std::string::npos;
+        };
+        if (c.name == "USE_LENGTH_UNITS")
+            scale = word("INCHES") ? 25.4 : 1.0;
+        else if (c.name == "SELECT_PLANE")
+            plane = word("XZ") ? Plane::zx : word("YZ") ? Plane::yz : Plane::xy;
+        if (c.name == "DWELL" && !c.args.empty()) {
+            CanonMove m;
+            m.kind = 'd';
+            m.seconds = c.args[0];
+            m.end = at;
+            out.push_back(m);
+        }
+        const bool straight = c.name == "STRAIGHT_TRAVERSE" || c.name == "STRAIGHT_FEED";
+        if (straight && c.args.size() >= 3) {
+            const Vec3 end{c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
+            if (null_move(end, at, tolerance))
+                continue;
+            CanonMove m;
+            m.kind = c.name == "STRAIGHT_FEED" ? 'f' : 'r';
+            m.end = at = end;
+            out.push_back(m);
+        } else if (c.name == "ARC_FEED" && c.args.size() >= 6) {
+            CanonMove m;
+            m.kind = 'a';
+            m.plane = plane;
+            m.end = at = from_axes(c.args[0] * scale, c.args[1] * scale, c.args[5] * scale, plane);
+            m.centre_u = c.args[2] * scale;
+            m.centre_v = c.args[3] * scale;
+            m.turns = static_cast<int>(c.args[4]);
+            out.push_back(m);
+        }
+    }
+    return out;
+}
+
+inline std::vector<CanonMove> basso_moves(const gcode::Program& program, double tolerance)
+{
+    std::vector<CanonMove> out;
+    Vec3 at;
+    for (const gcode::Motion& g : program.motions) {
+        const bool straight =
+            g.kind == gcode::MotionKind::rapid || g.kind == gcode::MotionKind::feed;
+        if (straight && null_move(g.end, at, tolerance))
+            continue;
+        at = g.end;
+        CanonMove m;
+        m.end = g.end;
+        m.line = g.line;
+        switch (g.kind) {
+        case gcode::MotionKind::rapid:
+            m.kind = 'r';
+            break;
+        case gcode::MotionKind::feed:
+            m.kind = 'f';
+            break;
+        case gcode::MotionKind::arc: {
+            m.kind = 'a';
+            m.plane = g.plane;
+            const PlaneCoords c = to_plane(g.centre, g.plane);
+            m.centre_u = c.u;
+            m.centre_v = c.v;
+            m.turns = (g.clockwise ? -1 : 1) * (g.extra_turns + 1);
+            break;
+        }
+        case gcode::MotionKind::dwell:
+            m.kind = 'd';
+            m.seconds = g.dwell_s;
+            break;
+        default:
+            m.kind = 's';
+            break;
+        }
+        out.push_back(m);
+    }
+    return out;
+}
+
+inline std::string describe(const CanonMove& m)
+{
+    std::string s(1, m.kind);
+    s += " (" + std::to_string(m.end.x) + ", " + std::to_string(m.end.y) + ", " +
+         std::to_string(m.end.z) + ")";
+    if (m.kind == 'a')
+        s += " centre (" + std::to_string(m.centre_u) + ", " + std::to_string(m.centre_v) +
+             ") turns " + std::to_string(m.turns);
+    if (m.kind == 'd')
+        s += " " + std::to_string(m.seconds) + " s";
+    if (m.line)
+        s += " [line " + std::to_string(m.line) + "]";
+    return s;
+}
+
+/// "" or the first difference; `tolerance` in mm (rs274 prints 4 decimals
+/// in the program's units: 0.0001 inch is 0.00254 mm).
+inline std::string compare_moves(const std::vector<CanonMove>& ours,
+                                 const std::vector<CanonMove>& theirs, double tolerance)
+{
+    const auto near = [&](double a, double b) { return std::fabs(a - b) <= tolerance; };
+    const std::size_t n = std::min(ours.size(), theirs.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const CanonMove& a = ours[i];
+        const CanonMove& b = theirs[i];
+        bool same = a.kind == b.kind && near(a.end.x, b.end.x) && near(a.end.y, b.end.y) &&
+                    near(a.end.z, b.end.z);
+        if (same && a.kind == 'a')
+            same = a.plane == b.plane && near(a.centre_u, b.centre_u) &&
+                   near(a.centre_v, b.centre_v) && a.turns == b.turns;
+        if (same && a.kind == 'd')
+            same = std::fabs(a.seconds - b.seconds) <= 1e-4;
+        if (!same)
+            return "move " + std::to_string(i) + ": basso " + describe(a) + ", rs274 " +
+                   describe(b);
+    }
+    if (ours.size() != theirs.size())
+        return "basso has " + std::to_string(ours.size()) + " moves, rs274 " +
+               std::to_string(theirs.size()) +
+               (ours.size() > n ? ", first extra: basso " + describe(ours[n])
+                                : ", first extra: rs274 " + describe(theirs[n]));
+    return "";
+}
+
+/// Runs `rs274 -g FILE` in `folder` (where LinuxCNC looks for subroutine
+/// files), with a tool table and, if `ini` is not empty, that INI file.
+inline Rs274Result run_rs274_in(const std::string& rs274, const std::filesystem::path& folder,
+                                const std::string& file, const std::string& ini = "")
+{
+    const std::filesystem::path tools = folder / "tools.tbl";
+    std::string table;
+    for (int t = 0; t <= 20; ++t)
+        table += "T" + std::to_string(t) + " P" + std::to_string(t) + " Z0 D3 ;\n";
+    write_file(tools, table);
+    const std::filesystem::path err = folder / "rs274.err";
+    const std::string command = "cd '" + folder.string() + "' && " + rs274 +
+                                (ini.empty() ? "" : " -i '" + ini + "'") + " -t tools.tbl -g '" +
+                                file + "' 2>rs274.err </dev/null";
+    Rs274Result result;
+    FILE* pipe = popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+        out.append(buffer, n);
+    const int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::istringstream lines(out);
+    std::string line;
+    while (std::getline(lines, line))
+        if (!line.empty())
+            result.commands.push_back(parse_canon(line));
+    std::istringstream errors(read_file(err));
+    while (std::getline(errors, line))
+        if (line != "executing" && !line.empty())
+            result.errors += line + "\n";
+    return result;
+}
+
+} // namespace basso::test

@@ -1,0 +1,145 @@
+// The interpreter against LinuxCNC's own (rs274 -g): the programs of
+// tests/data/ngc and seeded random programs must move the same, move by move;
+// the programs of tests/data/ngc/errors must be refused by both.
+// Without rs274 the tests are skipped, except under CI=true where they fail.
+#include "canon_compare.hpp"
+#include "ngc_generator.hpp"
+#include "rs274_support.hpp"
+#include "test_support.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/gcode/interp.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+using namespace basso;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// tests/data/ngc copied to a scratch folder (rs274 writes beside the programs).
+fs::path copy_suite(const test::TempDir& dir)
+{
+    const fs::path to = dir / "ngc";
+    fs::copy(test::data_path("ngc"), to, fs::copy_options::recursive);
+    test::write_file(dir / "rs274.ini",
+                     "[RS274NGC]\nSUBROUTINE_PATH = " + (to / "subs").string() + "\n");
+    return to;
+}
+
+gcode::InterpOptions options_for(const fs::path& folder)
+{
+    gcode::InterpOptions o;
+    o.subroutine_path = {(folder / "subs").string()};
+    return o;
+}
+
+/// "" or why basso and rs274 differ on `file` (in `folder`).
+std::string compare_program(const std::string& rs274, const fs::path& folder,
+                            const std::string& file, const std::string& ini)
+{
+    const test::Rs274Result theirs = test::run_rs274_in(rs274, folder, file, ini);
+    if (theirs.exit_code != 0 || !theirs.errors.empty())
+        return "rs274 refused it (exit " + std::to_string(theirs.exit_code) + "): " + theirs.errors;
+    gcode::Program ours;
+    try {
+        const fs::path path = folder / file;
+        ours = gcode::interpret(test::read_file(path), path.string(), options_for(folder));
+    } catch (const InputError& e) {
+        return std::string("basso refused it: ") + e.what();
+    }
+    const double tolerance = ours.uses_inches ? 0.6e-4 * 25.4 : 0.6e-4;
+    return test::compare_moves(test::basso_moves(ours, tolerance),
+                               test::rs274_moves(theirs.commands, tolerance), tolerance);
+}
+
+std::vector<std::string> programs_in(const fs::path& folder)
+{
+    std::vector<std::string> out;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        // lib_*.ngc are subroutine files the programs call
+        if (entry.is_regular_file() && entry.path().extension() == ".ngc" &&
+            name.rfind("lib_", 0) != 0)
+            out.push_back(name);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("the ngc programs move as in rs274", "[rs274]")
+{
+    const std::string rs274 = test::find_rs274();
+    if (rs274.empty())
+        return;
+    test::TempDir dir;
+    const fs::path folder = copy_suite(dir);
+    const std::vector<std::string> programs = programs_in(folder);
+    CHECK(programs.size() >= 30);
+    for (const std::string& program : programs) {
+        INFO(program);
+        CHECK(compare_program(rs274, folder, program, (dir / "rs274.ini").string()) == "");
+    }
+}
+
+TEST_CASE("programs rs274 refuses are refused at their line", "[rs274]")
+{
+    const std::string rs274 = test::find_rs274();
+    if (rs274.empty())
+        return;
+    test::TempDir dir;
+    const fs::path folder = copy_suite(dir) / "errors";
+    const std::vector<std::string> programs = programs_in(folder);
+    CHECK(programs.size() >= 8);
+    for (const std::string& program : programs) {
+        INFO(program);
+        const test::Rs274Result theirs = test::run_rs274_in(rs274, folder, program);
+        CHECK((theirs.exit_code != 0 || !theirs.errors.empty()));
+        const fs::path path = folder / program;
+        std::string error;
+        try {
+            gcode::interpret(test::read_file(path), path.string(), options_for(folder));
+        } catch (const InputError& e) {
+            error = e.what();
+        }
+        INFO("rs274: " << theirs.errors);
+        CHECK(error.find(":line ") != std::string::npos);
+        // rs274 prints the text of the line it refuses: basso names that line
+        // (except where rs274 only notices at the end of the file).
+        if (program == "sub_without_endsub.ngc" || program == "unknown_sub.ngc")
+            continue;
+        const std::string errors = theirs.errors.substr(0, theirs.errors.size() - 1);
+        const std::string refused = errors.substr(errors.rfind('\n') + 1);
+        std::istringstream lines(test::read_file(path));
+        int number = 0;
+        for (std::string line; std::getline(lines, line);)
+            if (++number && line == refused)
+                break;
+        CHECK(error.find(":line " + std::to_string(number) + ":") != std::string::npos);
+    }
+}
+
+TEST_CASE("random programs move as in rs274", "[rs274]")
+{
+    const std::string rs274 = test::find_rs274();
+    if (rs274.empty())
+        return;
+    test::TempDir dir;
+    for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+        const std::string text = test::NgcGenerator(seed).program(60);
+        const std::string file = "random_" + std::to_string(seed) + ".ngc";
+        test::write_file(dir / file, text);
+        // BASSO_KEEP_FAILED=DIR keeps the programs for a look with rs274 by hand.
+        if (std::getenv("BASSO_KEEP_FAILED"))
+            test::write_file(fs::path(std::getenv("BASSO_KEEP_FAILED")) / file, text);
+        const std::string difference = compare_program(rs274, dir.path(), file, "");
+        INFO("seed " << seed << ": " << difference << "\n" << text);
+        CHECK(difference.empty());
+    }
+}
