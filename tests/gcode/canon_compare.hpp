@@ -188,9 +188,11 @@ inline Rs274Result run_rs274_in(const std::string& rs274, const std::filesystem:
         table += "T" + std::to_string(t) + " P" + std::to_string(t) + " Z0 D3 ;\n";
     write_file(tools, table);
     const std::filesystem::path err = folder / "rs274.err";
-    const std::string command = "cd '" + folder.string() + "' && " + rs274 +
-                                (ini.empty() ? "" : " -i '" + ini + "'") + " -t tools.tbl -g '" +
-                                file + "' 2>rs274.err </dev/null";
+    // HOME: the installed rs274 maps its tool table to $HOME/.tool.mmap, and
+    // two runs side by side (ctest -j2) sharing it die with a bus error.
+    const std::string command = "cd '" + folder.string() + "' && HOME='" + folder.string() + "' " +
+                                rs274 + (ini.empty() ? "" : " -i '" + ini + "'") +
+                                " -t tools.tbl -g '" + file + "' 2>rs274.err </dev/null";
     Rs274Result result;
     FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe != nullptr);

@@ -29,7 +29,10 @@ struct Canon {
 std::vector<Canon> run_rs274(const std::string& rs274, const std::filesystem::path& program)
 {
     std::vector<Canon> out;
-    const std::string command = rs274 + " -g '" + program.string() + "' 2>&1";
+    // A HOME of its own: rs274 maps its tool table to $HOME/.tool.mmap.
+    const test::TempDir home;
+    const std::string command =
+        "HOME='" + home.path().string() + "' " + rs274 + " -g '" + program.string() + "' 2>&1";
     std::FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe);
     char buffer[512];

@@ -94,8 +94,10 @@ inline Rs274Result run_rs274(const std::string& rs274, const std::filesystem::pa
     for (int t = 0; t <= 20; ++t)
         table += "T" + std::to_string(t) + " P" + std::to_string(t) + " Z0 D3 ;\n";
     write_file(tools, table);
-    const std::string command = rs274 + " -t '" + tools.string() + "' -g '" + program.string() +
-                                "' 2>'" + err.string() + "' </dev/null";
+    // HOME too: the installed rs274 maps the tool table to $HOME/.tool.mmap.
+    const std::string command = "HOME='" + folder.string() + "' " + rs274 + " -t '" +
+                                tools.string() + "' -g '" + program.string() + "' 2>'" +
+                                err.string() + "' </dev/null";
     Rs274Result result;
     FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe != nullptr);
