@@ -52,8 +52,10 @@ Program Interpreter::run()
     while (!m_machine.finished()) {
         const std::string_view text = m_at.file->text;
         if (m_at.pos > text.size()) {
-            if (m_frames.size() > 1) {
+            if (m_frames.size() > 1) { // named at the sub's first line
                 const Frame& f = m_frames.back();
+                m_current_file = f.body.file;
+                m_current.line = f.body.line - 1;
                 fail(f.m98 ? "subprogram O" + f.label + " has no M99"
                            : "O-word 'o" + f.label + " sub' without 'endsub'");
             }
