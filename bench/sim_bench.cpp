@@ -106,11 +106,58 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
     std::fflush(stdout);
 }
 
+// The same zigzag raster written out and as an O-word program (a while loop
+// over rows calling a subroutine with a loop over moves): the interpreter's
+// time per move for each (issue 15: loops within the same order as the moves
+// written out). Only the interpretation is timed.
+void run_loops_case(int rows, int moves_per_row)
+{
+    const double width = 80.0, height = 70.0;
+    const std::string plain = raster_program(width, height, rows, moves_per_row);
+    char text[1024];
+    std::snprintf(text, sizeof text,
+                  "G21 G90 G17\nG0 Z5\nS18000 M3\nF2000\n"
+                  "o<row> sub\n"
+                  "  #<i> = 0\n"
+                  "  o2 while [#<i> LE %d]\n"
+                  "    #<k> = #<i>\n"
+                  "    o3 if [#1 MOD 2]\n"
+                  "      #<k> = [%d - #<i>]\n"
+                  "    o3 endif\n"
+                  "    #<x> = [#<k> * %.6f]\n"
+                  "    G1 X#<x> Y#2 Z[-1.5 - 1.5 * SIN[#<x> * 0.21 * 57.29578] * COS[#2 * 0.17 * "
+                  "57.29578]]\n"
+                  "    #<i> = [#<i> + 1]\n"
+                  "  o2 endwhile\n"
+                  "o<row> endsub\n"
+                  "G0 X0 Y%.6f\n"
+                  "#<r> = 0\n"
+                  "o1 while [#<r> LT %d]\n"
+                  "  o<row> call [#<r>] [[#<r> + 0.5] * %.6f]\n"
+                  "  #<r> = [#<r> + 1]\n"
+                  "o1 endwhile\n"
+                  "G0 Z5\nM5\nM30\n",
+                  moves_per_row, moves_per_row, width / moves_per_row, 0.5 * height / rows, rows,
+                  height / rows);
+    for (const auto& [name, program] :
+         {std::pair{"plain", plain}, std::pair{"loops", std::string(text)}}) {
+        const auto start = clock_type::now();
+        const basso::gcode::Program p = basso::gcode::parse_program(program, "bench.nc");
+        const double seconds = seconds_since(start);
+        std::printf("{\"bench\":\"sim\",\"case\":\"interpret_%s\",\"moves\":%zu,"
+                    "\"bytes\":%zu,\"parse_s\":%.3f,\"us_per_move\":%.3f}\n",
+                    name, p.motions.size(), program.size(), seconds,
+                    1e6 * seconds / static_cast<double>(p.motions.size()));
+        std::fflush(stdout);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     const bool big = !(argc > 1 && std::string(argv[1]) == "--small");
+    run_loops_case(big ? 1000 : 200, big ? 1000 : 500);
     run_case("raster_50k", 0.125, 640, 436, 218, 229, false);
     if (big)
         run_case("raster_1M", 0.125, 2000, 2000, 1000, 1000, true);

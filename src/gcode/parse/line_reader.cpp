@@ -166,18 +166,48 @@ double LineReader::expression()
     return v;
 }
 
+// The operator at the cursor (an index into `operators`), or -1: one look at
+// its first letter, as expressions are read for every word of a loop's body.
+static int operator_at(std::string_view t)
+{
+    const auto is = [&](std::string_view word) { return t.substr(0, word.size()) == word; };
+    switch (t.empty() ? '\0' : t[0]) {
+    case '*':
+        return is("**") ? 0 : 1;
+    case '/':
+        return 2;
+    case 'm':
+        return is("mod") ? 3 : -1;
+    case '+':
+        return 4;
+    case '-':
+        return 5;
+    case 'e':
+        return is("eq") ? 6 : -1;
+    case 'n':
+        return is("ne") ? 7 : -1;
+    case 'g':
+        return is("gt") ? 8 : is("ge") ? 9 : -1;
+    case 'l':
+        return is("lt") ? 10 : is("le") ? 11 : -1;
+    case 'a':
+        return is("and") ? 12 : -1;
+    case 'o':
+        return is("or") ? 13 : -1;
+    case 'x':
+        return is("xor") ? 14 : -1;
+    default:
+        return -1;
+    }
+}
+
 int LineReader::binary_operator(int level)
 {
-    for (int i = 0; i < static_cast<int>(std::size(operators)); ++i) {
-        const Operator& op = operators[i];
-        if (op.level != level || m_text.substr(m_pos, op.text.size()) != op.text)
-            continue;
-        if (op.text == "*" && m_text.substr(m_pos, 2) == "**")
-            continue;
-        m_pos += op.text.size();
-        return i;
-    }
-    return -1;
+    const int op = operator_at(m_text.substr(m_pos));
+    if (op < 0 || operators[op].level != level)
+        return -1;
+    m_pos += operators[op].text.size();
+    return op;
 }
 
 double LineReader::binary(int level)
@@ -187,43 +217,58 @@ double LineReader::binary(int level)
     double left = binary(level + 1);
     for (int op; (op = binary_operator(level)) >= 0;) {
         const double right = binary(level + 1);
-        const std::string_view t = operators[op].text;
-        if (t == "**") {
+        switch (op) { // the order of `operators`
+        case 0:
             if (left < 0.0 && std::floor(right) != right)
                 fail("attempt to raise a negative number to a non-integer power");
             left = std::pow(left, right);
-        } else if (t == "*") {
+            break;
+        case 1:
             left *= right;
-        } else if (t == "/") {
+            break;
+        case 2:
             if (right == 0.0)
                 fail("attempt to divide by zero");
             left /= right;
-        } else if (t == "mod") {
+            break;
+        case 3:
             left = std::fmod(left, right);
             if (left < 0.0)
                 left += std::fabs(right); // LinuxCNC: always a positive answer
-        } else if (t == "+") {
+            break;
+        case 4:
             left += right;
-        } else if (t == "-") {
+            break;
+        case 5:
             left -= right;
-        } else if (t == "eq") {
+            break;
+        case 6:
             left = close_enough(left, right) ? 1.0 : 0.0;
-        } else if (t == "ne") {
+            break;
+        case 7:
             left = close_enough(left, right) ? 0.0 : 1.0;
-        } else if (t == "gt") {
+            break;
+        case 8:
             left = left > right ? 1.0 : 0.0;
-        } else if (t == "ge") {
+            break;
+        case 9:
             left = left >= right ? 1.0 : 0.0;
-        } else if (t == "lt") {
+            break;
+        case 10:
             left = left < right ? 1.0 : 0.0;
-        } else if (t == "le") {
+            break;
+        case 11:
             left = left <= right ? 1.0 : 0.0;
-        } else if (t == "and") {
+            break;
+        case 12:
             left = left != 0.0 && right != 0.0 ? 1.0 : 0.0;
-        } else if (t == "or") {
+            break;
+        case 13:
             left = left != 0.0 || right != 0.0 ? 1.0 : 0.0;
-        } else {
+            break;
+        default:
             left = (left != 0.0) != (right != 0.0) ? 1.0 : 0.0;
+            break;
         }
     }
     if (!std::isfinite(left))
