@@ -1,9 +1,10 @@
-// libFuzzer target for the G-code parser (tests/fuzz/run_parser_fuzz.sh).
-// Any input must either parse or throw InputError; never crash, hang or
-// blow up memory. Parsed motions are also linearized and measured, since
-// absurd arcs and splines are where a hang would hide.
+// libFuzzer target for the G-code interpreter (tests/fuzz/run_parser_fuzz.sh).
+// Any input must either be interpreted or throw InputError; never crash, hang
+// or blow up memory. Motions are also linearized and measured, since absurd
+// arcs and splines are where a hang would hide. The block limit is lower than
+// the default so that an endless O-word loop stops well within the timeout.
 #include "basso/core/error.hpp"
-#include "basso/gcode/parser.hpp"
+#include "basso/gcode/interp.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -12,8 +13,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    basso::gcode::InterpOptions options;
+    options.max_blocks = 100000;
     try {
-        const basso::gcode::Program program = basso::gcode::parse_program(text, "fuzz.nc");
+        const basso::gcode::Program program = basso::gcode::interpret(text, "fuzz.nc", options);
         for (const basso::gcode::Motion& motion : program.motions) {
             (void)basso::gcode::linearize(motion, 0.001, 1 << 12);
             (void)basso::gcode::path_length(motion);

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Builds the G-code parser fuzzer with clang's libFuzzer and AddressSanitizer
+# Builds the G-code interpreter fuzzer with clang's libFuzzer and AddressSanitizer
 # (directly, not through CMake) and runs it for 60 s (or $1 seconds) from the
 # committed seed corpus. New inputs go to a scratch corpus, not the repository.
 # Exit status: 0 when no crash, leak, hang or out-of-memory was found.
