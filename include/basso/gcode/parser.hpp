@@ -1,6 +1,8 @@
 #pragma once
 /// The G-code parser: RS274/NGC text as LinuxCNC, GRBL, Mach3 and Fanuc-style
-/// controllers read it, turned into canonical motions (motion.hpp).
+/// controllers read it, turned into canonical motions (motion.hpp). Its
+/// parameters, expressions and O-word control flow are interp.hpp's; this
+/// header says which words a block may hold and how they move.
 ///
 /// Accepted: G0 G1 G2 G3 (IJK and R forms, planes G17/G18/G19, helical, P turns),
 /// G4 P (seconds), G5 (cubic spline in XY: I J = first control point from the
@@ -40,7 +42,8 @@ struct Program {
     std::vector<int> machine_moves; ///< lines of G53/G28 moves (approximated)
 };
 
-/// Parses a whole program. The tool starts at X0 Y0 Z0, mm, absolute, G17,
+/// Interprets a whole program: interpret(text, source) of interp.hpp with its
+/// default options. The tool starts at X0 Y0 Z0, mm, absolute, G17,
 /// spindle off, feed unset. `source` names the file in error messages.
 /// Throws InputError(source, "line N", problem) for anything it does not
 /// accept: an unknown or unsupported word ("unknown word G38.2"), a malformed
