@@ -53,7 +53,17 @@ inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, do
     double scale = 1.0;
     Plane plane = Plane::xy;
     Vec3 at;
+    // rs274 prints program coordinates: machine = printed + G5x + G92 offsets
+    // (printed in the units of their time, kept in mm here).
+    Vec3 g5x, g92;
     for (const Canon& c : commands) {
+        const auto offset = [&](const Vec3& p) {
+            return Vec3{p.x + g5x.x + g92.x, p.y + g5x.y + g92.y, p.z + g5x.z + g92.z};
+        };
+        if (c.name == "SET_G92_OFFSET" && c.args.size() >= 3)
+            g92 = {c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
+        if (c.name == "SET_G5X_OFFSET" && c.args.size() >= 4)
+            g5x = {c.args[1] * scale, c.args[2] * scale, c.args[3] * scale};
         const auto word = [&](const char* w) {
             return !c.words.empty() && c.words[0].find(w) != std::string::npos;
         };
@@ -70,7 +80,7 @@ inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, do
         }
         const bool straight = c.name == "STRAIGHT_TRAVERSE" || c.name == "STRAIGHT_FEED";
         if (straight && c.args.size() >= 3) {
-            const Vec3 end{c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
+            const Vec3 end = offset({c.args[0] * scale, c.args[1] * scale, c.args[2] * scale});
             if (null_move(end, at, tolerance))
                 continue;
             CanonMove m;
@@ -81,9 +91,12 @@ inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, do
             CanonMove m;
             m.kind = 'a';
             m.plane = plane;
-            m.end = at = from_axes(c.args[0] * scale, c.args[1] * scale, c.args[5] * scale, plane);
-            m.centre_u = c.args[2] * scale;
-            m.centre_v = c.args[3] * scale;
+            m.end = at =
+                offset(from_axes(c.args[0] * scale, c.args[1] * scale, c.args[5] * scale, plane));
+            const PlaneCoords centre = to_plane(
+                offset(from_axes(c.args[2] * scale, c.args[3] * scale, 0.0, plane)), plane);
+            m.centre_u = centre.u;
+            m.centre_v = centre.v;
             m.turns = static_cast<int>(c.args[4]);
             out.push_back(m);
         }

@@ -52,7 +52,9 @@ std::string compare_program(const std::string& rs274, const fs::path& folder,
     } catch (const InputError& e) {
         return std::string("basso refused it: ") + e.what();
     }
-    const double tolerance = ours.uses_inches ? 0.6e-4 * 25.4 : 0.6e-4;
+    // rs274 prints 4 decimals of the program's units, for the coordinates and
+    // for the offsets that make them machine coordinates: two roundings.
+    const double tolerance = (ours.uses_inches ? 25.4 : 1.0) * 1.2e-4;
     return test::compare_moves(test::basso_moves(ours, tolerance),
                                test::rs274_moves(theirs.commands, tolerance), tolerance);
 }

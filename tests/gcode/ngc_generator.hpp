@@ -1,7 +1,8 @@
 #pragma once
 /// Seeded random RS274/NGC programs that LinuxCNC accepts: parameters,
 /// expressions with every operator and function, O-word subs, ifs and loops,
-/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91 (header-only test support).
+/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3
+/// (header-only test support).
 ///
 /// Every arc is valid wherever the tool is: full circles from centre offsets,
 /// and half circles whose end is written from the current point (#<_x> ...
@@ -168,7 +169,15 @@ private:
 
     void modal(std::string& out)
     {
-        switch (uniform(0, 2)) {
+        switch (uniform(0, 3)) {
+        case 3: {
+            static const char* const g92[] = {"G92.1\n", "G92.2\n", "G92.3\n"};
+            if (chance(0.5))
+                out += "G92 X" + coordinate() + " Z" + number(-2, 2) + "\n";
+            else
+                out += g92[uniform(0, 2)];
+            break;
+        }
         case 0:
             m_plane = uniform(0, 2);
             out += m_plane == 0 ? "G17\n" : m_plane == 1 ? "G18\n" : "G19\n";

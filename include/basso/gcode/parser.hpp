@@ -9,7 +9,9 @@
 /// start, P Q = second control point from the end; I J may be omitted after a
 /// G5 to continue tangentially), G17-G19, G20/G21, G90/G91, G90.1/G91.1,
 /// G40, G43 H / G49 (tool length offsets: ignored, the tool is assumed
-/// measured), G54-G59, G61/G61.1/G64 [P Q], G80, G94, G53 and G28 with Z only
+/// measured), G54-G59 (zero offsets), G92/G92.1/G92.2/G92.3 (LinuxCNC's offset,
+/// kept in program units; motions are in machine coordinates: program + offset),
+/// G61/G61.1/G64 [P Q], G80, G94, G53 and G28 with Z only
 /// (see below), F S T, M0 M1 M2 M3 M4 M5 M6 M7 M8 M9 M30, N line numbers,
 /// ( ) and ; comments, '/' block delete (executed), several words per block,
 /// '%' lines. Lines after M2/M30 are not read.

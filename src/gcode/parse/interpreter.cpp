@@ -188,6 +188,14 @@ double Interpreter::numbered(int index)
     switch (index) {
     case 5400:
         return m_machine.tool();
+    case 5210:
+        return m_machine.g92_on() ? 1.0 : 0.0;
+    case 5211:
+        return m_machine.g92_offset().x;
+    case 5212:
+        return m_machine.g92_offset().y;
+    case 5213:
+        return m_machine.g92_offset().z;
     case 5420:
         return m_machine.units_position().x;
     case 5421:

@@ -23,6 +23,10 @@ int g_group(int code)
     case 40:
     case 280:
     case 530:
+    case 920:
+    case 921:
+    case 922:
+    case 923:
         return 0; // non-modal
     case 170:
     case 180:
@@ -174,9 +178,10 @@ void Machine::apply_settings(Block& block)
 {
     if (block.has_g(200) || block.has_g(210)) {
         const bool inches = block.has_g(200);
-        if (inches != m_inches) { // LinuxCNC converts its position
+        if (inches != m_inches) { // LinuxCNC converts its position and offsets
             const double f = inches ? 1.0 / 25.4 : 25.4;
-            m_units_pos = {m_units_pos.x * f, m_units_pos.y * f, m_units_pos.z * f};
+            for (Vec3* v : {&m_units_pos, &m_g92, &m_g92_saved})
+                *v = {v->x * f, v->y * f, v->z * f};
         }
         m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
@@ -263,6 +268,9 @@ void Machine::run_motion(Block& block)
     for (const int code : block.g_codes)
         if (g_group(code) == 1)
             motion = m_motion = code == 800 ? -1 : code;
+    for (const int code : {920, 921, 922, 923})
+        if (block.has_g(code))
+            return set_g92(block, code);
     if (block.has_g(530) || block.has_g(280)) {
         machine_retract(block, block.has_g(280));
         return;

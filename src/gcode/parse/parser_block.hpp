@@ -49,6 +49,9 @@ public:
     const Vec3& position() const noexcept { return m_pos; } ///< mm
     /// The position in program units, as LinuxCNC keeps it (#5420 ...).
     const Vec3& units_position() const noexcept { return m_units_pos; }
+    /// G92: the offset in program units (#5211-#5213) and whether it applies (#5210).
+    const Vec3& g92_offset() const noexcept { return m_g92_saved; }
+    bool g92_on() const noexcept { return m_g92_on; }
     bool inches() const noexcept { return m_inches; }
     bool incremental() const noexcept { return m_incremental; }
     Plane plane() const noexcept { return m_plane; }
@@ -78,6 +81,7 @@ private:
     void spline(Block& block);
     void dwell(Block& block);
     void machine_retract(Block& block, bool home);
+    void set_g92(Block& block, int code);
 
     const std::string* m_source;
     Program m_program;
@@ -96,7 +100,10 @@ private:
     int m_tool = 0;
     int m_next_tool = 0;
     Vec3 m_pos;
-    Vec3 m_units_pos;                      // m_pos in program units
+    Vec3 m_units_pos; // the position in program coordinates and units
+    Vec3 m_g92;       // the G92 offset that applies (program units)
+    Vec3 m_g92_saved; // #5211-#5213: G92.2 keeps them, G92.3 restores them
+    bool m_g92_on = false;
     mutable Vec3 m_target_units;           // the last target(), in program units
     mutable bool m_target_pending = false; // push() takes m_target_units
     double m_highest_z = 0.0;

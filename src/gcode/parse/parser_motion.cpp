@@ -32,7 +32,7 @@ Vec3 Machine::target(Block& block) const
     m_target_units = u;
     m_target_pending = true;
     const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 p{u.x * scale, u.y * scale, u.z * scale};
+    const Vec3 p{(u.x + m_g92.x) * scale, (u.y + m_g92.y) * scale, (u.z + m_g92.z) * scale};
     for (int i = 0; i < 3; ++i)
         if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
             fail(std::string("position out of range on ") + letters[i]);
@@ -58,8 +58,9 @@ void Machine::push(Motion motion)
 {
     m_pos = motion.end;
     const double scale = m_inches ? 25.4 : 1.0;
-    m_units_pos =
-        m_target_pending ? m_target_units : Vec3{m_pos.x / scale, m_pos.y / scale, m_pos.z / scale};
+    m_units_pos = m_target_pending ? m_target_units
+                                   : Vec3{m_pos.x / scale - m_g92.x, m_pos.y / scale - m_g92.y,
+                                          m_pos.z / scale - m_g92.z};
     m_target_pending = false;
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
@@ -194,6 +195,38 @@ void Machine::machine_retract(Block& block, bool home)
     m_program.machine_moves.push_back(m_line);
     if (up.end.z != up.start.z)
         push(up);
+}
+
+// G92 X.. makes the current point read X..; G92.1 and G92.2 drop the offset
+// (G92.1 also its parameters), G92.3 applies the parameters again. As LinuxCNC
+// keeps it: in program units, converted when the units change.
+void Machine::set_g92(Block& block, int code)
+{
+    Vec3 machine{m_units_pos.x + m_g92.x, m_units_pos.y + m_g92.y, m_units_pos.z + m_g92.z};
+    if (code == 920) {
+        if (!block.has_axis())
+            fail("G92 with no axis words");
+        double* offsets[3] = {&m_g92.x, &m_g92.y, &m_g92.z};
+        const double at[3] = {machine.x, machine.y, machine.z};
+        const char letters[3] = {'X', 'Y', 'Z'};
+        for (int i = 0; i < 3; ++i)
+            if (block.has(letters[i])) {
+                const double v = block.take(letters[i]);
+                length(v); // range check
+                *offsets[i] = at[i] - v;
+            }
+        m_g92_saved = m_g92;
+        m_g92_on = true;
+    } else if (code == 923) {
+        m_g92 = m_g92_saved;
+        m_g92_on = true;
+    } else {
+        m_g92 = {};
+        if (code == 921)
+            m_g92_saved = {};
+        m_g92_on = false;
+    }
+    m_units_pos = {machine.x - m_g92.x, machine.y - m_g92.y, machine.z - m_g92.z};
 }
 
 } // namespace basso::gcode::detail
