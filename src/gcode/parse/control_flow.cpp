@@ -32,7 +32,13 @@ const char* command(OKind kind)
 
 std::string quoted(const OLine& o)
 {
-    return "'" + shown(o.label) + " " + command(o.kind) + "'";
+    // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + string.
+    std::string s(1, '\'');
+    s += shown(o.label);
+    s += ' ';
+    s += command(o.kind);
+    s += '\'';
+    return s;
 }
 
 } // namespace
