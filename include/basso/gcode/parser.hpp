@@ -1,13 +1,17 @@
 #pragma once
 /// The G-code parser: RS274/NGC text as LinuxCNC, GRBL, Mach3 and Fanuc-style
-/// controllers read it, turned into canonical motions (motion.hpp).
+/// controllers read it, turned into canonical motions (motion.hpp). Its
+/// parameters, expressions and O-word control flow are interp.hpp's; this
+/// header says which words a block may hold and how they move.
 ///
 /// Accepted: G0 G1 G2 G3 (IJK and R forms, planes G17/G18/G19, helical, P turns),
 /// G4 P (seconds), G5 (cubic spline in XY: I J = first control point from the
 /// start, P Q = second control point from the end; I J may be omitted after a
 /// G5 to continue tangentially), G17-G19, G20/G21, G90/G91, G90.1/G91.1,
 /// G40, G43 H / G49 (tool length offsets: ignored, the tool is assumed
-/// measured), G54-G59, G61/G61.1/G64 [P Q], G80, G94, G53 and G28 with Z only
+/// measured), G54-G59 (zero offsets), G92/G92.1/G92.2/G92.3 (LinuxCNC's offset,
+/// kept in program units; motions are in machine coordinates: program + offset),
+/// G61/G61.1/G64 [P Q], G80, G94, G53 and G28 with Z only
 /// (see below), F S T, M0 M1 M2 M3 M4 M5 M6 M7 M8 M9 M30, N line numbers,
 /// ( ) and ; comments, '/' block delete (executed), several words per block,
 /// '%' lines. Lines after M2/M30 are not read.
@@ -40,7 +44,8 @@ struct Program {
     std::vector<int> machine_moves; ///< lines of G53/G28 moves (approximated)
 };
 
-/// Parses a whole program. The tool starts at X0 Y0 Z0, mm, absolute, G17,
+/// Interprets a whole program: interpret(text, source) of interp.hpp with its
+/// default options. The tool starts at X0 Y0 Z0, mm, absolute, G17,
 /// spindle off, feed unset. `source` names the file in error messages.
 /// Throws InputError(source, "line N", problem) for anything it does not
 /// accept: an unknown or unsupported word ("unknown word G38.2"), a malformed

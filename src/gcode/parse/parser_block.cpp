@@ -23,6 +23,10 @@ int g_group(int code)
     case 40:
     case 280:
     case 530:
+    case 920:
+    case 921:
+    case 922:
+    case 923:
         return 0; // non-modal
     case 170:
     case 180:
@@ -101,18 +105,18 @@ bool Block::has_m(int code) const
     return std::find(m_codes.begin(), m_codes.end(), code) != m_codes.end();
 }
 
-void Interpreter::fail(const std::string& problem) const
+void Machine::fail(const std::string& problem) const
 {
-    throw InputError(m_source, line_label(m_line), problem);
+    throw InputError(*m_source, line_label(m_line), problem);
 }
 
-void Interpreter::check_g(int code, const std::string& text) const
+void Machine::check_g(int code, const std::string& text) const
 {
     if (g_group(code) < 0)
         fail("unsupported word " + text);
 }
 
-Block Interpreter::collect(const std::vector<Word>& words, int line_number) const
+Block Machine::collect(const std::vector<Word>& words, int line_number) const
 {
     Block block;
     block.line = line_number;
@@ -155,9 +159,10 @@ Block Interpreter::collect(const std::vector<Word>& words, int line_number) cons
     return block;
 }
 
-void Interpreter::execute(const std::vector<Word>& words, int line_number)
+void Machine::execute(const std::vector<Word>& words, int line_number)
 {
     m_line = line_number;
+    m_target_pending = false;
     Block block = collect(words, line_number);
     apply_settings(block);
     apply_m_codes(block);
@@ -169,10 +174,16 @@ void Interpreter::execute(const std::vector<Word>& words, int line_number)
 
 // Everything that changes state but does not move, in RS274/NGC order
 // (units first, so that F is read in the units of its own block).
-void Interpreter::apply_settings(Block& block)
+void Machine::apply_settings(Block& block)
 {
     if (block.has_g(200) || block.has_g(210)) {
-        m_inches = block.has_g(200);
+        const bool inches = block.has_g(200);
+        if (inches != m_inches) { // LinuxCNC converts its position and offsets
+            const double f = inches ? 1.0 / 25.4 : 25.4;
+            for (Vec3* v : {&m_units_pos, &m_g92, &m_g92_saved})
+                *v = {v->x * f, v->y * f, v->z * f};
+        }
+        m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
     }
     if (block.has('F')) {
@@ -237,7 +248,7 @@ void Interpreter::apply_settings(Block& block)
     }
 }
 
-void Interpreter::apply_m_codes(const Block& block)
+void Machine::apply_m_codes(const Block& block)
 {
     for (const int code : block.m_codes) {
         if (code == 6) {
@@ -249,25 +260,29 @@ void Interpreter::apply_m_codes(const Block& block)
     }
 }
 
-void Interpreter::run_motion(Block& block)
+void Machine::run_motion(Block& block)
 {
-    if (block.has_g(40)) {
-        dwell(block);
-        return;
-    }
+    if (block.has_g(40))
+        dwell(block); // before the motion of its block, as LinuxCNC orders them
     int motion = m_motion;
     for (const int code : block.g_codes)
         if (g_group(code) == 1)
             motion = m_motion = code == 800 ? -1 : code;
+    for (const int code : {920, 921, 922, 923})
+        if (block.has_g(code))
+            return set_g92(block, code);
     if (block.has_g(530) || block.has_g(280)) {
         machine_retract(block, block.has_g(280));
         return;
     }
     if (!block.has_axis()) {
+        const bool offsets = block.has('I') || block.has('J') || block.has('K');
+        // Centre offsets and no end point: a full circle (LinuxCNC's reading).
+        if ((motion == 20 || motion == 30) && offsets && !block.has('R'))
+            return arc(block, motion == 20);
         if (motion == 20 || motion == 30 || motion == 50) {
             const bool explicit_code = block.has_g(motion);
-            if (explicit_code || block.has('I') || block.has('J') || block.has('K') ||
-                block.has('R'))
+            if (explicit_code || offsets || block.has('R'))
                 fail("G" + std::to_string(motion / 10) + " without an end point (X Y Z)");
         }
         return;
@@ -293,7 +308,7 @@ void Interpreter::run_motion(Block& block)
     }
 }
 
-void Interpreter::check_unused(const Block& block) const
+void Machine::check_unused(const Block& block) const
 {
     for (int i = 0; i < 26; ++i)
         if (block.values[i] && !block.used[i])

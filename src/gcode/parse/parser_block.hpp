@@ -30,14 +30,37 @@ struct Block {
     bool has_m(int code) const;
 };
 
-class Interpreter {
+/// The modal state machine: executes one block's words in RS274/NGC order
+/// and appends the canonical motions to its program.
+class Machine {
 public:
-    explicit Interpreter(const std::string& source) : m_source(source) {}
+    explicit Machine(const std::string& source) : m_source(&source) {}
 
     void execute(const std::vector<Word>& words, int line_number);
     bool finished() const noexcept { return m_finished; }
+    void finish() noexcept { m_finished = true; }
     void reserve(std::size_t motions) { m_program.motions.reserve(motions); }
     Program take_program() { return std::move(m_program); }
+    /// The file that later messages name (a subroutine's file while it runs).
+    void set_source(const std::string& source) noexcept { m_source = &source; }
+    void set_line(int line) noexcept { m_line = line; }
+
+    // State that parameters (#5400, #5420.., #<_x>, ...) read.
+    const Vec3& position() const noexcept { return m_pos; } ///< mm
+    /// The position in program units, as LinuxCNC keeps it (#5420 ...).
+    const Vec3& units_position() const noexcept { return m_units_pos; }
+    /// G92: the offset in program units (#5211-#5213) and whether it applies (#5210).
+    const Vec3& g92_offset() const noexcept { return m_g92_saved; }
+    bool g92_on() const noexcept { return m_g92_on; }
+    bool inches() const noexcept { return m_inches; }
+    bool incremental() const noexcept { return m_incremental; }
+    Plane plane() const noexcept { return m_plane; }
+    int motion_mode() const noexcept { return m_motion; } ///< G code x 10, -1 after G80
+    double feed() const noexcept { return m_feed; }       ///< mm/min
+    double rpm() const noexcept { return m_rpm; }
+    int tool() const noexcept { return m_tool; }
+    int next_tool() const noexcept { return m_next_tool; }
+    bool spindle_on() const noexcept { return m_spindle == 3 || m_spindle == 4; }
 
 private:
     [[noreturn]] void fail(const std::string& problem) const;
@@ -58,8 +81,9 @@ private:
     void spline(Block& block);
     void dwell(Block& block);
     void machine_retract(Block& block, bool home);
+    void set_g92(Block& block, int code);
 
-    const std::string& m_source;
+    const std::string* m_source;
     Program m_program;
     int m_line = 0;
     bool m_finished = false;
@@ -76,6 +100,12 @@ private:
     int m_tool = 0;
     int m_next_tool = 0;
     Vec3 m_pos;
+    Vec3 m_units_pos; // the position in program coordinates and units
+    Vec3 m_g92;       // the G92 offset that applies (program units)
+    Vec3 m_g92_saved; // #5211-#5213: G92.2 keeps them, G92.3 restores them
+    bool m_g92_on = false;
+    mutable Vec3 m_target_units;           // the last target(), in program units
+    mutable bool m_target_pending = false; // push() takes m_target_units
     double m_highest_z = 0.0;
     bool m_spline_chain = false; // the last motion was a G5
     Vec3 m_spline_tangent;       // end minus second control point of that G5

@@ -7,7 +7,7 @@
 
 namespace basso::gcode::detail {
 
-double Interpreter::length(double value) const
+double Machine::length(double value) const
 {
     const double mm = value * (m_inches ? 25.4 : 1.0);
     if (!(std::abs(mm) <= max_coordinate_mm))
@@ -15,23 +15,31 @@ double Interpreter::length(double value) const
     return mm;
 }
 
-Vec3 Interpreter::target(Block& block) const
+// In program units first, as LinuxCNC keeps its position, so that G91 steps
+// in inches and #5420.. read back exactly what it reads.
+Vec3 Machine::target(Block& block) const
 {
-    Vec3 p = m_pos;
-    double* axes[3] = {&p.x, &p.y, &p.z};
+    Vec3 u = m_units_pos;
+    double* axes[3] = {&u.x, &u.y, &u.z};
     const char letters[3] = {'X', 'Y', 'Z'};
     for (int i = 0; i < 3; ++i) {
         if (!block.has(letters[i]))
             continue;
-        const double v = length(block.take(letters[i]));
+        const double v = block.take(letters[i]);
+        length(v); // range check
         *axes[i] = m_incremental ? *axes[i] + v : v;
-        if (!(std::abs(*axes[i]) <= max_coordinate_mm))
-            fail(std::string("position out of range on ") + letters[i]);
     }
+    m_target_units = u;
+    m_target_pending = true;
+    const double scale = m_inches ? 25.4 : 1.0;
+    const Vec3 p{(u.x + m_g92.x) * scale, (u.y + m_g92.y) * scale, (u.z + m_g92.z) * scale};
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
+            fail(std::string("position out of range on ") + letters[i]);
     return p;
 }
 
-Motion Interpreter::base_motion(MotionKind kind) const
+Motion Machine::base_motion(MotionKind kind) const
 {
     Motion m;
     m.kind = kind;
@@ -46,9 +54,14 @@ Motion Interpreter::base_motion(MotionKind kind) const
     return m;
 }
 
-void Interpreter::push(Motion motion)
+void Machine::push(Motion motion)
 {
     m_pos = motion.end;
+    const double scale = m_inches ? 25.4 : 1.0;
+    m_units_pos = m_target_pending ? m_target_units
+                                   : Vec3{m_pos.x / scale - m_g92.x, m_pos.y / scale - m_g92.y,
+                                          m_pos.z / scale - m_g92.z};
+    m_target_pending = false;
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
     if (m_spline_chain)
@@ -57,7 +70,7 @@ void Interpreter::push(Motion motion)
     m_program.motions.push_back(motion);
 }
 
-void Interpreter::straight(Block& block, bool rapid)
+void Machine::straight(Block& block, bool rapid)
 {
     Motion m = base_motion(rapid ? MotionKind::rapid : MotionKind::feed);
     m.end = target(block);
@@ -68,7 +81,7 @@ void Interpreter::straight(Block& block, bool rapid)
     push(m);
 }
 
-void Interpreter::arc(Block& block, bool clockwise)
+void Machine::arc(Block& block, bool clockwise)
 {
     const std::string name = clockwise ? "G2" : "G3";
     if (!(m_feed > 0.0))
@@ -117,7 +130,7 @@ void Interpreter::arc(Block& block, bool clockwise)
     push(m);
 }
 
-void Interpreter::spline(Block& block)
+void Machine::spline(Block& block)
 {
     if (m_plane != Plane::xy)
         fail("G5 is only allowed in the XY plane (G17)");
@@ -146,7 +159,7 @@ void Interpreter::spline(Block& block)
     push(m);
 }
 
-void Interpreter::dwell(Block& block)
+void Machine::dwell(Block& block)
 {
     if (!block.has('P'))
         fail("G4 needs P (seconds)");
@@ -161,7 +174,7 @@ void Interpreter::dwell(Block& block)
 
 // G53 and G28 name machine positions the program does not define; the one
 // safe reading is "up, out of the way" (what CAM posts use them for).
-void Interpreter::machine_retract(Block& block, bool home)
+void Machine::machine_retract(Block& block, bool home)
 {
     const std::string name = home ? "G28" : "G53";
     if (!home && m_motion != 0 && m_motion != 10)
@@ -176,11 +189,44 @@ void Interpreter::machine_retract(Block& block, bool home)
     }
     if (block.has('Z'))
         block.take('Z');
+    m_target_pending = false;
     Motion up = base_motion(MotionKind::rapid);
     up.end.z = std::max({m_highest_z, m_pos.z, 0.0});
     m_program.machine_moves.push_back(m_line);
     if (up.end.z != up.start.z)
         push(up);
+}
+
+// G92 X.. makes the current point read X..; G92.1 and G92.2 drop the offset
+// (G92.1 also its parameters), G92.3 applies the parameters again. As LinuxCNC
+// keeps it: in program units, converted when the units change.
+void Machine::set_g92(Block& block, int code)
+{
+    Vec3 machine{m_units_pos.x + m_g92.x, m_units_pos.y + m_g92.y, m_units_pos.z + m_g92.z};
+    if (code == 920) {
+        if (!block.has_axis())
+            fail("G92 with no axis words");
+        double* offsets[3] = {&m_g92.x, &m_g92.y, &m_g92.z};
+        const double at[3] = {machine.x, machine.y, machine.z};
+        const char letters[3] = {'X', 'Y', 'Z'};
+        for (int i = 0; i < 3; ++i)
+            if (block.has(letters[i])) {
+                const double v = block.take(letters[i]);
+                length(v); // range check
+                *offsets[i] = at[i] - v;
+            }
+        m_g92_saved = m_g92;
+        m_g92_on = true;
+    } else if (code == 923) {
+        m_g92 = m_g92_saved;
+        m_g92_on = true;
+    } else {
+        m_g92 = {};
+        if (code == 921)
+            m_g92_saved = {};
+        m_g92_on = false;
+    }
+    m_units_pos = {machine.x - m_g92.x, machine.y - m_g92.y, machine.z - m_g92.z};
 }
 
 } // namespace basso::gcode::detail
