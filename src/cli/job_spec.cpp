@@ -338,6 +338,9 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
         t.fail("rest", "roughing cannot be a rest operation; rest = true is for finishing");
     if (!op.rest && (op.rest_min_mm || op.rest_margin_mm))
         t.fail(op.rest_min_mm ? "rest_min_mm" : "rest_margin_mm", "needs rest = true");
+    if (!op.rest && op.pattern == toolpath::FinishPattern::pencil)
+        t.fail("strategy",
+               "pencil follows the creases the earlier tools left: it needs rest = true");
     read_cutting_data(t, op);
     return op;
 }

@@ -109,8 +109,10 @@ void add_options(CLI::App& app, MillOptions& o)
         "--allowance", o.allowance,
         with_default("material roughing leaves above the relief, mm", default_allowance_mm));
     app.add_option("--angle", o.angle, "raster direction in degrees from +X (default 0)");
-    app.add_option("--pattern", o.pattern, "zigzag (default) | oneway | cross | contour")
-        ->check(CLI::IsMember({"zigzag", "oneway", "cross", "contour"}));
+    app.add_option("--pattern", o.pattern,
+                   "zigzag (default) | oneway | cross | contour | pencil (rest finishing along the "
+                   "creases the --rest-from tools left, then a zigzag over what remains)")
+        ->check(CLI::IsMember({"zigzag", "oneway", "cross", "contour", "pencil"}));
     app.add_option("--direction", o.direction,
                    "one-way passes: climb (default) | conventional (M3 spindle)")
         ->check(CLI::IsMember({"climb", "conventional"}));
@@ -387,6 +389,8 @@ int run_mill(const MillOptions& o, const GlobalOptions& global)
                     100.0 * static_cast<double>(plan.stats.rest_cells) /
                         static_cast<double>(std::max<std::size_t>(1, relief.size())),
                     plan.stats.links.direct, plan.stats.links.stay_down);
+    if (job.pattern == toolpath::FinishPattern::pencil)
+        std::printf("mill: pencil %zu passes along the creases\n", plan.stats.pencil_passes);
     return 0;
 }
 

@@ -5,6 +5,7 @@
 #include "basso/core/units.hpp"
 #include "basso/morph/cl_surface.hpp"
 #include "basso/toolpath/contour.hpp"
+#include "basso/toolpath/pencil.hpp"
 #include "basso/toolpath/roughing.hpp"
 #include "basso/toolpath/scallop.hpp"
 
@@ -54,7 +55,9 @@ FinishPattern parse_pattern(const std::string& text)
         return FinishPattern::cross;
     if (text == "contour")
         return FinishPattern::contour;
-    throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross or contour");
+    if (text == "pencil")
+        return FinishPattern::pencil;
+    throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross, contour or pencil");
 }
 
 ProfileParams profile_params(double tolerance_mm, double step_mm)
@@ -97,6 +100,9 @@ void validate_mill_job(const MillJob& job)
     if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
         throw InputError("ramp", "must be an angle from horizontal in [0, 90) degrees");
     require_finite(job.boundary.margin_mm, "margin");
+    if (job.pattern == FinishPattern::pencil && !job.rest.enabled)
+        throw InputError("pattern", "pencil follows the creases earlier tools left: it is a rest "
+                                    "operation and needs their tools or stock");
     if (job.rest.enabled) {
         if (job.rough_tool)
             throw InputError("rest", "a rest operation follows finishing, not roughing");
@@ -264,6 +270,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     stats.timings.setup_s += seconds_since(clock);
     const double step = std::min(relief.pixel(), 0.5);
     std::vector<Pass> passes;
+    std::optional<PencilPlan> pencil; // pattern pencil: its passes and what they leave
     if (job.pattern == FinishPattern::contour) {
         ContourParams c;
         c.z_step_mm = stepdown_of(job);
@@ -285,8 +292,17 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         r.profile.below_mm += raster_lift_to_profile * job.tolerance_mm;
         r.on_grid = true;
         r.progress = progress;
+        if (job.pattern == FinishPattern::pencil) { // the creases first, then what they leave
+            pencil = plan_pencil(relief, drop, job.rest, job.tolerance_mm, r.profile);
+            stats.pencil_passes = pencil->creases;
+            stats.pencil_remaining_cells = pencil->remaining.count();
+            passes = std::move(pencil->passes);
+            region = &pencil->remaining;
+        }
         r.region = region;
-        passes = raster_passes(drop, boundary, r);
+        std::vector<Pass> lines = raster_passes(drop, boundary, r);
+        passes.insert(passes.end(), std::make_move_iterator(lines.begin()),
+                      std::make_move_iterator(lines.end()));
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
         if (job.scallop_mm > 0 && !region && job.pattern != FinishPattern::cross) {
             // Steep and shallow: a cross pass where the slope across these
@@ -312,7 +328,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     }
     if (region) // a zigzag line may be cut either way; contours and one-way lines keep theirs
         passes = order_nearest(std::move(passes), job.pattern == FinishPattern::zigzag ||
-                                                      job.pattern == FinishPattern::cross);
+                                                      job.pattern == FinishPattern::cross ||
+                                                      job.pattern == FinishPattern::pencil);
     stats.timings.passes_s += seconds_since(clock);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;

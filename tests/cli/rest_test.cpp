@@ -97,6 +97,25 @@ TEST_CASE("mill --rest-from cuts only the rest region")
     }
 }
 
+TEST_CASE("mill --pattern pencil: passes along the creases, then the rest zigzag")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "in.exr", rippled(80, 0.15));
+    const std::string base =
+        "mill " + quoted(dir / "in.exr") +
+        " --post linuxcnc --tool taper:0.5:10 --stepover 0.1 --pattern pencil -o ";
+    const auto pencil = run_basso(base + quoted(dir / "pencil.ngc") + " --rest-from ball:3");
+    INFO(pencil.err);
+    REQUIRE(pencil.exit_code == 0);
+    CHECK(pencil.out.find("pencil") != std::string::npos);
+    CHECK(cut_m(pencil.out) > 0);
+    const auto bad = run_basso(base + quoted(dir / "bad.ngc"));
+    INFO(bad.err);
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--pattern") != std::string::npos);
+    CHECK(!fs::exists(dir / "bad.ngc"));
+}
+
 TEST_CASE("a job operation with rest = true finishes what the earlier ones left")
 {
     test::TempDir dir;
@@ -135,6 +154,7 @@ TEST_CASE("rest keys: bad values exit 2 naming the key")
     expect_broken_job(with("", "rest = true\nrest_min_mm = -1\n"), "operation[2].rest_min_mm");
     expect_broken_job(with("", "rest_margin_mm = 0.2\n"), "operation[2].rest_margin_mm");
     expect_broken_job(with("", "rest = 3\n"), "operation[2].rest");
+    expect_broken_job(with("", "strategy = \"pencil\"\n"), "operation[2].strategy");
     const std::string rough =
         "[[operation]]\ntype = \"roughing\"\ntool = \"flat:2\"\n[[operation]]\n"
         "type = \"finishing\"\ntool = \"ball:0.6\"\nrest = true\n";

@@ -19,8 +19,11 @@
 
 namespace basso::toolpath {
 
-enum class FinishPattern { zigzag, oneway, cross, contour };
-/// Parses zigzag | oneway | cross | contour; throws InputError("pattern", ...).
+/// pencil: rest finishing along the creases the earlier tools left
+/// (pencil.hpp), then a zigzag at the job's angle over what those passes
+/// leave (plan_pencil); needs MillJob::rest.
+enum class FinishPattern { zigzag, oneway, cross, contour, pencil };
+/// Parses zigzag | oneway | cross | contour | pencil; throws InputError("pattern", ...).
 FinishPattern parse_pattern(const std::string& text);
 
 /// Every setting of a milling job. Values marked "0:" or "< 0:" take the
@@ -76,7 +79,8 @@ double stepdown_of(const MillJob& job);
 ///   (likewise for the roughing tool), "rough tool" (flat or ball), "stepdown",
 ///   "allowance", "tolerance", "feed" / "plunge" / "rpm" (finishing),
 ///   "rough feed" / "rough plunge" / "rough rpm", "safe z", "angle", "ramp",
-///   "margin", "rest" (with a roughing tool, or without an earlier surface),
+///   "margin", "pattern" (pencil without rest), "rest" (with a roughing tool,
+///   or without an earlier surface),
 ///   "rest min", "rest margin".
 void validate_mill_job(const MillJob& job);
 
@@ -104,6 +108,8 @@ struct MillStats {
     /// Scallop finishing (MillJob::scallop_mm): cells of the grown steep region
     /// that got the cross pass (scallop.hpp steep_cells).
     std::size_t steep_cells = 0;
+    std::size_t pencil_passes = 0; ///< pattern pencil: creases followed (PencilPlan::creases)
+    std::size_t pencil_remaining_cells = 0; ///< pattern pencil: rest cells left to the zigzag
     MillTimings timings;
     LinkStats links;
 };
