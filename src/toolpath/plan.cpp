@@ -262,6 +262,39 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
     return op;
 }
 
+/// The longest gap between rest pieces of one raster line that is cut
+/// through on the surface (bridge_gaps). Measured on the armadillo rest pass
+/// (taper 0.5, stepover 0.12): 0 mm 40.1 min, 1 mm 37.9, 2 mm 38.9, 4 mm 41.5.
+double rest_bridge_mm(const MillJob& job)
+{
+    return std::max(1.0, 8.0 * job.stepover_mm);
+}
+
+/// Rest raster lines: with lines along X or Y (zigzag, oneway, pencil's
+/// zigzag), each piece of the region is cut along the axis that crosses it in
+/// fewer runs (RestRegion::split_by_runs): a thin band along Y gets a few long
+/// Y lines, not many short X pieces, each a turn and a link.
+std::vector<Pass> rest_raster(const DropCutter& drop, const Boundary& boundary,
+                              const RasterParams& r, FinishPattern pattern,
+                              const RestRegion& region)
+{
+    const double turns = r.angle_deg / 90.0;
+    if (pattern == FinishPattern::cross || std::fabs(turns - std::round(turns)) > 1e-9)
+        return raster_passes(drop, boundary, r);
+    const bool x_lines = static_cast<long>(std::round(turns)) % 2 == 0;
+    const RestSplit parts = split_by_runs(region);
+    RasterParams along = r, across = r;
+    along.region = x_lines ? &parts.along_rows : &parts.along_cols;
+    across.region = x_lines ? &parts.along_cols : &parts.along_rows;
+    across.angle_deg = r.angle_deg + 90.0;
+    across.progress = {};
+    std::vector<Pass> out = raster_passes(drop, boundary, along);
+    std::vector<Pass> more = raster_passes(drop, boundary, across);
+    out.insert(out.end(), std::make_move_iterator(more.begin()),
+               std::make_move_iterator(more.end()));
+    return out;
+}
+
 Operation finishing(const HeightField& relief, const MillJob& job, const Boundary& boundary,
                     int tool, MillStats& stats, const Progress& progress, const RestRegion* region)
 {
@@ -300,7 +333,10 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
             region = &pencil->remaining;
         }
         r.region = region;
-        std::vector<Pass> lines = raster_passes(drop, boundary, r);
+        std::vector<Pass> lines = region ? rest_raster(drop, boundary, r, job.pattern, *region)
+                                         : raster_passes(drop, boundary, r);
+        if (region) // rest pieces of one line: go on over short gaps rather than link
+            lines = bridge_gaps(std::move(lines), drop, rest_bridge_mm(job), r.profile);
         passes.insert(passes.end(), std::make_move_iterator(lines.begin()),
                       std::make_move_iterator(lines.end()));
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);

@@ -116,6 +116,47 @@ std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion&
 
 namespace {
 
+/// Whether b continues a along one XY line, the same way, within max_gap.
+bool continues_line(const Pass& a, const Pass& b, double max_gap)
+{
+    const Vec3 &a0 = a.points.front(), &a1 = a.points.back();
+    const Vec3 &b0 = b.points.front(), &b1 = b.points.back();
+    const double ux = a1.x - a0.x, uy = a1.y - a0.y, vx = b1.x - b0.x, vy = b1.y - b0.y;
+    const double la = std::hypot(ux, uy), lb = std::hypot(vx, vy);
+    const double gx = b0.x - a1.x, gy = b0.y - a1.y, gap = std::hypot(gx, gy);
+    if (la < 1e-9 || lb < 1e-9 || gap > max_gap || gap < 1e-9)
+        return false;
+    // Same direction, and the gap along it (1e-6 mm across: lines are exact).
+    return (ux * vx + uy * vy) > (1 - 1e-12) * la * lb && (ux * gx + uy * gy) > 0 &&
+           std::fabs(ux * gy - uy * gx) / la < 1e-6 &&
+           std::fabs(ux * (b1.y - a0.y) - uy * (b1.x - a0.x)) / la < 1e-6;
+}
+
+} // namespace
+
+std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
+                              const ProfileParams& profile)
+{
+    std::vector<Pass> out;
+    for (Pass& pass : passes) {
+        if (pass.points.empty())
+            continue;
+        if (out.empty() || !continues_line(out.back(), pass, max_gap_mm)) {
+            out.push_back(std::move(pass));
+            continue;
+        }
+        Pass& into = out.back();
+        const Vec3 a = into.points.back(), b = pass.points.front();
+        const std::vector<Vec3> over = drop_profile(drop, a.x, a.y, b.x, b.y, profile);
+        for (std::size_t k = 1; k + 1 < over.size(); ++k)
+            into.points.push_back(over[k]);
+        into.points.insert(into.points.end(), pass.points.begin(), pass.points.end());
+    }
+    return out;
+}
+
+namespace {
+
 /// Pass ends in buckets of a square grid, for nearest-neighbour queries.
 class EndBuckets {
 public:

@@ -67,6 +67,60 @@ std::vector<std::pair<double, double>> RestRegion::clip(double ox, double oy, do
     return out;
 }
 
+RestSplit split_by_runs(const RestRegion& region)
+{
+    const int rows = region.rows(), cols = region.cols();
+    const std::vector<unsigned char>& cells = region.cells();
+    const auto at = [&](int r, int c) {
+        return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+               static_cast<std::size_t>(c);
+    };
+    // Label the 8-connected pieces (a stack, no recursion).
+    std::vector<int> label(cells.size(), -1);
+    std::vector<long> row_runs, col_runs;
+    std::vector<std::pair<int, int>> stack;
+    for (int r0 = 0; r0 < rows; ++r0)
+        for (int c0 = 0; c0 < cols; ++c0) {
+            if (!cells[at(r0, c0)] || label[at(r0, c0)] >= 0)
+                continue;
+            const int id = static_cast<int>(row_runs.size());
+            row_runs.push_back(0);
+            col_runs.push_back(0);
+            label[at(r0, c0)] = id;
+            stack.assign(1, {r0, c0});
+            while (!stack.empty()) {
+                const auto [r, c] = stack.back();
+                stack.pop_back();
+                for (int dr = -1; dr <= 1; ++dr)
+                    for (int dc = -1; dc <= 1; ++dc) {
+                        const int rr = r + dr, cc = c + dc;
+                        if (rr < 0 || cc < 0 || rr >= rows || cc >= cols || !cells[at(rr, cc)] ||
+                            label[at(rr, cc)] >= 0)
+                            continue;
+                        label[at(rr, cc)] = id;
+                        stack.emplace_back(rr, cc);
+                    }
+            }
+        }
+    // A run starts at a cell whose neighbour before it (west / north) is not in the piece.
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const int id = label[at(r, c)];
+            if (id < 0)
+                continue;
+            row_runs[static_cast<std::size_t>(id)] += c == 0 || label[at(r, c - 1)] != id;
+            col_runs[static_cast<std::size_t>(id)] += r == 0 || label[at(r - 1, c)] != id;
+        }
+    std::vector<unsigned char> a(cells.size(), 0), b(cells.size(), 0);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+        if (label[i] >= 0) {
+            const auto id = static_cast<std::size_t>(label[i]);
+            (row_runs[id] <= col_runs[id] ? a : b)[i] = 1;
+        }
+    return {RestRegion(rows, cols, region.pixel(), std::move(a)),
+            RestRegion(rows, cols, region.pixel(), std::move(b))};
+}
+
 namespace {
 
 /// Felzenszwalb-Huttenlocher: d[q] = min_p f[p] + (q - p)^2 over one line.

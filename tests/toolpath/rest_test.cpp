@@ -331,3 +331,58 @@ TEST_CASE("a straight link is allowed only where it stays on or above the drop-c
     p.direct_max_mm = 0.1; // longer links never go straight
     CHECK(!can_link_direct(drop, {1, 1, 0}, {1.5, 1, 0}, p));
 }
+
+TEST_CASE("split_by_runs sends each region piece to the axis with fewer runs")
+{
+    const int rows = 30, cols = 40;
+    std::vector<unsigned char> cells(static_cast<std::size_t>(rows * cols), 0);
+    for (int c = 2; c < 30; ++c) // a bar along X, 2 cells high
+        for (int r = 3; r < 5; ++r)
+            cells[static_cast<std::size_t>(r * cols + c)] = 1;
+    for (int r = 10; r < 28; ++r) // a bar along Y, 3 cells wide
+        for (int c = 33; c < 36; ++c)
+            cells[static_cast<std::size_t>(r * cols + c)] = 1;
+    const RestRegion region(rows, cols, 0.2, cells);
+    const RestSplit split = split_by_runs(region);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            REQUIRE(!(split.along_rows.cell(r, c) && split.along_cols.cell(r, c)));
+            REQUIRE((split.along_rows.cell(r, c) || split.along_cols.cell(r, c)) ==
+                    region.cell(r, c));
+        }
+    CHECK(split.along_rows.cell(3, 10));
+    CHECK(split.along_cols.cell(20, 34));
+}
+
+TEST_CASE("bridge_gaps joins the rest pieces of a line over short gaps on the drop-cutter")
+{
+    const HeightField relief = detailed_relief(50, 60, 0.1, 4);
+    RestSettings s;
+    s.enabled = true;
+    s.from = {tool::Cutter::ball(1.6)};
+    const tool::Cutter small = tool::Cutter::ball(0.5);
+    const RestRegion region = rest_region_for(relief, small, s, 0.01);
+    const DropCutter drop(relief, small);
+    RasterParams r;
+    r.stepover_mm = 0.15;
+    r.on_grid = true;
+    r.profile = profile_params(0.01, relief.pixel());
+    r.region = &region;
+    const std::vector<Pass> pieces = raster_passes(drop, Boundary(relief, {}), r);
+    const std::vector<Pass> joined = bridge_gaps(pieces, drop, 1.0, r.profile);
+    REQUIRE(joined.size() < pieces.size());
+    std::size_t points = 0, kept = 0;
+    for (const Pass& p : pieces)
+        points += p.points.size();
+    for (const Pass& p : joined) {
+        kept += p.points.size();
+        const double y = p.points.front().y;
+        for (const Vec3& q : p.points) { // one line, never below the drop-cutter
+            REQUIRE(q.y == Approx(y).margin(1e-9));
+            REQUIRE(q.z >= drop.at(q.x, q.y) - 1e-9); // above it only at a jump
+        }
+        for (std::size_t k = 1; k < p.points.size(); ++k) // no gap longer than 1 mm left out
+            REQUIRE(std::fabs(p.points[k].x - p.points[k - 1].x) <= 1.0 + 1e-9);
+    }
+    CHECK(kept >= points);
+}

@@ -10,7 +10,9 @@
 ///             start and end on surface that is already finished
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
+#include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/pass.hpp"
+#include "basso/toolpath/profile.hpp"
 #include "basso/toolpath/rest_region.hpp"
 
 #include <memory>
@@ -61,6 +63,15 @@ RestRegion rest_region_for(const HeightField& relief, const tool::Cutter& cutter
 /// Z interpolated along the segment, so every piece lies on the original
 /// path); pieces shorter than 1e-6 mm are dropped. Order and direction kept.
 std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion& region);
+
+/// Joins consecutive passes that lie on one straight XY line, run the same
+/// way and are at most `max_gap_mm` apart (the next starts ahead of where the
+/// one before ends): the tool goes on along the line over the gap, on the
+/// drop-cutter profile there (drop_profile with `profile`: exact heights, no
+/// link to prove), instead of stopping, lifting and entering again. Rest
+/// raster pieces of one line come out of raster_passes in this order.
+std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
+                              const ProfileParams& profile);
 
 /// The passes in nearest-neighbour order: from the first pass's end, the pass
 /// whose start (or, if `reversible`, either end: it is then reversed) is

@@ -50,4 +50,14 @@ private:
     std::vector<unsigned char> m_cells;
 };
 
+/// The region's 8-connected pieces sorted by the way a raster crosses them
+/// in fewer, longer runs: `along_rows` holds each piece with no more runs of
+/// cells along its rows than along its columns (an X raster suits it),
+/// `along_cols` the others (a Y raster). Together they are the region, cell
+/// for cell.
+struct RestSplit {
+    RestRegion along_rows, along_cols;
+};
+RestSplit split_by_runs(const RestRegion& region);
+
 } // namespace basso::toolpath
