@@ -79,6 +79,18 @@ std::string quoted(const std::string& text)
     return json_string(text);
 }
 
+} // namespace
+
+double rest_estimated_s(const OperationResult& op)
+{
+    // The operation's acceleration-aware estimate over its plain feed-rate
+    // time, applied to the feed-rate time inside the region.
+    const double plain = op.sim.time.total_s;
+    return plain > 0 ? op.plan.rest_use.feed_s * op.plan.seconds / plain : 0.0;
+}
+
+namespace {
+
 std::string deviation_json(const DeviationSummary& d)
 {
     return "{\"max_gouge_mm\":" + num(d.max_gouge) +
@@ -117,8 +129,16 @@ void operations_json(std::ostringstream& o, const JobSpec& job, const JobResult&
         o << ",\"cut_length_mm\":" << num(res.plan.cut_length_mm)
           << ",\"rapid_length_mm\":" << num(res.plan.rapid_length_mm)
           << ",\"estimated_s\":" << num(res.plan.seconds);
+        if (op.scallop_mm > 0)
+            o << ",\"scallop_mm\":" << num(op.scallop_mm);
         if (op.rest)
-            o << ",\"rest\":true,\"rest_cells\":" << res.plan.rest_cells;
+            o << ",\"rest\":true,\"rest_cells\":" << res.plan.rest_cells
+              << ",\"rest_region\":{\"cells\":" << res.plan.rest_cells
+              << ",\"cut_mm\":" << num(res.plan.rest_use.cut_mm)
+              << ",\"feed_s\":" << num(res.plan.rest_use.feed_s)
+              << ",\"estimated_s\":" << num(rest_estimated_s(res)) << "}";
+        if (op.pattern == toolpath::FinishPattern::pencil)
+            o << ",\"pencil_creases\":" << res.plan.pencil_passes;
         o << ",\"simulated\":{\"feed_s\":" << num(t.feed_s) << ",\"rapid_s\":" << num(t.rapid_s)
           << ",\"total_s\":" << num(t.total_s) << ",\"accelerated_s\":" << num(t.accelerated_s)
           << ",\"removed_mm3\":" << num(res.sim.removed_mm3)
@@ -191,6 +211,10 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     op.files.empty() ? "-" : op.files.front().c_str(),
                     static_cast<double>(bytes) / 1000.0, op.after.max_gouge, op.after.max_leftover,
                     op.after.mean_leftover);
+        if (job.operations[k].rest)
+            std::printf("     rest region %zu cells: cut %.2f m, est. %.1f min inside it\n",
+                        op.plan.rest_cells, op.plan.rest_use.cut_mm / 1000.0,
+                        rest_estimated_s(op) / 60.0);
     }
     const DeviationSummary& d = r.final_deviation;
     std::printf("  deviation: max gouge %.4f mm (%zu cells beyond %.3g mm), leftover max %.3f mm, "

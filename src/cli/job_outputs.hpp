@@ -22,6 +22,12 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& result
 std::string job_report_json(const JobSpec& job, const JobResult& result,
                             const std::vector<std::string>& outputs);
 
+/// A rest operation's estimated seconds inside its rest region: its
+/// feed-rate time there (MillStats::rest_use) times the operation's
+/// acceleration-aware estimate over its plain feed-rate time. 0 without a
+/// simulated time.
+double rest_estimated_s(const OperationResult& op);
+
 /// The human summary: one line per operation, the deviation, where time went.
 void print_job_summary(const JobSpec& job, const JobResult& result,
                        const std::filesystem::path& folder);

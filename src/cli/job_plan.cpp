@@ -185,6 +185,8 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         planned.stats.back().grid_mm = plan.stats.grid_mm;
         planned.stats.back().line_spacing_mm = plan.stats.line_spacing_mm; // the report says it
         planned.stats.back().rest_cells = plan.stats.rest_cells;
+        planned.stats.back().rest_use = plan.stats.rest_use;
+        planned.stats.back().pencil_passes = plan.stats.pencil_passes;
     }
     // The one estimate, per operation on the very program the simulation
     // reads (each operation alone, written and parsed back), so the job

@@ -481,6 +481,8 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
     auto clock = std::chrono::steady_clock::now();
     for (const Operation& op : program.operations)
         measure_toolpath(op.path, plan.stats);
+    if (region)
+        plan.stats.rest_use = use_inside(program.operations.back().path, *region);
     plan.stats.timings.estimate_s = seconds_since(clock);
     if (plan.stats.cut_length_mm <= 0 && !job.rest.enabled)
         throw JobError("mill: nothing to cut inside the boundary");

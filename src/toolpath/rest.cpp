@@ -1,6 +1,7 @@
 #include "basso/toolpath/rest.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/linearize.hpp"
 #include "basso/morph/cl_surface.hpp"
 
 #include <algorithm>
@@ -112,6 +113,59 @@ std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion&
         return len < 1e-6;
     });
     return out;
+}
+
+namespace {
+
+/// The part of segment a-b (3D length) over region cells.
+double length_inside(const RestRegion& region, const Vec3& a, const Vec3& b)
+{
+    const double len3 = distance(a, b), len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len < 1e-12)
+        return region.inside(a.x, a.y) ? len3 : 0.0;
+    double in = 0.0;
+    for (const auto& [t0, t1] : region.clip(a.x, a.y, (b.x - a.x) / len, (b.y - a.y) / len, 0, len))
+        in += t1 - t0;
+    return len3 * in / len;
+}
+
+} // namespace
+
+RegionUse use_inside(const Toolpath& path, const RestRegion& region)
+{
+    RegionUse use;
+    Vec3 at{0, 0, 0};
+    bool known = false;
+    double feed = 0.0;
+    std::vector<Vec3> pts;
+    for (const Move& m : path.moves) {
+        if (const auto* f = std::get_if<FeedRate>(&m))
+            feed = f->mm_per_min;
+        const Vec3* end = motion_end(m);
+        if (!end)
+            continue;
+        if (known && !std::holds_alternative<Rapid>(m)) {
+            pts.clear();
+            if (const auto* a = std::get_if<Arc>(&m))
+                linearize(curve(at, *a), 0.001, pts);
+            else if (const auto* sp = std::get_if<Spline>(&m))
+                linearize(curve(at, *sp), 0.001, pts);
+            else
+                pts.push_back(*end);
+            double in = 0.0;
+            Vec3 from = at;
+            for (const Vec3& p : pts) {
+                in += length_inside(region, from, p);
+                from = p;
+            }
+            use.cut_mm += in;
+            if (feed > 0)
+                use.feed_s += 60.0 * in / feed;
+        }
+        at = *end;
+        known = true;
+    }
+    return use;
 }
 
 namespace {

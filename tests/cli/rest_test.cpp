@@ -127,13 +127,30 @@ TEST_CASE("a job operation with rest = true finishes what the earlier ones left"
     test::write_file(dir / "full.toml", full);
     test::write_file(dir / "rest.toml", rest);
     const auto a = run_basso("-q run " + quoted(dir / "full.toml") + " -o " + quoted(dir / "a"));
-    const auto b = run_basso("-q run " + quoted(dir / "rest.toml") + " -o " + quoted(dir / "b"));
+    const auto b = run_basso("run " + quoted(dir / "rest.toml") + " -o " + quoted(dir / "b"));
     INFO(a.err << b.err);
     REQUIRE(a.exit_code == 0);
     REQUIRE(b.exit_code == 0);
     const std::string ja = test::read_file(dir / "a" / "report.json");
     const std::string jb = test::read_file(dir / "b" / "report.json");
     CHECK(jb.find("\"rest_cells\"") != std::string::npos);
+    // The rest operation's cut and time inside its region, at most its whole cut and time.
+    std::smatch m;
+    REQUIRE(std::regex_search(
+        jb, m,
+        std::regex("\"cut_length_mm\":([0-9.e+-]+),\"rapid_length_mm\":[0-9.e+-]+,"
+                   "\"estimated_s\":([0-9.e+-]+),\"rest\":true,\"rest_cells\":[0-9]+,"
+                   "\"rest_region\":\\{\"cells\":[0-9]+,\"cut_mm\":([0-9.e+-]+),"
+                   "\"feed_s\":([0-9.e+-]+),\"estimated_s\":([0-9.e+-]+)\\}")));
+    const double cut = std::stod(m[1]), seconds = std::stod(m[2]);
+    const double inside = std::stod(m[3]), inside_s = std::stod(m[5]);
+    CHECK(inside > 0);
+    CHECK(inside <= cut + 1e-6);
+    CHECK(std::stod(m[4]) > 0);
+    CHECK(inside_s > 0);
+    CHECK(inside_s <= seconds + 1e-6);
+    CHECK(ja.find("rest_region") == std::string::npos);
+    CHECK(b.out.find("rest region") != std::string::npos);
     // The rest program is shorter than the full second pass.
     CHECK(fs::file_size(dir / "b" / "rest.ngc") < fs::file_size(dir / "a" / "full.ngc"));
 }

@@ -116,6 +116,7 @@ TEST_CASE("job scallop_mm gives the stepover, a flat tool or 0 or a stepover too
             found = found || read_text(e.path()).find("scallop 0.01 mm: stepover 0.282") !=
                                  std::string::npos;
     CHECK(found);
+    CHECK(read_text(dir / "out" / "report.json").find("\"scallop_mm\":0.01,") != std::string::npos);
     for (const std::string op :
          {"tool = \"flat:2\"\nscallop_mm = 0.01\n", "tool = \"ball:2\"\nscallop_mm = 0\n",
           "tool = \"ball:2\"\nscallop_mm = 0.01\nstepover = 0.2\n"}) {

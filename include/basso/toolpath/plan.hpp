@@ -105,6 +105,9 @@ struct MillStats {
     double grid_mm = 0.0;         ///< the machine grid's pixel (the relief's as given)
     double line_spacing_mm = 0.0; ///< raster finishing: distance between lines (<= stepover)
     std::size_t rest_cells = 0;   ///< rest finishing: cells of the grown rest region
+    /// Rest finishing: the feed path over the grown rest region, and its time
+    /// at the programmed feed rates (use_inside, rest.hpp).
+    RegionUse rest_use;
     /// Scallop finishing (MillJob::scallop_mm): cells of the grown steep region
     /// that got the cross pass (scallop.hpp steep_cells).
     std::size_t steep_cells = 0;

@@ -14,6 +14,7 @@
 #include "basso/toolpath/pass.hpp"
 #include "basso/toolpath/profile.hpp"
 #include "basso/toolpath/rest_region.hpp"
+#include "basso/toolpath/toolpath.hpp"
 
 #include <memory>
 #include <vector>
@@ -72,6 +73,18 @@ std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion&
 /// raster pieces of one line come out of raster_passes in this order.
 std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
                               const ProfileParams& profile);
+
+/// What a toolpath spends inside a rest region.
+struct RegionUse {
+    double cut_mm = 0.0; ///< feed-move path (lines, arcs, splines) over region cells (XY)
+    double feed_s = 0.0; ///< that path at its programmed feed rates
+};
+
+/// Measures the feed moves of `path` over the cells of `region`: each line
+/// exactly (RestRegion::clip, its 3D length in proportion), arcs and
+/// splines by their linearization within 0.001 mm. Vertical moves count
+/// when their XY is inside. Rapids are not cutting and do not count.
+RegionUse use_inside(const Toolpath& path, const RestRegion& region);
 
 /// The passes in nearest-neighbour order: from the first pass's end, the pass
 /// whose start (or, if `reversible`, either end: it is then reversed) is
