@@ -355,8 +355,11 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                 cross.angle_deg = job.angle_deg + 90.0;
                 cross.region = &steep;
                 cross.progress = {};
-                std::vector<Pass> more = order_nearest(raster_passes(drop, boundary, cross),
-                                                       job.pattern == FinishPattern::zigzag);
+                // Pieces of one cross line go on over short gaps, like rest pieces.
+                std::vector<Pass> more =
+                    order_nearest(bridge_gaps(raster_passes(drop, boundary, cross), drop,
+                                              rest_bridge_mm(job), r.profile),
+                                  job.pattern == FinishPattern::zigzag);
                 passes.insert(passes.end(), std::make_move_iterator(more.begin()),
                               std::make_move_iterator(more.end()));
             }
@@ -386,7 +389,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     const std::vector<FittedPass> fitted = fit_all(passes, fit);
     stats.timings.fit_s += seconds_since(clock);
     LinkParams links = finish_link_params(job, relief);
-    if (region) // many short links between region pieces: cut straight across where safe
+    if (region || stats.steep_cells > 0) // many short links between pieces: straight where safe
         links.direct_max_mm = std::max(4.0 * job.stepover_mm, 4.0 * relief.pixel());
     link_passes(op.path, fitted, drop, links, &stats.links);
     stats.timings.links_s += seconds_since(clock);
