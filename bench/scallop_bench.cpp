@@ -176,14 +176,27 @@ int main(int argc, char** argv)
     const Result sc = measure(a, opened, "scallop", {"--scallop", text(a.scallop)});
     // Uniform rasters, coarse to fine, until one reaches the scallop program's p99.
     Result uniform;
-    double stepover = 0.0;
+    double stepover = 0.0, failed = 0.0;
+    auto uniform_at = [&](double s) {
+        const double mm = std::round(s * 1000) / 1000;
+        return measure(a, opened, "uniform_" + text(mm), {"--stepover", text(mm)});
+    };
     for (double s = 0.6; s >= 0.05; s *= 0.85) {
-        const Result u = measure(a, opened, "uniform_" + text(std::round(s * 1000) / 1000),
-                                 {"--stepover", text(std::round(s * 1000) / 1000)});
+        const Result u = uniform_at(s);
         if (u.cut_m > 0 && u.p99 <= sc.p99) {
             uniform = u, stepover = s;
             break;
         }
+        failed = s;
+    }
+    // The largest stepover that reaches it, within 1/40 of the last step.
+    for (int k = 0; k < 3 && stepover > 0 && failed > stepover; ++k) {
+        const double s = 0.5 * (stepover + failed);
+        const Result u = uniform_at(s);
+        if (u.cut_m > 0 && u.p99 <= sc.p99)
+            uniform = u, stepover = s;
+        else
+            failed = s;
     }
     std::printf("{\"bench\":\"scallop\",\"scallop_mm\":%g,\"scallop_p99_mm\":%.5f,"
                 "\"limit_mm\":%g,\"uniform_stepover_mm\":%.3f,\"uniform_p99_mm\":%.5f,"

@@ -47,6 +47,8 @@ std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter
         const double z = cl.at(r, c);
         return std::isfinite(z) ? z : 0.0;
     };
+    const double tip =
+        cutter.shape() == tool::Shape::tapered_ball ? cutter.tip_radius() : cutter.radius();
     std::vector<unsigned char> out(cl.size(), 0);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
@@ -57,8 +59,20 @@ std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter
             const double gy = r1 > r0 ? (height(r0, c) - height(r1, c)) / ((r1 - r0) * px) : 0.0;
             const double g = gx * nx + gy * ny;
             const double stretch = std::sqrt(1.0 + g * g);
-            out[cl.index(r, c)] =
-                scallop_for_stepover(cutter, stepover_mm * stretch) * stretch > allowed_mm;
+            // Concave across the lines (the CL bends up) the cusp grows by
+            // 1 + R k, k the CL's curvature across them, R the tip radius.
+            double bend = 1.0;
+            if (c0 < c && c < c1 && r0 < r && r < r1) {
+                const double zxx = (height(r, c1) - 2 * height(r, c) + height(r, c0)) / (px * px);
+                const double zyy = (height(r0, c) - 2 * height(r, c) + height(r1, c)) / (px * px);
+                const double zxy =
+                    (height(r0, c1) - height(r0, c0) - height(r1, c1) + height(r1, c0)) /
+                    (4 * px * px);
+                const double znn = nx * nx * zxx + 2 * nx * ny * zxy + ny * ny * zyy;
+                bend = std::max(0.0, 1.0 + tip * znn / (stretch * stretch * stretch));
+            }
+            const double cusp = scallop_for_stepover(cutter, stepover_mm * stretch);
+            out[cl.index(r, c)] = !std::isfinite(cusp) || cusp * stretch * bend > allowed_mm;
         }
     return out;
 }

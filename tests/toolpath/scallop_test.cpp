@@ -91,9 +91,9 @@ TEST_CASE("stepover_for_scallop rejects a flat end mill and non-positive heights
 TEST_CASE("steep_cells marks where the along-surface spacing's cusp exceeds the allowance",
           "[scallop]")
 {
-    // Seeded random relief: a few random bumps; brute force: the slope across
-    // the lines by differences along the grid axis (rasters along X or Y), the
-    // cusp by sampling the two profiles.
+    // Seeded random relief: a few random bumps; brute force: the slope and
+    // the curvature across the lines by differences along the grid axis
+    // (rasters along X or Y), the cusp by sampling the two profiles.
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const int n = 24;
@@ -127,8 +127,19 @@ TEST_CASE("steep_cells marks where the along-surface spacing's cusp exceeds the 
                     }
                     const double stretch = std::sqrt(1 + g * g);
                     const double along = s * stretch;
+                    // Concave across the lines: the cusp grows by 1 + R k.
+                    double bend = 1.0;
+                    if (r > 0 && col > 0 && r < n - 1 && col < n - 1) {
+                        const double z2 = angle == 0.0
+                                              ? double(f.at(r - 1, col)) + double(f.at(r + 1, col))
+                                              : double(f.at(r, col - 1)) + double(f.at(r, col + 1));
+                        const double znn = (z2 - 2 * double(f.at(r, col))) / (px * px);
+                        const double tip =
+                            c.shape() == tool::Shape::tapered_ball ? c.tip_radius() : c.radius();
+                        bend = std::max(0.0, 1 + tip * znn / (stretch * stretch * stretch));
+                    }
                     const bool brute =
-                        along > c.diameter() || brute_cusp(c, along) * stretch > 2 * h;
+                        along > c.diameter() || brute_cusp(c, along) * stretch * bend > 2 * h;
                     INFO(c.describe()
                          << " angle " << angle << " cell " << r << "," << col << " g " << g);
                     CHECK(bool(steep[f.index(r, col)]) == brute);

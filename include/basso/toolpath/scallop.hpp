@@ -38,6 +38,13 @@ double scallop_for_stepover(const tool::Cutter& cutter, double stepover_mm);
 /// vertical cusp is taken for every shape (exact for a ball on a plane, an
 /// estimate for the others). g is the CL's gradient (central differences,
 /// one-sided at the border) dotted with the across direction (-sin a, cos a).
+/// Where the CL bends up across the lines (a concave valley) two balls of
+/// radius R whose centres lie on a CL curve of curvature k leave a cusp
+/// 1 + R k times the flat one: the cusp is multiplied by max(0, 1 + R k),
+/// k = z_nn / (1 + g^2)^(3/2), z_nn the CL's second difference across the
+/// lines, R the tip radius (the ball's radius, a tapered ball's tip); 1 on the
+/// border cells. (The simulated armadillo scallop without it: 4.7 % of the
+/// cells above scallop + tolerance, p99 0.040 mm for 0.01.)
 /// A cell is steep iff that cusp exceeds allowed_mm (+infinity when d is
 /// beyond the diameter). Background cells count like foreground ones (the CL surface
 /// covers them too). Throws InputError("scallop", ...) for a non-positive
