@@ -9,8 +9,8 @@
 /// s = 2 * t^-1(h) = 2 * Cutter::radius_at(h): ball 2*sqrt(2Rh - h^2), bull
 /// its flat plus the corner's, V-bit its flat tip plus 2*h*tan(half angle),
 /// tapered ball its tip ball's, then the cone's. On ground that slopes across
-/// the raster the cusp is larger: steep_cells says where (mill does not yet
-/// add passes there: the README states the flat-ground rule only).
+/// the raster, and in valleys, the cusp is larger: steep_cells says where
+/// (plan_mill adds a cross pass there).
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
 
