@@ -263,7 +263,7 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
 }
 
 /// The longest gap between rest pieces of one raster line that is cut
-/// through on the surface (bridge_gaps). Measured on the armadillo rest pass
+/// through on the surface (close_gaps, bridge_gaps). Measured on the armadillo rest pass
 /// (taper 0.5, stepover 0.12): 0 mm 40.1 min, 1 mm 37.9, 2 mm 38.9, 4 mm 41.5.
 double rest_bridge_mm(const MillJob& job)
 {
@@ -276,16 +276,19 @@ double rest_bridge_mm(const MillJob& job)
 /// Y lines, not many short X pieces, each a turn and a link.
 std::vector<Pass> rest_raster(const DropCutter& drop, const Boundary& boundary,
                               const RasterParams& r, FinishPattern pattern,
-                              const RestRegion& region)
+                              const RestRegion& region, double bridge_mm)
 {
     const double turns = r.angle_deg / 90.0;
     if (pattern == FinishPattern::cross || std::fabs(turns - std::round(turns)) > 1e-9)
-        return raster_passes(drop, boundary, r);
+        return bridge_gaps(raster_passes(drop, boundary, r), drop, bridge_mm, r.profile);
     const bool x_lines = static_cast<long>(std::round(turns)) % 2 == 0;
     const RestSplit parts = split_by_runs(region);
+    // Short gaps closed on the grid: the fast grid profiles cut over them.
+    const RestRegion rows = close_gaps(parts.along_rows, true, bridge_mm);
+    const RestRegion cols = close_gaps(parts.along_cols, false, bridge_mm);
     RasterParams along = r, across = r;
-    along.region = x_lines ? &parts.along_rows : &parts.along_cols;
-    across.region = x_lines ? &parts.along_cols : &parts.along_rows;
+    along.region = x_lines ? &rows : &cols;
+    across.region = x_lines ? &cols : &rows;
     across.angle_deg = r.angle_deg + 90.0;
     across.progress = {};
     std::vector<Pass> out = raster_passes(drop, boundary, along);
@@ -333,10 +336,9 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
             region = &pencil->remaining;
         }
         r.region = region;
-        std::vector<Pass> lines = region ? rest_raster(drop, boundary, r, job.pattern, *region)
-                                         : raster_passes(drop, boundary, r);
-        if (region) // rest pieces of one line: go on over short gaps rather than link
-            lines = bridge_gaps(std::move(lines), drop, rest_bridge_mm(job), r.profile);
+        std::vector<Pass> lines =
+            region ? rest_raster(drop, boundary, r, job.pattern, *region, rest_bridge_mm(job))
+                   : raster_passes(drop, boundary, r);
         passes.insert(passes.end(), std::make_move_iterator(lines.begin()),
                       std::make_move_iterator(lines.end()));
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
@@ -353,13 +355,20 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
             if (!steep.empty()) {
                 RasterParams cross = r;
                 cross.angle_deg = job.angle_deg + 90.0;
-                cross.region = &steep;
                 cross.progress = {};
-                // Pieces of one cross line go on over short gaps, like rest pieces.
-                std::vector<Pass> more =
-                    order_nearest(bridge_gaps(raster_passes(drop, boundary, cross), drop,
-                                              rest_bridge_mm(job), r.profile),
-                                  job.pattern == FinishPattern::zigzag);
+                // Pieces of one cross line go on over short gaps, like rest
+                // pieces: on the grid for axis lines, else along the profile.
+                const double turns = cross.angle_deg / 90.0;
+                const bool axis = std::fabs(turns - std::round(turns)) < 1e-9;
+                const RestRegion closed =
+                    axis ? close_gaps(steep, static_cast<long>(std::round(turns)) % 2 == 0,
+                                      rest_bridge_mm(job))
+                         : steep;
+                cross.region = &closed;
+                std::vector<Pass> more = raster_passes(drop, boundary, cross);
+                if (!axis)
+                    more = bridge_gaps(std::move(more), drop, rest_bridge_mm(job), r.profile);
+                more = order_nearest(std::move(more), job.pattern == FinishPattern::zigzag);
                 passes.insert(passes.end(), std::make_move_iterator(more.begin()),
                               std::make_move_iterator(more.end()));
             }

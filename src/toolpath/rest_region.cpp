@@ -121,6 +121,32 @@ RestSplit split_by_runs(const RestRegion& region)
             RestRegion(rows, cols, region.pixel(), std::move(b))};
 }
 
+RestRegion close_gaps(const RestRegion& region, bool along_rows, double max_gap_mm)
+{
+    const int rows = region.rows(), cols = region.cols();
+    const int lines = along_rows ? rows : cols, length = along_rows ? cols : rows;
+    const auto gap = static_cast<long>(std::floor(std::max(0.0, max_gap_mm) / region.pixel()));
+    std::vector<unsigned char> out = region.cells();
+    const auto at = [&](int line, int k) {
+        return along_rows ? static_cast<std::size_t>(line) * static_cast<std::size_t>(cols) +
+                                static_cast<std::size_t>(k)
+                          : static_cast<std::size_t>(k) * static_cast<std::size_t>(cols) +
+                                static_cast<std::size_t>(line);
+    };
+    for (int line = 0; line < lines; ++line) {
+        int last = -1; // the last region cell seen on this line
+        for (int k = 0; k < length; ++k) {
+            if (!region.cells()[at(line, k)])
+                continue;
+            if (last >= 0 && k - last - 1 <= gap)
+                for (int j = last + 1; j < k; ++j)
+                    out[at(line, j)] = 1;
+            last = k;
+        }
+    }
+    return RestRegion(rows, cols, region.pixel(), std::move(out));
+}
+
 namespace {
 
 /// Felzenszwalb-Huttenlocher: d[q] = min_p f[p] + (q - p)^2 over one line.

@@ -386,3 +386,22 @@ TEST_CASE("bridge_gaps joins the rest pieces of a line over short gaps on the dr
     }
     CHECK(kept >= points);
 }
+
+TEST_CASE("close_gaps fills the gaps of a row or column up to the length given")
+{
+    const int rows = 3, cols = 12;
+    // Row 1: cells 1, 3 (gap 1), 7 (gap 3), 11 (gap 3); column 0 empty.
+    std::vector<unsigned char> cells(static_cast<std::size_t>(rows * cols), 0);
+    for (int c : {1, 3, 7, 11})
+        cells[static_cast<std::size_t>(cols + c)] = 1;
+    const RestRegion region(rows, cols, 0.5, cells);
+    const RestRegion one = close_gaps(region, true, 0.5), three = close_gaps(region, true, 1.5);
+    for (int c = 0; c < cols; ++c) {
+        INFO("col " << c);
+        CHECK(one.cell(1, c) == (c == 1 || c == 2 || c == 3 || c == 7 || c == 11));
+        CHECK(three.cell(1, c) == (c >= 1));
+        CHECK(!three.cell(0, c));
+    }
+    // Along columns nothing joins: every column holds one cell at most.
+    CHECK(close_gaps(region, false, 10.0).cells() == region.cells());
+}

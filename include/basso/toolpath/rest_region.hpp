@@ -60,4 +60,11 @@ struct RestSplit {
 };
 RestSplit split_by_runs(const RestRegion& region);
 
+/// The region with its short gaps along rows (`along_rows`) or columns
+/// closed: the cells between two region cells of one row (column) join it
+/// when there are at most max_gap_mm / pixel of them. A raster along that
+/// axis then cuts on over those gaps, at the drop-cutter, instead of
+/// stopping and linking (rest finishing: bridge_gaps' job, on the grid).
+RestRegion close_gaps(const RestRegion& region, bool along_rows, double max_gap_mm);
+
 } // namespace basso::toolpath
