@@ -5,6 +5,7 @@
 #include "basso/core/units.hpp"
 #include "basso/morph/cl_surface.hpp"
 #include "basso/toolpath/contour.hpp"
+#include "basso/toolpath/pencil.hpp"
 #include "basso/toolpath/roughing.hpp"
 #include "basso/toolpath/scallop.hpp"
 
@@ -54,7 +55,9 @@ FinishPattern parse_pattern(const std::string& text)
         return FinishPattern::cross;
     if (text == "contour")
         return FinishPattern::contour;
-    throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross or contour");
+    if (text == "pencil")
+        return FinishPattern::pencil;
+    throw InputError("pattern", "'" + text + "' is not zigzag, oneway, cross, contour or pencil");
 }
 
 ProfileParams profile_params(double tolerance_mm, double step_mm)
@@ -97,6 +100,9 @@ void validate_mill_job(const MillJob& job)
     if (!(job.ramp_deg < 90.0) || std::isnan(job.ramp_deg))
         throw InputError("ramp", "must be an angle from horizontal in [0, 90) degrees");
     require_finite(job.boundary.margin_mm, "margin");
+    if (job.pattern == FinishPattern::pencil && !job.rest.enabled)
+        throw InputError("pattern", "pencil follows the creases earlier tools left: it is a rest "
+                                    "operation and needs their tools or stock");
     if (job.rest.enabled) {
         if (job.rough_tool)
             throw InputError("rest", "a rest operation follows finishing, not roughing");
@@ -256,6 +262,42 @@ Operation roughing(const HeightField& relief, const MillJob& job, const Boundary
     return op;
 }
 
+/// The longest gap between rest pieces of one raster line that is cut
+/// through on the surface (close_gaps, bridge_gaps). Measured on the armadillo rest pass
+/// (taper 0.5, stepover 0.12): 0 mm 40.1 min, 1 mm 37.9, 2 mm 38.9, 4 mm 41.5.
+double rest_bridge_mm(const MillJob& job)
+{
+    return std::max(1.0, 8.0 * job.stepover_mm);
+}
+
+/// Rest raster lines: with lines along X or Y (zigzag, oneway, pencil's
+/// zigzag), each piece of the region is cut along the axis that crosses it in
+/// fewer runs (RestRegion::split_by_runs): a thin band along Y gets a few long
+/// Y lines, not many short X pieces, each a turn and a link.
+std::vector<Pass> rest_raster(const DropCutter& drop, const Boundary& boundary,
+                              const RasterParams& r, FinishPattern pattern,
+                              const RestRegion& region, double bridge_mm)
+{
+    const double turns = r.angle_deg / 90.0;
+    if (pattern == FinishPattern::cross || std::fabs(turns - std::round(turns)) > 1e-9)
+        return bridge_gaps(raster_passes(drop, boundary, r), drop, bridge_mm, r.profile);
+    const bool x_lines = static_cast<long>(std::round(turns)) % 2 == 0;
+    const RestSplit parts = split_by_runs(region);
+    // Short gaps closed on the grid: the fast grid profiles cut over them.
+    const RestRegion rows = close_gaps(parts.along_rows, true, bridge_mm);
+    const RestRegion cols = close_gaps(parts.along_cols, false, bridge_mm);
+    RasterParams along = r, across = r;
+    along.region = x_lines ? &rows : &cols;
+    across.region = x_lines ? &cols : &rows;
+    across.angle_deg = r.angle_deg + 90.0;
+    across.progress = {};
+    std::vector<Pass> out = raster_passes(drop, boundary, along);
+    std::vector<Pass> more = raster_passes(drop, boundary, across);
+    out.insert(out.end(), std::make_move_iterator(more.begin()),
+               std::make_move_iterator(more.end()));
+    return out;
+}
+
 Operation finishing(const HeightField& relief, const MillJob& job, const Boundary& boundary,
                     int tool, MillStats& stats, const Progress& progress, const RestRegion* region)
 {
@@ -264,6 +306,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     stats.timings.setup_s += seconds_since(clock);
     const double step = std::min(relief.pixel(), 0.5);
     std::vector<Pass> passes;
+    std::optional<PencilPlan> pencil; // pattern pencil: its passes and what they leave
     if (job.pattern == FinishPattern::contour) {
         ContourParams c;
         c.z_step_mm = stepdown_of(job);
@@ -285,8 +328,19 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
         r.profile.below_mm += raster_lift_to_profile * job.tolerance_mm;
         r.on_grid = true;
         r.progress = progress;
+        if (job.pattern == FinishPattern::pencil) { // the creases first, then what they leave
+            pencil = plan_pencil(relief, drop, job.rest, job.tolerance_mm, r.profile);
+            stats.pencil_passes = pencil->creases;
+            stats.pencil_remaining_cells = pencil->remaining.count();
+            passes = std::move(pencil->passes);
+            region = &pencil->remaining;
+        }
         r.region = region;
-        passes = raster_passes(drop, boundary, r);
+        std::vector<Pass> lines =
+            region ? rest_raster(drop, boundary, r, job.pattern, *region, rest_bridge_mm(job))
+                   : raster_passes(drop, boundary, r);
+        passes.insert(passes.end(), std::make_move_iterator(lines.begin()),
+                      std::make_move_iterator(lines.end()));
         stats.line_spacing_mm = raster_line_spacing(relief, boundary, r);
         if (job.scallop_mm > 0 && !region && job.pattern != FinishPattern::cross) {
             // Steep and shallow: a cross pass where the slope across these
@@ -301,10 +355,20 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
             if (!steep.empty()) {
                 RasterParams cross = r;
                 cross.angle_deg = job.angle_deg + 90.0;
-                cross.region = &steep;
                 cross.progress = {};
-                std::vector<Pass> more = order_nearest(raster_passes(drop, boundary, cross),
-                                                       job.pattern == FinishPattern::zigzag);
+                // Pieces of one cross line go on over short gaps, like rest
+                // pieces: on the grid for axis lines, else along the profile.
+                const double turns = cross.angle_deg / 90.0;
+                const bool axis = std::fabs(turns - std::round(turns)) < 1e-9;
+                const RestRegion closed =
+                    axis ? close_gaps(steep, static_cast<long>(std::round(turns)) % 2 == 0,
+                                      rest_bridge_mm(job))
+                         : steep;
+                cross.region = &closed;
+                std::vector<Pass> more = raster_passes(drop, boundary, cross);
+                if (!axis)
+                    more = bridge_gaps(std::move(more), drop, rest_bridge_mm(job), r.profile);
+                more = order_nearest(std::move(more), job.pattern == FinishPattern::zigzag);
                 passes.insert(passes.end(), std::make_move_iterator(more.begin()),
                               std::make_move_iterator(more.end()));
             }
@@ -312,7 +376,8 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     }
     if (region) // a zigzag line may be cut either way; contours and one-way lines keep theirs
         passes = order_nearest(std::move(passes), job.pattern == FinishPattern::zigzag ||
-                                                      job.pattern == FinishPattern::cross);
+                                                      job.pattern == FinishPattern::cross ||
+                                                      job.pattern == FinishPattern::pencil);
     stats.timings.passes_s += seconds_since(clock);
     FitParams fit = fit_params(job.tolerance_mm);
     fit.arcs = job.arcs;
@@ -333,7 +398,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
     const std::vector<FittedPass> fitted = fit_all(passes, fit);
     stats.timings.fit_s += seconds_since(clock);
     LinkParams links = finish_link_params(job, relief);
-    if (region) // many short links between region pieces: cut straight across where safe
+    if (region || stats.steep_cells > 0) // many short links between pieces: straight where safe
         links.direct_max_mm = std::max(4.0 * job.stepover_mm, 4.0 * relief.pixel());
     link_passes(op.path, fitted, drop, links, &stats.links);
     stats.timings.links_s += seconds_since(clock);
@@ -428,6 +493,8 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
     auto clock = std::chrono::steady_clock::now();
     for (const Operation& op : program.operations)
         measure_toolpath(op.path, plan.stats);
+    if (region)
+        plan.stats.rest_use = use_inside(program.operations.back().path, *region);
     plan.stats.timings.estimate_s = seconds_since(clock);
     if (plan.stats.cut_length_mm <= 0 && !job.rest.enabled)
         throw JobError("mill: nothing to cut inside the boundary");

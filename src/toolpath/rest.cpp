@@ -1,6 +1,7 @@
 #include "basso/toolpath/rest.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/linearize.hpp"
 #include "basso/morph/cl_surface.hpp"
 
 #include <algorithm>
@@ -111,6 +112,100 @@ std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion&
             len += distance(p.points[k - 1], p.points[k]);
         return len < 1e-6;
     });
+    return out;
+}
+
+namespace {
+
+/// The part of segment a-b (3D length) over region cells.
+double length_inside(const RestRegion& region, const Vec3& a, const Vec3& b)
+{
+    const double len3 = distance(a, b), len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len < 1e-12)
+        return region.inside(a.x, a.y) ? len3 : 0.0;
+    double in = 0.0;
+    for (const auto& [t0, t1] : region.clip(a.x, a.y, (b.x - a.x) / len, (b.y - a.y) / len, 0, len))
+        in += t1 - t0;
+    return len3 * in / len;
+}
+
+} // namespace
+
+RegionUse use_inside(const Toolpath& path, const RestRegion& region)
+{
+    RegionUse use;
+    Vec3 at{0, 0, 0};
+    bool known = false;
+    double feed = 0.0;
+    std::vector<Vec3> pts;
+    for (const Move& m : path.moves) {
+        if (const auto* f = std::get_if<FeedRate>(&m))
+            feed = f->mm_per_min;
+        const Vec3* end = motion_end(m);
+        if (!end)
+            continue;
+        if (known && !std::holds_alternative<Rapid>(m)) {
+            pts.clear();
+            if (const auto* a = std::get_if<Arc>(&m))
+                linearize(curve(at, *a), 0.001, pts);
+            else if (const auto* sp = std::get_if<Spline>(&m))
+                linearize(curve(at, *sp), 0.001, pts);
+            else
+                pts.push_back(*end);
+            double in = 0.0;
+            Vec3 from = at;
+            for (const Vec3& p : pts) {
+                in += length_inside(region, from, p);
+                from = p;
+            }
+            use.cut_mm += in;
+            if (feed > 0)
+                use.feed_s += 60.0 * in / feed;
+        }
+        at = *end;
+        known = true;
+    }
+    return use;
+}
+
+namespace {
+
+/// Whether b continues a along one XY line, the same way, within max_gap.
+bool continues_line(const Pass& a, const Pass& b, double max_gap)
+{
+    const Vec3 &a0 = a.points.front(), &a1 = a.points.back();
+    const Vec3 &b0 = b.points.front(), &b1 = b.points.back();
+    const double ux = a1.x - a0.x, uy = a1.y - a0.y, vx = b1.x - b0.x, vy = b1.y - b0.y;
+    const double la = std::hypot(ux, uy), lb = std::hypot(vx, vy);
+    const double gx = b0.x - a1.x, gy = b0.y - a1.y, gap = std::hypot(gx, gy);
+    if (la < 1e-9 || lb < 1e-9 || gap > max_gap || gap < 1e-9)
+        return false;
+    // Same direction, and the gap along it (1e-6 mm across: lines are exact).
+    return (ux * vx + uy * vy) > (1 - 1e-12) * la * lb && (ux * gx + uy * gy) > 0 &&
+           std::fabs(ux * gy - uy * gx) / la < 1e-6 &&
+           std::fabs(ux * (b1.y - a0.y) - uy * (b1.x - a0.x)) / la < 1e-6;
+}
+
+} // namespace
+
+std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
+                              const ProfileParams& profile)
+{
+    std::vector<Pass> out;
+    for (Pass& pass : passes) {
+        if (pass.points.empty())
+            continue;
+        if (out.empty() || !continues_line(out.back(), pass, max_gap_mm)) {
+            out.push_back(std::move(pass));
+            continue;
+        }
+        Pass& into = out.back();
+        const Vec3 a = into.points.back(), b = pass.points.front();
+        const std::vector<Vec3> over = drop_profile(drop, a.x, a.y, b.x, b.y, profile);
+        for (std::size_t k = 1; k + 1 < over.size(); ++k)
+            into.points.push_back(over[k]);
+        into.points.insert(into.points.end(), pass.points.begin(), pass.points.end());
+    }
     return out;
 }
 

@@ -97,6 +97,25 @@ TEST_CASE("mill --rest-from cuts only the rest region")
     }
 }
 
+TEST_CASE("mill --pattern pencil: passes along the creases, then the rest zigzag")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "in.exr", rippled(80, 0.15));
+    const std::string base =
+        "mill " + quoted(dir / "in.exr") +
+        " --post linuxcnc --tool taper:0.5:10 --stepover 0.1 --pattern pencil -o ";
+    const auto pencil = run_basso(base + quoted(dir / "pencil.ngc") + " --rest-from ball:3");
+    INFO(pencil.err);
+    REQUIRE(pencil.exit_code == 0);
+    CHECK(pencil.out.find("pencil") != std::string::npos);
+    CHECK(cut_m(pencil.out) > 0);
+    const auto bad = run_basso(base + quoted(dir / "bad.ngc"));
+    INFO(bad.err);
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--pattern") != std::string::npos);
+    CHECK(!fs::exists(dir / "bad.ngc"));
+}
+
 TEST_CASE("a job operation with rest = true finishes what the earlier ones left")
 {
     test::TempDir dir;
@@ -108,13 +127,30 @@ TEST_CASE("a job operation with rest = true finishes what the earlier ones left"
     test::write_file(dir / "full.toml", full);
     test::write_file(dir / "rest.toml", rest);
     const auto a = run_basso("-q run " + quoted(dir / "full.toml") + " -o " + quoted(dir / "a"));
-    const auto b = run_basso("-q run " + quoted(dir / "rest.toml") + " -o " + quoted(dir / "b"));
+    const auto b = run_basso("run " + quoted(dir / "rest.toml") + " -o " + quoted(dir / "b"));
     INFO(a.err << b.err);
     REQUIRE(a.exit_code == 0);
     REQUIRE(b.exit_code == 0);
     const std::string ja = test::read_file(dir / "a" / "report.json");
     const std::string jb = test::read_file(dir / "b" / "report.json");
     CHECK(jb.find("\"rest_cells\"") != std::string::npos);
+    // The rest operation's cut and time inside its region, at most its whole cut and time.
+    std::smatch m;
+    REQUIRE(std::regex_search(
+        jb, m,
+        std::regex("\"cut_length_mm\":([0-9.e+-]+),\"rapid_length_mm\":[0-9.e+-]+,"
+                   "\"estimated_s\":([0-9.e+-]+),\"rest\":true,\"rest_cells\":[0-9]+,"
+                   "\"rest_region\":\\{\"cells\":[0-9]+,\"cut_mm\":([0-9.e+-]+),"
+                   "\"feed_s\":([0-9.e+-]+),\"estimated_s\":([0-9.e+-]+)\\}")));
+    const double cut = std::stod(m[1]), seconds = std::stod(m[2]);
+    const double inside = std::stod(m[3]), inside_s = std::stod(m[5]);
+    CHECK(inside > 0);
+    CHECK(inside <= cut + 1e-6);
+    CHECK(std::stod(m[4]) > 0);
+    CHECK(inside_s > 0);
+    CHECK(inside_s <= seconds + 1e-6);
+    CHECK(ja.find("rest_region") == std::string::npos);
+    CHECK(b.out.find("rest region") != std::string::npos);
     // The rest program is shorter than the full second pass.
     CHECK(fs::file_size(dir / "b" / "rest.ngc") < fs::file_size(dir / "a" / "full.ngc"));
 }
@@ -135,6 +171,7 @@ TEST_CASE("rest keys: bad values exit 2 naming the key")
     expect_broken_job(with("", "rest = true\nrest_min_mm = -1\n"), "operation[2].rest_min_mm");
     expect_broken_job(with("", "rest_margin_mm = 0.2\n"), "operation[2].rest_margin_mm");
     expect_broken_job(with("", "rest = 3\n"), "operation[2].rest");
+    expect_broken_job(with("", "strategy = \"pencil\"\n"), "operation[2].strategy");
     const std::string rough =
         "[[operation]]\ntype = \"roughing\"\ntool = \"flat:2\"\n[[operation]]\n"
         "type = \"finishing\"\ntool = \"ball:0.6\"\nrest = true\n";

@@ -10,8 +10,11 @@
 ///             start and end on surface that is already finished
 #include "basso/core/height_field.hpp"
 #include "basso/tool/cutter.hpp"
+#include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/pass.hpp"
+#include "basso/toolpath/profile.hpp"
 #include "basso/toolpath/rest_region.hpp"
+#include "basso/toolpath/toolpath.hpp"
 
 #include <memory>
 #include <vector>
@@ -61,6 +64,27 @@ RestRegion rest_region_for(const HeightField& relief, const tool::Cutter& cutter
 /// Z interpolated along the segment, so every piece lies on the original
 /// path); pieces shorter than 1e-6 mm are dropped. Order and direction kept.
 std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion& region);
+
+/// Joins consecutive passes that lie on one straight XY line, run the same
+/// way and are at most `max_gap_mm` apart (the next starts ahead of where the
+/// one before ends): the tool goes on along the line over the gap, on the
+/// drop-cutter profile there (drop_profile with `profile`: exact heights, no
+/// link to prove), instead of stopping, lifting and entering again. Rest
+/// raster pieces of one line come out of raster_passes in this order.
+std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
+                              const ProfileParams& profile);
+
+/// What a toolpath spends inside a rest region.
+struct RegionUse {
+    double cut_mm = 0.0; ///< feed-move path (lines, arcs, splines) over region cells (XY)
+    double feed_s = 0.0; ///< that path at its programmed feed rates
+};
+
+/// Measures the feed moves of `path` over the cells of `region`: each line
+/// exactly (RestRegion::clip, its 3D length in proportion), arcs and
+/// splines by their linearization within 0.001 mm. Vertical moves count
+/// when their XY is inside. Rapids are not cutting and do not count.
+RegionUse use_inside(const Toolpath& path, const RestRegion& region);
 
 /// The passes in nearest-neighbour order: from the first pass's end, the pass
 /// whose start (or, if `reversible`, either end: it is then reversed) is

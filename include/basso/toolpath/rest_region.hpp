@@ -50,4 +50,21 @@ private:
     std::vector<unsigned char> m_cells;
 };
 
+/// The region's 8-connected pieces sorted by the way a raster crosses them
+/// in fewer, longer runs: `along_rows` holds each piece with no more runs of
+/// cells along its rows than along its columns (an X raster suits it),
+/// `along_cols` the others (a Y raster). Together they are the region, cell
+/// for cell.
+struct RestSplit {
+    RestRegion along_rows, along_cols;
+};
+RestSplit split_by_runs(const RestRegion& region);
+
+/// The region with its short gaps along rows (`along_rows`) or columns
+/// closed: the cells between two region cells of one row (column) join it
+/// when there are at most max_gap_mm / pixel of them. A raster along that
+/// axis then cuts on over those gaps, at the drop-cutter, instead of
+/// stopping and linking (rest finishing: bridge_gaps' job, on the grid).
+RestRegion close_gaps(const RestRegion& region, bool along_rows, double max_gap_mm);
+
 } // namespace basso::toolpath
