@@ -1,10 +1,12 @@
 // Cost of planning on the triangulated surface: a finishing grid raster
-// (toolpath::raster_passes on rows, tolerance 0.01 mm) on the cell-centre
+// (toolpath::raster_passes on rows, tolerance 0.01 mm, mill's profile
+// bounds and 1 um rim margin) on the cell-centre
 // points and on the triangles (DropCutter Surface::triangles), same relief
 // and cutter. One JSON line per case:
 //   {"bench":"triangle_paths","cutter":"ball:3.175","cells":...,"points_s":...,
 //    "triangles_s":...,"ratio":...}
-//   triangle_paths_bench [COLS]   (default 300: COLS x 0.8 COLS cells of 0.2 mm)
+//   triangle_paths_bench [COLS [CUTTER...]]   (default 300: COLS x 0.8 COLS cells of 0.2 mm;
+//   cutters ball:3.175 flat:3.175 taper:0.5:10)
 #include "basso/toolpath/plan.hpp"
 #include "basso/toolpath/raster.hpp"
 
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 using namespace basso;
 using namespace basso::toolpath;
@@ -39,17 +42,24 @@ HeightField relief_of(int cols)
     return f;
 }
 
-double plan_seconds(const HeightField& relief, const tool::Cutter& cutter, Surface surface)
+double plan_seconds(const HeightField& relief, const tool::Cutter& cutter, Surface surface,
+                    std::size_t& points_out)
 {
-    const DropCutter drop(relief, cutter, 0.0, surface);
+    // As mill's finishing: the post's 1 um rim margin, points riding 10 % of
+    // the tolerance higher than the profile's own 3 % below.
+    const DropCutter drop(relief, cutter, 0.001, surface);
     RasterParams r;
     r.stepover_mm = 0.4;
     r.on_grid = true;
     r.profile = profile_params(0.01, relief.pixel());
+    r.profile.below_mm += 0.1 * 0.01;
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Pass> passes = raster_passes(drop, Boundary(relief, {}), r);
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    points_out = 0;
+    for (const Pass& p : passes)
+        points_out += p.points.size();
     return passes.empty() ? -1.0 : s;
 }
 
@@ -59,13 +69,18 @@ int main(int argc, char** argv)
 {
     const int cols = argc > 1 ? std::atoi(argv[1]) : 300;
     const HeightField relief = relief_of(cols);
-    for (const std::string spec : {"ball:3.175", "flat:3.175", "taper:0.5:10"}) {
+    std::vector<std::string> specs = {"ball:3.175", "flat:3.175", "taper:0.5:10"};
+    if (argc > 2)
+        specs.assign(argv + 2, argv + argc);
+    for (const std::string& spec : specs) {
         const tool::Cutter cutter = tool::parse_cutter_spec(spec, "bench");
-        const double points = plan_seconds(relief, cutter, Surface::points);
-        const double triangles = plan_seconds(relief, cutter, Surface::triangles);
+        std::size_t np = 0, nt = 0;
+        const double points = plan_seconds(relief, cutter, Surface::points, np);
+        const double triangles = plan_seconds(relief, cutter, Surface::triangles, nt);
         std::printf("{\"bench\":\"triangle_paths\",\"cutter\":\"%s\",\"cells\":%zu,"
-                    "\"points_s\":%.4f,\"triangles_s\":%.4f,\"ratio\":%.2f}\n",
-                    spec.c_str(), relief.size(), points, triangles, triangles / points);
+                    "\"points_s\":%.4f,\"triangles_s\":%.4f,\"ratio\":%.2f,"
+                    "\"points_samples\":%zu,\"triangles_samples\":%zu}\n",
+                    spec.c_str(), relief.size(), points, triangles, triangles / points, np, nt);
         std::fflush(stdout);
     }
     return 0;

@@ -72,6 +72,39 @@ double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
                      point_segment({x1, y1}, a, b)});
 }
 
+/// Distance between the segments a-b and c-d: 0 when they cross, else at
+/// an end of one of them.
+double segment_segment(P2 a, P2 b, P2 c, P2 d)
+{
+    const auto cross = [](P2 o, P2 p, P2 q) {
+        return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    };
+    const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+    if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+        ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+        return 0.0;
+    return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
+                     point_segment(d, a, b)});
+}
+
+/// Distance between a triangle (a segment: {a, b, b}) and the segment a-b:
+/// 0 when an end lies inside it, else the nearest of its edges.
+double triangle_segment(const std::array<P2, 3>& t, P2 a, P2 b)
+{
+    const auto cross = [](P2 o, P2 p, P2 q) {
+        return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    };
+    const double area = cross(t[0], t[1], t[2]);
+    if (area != 0.0) {
+        const double s0 = cross(t[0], t[1], a) * area, s1 = cross(t[1], t[2], a) * area,
+                     s2 = cross(t[2], t[0], a) * area;
+        if (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0)
+            return 0.0;
+    }
+    return std::min({segment_segment(a, b, t[0], t[1]), segment_segment(a, b, t[1], t[2]),
+                     segment_segment(a, b, t[2], t[0])});
+}
+
 /// max over one closed triangle (a segment: {a, b, b}) within reach of the
 /// axis at the local origin of h_lin - t.
 class Solver {
@@ -148,6 +181,14 @@ TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter,
 {
     m_h = detail::material_heights(field, "drop cutter", m_storage);
     m_reach = m_profile.radius() * (1.0 + 1e-12);
+    constexpr int table = 2048;
+    const double r2 = m_reach * m_reach;
+    m_table_scale = table / r2;
+    m_t_table.resize(table);
+    for (int i = 0; i < table; ++i)
+        // Rounding: 1e-12 mm below t at the step's start (t's slope is finite there).
+        m_t_table[static_cast<std::size_t>(i)] =
+            m_profile.t(std::sqrt(r2 * i / table)) * (1.0 - 1e-12) - 1e-12;
 }
 
 TriangleDrop::Box TriangleDrop::blocks_near(double x0, double y0, double x1, double y1) const
@@ -172,10 +213,8 @@ template <class F> void TriangleDrop::faces_of(int r, int c, const F& f) const
     f(Face{r, c, 1});
 }
 
-double TriangleDrop::face_local(const Face& f, double x, double y) const
+void TriangleDrop::corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const
 {
-    const HeightField& fld = *m_field;
-    std::array<int, 3> rr{}, cc{};
     if (f.k == 2) {
         const int r2 = m_rows == 1 ? f.r : f.r + 1, c2 = m_rows == 1 ? f.c + 1 : f.c;
         rr = {f.r, r2, r2};
@@ -193,6 +232,13 @@ double TriangleDrop::face_local(const Face& f, double x, double y) const
             cc = f.k == 0 ? std::array<int, 3>{w, e, w} : std::array<int, 3>{e, e, w};
         }
     }
+}
+
+double TriangleDrop::face_local(const Face& f, double x, double y) const
+{
+    const HeightField& fld = *m_field;
+    std::array<int, 3> rr{}, cc{};
+    corners(f, rr, cc);
     std::array<P2, 3> p;
     std::array<double, 3> z{};
     for (int i = 0; i < 3; ++i) {
@@ -223,13 +269,16 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
             continue;
         for (int c = b.c0; c <= b.c1; ++c) {
             const double bx = std::max({0.0, fld.x_of(c) - x, x - fld.x_of(c + dc)});
-            const double near = norm(bx, by);
-            if (near > m_reach)
+            const double near2 = bx * bx + by * by;
+            if (near2 > m_reach * m_reach)
                 continue;
             const double top = std::max(
                 {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
             // No point of the block is higher or nearer the axis.
-            if (!(top - m_profile.t(near) > best.z))
+            if (!(top - t_below(near2) > best.z))
+                continue;
+            if (dr == 1 && dc == 1 &&
+                !(block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0) > best.z))
                 continue;
             faces_of(r, c, [&](const Face& f) {
                 const double v = face_local(f, x, y);
@@ -239,6 +288,125 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
         }
     }
     return best;
+}
+
+double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex, double ey,
+                                   double half, double z_mid, double z_slope) const
+{
+    const HeightField& fld = *m_field;
+    const double x0 = fld.x_of(c), x1 = fld.x_of(c + 1), yn = fld.y_of(r), ys = fld.y_of(r + 1);
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (yn + ys);
+    const double wx = cx - px, wy = cy - py, d = norm(wx, wy);
+    if (!(d < m_profile.radius() * (1.0 - 1e-9)))
+        return std::numeric_limits<double>::infinity();
+    // phi(q, s) = t(|q - p - s e|) >= t(d) + k u . ((q - c) - s e), u = (c - p) / d,
+    // k = t'(d) (0 at the axis: t >= t(0) = 0 is a tangent there too).
+    const double k = d > 0.0 ? m_profile.slope(d) : 0.0;
+    const double ux = d > 0.0 ? wx / d : 0.0, uy = d > 0.0 ? wy / d : 0.0;
+    const double hx = 0.5 * (x1 - x0) * k * ux, hy = 0.5 * (yn - ys) * k * uy;
+    // Corners: NW (-hx, +hy), NE (+hx, +hy), SW (-hx, -hy), SE (+hx, -hy) offsets of k u . (v - c).
+    const double corners = std::max({height(r, c) + hx - hy, height(r, c + 1) - hx - hy,
+                                     height(r + 1, c) + hx + hy, height(r + 1, c + 1) - hx + hy});
+    // Linear in s: at an end of [-half, half].
+    const double ku = k * (ux * ex + uy * ey);
+    const double along = std::max((ku - z_slope) * half, -(ku - z_slope) * half);
+    // Rounding: the terms are a few mm, each off by ~1e-16 of it.
+    return corners - m_profile.t(d) + along - z_mid + 1e-9;
+}
+
+double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, double z1,
+                         double prune) const
+{
+    const HeightField& fld = *m_field;
+    const double reach = m_profile.radius();
+    const Box bx_ = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
+                                std::max(ax, bx) + reach, std::max(ay, by) + reach);
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    const double len = norm(bx - ax, by - ay);
+    const double ex = len > 0.0 ? (bx - ax) / len : 1.0, ey = len > 0.0 ? (by - ay) / len : 0.0;
+    const double mx = 0.5 * (ax + bx), my = 0.5 * (ay + by);
+    const double slope = len > 0.0 ? (z1 - z0) / len : 0.0;
+    const double low = std::min(z0, z1) + prune;
+    constexpr double e = 1e-6; // secant length (mm), as GridLineScan's
+    double worst = minus_inf;
+    for (int r = bx_.r0; r <= bx_.r1; ++r) {
+        const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+        for (int c = bx_.c0; c <= bx_.c1; ++c) {
+            const double d = box_segment(fld.x_of(c), fld.x_of(c + dc), ys, yn, {ax, ay}, {bx, by});
+            if (d > m_reach)
+                continue;
+            const double top = std::max(
+                {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
+            const double bound = top - t_below(d * d);
+            if (!(bound > low))
+                continue;
+            const double tangent =
+                dr == 1 && dc == 1
+                    ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len, 0.5 * (z0 + z1), slope)
+                    : std::numeric_limits<double>::infinity();
+            if (!(tangent > prune))
+                continue;
+            faces_of(r, c, [&](const Face& f) {
+                if (worst > prune)
+                    return;
+                // The face's own bound: its highest vertex minus t at its
+                // distance from the segment (the block's other face may be
+                // nearer and higher).
+                std::array<int, 3> rr{}, cc{};
+                corners(f, rr, cc);
+                std::array<P2, 3> q;
+                double face_top = minus_inf;
+                for (std::size_t i = 0; i < 3; ++i) {
+                    q[i] = {fld.x_of(cc[i]), fld.y_of(rr[i])};
+                    face_top = std::max(face_top, height(rr[i], cc[i]));
+                }
+                const double fd = triangle_segment(q, {ax, ay}, {bx, by});
+                if (fd > m_reach || !(face_top - t_below(fd * fd) > low))
+                    return;
+                const double face_bound = std::min(bound, face_top - t_below(fd * fd));
+                const auto g = [&](double u) { return face_local(f, ax + u * ex, ay + u * ey); };
+                double v[3] = {face_bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
+                int n = 1;
+                const double g0 = g(0.0), g1 = g(len);
+                if (g0 > minus_inf) {
+                    const double gm = g(-e);
+                    if (gm > minus_inf) {
+                        v[n] = g0;
+                        k[n++] = (g0 - gm) / e;
+                    }
+                }
+                if (g1 > minus_inf) {
+                    const double gp = g(len + e);
+                    if (gp > minus_inf) {
+                        k[n] = (gp - g1) / e;
+                        v[n] = g1 - k[n] * len;
+                        ++n;
+                    }
+                }
+                // min over the lines minus the chord: concave, piecewise
+                // linear, so at an end or where two lines cross.
+                const auto env = [&](double u) {
+                    double m = v[0] + k[0] * u;
+                    for (int i = 1; i < n; ++i)
+                        m = std::min(m, v[i] + k[i] * u);
+                    return m - (z0 + slope * u);
+                };
+                double top_dip = std::max(env(0.0), env(len));
+                for (int i = 0; i < n; ++i)
+                    for (int j = i + 1; j < n; ++j)
+                        if (k[i] != k[j]) {
+                            const double u = (v[j] - v[i]) / (k[i] - k[j]);
+                            if (u > 0.0 && u < len)
+                                top_dip = std::max(top_dip, env(u));
+                        }
+                // Rounding of the secants' slopes: ~1e-8, over a segment.
+                worst = std::max(worst, std::min(tangent, top_dip + 1e-8 * (1.0 + len)));
+            });
+            if (worst > prune)
+                return worst;
+        }
+    }
+    return worst;
 }
 
 double TriangleDrop::face_bound(const Face& f, double ax, double ay, double bx, double by) const

@@ -92,6 +92,7 @@ namespace basso::toolpath {
 GridLineScan::GridLineScan(const GridRaster& g, double perp_mm)
     : m_g(g), m_perp(perp_mm), m_tri(g.m_drop.triangles())
 {
+    m_faces_cover = m_tri && g.m_drop.relief().rows() > 1 && g.m_drop.relief().cols() > 1;
     // The rows (lines of cells) whose centres can lie within reach: index u
     // counts them in increasing perpendicular coordinate, centre (u + 0.5) px.
     const double px = g.m_px, reach = std::sqrt(g.m_drop.reach2());

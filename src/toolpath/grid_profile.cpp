@@ -74,6 +74,12 @@ double GridLineScan::cell_dip(int p, int a, double s0, double s1, double z0, dou
 double GridLineScan::dip_bound(double s0, const Hit& h0, double s1, const Hit& h1,
                                double prune) const
 {
+    // On triangles every cell centre is a vertex of a face, and a face's
+    // contribution is >= its vertices' (they are points of it): the faces
+    // alone bound the drop. (The cells' own bound is no help there: a cell's
+    // contribution jumps where it comes within reach, a face's does not.)
+    if (m_faces_cover)
+        return face_dip(s0, h0.z, s1, h1.z, prune);
     const double points = point_dip(s0, h0, s1, h1, prune);
     if (!m_tri || points > prune)
         return points;
@@ -84,41 +90,8 @@ double GridLineScan::face_dip(double s0, double z0, double s1, double z1, double
 {
     if (!m_tri)
         return minus_inf;
-    // A face above the chord by more than prune must beat its low end by that.
     const Vec3 a = point(s0, 0.0), b = point(s1, 0.0);
-    m_tri->faces_near(a.x, a.y, b.x, b.y, std::min(z0, z1) + prune, m_faces);
-    const double len = s1 - s0, slope = (z1 - z0) / len;
-    double worst = minus_inf;
-    for (const auto& [face, bound] : m_faces) {
-        const auto g = [&](double s) {
-            const Vec3 q = point(s, 0.0);
-            return m_tri->face_at(face, q.x, q.y);
-        };
-        // Concave: under its bound, and under its secants just outside
-        // either end extended inwards.
-        double v[3] = {bound}, k[3] = {0.0};
-        int count = 1;
-        const double f0 = g(s0), f1 = g(s1);
-        if (f0 > minus_inf) {
-            const double fm = g(s0 - secant_mm);
-            if (fm > minus_inf) {
-                v[count] = f0;
-                k[count++] = (f0 - fm) / secant_mm;
-            }
-        }
-        if (f1 > minus_inf) {
-            const double fp = g(s1 + secant_mm);
-            if (fp > minus_inf) {
-                const double kk = (fp - f1) / secant_mm;
-                v[count] = f1 - kk * len;
-                k[count++] = kk;
-            }
-        }
-        worst = std::max(worst, min_lines_minus_chord(v, k, count, len, z0, slope));
-        if (worst > prune)
-            return worst;
-    }
-    return worst;
+    return m_tri->dip(a.x, a.y, b.x, b.y, z0, z1, prune);
 }
 
 double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h1,

@@ -23,16 +23,17 @@ public:
     /// argmax over |s| <= w (w <= sqrt(radius()^2 - p^2)) of
     /// m s - t_m(sqrt(s^2 + p^2)): the best point of a line at distance p
     /// from the axis whose height rises by m per mm (concave in s). Closed
-    /// form for flat, ball and sharp V-bit without margin, else bisection
-    /// to ~1e-12 of the chord.
+    /// form for flat, ball and sharp V-bit without margin, else regula falsi
+    /// (Illinois) to ~1e-12 of the chord.
     double along_line(double m, double p, double w) const noexcept;
 
     /// argmax over 0 <= rho <= radius() of g rho - t_m(rho) (g >= 0): how
-    /// far uphill of the axis a plane of slope g touches.
+    /// far uphill of the axis a plane of slope g touches. Closed form.
     double along_ray(double g) const noexcept;
 
 private:
     double base_slope(double r) const noexcept;
+    double base_t(double r) const noexcept;
     tool::Cutter m_cutter;
     double m_r;             // the cutter's radius
     double m_margin;        // sideways growth
@@ -41,6 +42,8 @@ private:
     double m_arc = 0.0;     // bull: corner radius; tapered: ball radius
     double m_tangent = 0.0; // tapered: radius where the cone starts
     double m_cone = 0.0;    // vbit, tapered: slope of the cone
+    double m_rise = 0.0;    // vbit: 1 / m_cone; tapered: 1 / m_cone
+    double m_knee = 0.0;    // tapered: t at m_tangent
 };
 
 } // namespace basso::morph

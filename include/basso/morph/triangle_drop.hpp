@@ -10,12 +10,20 @@
 /// to the disk (ContactProfile::along_line, then clamped: a concave function's
 /// maximum over an interval is its free maximum clamped into it) or at the
 /// facet point d* uphill of the axis (ContactProfile::along_ray), the axis
-/// itself on a level facet. Blocks are pruned by a bound: their highest
-/// vertex minus t at their box's distance from the axis.
+/// itself on a level facet. Blocks are pruned by two bounds: their highest
+/// vertex minus t at their box's distance from the axis, then the tangent
+/// bound (block_tangent): phi(q) = t(|q - p|) is convex on the disk of reach,
+/// so it lies above its tangent plane at the block's centre c, and h_lin - phi
+/// lies below h_lin minus that plane, linear on each triangle: at most its
+/// largest value at the block's four corners. It is tight to the profile's
+/// curvature times a cell squared, so on smooth ground only the blocks next
+/// to the contact are solved.
 #include "basso/core/height_field.hpp"
 #include "basso/morph/contact_profile.hpp"
 #include "basso/tool/cutter.hpp"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -61,6 +69,16 @@ public:
                     std::vector<std::pair<Face, double>>& out) const;
     /// The same bound for one face.
     double face_bound(const Face& f, double ax, double ay, double bx, double by) const;
+    /// An upper bound of max over the XY segment a-b of (max over the faces
+    /// of face_at) minus the chord from z0 at a to z1 at b. Faces that cannot
+    /// get more than `prune` above the chord are not bounded one by one (the
+    /// result is then <= prune; -inf when no face needs a bound), and it
+    /// returns as soon as one face may get more. Per block: the box bound,
+    /// then the tangent bound in (q, s) (t(|q - p(s)|) is jointly convex),
+    /// then per face its secants just outside either end, extended inwards
+    /// (a face's contribution along a segment is concave).
+    double dip(double ax, double ay, double bx, double by, double z0, double z1,
+               double prune) const;
 
     const ContactProfile& profile() const noexcept { return m_profile; }
     /// Surface height of vertex (r, c) (a non-finite height as 0).
@@ -77,7 +95,24 @@ private:
     Box blocks_near(double x0, double y0, double x1, double y1) const;
     template <class F> void faces_of(int r, int c, const F& f) const;
     double face_local(const Face& f, double x, double y) const;
+    /// The (row, column) of face f's three vertices.
+    void corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const;
+    /// The tangent bound: max over the faces of block (r, c) of face_at at
+    /// p + s e for s in [-half, half] (e a unit vector; half = 0: at p) minus
+    /// the line z_mid + z_slope s; +inf when the block's centre is not
+    /// strictly within reach of p (no tangent there).
+    double block_tangent(int r, int c, double px, double py, double ex, double ey, double half,
+                         double z_mid, double z_slope) const;
 
+    /// A lower bound of t(sqrt(d2)) for 0 <= d2 <= radius()^2, from a table
+    /// of t at even steps of d2 (t is non-decreasing): the bounds' cheap t.
+    double t_below(double d2) const
+    {
+        const double i = std::min(d2 * m_table_scale, static_cast<double>(m_t_table.size() - 1));
+        return m_t_table[static_cast<std::size_t>(std::max(0.0, i))];
+    }
+    std::vector<double> m_t_table;
+    double m_table_scale = 0.0;
     const HeightField* m_field;
     std::vector<float> m_storage;
     const float* m_h = nullptr;

@@ -5,13 +5,15 @@
 // anywhere on the line, and rigorous bounds of how far a chord between two
 // samples can leave it. The line lies at any perpendicular coordinate.
 //
-// On Surface::triangles the drop is max(vertices, faces). The vertices keep
-// the row machinery above (their bounds hold for any chord: the faces only
-// raise the samples). A face's contribution along the line is concave but
+// On Surface::triangles the drop is max(vertices, faces), and every vertex
+// is a point of a face, so chords are bounded by the faces alone
+// (TriangleDrop::dip): a face's contribution along the line is concave but
 // may peak inside a bracket (diagonal edges, facets), so the faces are
-// bounded one by one where their block bound beats the chord's low end:
-// under the face's highest vertex minus t at its distance, and under its
-// secants just outside either end of the bracket.
+// bounded one by one where their block bounds beat the chord: under the
+// face's highest vertex minus t at its distance, under the tangent bound, and
+// under its secants just outside either end of the bracket. The heights
+// still start from the row machinery (the vertices' drop), and only faces
+// that can beat it are solved.
 #include "basso/toolpath/grid_line.hpp"
 
 #include <limits>
@@ -85,7 +87,8 @@ private:
     double cell_dip(int p, int a, double s0, double s1, double z0, double slope) const;
     double point_dip(double s0, const Hit& h0, double s1, const Hit& h1, double prune) const;
     const morph::TriangleDrop* m_tri = nullptr;
-    mutable std::vector<std::pair<morph::TriangleDrop::Face, double>> m_faces; // face_dip's scratch
+    bool m_faces_cover =
+        false; // triangles, and every cell a vertex of a face (>= 2 rows and columns)
 };
 
 } // namespace basso::toolpath
