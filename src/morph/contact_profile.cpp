@@ -99,78 +99,110 @@ double ContactProfile::slope(double r) const noexcept
     return r < m_margin ? 0.0 : base_slope(r - m_margin);
 }
 
+double ContactProfile::curvature(double r) const noexcept
+{
+    if (r < m_margin)
+        return 0.0;
+    r -= m_margin;
+    // The arc r -> rc - sqrt(rc^2 - x^2): rc^2 / (rc^2 - x^2)^(3/2).
+    const auto arc = [](double rc, double x) {
+        const double under = rc * rc - x * x;
+        return under > 0.0 ? rc * rc / (under * std::sqrt(under))
+                           : std::numeric_limits<double>::infinity();
+    };
+    switch (m_cutter.shape()) {
+    case tool::Shape::ball:
+        return arc(m_r, r);
+    case tool::Shape::bull:
+        return r < m_flat ? 0.0 : arc(m_arc, r - m_flat);
+    case tool::Shape::tapered_ball:
+        return r < m_tangent ? arc(m_arc, r) : 0.0;
+    default:
+        return 0.0;
+    }
+}
+
 double ContactProfile::along_line(double m, double p, double w) const noexcept
 {
-    if (m_margin == 0.0 || m_cutter.shape() == tool::Shape::flat) {
-        switch (m_cutter.shape()) {
-        case tool::Shape::flat:
-            return m > 0.0 ? w : m < 0.0 ? -w : 0.0;
-        case tool::Shape::ball:
-            // The ball cut by the line is a circle of radius w.
-            return m * w / std::sqrt(1.0 + m * m);
-        case tool::Shape::vbit:
-            if (m_flat == 0.0) {
-                const double q = m / m_cone;
-                if (std::abs(q) >= 1.0)
-                    return q > 0.0 ? w : -w;
-                return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
-            }
-            break;
-        default:
-            break;
-        }
+    return along_line(m, p, w, -w, w);
+}
+
+double ContactProfile::along_line(double m, double p, double w, double lo, double hi) const noexcept
+{
+    const tool::Shape shape = m_cutter.shape();
+    if (shape == tool::Shape::flat ||
+        (m_margin == 0.0 &&
+         (shape == tool::Shape::ball || (shape == tool::Shape::vbit && m_flat == 0.0))))
+        return std::clamp(closed_line(m, p, w), lo, hi);
+    return solve_line(m, p, w, lo, hi);
+}
+
+double ContactProfile::closed_line(double m, double p, double w) const noexcept
+{
+    switch (m_cutter.shape()) {
+    case tool::Shape::flat:
+        return m > 0.0 ? w : m < 0.0 ? -w : 0.0;
+    case tool::Shape::ball:
+        // The ball cut by the line is a circle of radius w.
+        return m * w / std::sqrt(1.0 + m * m);
+    case tool::Shape::vbit: { // sharp: the cone cut by the line is a hyperbola
+        const double q = m / m_cone;
+        if (std::abs(q) >= 1.0)
+            return q > 0.0 ? w : -w;
+        return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
     }
+    default:
+        return solve_line(m, p, w, -w, w);
+    }
+}
+
+double ContactProfile::solve_line(double m, double p, double w, double lo, double hi) const noexcept
+{
     // d/ds t(sqrt(s^2 + p^2)) = t'(rho) s / rho is non-decreasing: find
-    // where it meets m by regula falsi with the Illinois halving (superlinear,
-    // and it keeps a bracket, so jumps of t' are safe), to ~1e-12 of the
-    // chord or where the mismatch is below 1e-13 (the value is then off by at
-    // most that times the chord: the derivative of the objective is the mismatch).
-    const auto f = [&](double s) {
+    // where it meets m by Newton's method on a bracket (a step that leaves
+    // it or does not halve the last one bisects instead, so jumps of t' and
+    // its infinite slope at a ball's rim are safe), to ~1e-12 of the chord
+    // or where the mismatch is below 1e-13 (the value is then off by at most
+    // that times the chord: the objective's derivative is the mismatch).
+    const auto f = [&](double s, double& df) {
+        const double rho = std::sqrt(s * s + p * p);
+        if (!(rho > 0.0)) {
+            df = curvature(0.0);
+            return -m;
+        }
+        const double k = slope(rho), u = s / rho;
+        // d/ds (t'(rho) s / rho) = t''(rho) u^2 + t'(rho) p^2 / rho^3.
+        df = curvature(rho) * u * u + k * (p * p) / (rho * rho * rho);
+        return k * u - m;
+    };
+    const auto mismatch = [&](double s) {
         const double rho = std::sqrt(s * s + p * p);
         return (rho > 0.0 ? slope(rho) * (s / rho) : 0.0) - m;
     };
-    double lo = -w, hi = w;
-    double flo = f(lo), fhi = f(hi);
-    if (!(flo < 0.0))
+    if (!(mismatch(lo) < 0.0))
         return lo;
-    if (fhi < 0.0)
+    if (mismatch(hi) < 0.0)
         return hi;
-    if (fhi == std::numeric_limits<double>::infinity())
-        fhi = 1e300; // the ball's rim: t' = inf; any large value keeps the bracket
-    // A ball grown by the margin: the plain ball's closed form is a close
-    // first guess (within about the margin).
-    double guess = std::numeric_limits<double>::quiet_NaN();
+    // A first guess: the plain ball's closed form (within about the margin).
+    double s = 0.0;
     if (m_cutter.shape() == tool::Shape::ball && p < m_r)
-        guess = m * std::sqrt(m_r * m_r - p * p) / std::sqrt(1.0 + m * m);
-    int side = 0;
-    double last = hi - lo;
-    bool bisect = false;
-    for (int i = 0; i < 200 && hi - lo > 1e-12 * w; ++i) {
-        double s = (lo * fhi - hi * flo) / (fhi - flo);
-        if (i == 0 && guess > lo && guess < hi)
-            s = guess;
-        if (bisect || !(s > lo && s < hi))
-            s = 0.5 * (lo + hi);
-        const double fs = f(s);
+        s = m * std::sqrt(m_r * m_r - p * p) / std::sqrt(1.0 + m * m);
+    if (!(s > lo && s < hi))
+        s = 0.5 * (lo + hi);
+    double last_step = hi - lo;
+    for (int i = 0; i < 200; ++i) {
+        double df = 0.0;
+        const double fs = f(s, df);
         if (std::fabs(fs) <= 1e-13)
             return s;
-        if (fs < 0.0) {
-            lo = s;
-            flo = fs;
-            if (side == -1)
-                fhi *= 0.5;
-            side = -1;
-        } else {
-            hi = s;
-            fhi = std::min(fs, 1e300);
-            if (side == 1)
-                flo *= 0.5;
-            side = 1;
-        }
-        // A step that did not halve the bracket: bisect next (at least
-        // halving every two steps however f bends).
-        bisect = !bisect && hi - lo > 0.5 * last;
-        last = hi - lo;
+        (fs < 0.0 ? lo : hi) = s;
+        if (hi - lo <= 1e-12 * w)
+            break;
+        double next = s - fs / df;
+        if (!(next > lo && next < hi) || !(std::fabs(next - s) < 0.5 * last_step))
+            next = 0.5 * (lo + hi);
+        last_step = std::fabs(next - s);
+        s = next;
     }
     return 0.5 * (lo + hi);
 }

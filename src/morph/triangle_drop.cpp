@@ -141,7 +141,7 @@ private:
         if (lo > hi)
             return minus_inf;
         const double m = (zb - za) / len;
-        const double s = std::clamp(m_p.along_line(m, q, w), lo, hi);
+        const double s = m_p.along_line(m, q, w, lo, hi);
         return za + (s - sa) * m - m_p.t(norm(s, q));
     }
 
@@ -277,9 +277,23 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
             // No point of the block is higher or nearer the axis.
             if (!(top - t_below(near2) > best.z))
                 continue;
-            if (dr == 1 && dc == 1 &&
-                !(block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0) > best.z))
-                continue;
+            if (dr == 1 && dc == 1) {
+                std::array<double, 4> corner{};
+                const double off = block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0, corner);
+                if (off < std::numeric_limits<double>::infinity()) {
+                    if (!(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > best.z))
+                        continue;
+                    for (int k = 0; k < 2; ++k) {
+                        const Face f{r, c, k};
+                        if (!(face_tangent(f, corner) + off > best.z))
+                            continue;
+                        const double v = face_local(f, x, y);
+                        if (v > best.z)
+                            best = {v, f};
+                    }
+                    continue;
+                }
+            }
             faces_of(r, c, [&](const Face& f) {
                 const double v = face_local(f, x, y);
                 if (v > best.z)
@@ -291,7 +305,8 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
 }
 
 double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex, double ey,
-                                   double half, double z_mid, double z_slope) const
+                                   double half, double z_mid, double z_slope,
+                                   std::array<double, 4>& corner) const
 {
     const HeightField& fld = *m_field;
     const double x0 = fld.x_of(c), x1 = fld.x_of(c + 1), yn = fld.y_of(r), ys = fld.y_of(r + 1);
@@ -304,14 +319,27 @@ double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex
     const double k = d > 0.0 ? m_profile.slope(d) : 0.0;
     const double ux = d > 0.0 ? wx / d : 0.0, uy = d > 0.0 ? wy / d : 0.0;
     const double hx = 0.5 * (x1 - x0) * k * ux, hy = 0.5 * (yn - ys) * k * uy;
-    // Corners: NW (-hx, +hy), NE (+hx, +hy), SW (-hx, -hy), SE (+hx, -hy) offsets of k u . (v - c).
-    const double corners = std::max({height(r, c) + hx - hy, height(r, c + 1) - hx - hy,
-                                     height(r + 1, c) + hx + hy, height(r + 1, c + 1) - hx + hy});
+    // h - k u . (v - c) at the corners NW, NE, SW, SE.
+    corner = {height(r, c) + hx - hy, height(r, c + 1) - hx - hy, height(r + 1, c) + hx + hy,
+              height(r + 1, c + 1) - hx + hy};
     // Linear in s: at an end of [-half, half].
     const double ku = k * (ux * ex + uy * ey);
     const double along = std::max((ku - z_slope) * half, -(ku - z_slope) * half);
     // Rounding: the terms are a few mm, each off by ~1e-16 of it.
-    return corners - m_profile.t(d) + along - z_mid + 1e-9;
+    return -m_profile.t(d) + along - z_mid + 1e-9;
+}
+
+double TriangleDrop::face_tangent(const Face& f, const std::array<double, 4>& corner) const
+{
+    // The corners of face k (corners()): SW-NE diagonal: {SW, SE, NE},
+    // {SW, NE, NW}; NW-SE diagonal: {SW, SE, NW}, {SE, NE, NW}.
+    const double nw = height(f.r, f.c), ne = height(f.r, f.c + 1);
+    const double sw = height(f.r + 1, f.c), se = height(f.r + 1, f.c + 1);
+    if (std::abs(sw - ne) <= std::abs(nw - se))
+        return f.k == 0 ? std::max({corner[2], corner[3], corner[1]})
+                        : std::max({corner[2], corner[1], corner[0]});
+    return f.k == 0 ? std::max({corner[2], corner[3], corner[0]})
+                    : std::max({corner[3], corner[1], corner[0]});
 }
 
 double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, double z1,
@@ -340,14 +368,20 @@ double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, 
             const double bound = top - t_below(d * d);
             if (!(bound > low))
                 continue;
-            const double tangent =
-                dr == 1 && dc == 1
-                    ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len, 0.5 * (z0 + z1), slope)
-                    : std::numeric_limits<double>::infinity();
-            if (!(tangent > prune))
+            std::array<double, 4> corner{};
+            const double off = dr == 1 && dc == 1 ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len,
+                                                                  0.5 * (z0 + z1), slope, corner)
+                                                  : std::numeric_limits<double>::infinity();
+            const bool has_tangent = off < std::numeric_limits<double>::infinity();
+            if (has_tangent &&
+                !(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > prune))
                 continue;
             faces_of(r, c, [&](const Face& f) {
                 if (worst > prune)
+                    return;
+                const double tangent = has_tangent ? face_tangent(f, corner) + off
+                                                   : std::numeric_limits<double>::infinity();
+                if (!(tangent > prune))
                     return;
                 // The face's own bound: its highest vertex minus t at its
                 // distance from the segment (the block's other face may be

@@ -260,7 +260,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                     int tool, MillStats& stats, const Progress& progress, const RestRegion* region)
 {
     auto clock = std::chrono::steady_clock::now();
-    const DropCutter drop(relief, job.finish_tool, rim_margin_mm);
+    const DropCutter drop(relief, job.finish_tool, rim_margin_mm, job.surface);
     stats.timings.setup_s += seconds_since(clock);
     const double step = std::min(relief.pixel(), 0.5);
     std::vector<Pass> passes;

@@ -1,6 +1,7 @@
 // The tolerance rule on what plan_mill emits, not just on the passes it is
 // built from: finishing moves (lifted raster points, fitted lines and arcs)
-// sampled densely against the exact drop-cutter never dip more than 10 % of
+// sampled densely against the exact drop-cutter on the triangulated surface
+// (DropCutter Surface::triangles, what plan_mill plans on) never dip more than 10 % of
 // the tolerance below it, and the moves that ride the surface never rise more
 // than the tolerance above it.
 #include "toolpath_fixtures.hpp"
@@ -83,7 +84,10 @@ void check_rule(const tool::Cutter& cutter, bool noisy_relief, double tol, doubl
     job.angle_deg = angle;
     const MillPlan plan = plan_mill(relief, job);
     REQUIRE(plan.program.operations.size() == 1);
-    const DropCutter drop(relief, cutter), grown(relief, cutter, 0.001);
+    // plan_mill plans on the triangulated surface (MillJob::surface), so
+    // that is what the rule is measured against.
+    const DropCutter drop(relief, cutter, 0.0, Surface::triangles),
+        grown(relief, cutter, 0.001, Surface::triangles);
     const Deviation d = deviation(plan.program.operations[0].path, drop, grown, tol, angle);
     INFO("below " << d.below << " above " << d.above << " riding moves " << d.riding);
     REQUIRE(d.riding > 50);

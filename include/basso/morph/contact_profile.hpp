@@ -23,9 +23,12 @@ public:
     /// argmax over |s| <= w (w <= sqrt(radius()^2 - p^2)) of
     /// m s - t_m(sqrt(s^2 + p^2)): the best point of a line at distance p
     /// from the axis whose height rises by m per mm (concave in s). Closed
-    /// form for flat, ball and sharp V-bit without margin, else regula falsi
-    /// (Illinois) to ~1e-12 of the chord.
+    /// form for flat, ball and sharp V-bit without margin, else Newton's
+    /// method on a bracket to ~1e-12 of the chord.
     double along_line(double m, double p, double w) const noexcept;
+    /// The same argmax over [lo, hi] (-w <= lo <= hi <= w): the free one
+    /// clamped into it (concave), found without leaving it.
+    double along_line(double m, double p, double w, double lo, double hi) const noexcept;
 
     /// argmax over 0 <= rho <= radius() of g rho - t_m(rho) (g >= 0): how
     /// far uphill of the axis a plane of slope g touches. Closed form.
@@ -33,6 +36,10 @@ public:
 
 private:
     double base_slope(double r) const noexcept;
+    double curvature(double r) const noexcept;
+    double closed_line(double m, double p, double w) const noexcept;
+    double solve_line(double m, double p, double w, double lo,
+                      double hi) const noexcept; // t_m'' (0 on flat and conical parts)
     double base_t(double r) const noexcept;
     tool::Cutter m_cutter;
     double m_r;             // the cutter's radius

@@ -99,10 +99,13 @@ private:
     void corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const;
     /// The tangent bound: max over the faces of block (r, c) of face_at at
     /// p + s e for s in [-half, half] (e a unit vector; half = 0: at p) minus
-    /// the line z_mid + z_slope s; +inf when the block's centre is not
-    /// strictly within reach of p (no tangent there).
+    /// the line z_mid + z_slope s is at most the largest `corner` (NW, NE,
+    /// SW, SE) plus the result; a face's, the largest of its three corners
+    /// (face_tangent) plus it. +inf when the block's centre is not strictly
+    /// within reach of p (no tangent there).
     double block_tangent(int r, int c, double px, double py, double ex, double ey, double half,
-                         double z_mid, double z_slope) const;
+                         double z_mid, double z_slope, std::array<double, 4>& corner) const;
+    double face_tangent(const Face& f, const std::array<double, 4>& corner) const;
 
     /// A lower bound of t(sqrt(d2)) for 0 <= d2 <= radius()^2, from a table
     /// of t at even steps of d2 (t is non-decreasing): the bounds' cheap t.

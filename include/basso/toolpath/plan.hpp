@@ -60,6 +60,11 @@ struct MillJob {
     /// always plunge; < 0 = the default: 5 deg for roughing and for a flat
     /// or bull finishing tool, plunge for a ball, tapered ball or V-bit.
     double ramp_deg = -1.0;
+    /// The surface the drop-cutters are exact for (DropCutter): the
+    /// triangulated one relief.stl shows, or only its cell centres as points
+    /// (faster, but between the centres the tool may then dip below the
+    /// triangles, by far more than the tolerance at steps).
+    Surface surface = Surface::triangles;
     /// Rest finishing (rest.hpp): the finishing operation cuts only where it
     /// can leave less than the earlier tools did; passes clipped to that
     /// region and ordered nearest-neighbour. Not with a roughing tool.
