@@ -111,23 +111,37 @@ class Solver {
 public:
     explicit Solver(const ContactProfile& profile) : m_p(profile), m_r(profile.radius()) {}
 
-    double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    /// The maximum, and in `at` a point of the triangle (relative to the
+    /// axis) that attains it.
+    double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
     {
         double best = minus_inf;
+        P2 q;
         for (int i = 0; i < 3; ++i) {
             const double d = norm(p[i].x, p[i].y);
-            if (d <= m_r * (1.0 + 1e-12))
-                best = std::max(best, z[i] - m_p.t(d));
-            best = std::max(best, edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3]));
+            if (d <= m_r * (1.0 + 1e-12) && z[i] - m_p.t(d) > best) {
+                best = z[i] - m_p.t(d);
+                at = p[i];
+            }
+            const double v = edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3], q);
+            if (v > best) {
+                best = v;
+                at = q;
+            }
         }
-        return std::max(best, facet(p, z));
+        const double v = facet(p, z, q);
+        if (v > best) {
+            best = v;
+            at = q;
+        }
+        return best;
     }
 
 private:
     /// The segment a-b: its line at distance q from the axis, the foot of the
     /// perpendicular at s = 0, a at s = sa; the best point of the chord of
     /// the disk clamped into the segment (concave along the line).
-    double edge(P2 a, double za, P2 b, double zb) const
+    double edge(P2 a, double za, P2 b, double zb, P2& at) const
     {
         const double dx = b.x - a.x, dy = b.y - a.y, len = norm(dx, dy);
         if (len == 0.0)
@@ -142,12 +156,13 @@ private:
             return minus_inf;
         const double m = (zb - za) / len;
         const double s = m_p.along_line(m, q, w, lo, hi);
+        at = {a.x + (s - sa) * ex, a.y + (s - sa) * ey};
         return za + (s - sa) * m - m_p.t(norm(s, q));
     }
 
     /// The facet's interior: the point d* uphill of the axis (the axis on a
     /// level facet), when it lies in the triangle.
-    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
     {
         const double ux = p[1].x - p[0].x, uy = p[1].y - p[0].y;
         const double vx = p[2].x - p[0].x, vy = p[2].y - p[0].y;
@@ -167,6 +182,7 @@ private:
         const double l1 = (wx * vy - wy * vx) / det, l2 = (ux * wy - uy * wx) / det;
         if (!(l1 >= 0.0 && l2 >= 0.0 && l1 + l2 <= 1.0))
             return minus_inf; // the best point is on an edge or a vertex
+        at = {x, y};
         return z[0] + gx * wx + gy * wy - m_p.t(d);
     }
 
@@ -181,6 +197,10 @@ TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter,
 {
     m_h = detail::material_heights(field, "drop cutter", m_storage);
     m_reach = m_profile.radius() * (1.0 + 1e-12);
+    // t' continuous on [0, reach) (the margin's flat start joins t'(0) = 0).
+    const tool::Shape shape = cutter.shape();
+    m_smooth = shape == tool::Shape::ball || shape == tool::Shape::bull ||
+               shape == tool::Shape::tapered_ball;
     constexpr int table = 2048;
     const double r2 = m_reach * m_reach;
     m_table_scale = table / r2;
@@ -236,6 +256,13 @@ void TriangleDrop::corners(const Face& f, std::array<int, 3>& rr, std::array<int
 
 double TriangleDrop::face_local(const Face& f, double x, double y) const
 {
+    double gx = 0.0, gy = 0.0;
+    return face_local(f, x, y, gx, gy, false);
+}
+
+double TriangleDrop::face_local(const Face& f, double x, double y, double& gx, double& gy,
+                                bool gradient) const
+{
     const HeightField& fld = *m_field;
     std::array<int, 3> rr{}, cc{};
     corners(f, rr, cc);
@@ -247,7 +274,27 @@ double TriangleDrop::face_local(const Face& f, double x, double y) const
         z[static_cast<std::size_t>(i)] =
             height(rr[static_cast<std::size_t>(i)], cc[static_cast<std::size_t>(i)]);
     }
-    return Solver(m_profile).triangle(p, z);
+    P2 at;
+    const double v = Solver(m_profile).triangle(p, z, at);
+    if (gradient) {
+        // g(p) = max over q of h(q) - t(|q - p|) is concave, and >= the
+        // concave h(q*) - t(|q* - p'|) that touches it at p: where that is
+        // differentiable in p' (t' continuous at rho = |q* - p|, the contact
+        // strictly within reach) g is too, with the same gradient
+        // t'(rho) (q* - p) / rho. Else NaN: no gradient.
+        gx = gy = std::numeric_limits<double>::quiet_NaN();
+        const double rho = norm(at.x, at.y);
+        if (v > minus_inf && m_smooth && rho < m_profile.radius() * (1.0 - 1e-6)) {
+            const double k = rho > 0.0 ? m_profile.slope(rho) : 0.0;
+            if (rho == 0.0 || k == 0.0) {
+                gx = gy = 0.0;
+            } else {
+                gx = k * at.x / rho;
+                gy = k * at.y / rho;
+            }
+        }
+    }
+    return v;
 }
 
 double TriangleDrop::face_at(const Face& f, double x, double y) const
@@ -399,21 +446,39 @@ double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, 
                     return;
                 const double face_bound = std::min(bound, face_top - t_below(fd * fd));
                 const auto g = [&](double u) { return face_local(f, ax + u * ex, ay + u * ey); };
+                // At each end the tangent (the exact gradient, where there
+                // is one) or else the secant just outside.
+                const auto g_slope = [&](double u, double& slope_out) {
+                    double gx = 0.0, gy = 0.0;
+                    const double val = face_local(f, ax + u * ex, ay + u * ey, gx, gy, true);
+                    slope_out = gx * ex + gy * ey; // NaN: none
+                    return val;
+                };
                 double v[3] = {face_bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
                 int n = 1;
-                const double g0 = g(0.0), g1 = g(len);
+                double k0 = 0.0, k1 = 0.0;
+                const double g0 = g_slope(0.0, k0), g1 = g_slope(len, k1);
                 if (g0 > minus_inf) {
-                    const double gm = g(-e);
-                    if (gm > minus_inf) {
+                    if (std::isfinite(k0)) {
                         v[n] = g0;
-                        k[n++] = (g0 - gm) / e;
+                        k[n++] = k0;
+                    } else {
+                        const double gm = g(-e);
+                        if (gm > minus_inf) {
+                            v[n] = g0;
+                            k[n++] = (g0 - gm) / e;
+                        }
                     }
                 }
                 if (g1 > minus_inf) {
-                    const double gp = g(len + e);
-                    if (gp > minus_inf) {
-                        k[n] = (gp - g1) / e;
-                        v[n] = g1 - k[n] * len;
+                    if (!std::isfinite(k1)) {
+                        const double gp = g(len + e);
+                        k1 = gp > minus_inf ? (gp - g1) / e
+                                            : std::numeric_limits<double>::quiet_NaN();
+                    }
+                    if (std::isfinite(k1)) {
+                        k[n] = k1;
+                        v[n] = g1 - k1 * len;
                         ++n;
                     }
                 }
@@ -433,8 +498,10 @@ double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, 
                             if (u > 0.0 && u < len)
                                 top_dip = std::max(top_dip, env(u));
                         }
-                // Rounding of the secants' slopes: ~1e-8, over a segment.
-                worst = std::max(worst, std::min(tangent, top_dip + 1e-8 * (1.0 + len)));
+                // Rounding of the secants' slopes: ~1e-8, over a segment; a
+                // tangent's slope from a contact point solved to ~1e-13 mm in
+                // value may be off by ~sqrt(1e-13 / R): 1e-6 covers both.
+                worst = std::max(worst, std::min(tangent, top_dip + 1e-6 * (1.0 + len)));
             });
             if (worst > prune)
                 return worst;

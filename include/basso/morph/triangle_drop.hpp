@@ -95,6 +95,10 @@ private:
     Box blocks_near(double x0, double y0, double x1, double y1) const;
     template <class F> void faces_of(int r, int c, const F& f) const;
     double face_local(const Face& f, double x, double y) const;
+    /// The same, and with `gradient` its gradient in the axis position
+    /// (gx, gy), NaN where it has none (a kink of t, the rim).
+    double face_local(const Face& f, double x, double y, double& gx, double& gy,
+                      bool gradient) const;
     /// The (row, column) of face f's three vertices.
     void corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const;
     /// The tangent bound: max over the faces of block (r, c) of face_at at
@@ -122,6 +126,7 @@ private:
     int m_rows = 0, m_cols = 0;
     ContactProfile m_profile;
     double m_reach = 0.0;
+    bool m_smooth = false; // t' continuous: face gradients from the contact point
 };
 
 } // namespace basso::morph
