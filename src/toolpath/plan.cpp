@@ -260,7 +260,10 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                     int tool, MillStats& stats, const Progress& progress, const RestRegion* region)
 {
     auto clock = std::chrono::steady_clock::now();
-    const DropCutter drop(relief, job.finish_tool, rim_margin_mm, job.surface);
+    // Contours stay on the points for now: their level sets and XY curve
+    // checks on the triangles (segment_bound per face) are far too slow yet.
+    const Surface surface = job.pattern == FinishPattern::contour ? Surface::points : job.surface;
+    const DropCutter drop(relief, job.finish_tool, rim_margin_mm, surface);
     stats.timings.setup_s += seconds_since(clock);
     const double step = std::min(relief.pixel(), 0.5);
     std::vector<Pass> passes;

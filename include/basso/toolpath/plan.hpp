@@ -63,7 +63,8 @@ struct MillJob {
     /// The surface the drop-cutters are exact for (DropCutter): the
     /// triangulated one relief.stl shows, or only its cell centres as points
     /// (faster, but between the centres the tool may then dip below the
-    /// triangles, by far more than the tolerance at steps).
+    /// triangles, by far more than the tolerance at steps). Rasters only:
+    /// the contour pattern plans on the points.
     Surface surface = Surface::triangles;
     /// Rest finishing (rest.hpp): the finishing operation cuts only where it
     /// can leave less than the earlier tools did; passes clipped to that
