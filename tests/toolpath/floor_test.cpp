@@ -42,6 +42,9 @@ TEST_CASE("a flat background floor: the plan follows the drop-cutter's dips betw
     MillJob job;
     job.finish_tool = tool::Cutter::ball(3.0);
     job.stepover_mm = 0.5;
+    // The points' drop-cutter dips between the centres (on the triangles the
+    // floor is flat): plan on the points to check the plan follows it.
+    job.surface = Surface::points;
     const double tol = job.tolerance_mm;
     const DropCutter drop(relief, job.finish_tool);
     // On the first grid line (Y 0.125, all cells within reach background at -2):
