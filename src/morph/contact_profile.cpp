@@ -34,12 +34,15 @@ ContactProfile::ContactProfile(const tool::Cutter& cutter, double margin_mm)
     case tool::Shape::vbit:
         m_flat = cutter.tip_radius();
         m_cone = 1.0 / std::tan(cutter.angle() * pi / 360.0);
+        m_rise = std::tan(cutter.angle() * pi / 360.0);
         break;
     case tool::Shape::tapered_ball: {
         const double a = cutter.angle() * pi / 180.0;
         m_arc = cutter.tip_radius();
         m_tangent = m_arc * std::cos(a);
         m_cone = 1.0 / std::tan(a);
+        m_rise = std::tan(a);
+        m_knee = m_arc * (1.0 - std::sin(a));
         break;
     }
     default:
@@ -49,7 +52,29 @@ ContactProfile::ContactProfile(const tool::Cutter& cutter, double margin_mm)
 
 double ContactProfile::t(double r) const noexcept
 {
-    return m_cutter.height_at(std::clamp(r - m_margin, 0.0, m_r));
+    return base_t(std::clamp(r - m_margin, 0.0, m_r));
+}
+
+double ContactProfile::base_t(double r) const noexcept
+{
+    // tool::Cutter::height_at with its angle functions computed once (it
+    // evaluates tan, sin and cos per call: most of a tapered ball's drop).
+    const auto arc = [](double rc, double x) {
+        return rc - std::sqrt(std::max(rc * rc - x * x, 0.0));
+    };
+    switch (m_cutter.shape()) {
+    case tool::Shape::flat:
+        return 0.0;
+    case tool::Shape::ball:
+        return arc(m_r, r);
+    case tool::Shape::bull:
+        return r <= m_flat ? 0.0 : arc(m_arc, r - m_flat);
+    case tool::Shape::vbit:
+        return r <= m_flat ? 0.0 : (r - m_flat) / m_rise;
+    case tool::Shape::tapered_ball:
+        return r <= m_tangent ? arc(m_arc, r) : m_knee + (r - m_tangent) / m_rise;
+    }
+    return m_cutter.height_at(r);
 }
 
 double ContactProfile::base_slope(double r) const noexcept
@@ -74,50 +99,140 @@ double ContactProfile::slope(double r) const noexcept
     return r < m_margin ? 0.0 : base_slope(r - m_margin);
 }
 
+double ContactProfile::curvature(double r) const noexcept
+{
+    if (r < m_margin)
+        return 0.0;
+    r -= m_margin;
+    // The arc r -> rc - sqrt(rc^2 - x^2): rc^2 / (rc^2 - x^2)^(3/2).
+    const auto arc = [](double rc, double x) {
+        const double under = rc * rc - x * x;
+        return under > 0.0 ? rc * rc / (under * std::sqrt(under))
+                           : std::numeric_limits<double>::infinity();
+    };
+    switch (m_cutter.shape()) {
+    case tool::Shape::ball:
+        return arc(m_r, r);
+    case tool::Shape::bull:
+        return r < m_flat ? 0.0 : arc(m_arc, r - m_flat);
+    case tool::Shape::tapered_ball:
+        return r < m_tangent ? arc(m_arc, r) : 0.0;
+    default:
+        return 0.0;
+    }
+}
+
 double ContactProfile::along_line(double m, double p, double w) const noexcept
 {
-    if (m_margin == 0.0 || m_cutter.shape() == tool::Shape::flat) {
-        switch (m_cutter.shape()) {
-        case tool::Shape::flat:
-            return m > 0.0 ? w : m < 0.0 ? -w : 0.0;
-        case tool::Shape::ball:
-            // The ball cut by the line is a circle of radius w.
-            return m * w / std::sqrt(1.0 + m * m);
-        case tool::Shape::vbit:
-            if (m_flat == 0.0) {
-                const double q = m / m_cone;
-                if (std::abs(q) >= 1.0)
-                    return q > 0.0 ? w : -w;
-                return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
-            }
-            break;
-        default:
-            break;
-        }
+    return along_line(m, p, w, -w, w);
+}
+
+double ContactProfile::along_line(double m, double p, double w, double lo, double hi) const noexcept
+{
+    const tool::Shape shape = m_cutter.shape();
+    if (shape == tool::Shape::flat ||
+        (m_margin == 0.0 &&
+         (shape == tool::Shape::ball || (shape == tool::Shape::vbit && m_flat == 0.0))))
+        return std::clamp(closed_line(m, p, w), lo, hi);
+    return solve_line(m, p, w, lo, hi);
+}
+
+double ContactProfile::closed_line(double m, double p, double w) const noexcept
+{
+    switch (m_cutter.shape()) {
+    case tool::Shape::flat:
+        return m > 0.0 ? w : m < 0.0 ? -w : 0.0;
+    case tool::Shape::ball:
+        // The ball cut by the line is a circle of radius w.
+        return m * w / std::sqrt(1.0 + m * m);
+    case tool::Shape::vbit: { // sharp: the cone cut by the line is a hyperbola
+        const double q = m / m_cone;
+        if (std::abs(q) >= 1.0)
+            return q > 0.0 ? w : -w;
+        return std::clamp(p * q / std::sqrt(1.0 - q * q), -w, w);
     }
-    // d/ds t(sqrt(s^2 + p^2)) = t'(rho) s / rho is non-decreasing: bisect
-    // for where it meets m (40 halvings: 1e-12 of the chord).
-    double lo = -w, hi = w;
-    for (int i = 0; i < 40; ++i) {
-        const double mid = 0.5 * (lo + hi), rho = std::sqrt(mid * mid + p * p);
-        const double d = rho > 0.0 ? slope(rho) * (mid / rho) : 0.0;
-        (d < m ? lo : hi) = mid;
+    default:
+        return solve_line(m, p, w, -w, w);
+    }
+}
+
+double ContactProfile::solve_line(double m, double p, double w, double lo, double hi) const noexcept
+{
+    // d/ds t(sqrt(s^2 + p^2)) = t'(rho) s / rho is non-decreasing: find
+    // where it meets m by Newton's method on a bracket (a step that leaves
+    // it or does not halve the last one bisects instead, so jumps of t' and
+    // its infinite slope at a ball's rim are safe), to ~1e-12 of the chord
+    // or where the mismatch is below 1e-13 (the value is then off by at most
+    // that times the chord: the objective's derivative is the mismatch).
+    const auto f = [&](double s, double& df) {
+        const double rho = std::sqrt(s * s + p * p);
+        if (!(rho > 0.0)) {
+            df = curvature(0.0);
+            return -m;
+        }
+        const double k = slope(rho), u = s / rho;
+        // d/ds (t'(rho) s / rho) = t''(rho) u^2 + t'(rho) p^2 / rho^3.
+        df = curvature(rho) * u * u + k * (p * p) / (rho * rho * rho);
+        return k * u - m;
+    };
+    const auto mismatch = [&](double s) {
+        const double rho = std::sqrt(s * s + p * p);
+        return (rho > 0.0 ? slope(rho) * (s / rho) : 0.0) - m;
+    };
+    if (!(mismatch(lo) < 0.0))
+        return lo;
+    if (mismatch(hi) < 0.0)
+        return hi;
+    // A first guess: the plain ball's closed form (within about the margin).
+    double s = 0.0;
+    if (m_cutter.shape() == tool::Shape::ball && p < m_r)
+        s = m * std::sqrt(m_r * m_r - p * p) / std::sqrt(1.0 + m * m);
+    if (!(s > lo && s < hi))
+        s = 0.5 * (lo + hi);
+    double last_step = hi - lo;
+    for (int i = 0; i < 200; ++i) {
+        double df = 0.0;
+        const double fs = f(s, df);
+        if (std::fabs(fs) <= 1e-13)
+            return s;
+        (fs < 0.0 ? lo : hi) = s;
+        if (hi - lo <= 1e-12 * w)
+            break;
+        double next = s - fs / df;
+        if (!(next > lo && next < hi) || !(std::fabs(next - s) < 0.5 * last_step))
+            next = 0.5 * (lo + hi);
+        last_step = std::fabs(next - s);
+        s = next;
     }
     return 0.5 * (lo + hi);
 }
 
 double ContactProfile::along_ray(double g) const noexcept
 {
-    if (m_cutter.shape() == tool::Shape::flat)
-        return m_reach;
-    if (m_cutter.shape() == tool::Shape::ball && m_margin == 0.0)
-        return m_r * g / std::sqrt(1.0 + g * g);
-    double lo = 0.0, hi = m_reach;
-    for (int i = 0; i < 40; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (slope(mid) < g ? lo : hi) = mid;
+    // t_m' is 0 out to the margin, then the base profile's slope: where it
+    // meets g, in closed form for every shape.
+    if (!(g > 0.0))
+        return 0.0;
+    const auto arc = [g](double rc) { return rc * g / std::sqrt(1.0 + g * g); };
+    double r = m_reach;
+    switch (m_cutter.shape()) {
+    case tool::Shape::flat:
+        r = m_reach;
+        break;
+    case tool::Shape::ball:
+        r = m_margin + arc(m_r);
+        break;
+    case tool::Shape::bull:
+        r = m_margin + m_flat + arc(m_arc);
+        break;
+    case tool::Shape::vbit:
+        r = g <= m_cone ? m_margin + m_flat : m_reach;
+        break;
+    case tool::Shape::tapered_ball:
+        r = g <= m_cone ? m_margin + arc(m_arc) : m_reach;
+        break;
     }
-    return 0.5 * (lo + hi);
+    return std::min(r, m_reach);
 }
 
 } // namespace basso::morph

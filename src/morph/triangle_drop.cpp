@@ -72,29 +72,76 @@ double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
                      point_segment({x1, y1}, a, b)});
 }
 
+/// Distance between the segments a-b and c-d: 0 when they cross, else at
+/// an end of one of them.
+double segment_segment(P2 a, P2 b, P2 c, P2 d)
+{
+    const auto cross = [](P2 o, P2 p, P2 q) {
+        return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    };
+    const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+    if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+        ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+        return 0.0;
+    return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
+                     point_segment(d, a, b)});
+}
+
+/// Distance between a triangle (a segment: {a, b, b}) and the segment a-b:
+/// 0 when an end lies inside it, else the nearest of its edges.
+double triangle_segment(const std::array<P2, 3>& t, P2 a, P2 b)
+{
+    const auto cross = [](P2 o, P2 p, P2 q) {
+        return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    };
+    const double area = cross(t[0], t[1], t[2]);
+    if (area != 0.0) {
+        const double s0 = cross(t[0], t[1], a) * area, s1 = cross(t[1], t[2], a) * area,
+                     s2 = cross(t[2], t[0], a) * area;
+        if (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0)
+            return 0.0;
+    }
+    return std::min({segment_segment(a, b, t[0], t[1]), segment_segment(a, b, t[1], t[2]),
+                     segment_segment(a, b, t[2], t[0])});
+}
+
 /// max over one closed triangle (a segment: {a, b, b}) within reach of the
 /// axis at the local origin of h_lin - t.
 class Solver {
 public:
     explicit Solver(const ContactProfile& profile) : m_p(profile), m_r(profile.radius()) {}
 
-    double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    /// The maximum, and in `at` a point of the triangle (relative to the
+    /// axis) that attains it.
+    double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
     {
         double best = minus_inf;
+        P2 q;
         for (int i = 0; i < 3; ++i) {
             const double d = norm(p[i].x, p[i].y);
-            if (d <= m_r * (1.0 + 1e-12))
-                best = std::max(best, z[i] - m_p.t(d));
-            best = std::max(best, edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3]));
+            if (d <= m_r * (1.0 + 1e-12) && z[i] - m_p.t(d) > best) {
+                best = z[i] - m_p.t(d);
+                at = p[i];
+            }
+            const double v = edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3], q);
+            if (v > best) {
+                best = v;
+                at = q;
+            }
         }
-        return std::max(best, facet(p, z));
+        const double v = facet(p, z, q);
+        if (v > best) {
+            best = v;
+            at = q;
+        }
+        return best;
     }
 
 private:
     /// The segment a-b: its line at distance q from the axis, the foot of the
     /// perpendicular at s = 0, a at s = sa; the best point of the chord of
     /// the disk clamped into the segment (concave along the line).
-    double edge(P2 a, double za, P2 b, double zb) const
+    double edge(P2 a, double za, P2 b, double zb, P2& at) const
     {
         const double dx = b.x - a.x, dy = b.y - a.y, len = norm(dx, dy);
         if (len == 0.0)
@@ -108,13 +155,14 @@ private:
         if (lo > hi)
             return minus_inf;
         const double m = (zb - za) / len;
-        const double s = std::clamp(m_p.along_line(m, q, w), lo, hi);
+        const double s = m_p.along_line(m, q, w, lo, hi);
+        at = {a.x + (s - sa) * ex, a.y + (s - sa) * ey};
         return za + (s - sa) * m - m_p.t(norm(s, q));
     }
 
     /// The facet's interior: the point d* uphill of the axis (the axis on a
     /// level facet), when it lies in the triangle.
-    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z) const
+    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
     {
         const double ux = p[1].x - p[0].x, uy = p[1].y - p[0].y;
         const double vx = p[2].x - p[0].x, vy = p[2].y - p[0].y;
@@ -134,6 +182,7 @@ private:
         const double l1 = (wx * vy - wy * vx) / det, l2 = (ux * wy - uy * wx) / det;
         if (!(l1 >= 0.0 && l2 >= 0.0 && l1 + l2 <= 1.0))
             return minus_inf; // the best point is on an edge or a vertex
+        at = {x, y};
         return z[0] + gx * wx + gy * wy - m_p.t(d);
     }
 
@@ -148,6 +197,18 @@ TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter,
 {
     m_h = detail::material_heights(field, "drop cutter", m_storage);
     m_reach = m_profile.radius() * (1.0 + 1e-12);
+    // t' continuous on [0, reach) (the margin's flat start joins t'(0) = 0).
+    const tool::Shape shape = cutter.shape();
+    m_smooth = shape == tool::Shape::ball || shape == tool::Shape::bull ||
+               shape == tool::Shape::tapered_ball;
+    constexpr int table = 2048;
+    const double r2 = m_reach * m_reach;
+    m_table_scale = table / r2;
+    m_t_table.resize(table);
+    for (int i = 0; i < table; ++i)
+        // Rounding: 1e-12 mm below t at the step's start (t's slope is finite there).
+        m_t_table[static_cast<std::size_t>(i)] =
+            m_profile.t(std::sqrt(r2 * i / table)) * (1.0 - 1e-12) - 1e-12;
 }
 
 TriangleDrop::Box TriangleDrop::blocks_near(double x0, double y0, double x1, double y1) const
@@ -172,10 +233,8 @@ template <class F> void TriangleDrop::faces_of(int r, int c, const F& f) const
     f(Face{r, c, 1});
 }
 
-double TriangleDrop::face_local(const Face& f, double x, double y) const
+void TriangleDrop::corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const
 {
-    const HeightField& fld = *m_field;
-    std::array<int, 3> rr{}, cc{};
     if (f.k == 2) {
         const int r2 = m_rows == 1 ? f.r : f.r + 1, c2 = m_rows == 1 ? f.c + 1 : f.c;
         rr = {f.r, r2, r2};
@@ -193,6 +252,20 @@ double TriangleDrop::face_local(const Face& f, double x, double y) const
             cc = f.k == 0 ? std::array<int, 3>{w, e, w} : std::array<int, 3>{e, e, w};
         }
     }
+}
+
+double TriangleDrop::face_local(const Face& f, double x, double y) const
+{
+    double gx = 0.0, gy = 0.0;
+    return face_local(f, x, y, gx, gy, false);
+}
+
+double TriangleDrop::face_local(const Face& f, double x, double y, double& gx, double& gy,
+                                bool gradient) const
+{
+    const HeightField& fld = *m_field;
+    std::array<int, 3> rr{}, cc{};
+    corners(f, rr, cc);
     std::array<P2, 3> p;
     std::array<double, 3> z{};
     for (int i = 0; i < 3; ++i) {
@@ -201,7 +274,27 @@ double TriangleDrop::face_local(const Face& f, double x, double y) const
         z[static_cast<std::size_t>(i)] =
             height(rr[static_cast<std::size_t>(i)], cc[static_cast<std::size_t>(i)]);
     }
-    return Solver(m_profile).triangle(p, z);
+    P2 at;
+    const double v = Solver(m_profile).triangle(p, z, at);
+    if (gradient) {
+        // g(p) = max over q of h(q) - t(|q - p|) is concave, and >= the
+        // concave h(q*) - t(|q* - p'|) that touches it at p: where that is
+        // differentiable in p' (t' continuous at rho = |q* - p|, the contact
+        // strictly within reach) g is too, with the same gradient
+        // t'(rho) (q* - p) / rho. Else NaN: no gradient.
+        gx = gy = std::numeric_limits<double>::quiet_NaN();
+        const double rho = norm(at.x, at.y);
+        if (v > minus_inf && m_smooth && rho < m_profile.radius() * (1.0 - 1e-6)) {
+            const double k = rho > 0.0 ? m_profile.slope(rho) : 0.0;
+            if (rho == 0.0 || k == 0.0) {
+                gx = gy = 0.0;
+            } else {
+                gx = k * at.x / rho;
+                gy = k * at.y / rho;
+            }
+        }
+    }
+    return v;
 }
 
 double TriangleDrop::face_at(const Face& f, double x, double y) const
@@ -223,14 +316,31 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
             continue;
         for (int c = b.c0; c <= b.c1; ++c) {
             const double bx = std::max({0.0, fld.x_of(c) - x, x - fld.x_of(c + dc)});
-            const double near = norm(bx, by);
-            if (near > m_reach)
+            const double near2 = bx * bx + by * by;
+            if (near2 > m_reach * m_reach)
                 continue;
             const double top = std::max(
                 {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
             // No point of the block is higher or nearer the axis.
-            if (!(top - m_profile.t(near) > best.z))
+            if (!(top - t_below(near2) > best.z))
                 continue;
+            if (dr == 1 && dc == 1) {
+                std::array<double, 4> corner{};
+                const double off = block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0, corner);
+                if (off < std::numeric_limits<double>::infinity()) {
+                    if (!(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > best.z))
+                        continue;
+                    for (int k = 0; k < 2; ++k) {
+                        const Face f{r, c, k};
+                        if (!(face_tangent(f, corner) + off > best.z))
+                            continue;
+                        const double v = face_local(f, x, y);
+                        if (v > best.z)
+                            best = {v, f};
+                    }
+                    continue;
+                }
+            }
             faces_of(r, c, [&](const Face& f) {
                 const double v = face_local(f, x, y);
                 if (v > best.z)
@@ -239,6 +349,165 @@ TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) cons
         }
     }
     return best;
+}
+
+double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex, double ey,
+                                   double half, double z_mid, double z_slope,
+                                   std::array<double, 4>& corner) const
+{
+    const HeightField& fld = *m_field;
+    const double x0 = fld.x_of(c), x1 = fld.x_of(c + 1), yn = fld.y_of(r), ys = fld.y_of(r + 1);
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (yn + ys);
+    const double wx = cx - px, wy = cy - py, d = norm(wx, wy);
+    if (!(d < m_profile.radius() * (1.0 - 1e-9)))
+        return std::numeric_limits<double>::infinity();
+    // phi(q, s) = t(|q - p - s e|) >= t(d) + k u . ((q - c) - s e), u = (c - p) / d,
+    // k = t'(d) (0 at the axis: t >= t(0) = 0 is a tangent there too).
+    const double k = d > 0.0 ? m_profile.slope(d) : 0.0;
+    const double ux = d > 0.0 ? wx / d : 0.0, uy = d > 0.0 ? wy / d : 0.0;
+    const double hx = 0.5 * (x1 - x0) * k * ux, hy = 0.5 * (yn - ys) * k * uy;
+    // h - k u . (v - c) at the corners NW, NE, SW, SE.
+    corner = {height(r, c) + hx - hy, height(r, c + 1) - hx - hy, height(r + 1, c) + hx + hy,
+              height(r + 1, c + 1) - hx + hy};
+    // Linear in s: at an end of [-half, half].
+    const double ku = k * (ux * ex + uy * ey);
+    const double along = std::max((ku - z_slope) * half, -(ku - z_slope) * half);
+    // Rounding: the terms are a few mm, each off by ~1e-16 of it.
+    return -m_profile.t(d) + along - z_mid + 1e-9;
+}
+
+double TriangleDrop::face_tangent(const Face& f, const std::array<double, 4>& corner) const
+{
+    // The corners of face k (corners()): SW-NE diagonal: {SW, SE, NE},
+    // {SW, NE, NW}; NW-SE diagonal: {SW, SE, NW}, {SE, NE, NW}.
+    const double nw = height(f.r, f.c), ne = height(f.r, f.c + 1);
+    const double sw = height(f.r + 1, f.c), se = height(f.r + 1, f.c + 1);
+    if (std::abs(sw - ne) <= std::abs(nw - se))
+        return f.k == 0 ? std::max({corner[2], corner[3], corner[1]})
+                        : std::max({corner[2], corner[1], corner[0]});
+    return f.k == 0 ? std::max({corner[2], corner[3], corner[0]})
+                    : std::max({corner[3], corner[1], corner[0]});
+}
+
+double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, double z1,
+                         double prune) const
+{
+    const HeightField& fld = *m_field;
+    const double reach = m_profile.radius();
+    const Box bx_ = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
+                                std::max(ax, bx) + reach, std::max(ay, by) + reach);
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    const double len = norm(bx - ax, by - ay);
+    const double ex = len > 0.0 ? (bx - ax) / len : 1.0, ey = len > 0.0 ? (by - ay) / len : 0.0;
+    const double mx = 0.5 * (ax + bx), my = 0.5 * (ay + by);
+    const double slope = len > 0.0 ? (z1 - z0) / len : 0.0;
+    const double low = std::min(z0, z1) + prune;
+    constexpr double e = 1e-6; // secant length (mm), as GridLineScan's
+    double worst = minus_inf;
+    for (int r = bx_.r0; r <= bx_.r1; ++r) {
+        const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+        for (int c = bx_.c0; c <= bx_.c1; ++c) {
+            const double d = box_segment(fld.x_of(c), fld.x_of(c + dc), ys, yn, {ax, ay}, {bx, by});
+            if (d > m_reach)
+                continue;
+            const double top = std::max(
+                {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
+            const double bound = top - t_below(d * d);
+            if (!(bound > low))
+                continue;
+            std::array<double, 4> corner{};
+            const double off = dr == 1 && dc == 1 ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len,
+                                                                  0.5 * (z0 + z1), slope, corner)
+                                                  : std::numeric_limits<double>::infinity();
+            const bool has_tangent = off < std::numeric_limits<double>::infinity();
+            if (has_tangent &&
+                !(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > prune))
+                continue;
+            faces_of(r, c, [&](const Face& f) {
+                if (worst > prune)
+                    return;
+                const double tangent = has_tangent ? face_tangent(f, corner) + off
+                                                   : std::numeric_limits<double>::infinity();
+                if (!(tangent > prune))
+                    return;
+                // The face's own bound: its highest vertex minus t at its
+                // distance from the segment (the block's other face may be
+                // nearer and higher).
+                std::array<int, 3> rr{}, cc{};
+                corners(f, rr, cc);
+                std::array<P2, 3> q;
+                double face_top = minus_inf;
+                for (std::size_t i = 0; i < 3; ++i) {
+                    q[i] = {fld.x_of(cc[i]), fld.y_of(rr[i])};
+                    face_top = std::max(face_top, height(rr[i], cc[i]));
+                }
+                const double fd = triangle_segment(q, {ax, ay}, {bx, by});
+                if (fd > m_reach || !(face_top - t_below(fd * fd) > low))
+                    return;
+                const double face_bound = std::min(bound, face_top - t_below(fd * fd));
+                const auto g = [&](double u) { return face_local(f, ax + u * ex, ay + u * ey); };
+                // At each end the tangent (the exact gradient, where there
+                // is one) or else the secant just outside.
+                const auto g_slope = [&](double u, double& slope_out) {
+                    double gx = 0.0, gy = 0.0;
+                    const double val = face_local(f, ax + u * ex, ay + u * ey, gx, gy, true);
+                    slope_out = gx * ex + gy * ey; // NaN: none
+                    return val;
+                };
+                double v[3] = {face_bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
+                int n = 1;
+                double k0 = 0.0, k1 = 0.0;
+                const double g0 = g_slope(0.0, k0), g1 = g_slope(len, k1);
+                if (g0 > minus_inf) {
+                    if (std::isfinite(k0)) {
+                        v[n] = g0;
+                        k[n++] = k0;
+                    } else {
+                        const double gm = g(-e);
+                        if (gm > minus_inf) {
+                            v[n] = g0;
+                            k[n++] = (g0 - gm) / e;
+                        }
+                    }
+                }
+                if (g1 > minus_inf) {
+                    if (!std::isfinite(k1)) {
+                        const double gp = g(len + e);
+                        k1 = gp > minus_inf ? (gp - g1) / e
+                                            : std::numeric_limits<double>::quiet_NaN();
+                    }
+                    if (std::isfinite(k1)) {
+                        k[n] = k1;
+                        v[n] = g1 - k1 * len;
+                        ++n;
+                    }
+                }
+                // min over the lines minus the chord: concave, piecewise
+                // linear, so at an end or where two lines cross.
+                const auto env = [&](double u) {
+                    double m = v[0] + k[0] * u;
+                    for (int i = 1; i < n; ++i)
+                        m = std::min(m, v[i] + k[i] * u);
+                    return m - (z0 + slope * u);
+                };
+                double top_dip = std::max(env(0.0), env(len));
+                for (int i = 0; i < n; ++i)
+                    for (int j = i + 1; j < n; ++j)
+                        if (k[i] != k[j]) {
+                            const double u = (v[j] - v[i]) / (k[i] - k[j]);
+                            if (u > 0.0 && u < len)
+                                top_dip = std::max(top_dip, env(u));
+                        }
+                // Rounding of the secants' slopes: ~1e-8, over a segment; a
+                // tangent's slope from a contact point solved to ~1e-13 mm in
+                // value may be off by ~sqrt(1e-13 / R): 1e-6 covers both.
+                worst = std::max(worst, std::min(tangent, top_dip + 1e-6 * (1.0 + len)));
+            });
+            if (worst > prune)
+                return worst;
+        }
+    }
+    return worst;
 }
 
 double TriangleDrop::face_bound(const Face& f, double ax, double ay, double bx, double by) const
