@@ -83,6 +83,7 @@ toolpath::MillJob mill_job(const JobSpec& spec, std::size_t k, double thickness)
     job.pattern = finish.pattern;
     job.climb = finish.climb;
     job.tolerance_mm = spec.tolerance_mm;
+    job.surface = spec.surface;
     job.finish_cutting = finish.cutting;
     job.safe_z_mm = spec.safe_z_mm;
     job.boundary = spec.boundary;

@@ -242,6 +242,12 @@ void JobLoader::read_root(JobTable& t)
         t.fail("tolerance_mm", e.problem());
     }
     m_job.safe_z_mm = t.positive("safe_z_mm").value_or(m_job.safe_z_mm);
+    if (const auto surface = t.text("surface")) {
+        if (*surface != "points" && *surface != "triangles")
+            t.fail("surface", "must be \"points\" or \"triangles\", got \"" + *surface + "\"");
+        m_job.surface =
+            *surface == "triangles" ? toolpath::Surface::triangles : toolpath::Surface::points;
+    }
     m_job.max_memory_gb = t.positive("max_memory_gb").value_or(0.0);
     m_job.max_gcode_mb = t.positive("max_gcode_mb").value_or(m_job.max_gcode_mb);
     m_job.grid_mm = t.positive("grid_mm");

@@ -58,6 +58,8 @@ struct JobSpec {
     double max_memory_gb = 0.0; ///< max_memory_gb (or --max-memory); 0: the machine's
     double max_gcode_mb = default_max_gcode_mb; ///< max_gcode_mb
     double safe_z_mm = toolpath::default_safe_z_mm;
+    /// What the finishing rasters are exact for (key `surface`: "points" or "triangles").
+    toolpath::Surface surface = toolpath::Surface::points;
     std::optional<double> grid_mm; ///< machine grid (default: the relief's)
     bool arcs = true;
     std::vector<JobOperation> operations;

@@ -34,6 +34,7 @@ struct MillOptions {
     double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
     double max_gcode_mb = default_max_gcode_mb;
     std::string pattern = "zigzag", boundary = "stock", direction = "climb";
+    std::string surface = "points";
     std::string toolpath_png;
     bool die = false, force = false, no_arcs = false;
 };
@@ -116,6 +117,10 @@ void add_options(CLI::App& app, MillOptions& o)
     app.add_option("--direction", o.direction,
                    "one-way passes: climb (default) | conventional (M3 spindle)")
         ->check(CLI::IsMember({"climb", "conventional"}));
+    app.add_option("--surface", o.surface,
+                   "finishing rasters exact for the cell centres (points, default) or for the "
+                   "triangulated surface relief.stl shows (triangles: 5-30x the planning time)")
+        ->check(CLI::IsMember({"points", "triangles"}));
     app.add_option("--tolerance", o.tolerance,
                    "mm the path may rise above the surface (10% of it below; default " +
                        number_text(default_tolerance_mm) + ")");
@@ -271,6 +276,8 @@ toolpath::MillJob make_job(const MillOptions& o, const Tools& t)
             parse_length_or_percent(o.stepover, "--stepover").resolve(t.finish.cutter.diameter());
     }
     job.tolerance_mm = o.tolerance;
+    job.surface =
+        o.surface == "triangles" ? toolpath::Surface::triangles : toolpath::Surface::points;
     job.angle_deg = o.angle;
     job.pattern = naming_settings(mill_flags, [&] { return toolpath::parse_pattern(o.pattern); });
     job.climb = o.direction == "climb";

@@ -300,3 +300,23 @@ TEST_CASE("mill takes a user post file that inherits a shipped one")
     CHECK(bad.err.find("arcs.mode") != std::string::npos);
     CHECK(!std::filesystem::exists(dir / "bad.gc"));
 }
+
+TEST_CASE("mill --surface triangles plans its finishing on the triangulated surface")
+{
+    test::TempDir dir;
+    io::write_exr(dir / "in.exr", medal(40, 0.25));
+    auto mill = [&](const std::string& surface) {
+        const auto result =
+            run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / (surface + ".ngc")) +
+                      " --post linuxcnc --tool ball:2 --stepover 0.5 --surface " + surface);
+        INFO(result.err);
+        REQUIRE(result.exit_code == 0);
+        return test::read_file(dir / (surface + ".ngc"));
+    };
+    // The triangles lie above the points between cell centres: another program.
+    CHECK(mill("triangles") != mill("points"));
+    const auto bad = run_basso("-q mill " + q(dir / "in.exr") + " -o " + q(dir / "x.ngc") +
+                               " --post linuxcnc --tool ball:2 --surface mesh");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--surface") != std::string::npos);
+}

@@ -212,6 +212,10 @@ TEST_CASE("broken job files exit 2 naming the file and the key")
     {
         expect_broken("tolerance_mm = 1e-9\n" + job, "tolerance_mm");
     }
+    SECTION("a surface that is neither points nor triangles")
+    {
+        expect_broken("surface = \"mesh\"\n" + job, "surface");
+    }
     SECTION("unknown post")
     {
         expect_broken(replaced(job, "\"grbl\"", "\"nope\""), "post");
