@@ -7,8 +7,8 @@
 /// Read as LinuxCNC reads it:
 /// - numbered parameters #1 .. #5601 (unset ones read 0; #5220 reads 1, the
 ///   G54 system; #5210-#5213 the G92 offset; #5400 the tool in the spindle;
-///   #5420-#5428 the position in program coordinates and units), local #<name> and global #<_name> named parameters (an
-///   unset one is an error naming it), and the read-only globals #<_x> #<_y>
+///   #5420-#5428 the position in program coordinates and units), local #<name> and global #<_name>
+///   named parameters (an unset one is an error naming it), and the read-only globals #<_x> #<_y>
 ///   #<_z> #<_metric> #<_imperial> #<_absolute> #<_incremental> #<_feed>
 ///   #<_rpm> #<_current_tool> #<_selected_tool> #<_plane> #<_motion_mode>
 ///   #<_coord_system> #<_value> #<_value_returned>;
