@@ -206,25 +206,7 @@ inline Rs274Result run_rs274_in(const std::string& rs274, const std::filesystem:
     const std::string command = "cd '" + folder.string() + "' && HOME='" + folder.string() + "' " +
                                 rs274 + (ini.empty() ? "" : " -i '" + ini + "'") +
                                 " -t tools.tbl -g '" + file + "' 2>rs274.err </dev/null";
-    Rs274Result result;
-    FILE* pipe = popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
-        out.append(buffer, n);
-    const int status = pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::istringstream lines(out);
-    std::string line;
-    while (std::getline(lines, line))
-        if (!line.empty())
-            result.commands.push_back(parse_canon(line));
-    std::istringstream errors(read_file(err));
-    while (std::getline(errors, line))
-        if (line != "executing" && !line.empty())
-            result.errors += line + "\n";
-    return result;
+    return rs274_result(command, err);
 }
 
 } // namespace basso::test

@@ -79,6 +79,31 @@ inline Canon parse_canon(const std::string& line)
     return c;
 }
 
+/// Runs the shell `command` (an rs274 -g call whose stderr goes to `err`)
+/// and reads its canonical commands, exit code and error lines.
+inline Rs274Result rs274_result(const std::string& command, const std::filesystem::path& err)
+{
+    Rs274Result result;
+    FILE* pipe = popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+        out.append(buffer, n);
+    const int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::istringstream lines(out);
+    std::string line;
+    while (std::getline(lines, line))
+        if (!line.empty())
+            result.commands.push_back(parse_canon(line));
+    std::istringstream errors(read_file(err));
+    while (std::getline(errors, line))
+        if (line != "executing" && !line.empty())
+            result.errors += line + "\n";
+    return result;
+}
+
 /// Runs `rs274 -t TOOLTABLE -g program`.
 inline Rs274Result run_rs274(const std::string& rs274, const std::filesystem::path& program)
 {
@@ -98,24 +123,7 @@ inline Rs274Result run_rs274(const std::string& rs274, const std::filesystem::pa
     const std::string command = "HOME='" + folder.string() + "' " + rs274 + " -t '" +
                                 tools.string() + "' -g '" + program.string() + "' 2>'" +
                                 err.string() + "' </dev/null";
-    Rs274Result result;
-    FILE* pipe = popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
-        out.append(buffer, n);
-    const int status = pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::istringstream lines(out);
-    std::string line;
-    while (std::getline(lines, line))
-        if (!line.empty())
-            result.commands.push_back(parse_canon(line));
-    std::istringstream errors(read_file(err));
-    while (std::getline(errors, line))
-        if (line != "executing" && !line.empty())
-            result.errors += line + "\n";
+    Rs274Result result = rs274_result(command, err);
     std::filesystem::remove(tools);
     std::filesystem::remove(err);
     return result;
