@@ -24,7 +24,7 @@ double attenuate(std::span<float> x, std::span<const std::uint8_t> mask, double 
     // x * (|x|/a)^(b-1) = sign(x) a^(1-b) |x|^b, written so that float stays in range.
     const float inv_a = static_cast<float>(1.0 / a);
     const float e = static_cast<float>(b - 1.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         if (x[k] != 0.0f)
             x[k] *= std::exp(e * std::log(std::fabs(x[k]) * inv_a));

@@ -101,7 +101,7 @@ void vertical(const float* in, int rows, int cols, const BigVector<float>& w, fl
 #pragma omp parallel
     {
         std::vector<const float*> src(w.size());
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 8)
         for (int r = 0; r < rows; ++r) {
             const int k0 = std::max(-radius, -r), k1 = std::min(radius, rows - 1 - r);
             for (int k = k0; k <= k1; ++k)
@@ -122,7 +122,7 @@ void horizontal(float* data, int rows, int cols, const BigVector<float>& w)
         std::vector<const float*> src(w.size());
         for (std::size_t k = 0; k < w.size(); ++k)
             src[k] = buf.data() + k;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 8)
         for (int r = 0; r < rows; ++r) {
             float* row = data + static_cast<std::size_t>(r) * cols;
             std::copy(row, row + cols, buf.begin() + radius);
@@ -136,7 +136,7 @@ BigVector<float> blur_weights(std::span<const std::uint8_t> mask, int rows, int 
                               const BigVector<float>& w, BigVector<float>& tmp)
 {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         tmp[k] = static_cast<float>(mask[k]);
     BigVector<float> weight(mask.size());
@@ -151,7 +151,7 @@ void blur_one(std::span<float> x, std::span<const std::uint8_t> mask, int rows, 
     vertical(x.data(), rows, cols, w, tmp.data());
     horizontal(tmp.data(), rows, cols, w);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         x[k] = mask[k] ? tmp[k] / weight[k] : 0.0f;
 }
@@ -159,7 +159,7 @@ void blur_one(std::span<float> x, std::span<const std::uint8_t> mask, int rows, 
 void zero_masked(std::span<float> x, std::span<const std::uint8_t> mask)
 {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         x[k] = mask[k] ? x[k] : 0.0f;
 }
@@ -196,13 +196,13 @@ void unsharp_mask(std::span<const std::span<float>> fields, std::span<const std:
         std::copy(x.begin(), x.end(), low.begin());
         blur_one(low, mask, rows, cols, w1, weight, tmp);
         // x := x - low (the detail), zero where masked so it never leaks back.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
         for (std::ptrdiff_t k = 0; k < n; ++k)
             x[k] = mask[k] ? x[k] - low[k] : 0.0f;
         if (sigma2 > 0.0)
             blur_one(x, mask, rows, cols, w2, weight2, tmp);
         const float a = static_cast<float>(alpha);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
         for (std::ptrdiff_t k = 0; k < n; ++k)
             x[k] = low[k] + a * x[k];
     }

@@ -94,7 +94,7 @@ BigVector<std::uint8_t> threshold(std::span<float> x, std::span<float> y,
 {
     BigVector<std::uint8_t> c(valid.size());
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(valid.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const bool keep =
             valid[k] && std::fabs(x[k]) <= tau && (y.empty() || std::fabs(y[k]) <= tau);
@@ -138,7 +138,7 @@ BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
     forward_gradient(h, p.fg, p.rows, p.cols, gx, gy);
     // Pixels whose both faces lie inside the foreground: silhouette jumps excluded.
     BigVector<std::uint8_t> valid(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < p.rows; ++r)
         for (int c = 0; c < p.cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * p.cols + c;
@@ -170,7 +170,7 @@ BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
     BigVector<float> lap(n);
     laplacian_5pt(h, p.fg, p.rows, p.cols, lap);
     BigVector<std::uint8_t> valid(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 1; r < p.rows - 1; ++r)
         for (int c = 1; c < p.cols - 1; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * p.cols + c;
@@ -204,7 +204,7 @@ HeightField finish(const HeightField& input, const BigVector<float>& u, const Pr
         span > 1e-12 * std::max(std::fabs(hi), std::fabs(lo)) && span > 0.0 ? target / span : 0.0;
     std::vector<float>& o = out.heights();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(u.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         o[k] = p.fg[k] ? static_cast<float>((u[k] - lo) * scale) : 0.0f;
     const HeightField::Range range = out.foreground_range();

@@ -62,7 +62,7 @@ Grid shading(const Grid& h, const Mask& m, int rows, int cols, double pixel, dou
 {
     const double l = 1.0 / std::sqrt(3.0);
     Grid s(h.size(), 0.0f);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t i = static_cast<std::size_t>(r) * cols + c;
@@ -125,7 +125,7 @@ Mask eroded(const Mask& m, int rows, int cols, double radius)
     // in row r + dy the nearest lies run - 1 columns away (or more).
     const int reach = static_cast<int>(std::floor(radius));
     Mask out(m.size(), 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             bool keep = m[static_cast<std::size_t>(r) * cols + c] != 0;

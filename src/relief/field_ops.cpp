@@ -16,7 +16,7 @@ bool is_fg(std::span<const std::uint8_t> fg, std::size_t k)
 void forward_gradient(std::span<const float> heights, std::span<const std::uint8_t> fg, int rows,
                       int cols, std::span<float> gx, std::span<float> gy)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * cols + c;
@@ -31,7 +31,7 @@ void forward_gradient(std::span<const float> heights, std::span<const std::uint8
 void backward_divergence(std::span<const float> gx, std::span<const float> gy, int rows, int cols,
                          std::span<float> div)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * cols + c;
@@ -44,7 +44,7 @@ void backward_divergence(std::span<const float> gx, std::span<const float> gy, i
 void laplacian_5pt(std::span<const float> heights, std::span<const std::uint8_t> fg, int rows,
                    int cols, std::span<float> out)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * cols + c;

@@ -45,7 +45,7 @@ BigVector<std::uint8_t> coarse_diagonal(const Grid& fine, const BigVector<std::u
                                         const Grid& coarse, bool neumann)
 {
     BigVector<std::uint8_t> cd(coarse.size(), 0);
-#pragma omp parallel for schedule(static) if (big(coarse))
+#pragma omp parallel for schedule(dynamic, 8) if (big(coarse))
     for (int r = 0; r < coarse.rows; ++r)
         for (int c = 0; c < coarse.cols; ++c) {
             const std::size_t k = fine.at(2 * r, 2 * c);
@@ -239,7 +239,7 @@ BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uin
                                       bool neumann)
 {
     BigVector<std::uint8_t> d(grid.size(), 0);
-#pragma omp parallel for schedule(static) if (big(grid))
+#pragma omp parallel for schedule(dynamic, 8) if (big(grid))
     for (int r = 0; r < grid.rows; ++r)
         for (int c = 0; c < grid.cols; ++c)
             if (mask[static_cast<std::size_t>(r) * grid.cols + c])

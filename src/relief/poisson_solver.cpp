@@ -56,7 +56,7 @@ double remove_mean(const BigVector<std::uint8_t>& d, BigVector<double>& v, std::
     for (std::ptrdiff_t k = 0; k < n; ++k)
         sum += v[k];
     const double mean = sum / static_cast<double>(unknowns);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         if (d[k])
             v[k] -= mean;
@@ -100,7 +100,7 @@ BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f, double& 
     BigVector<double> b(grid.size(), 0.0);
     const auto& d = diag();
     bool finite = true;
-#pragma omp parallel for schedule(static) reduction(&& : finite)
+#pragma omp parallel for schedule(dynamic, 8) reduction(&& : finite)
     for (int r = 0; r < grid.rows; ++r)
         for (int c = 0; c < grid.cols; ++c) {
             const std::size_t k = grid.at(r, c);
@@ -209,7 +209,7 @@ SolveReport PoissonSolver::Impl::solve(std::span<const T> f, std::span<T> u,
     }
     if (neumann)
         remove_mean(diag(), x, unknowns);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < grid.rows; ++r)
         for (int c = 0; c < grid.cols; ++c)
             u[static_cast<std::size_t>(r) * grid.cols + c] = static_cast<T>(x[grid.at(r, c)]);

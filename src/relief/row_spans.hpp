@@ -8,6 +8,8 @@
 // Row blocks are balanced by span width, not by row count, so that both
 // threads get the same work on a model that fills one half of the image.
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -63,38 +65,54 @@ inline RowSpans make_spans(const std::uint8_t* diag, int rows, int cols, int str
     return s;
 }
 
-/// Runs body(first_row, last_row) on work-balanced row blocks: one per thread
-/// when the spans are big, else one block on the calling thread without
-/// entering OpenMP at all. (An `omp parallel if (false)` still builds a team
-/// and makes a futex call at its end; the W-cycle visits the small levels tens
-/// of thousands of times per solve, so that alone cost a sixth of the solve.)
+/// Row blocks per parallel region: a fixed number, several per thread, that
+/// the threads take one at a time. On a machine busy with other work a thread
+/// may wait for a core for a whole time slice; with one block per thread the
+/// region then waits for it, and two threads ran the solve slower than one
+/// (measured: 1600 x 1600 beside two busy processes, 0.88 s against 0.68 s on
+/// one thread). With small blocks the thread that has a core takes the work
+/// of the one that has not. Fixed, not per thread, so that sums add the same
+/// partials in the same order whatever the thread count.
+inline constexpr int region_blocks = 32;
+
+/// Runs body(first_row, last_row) on work-balanced row blocks, taken by the
+/// threads as they come, when the spans are big; else one block on the
+/// calling thread without entering OpenMP at all. (An `omp parallel if
+/// (false)` still builds a team and makes a futex call at its end; the
+/// W-cycle visits the small levels tens of thousands of times per solve, so
+/// that alone cost a sixth of the solve.)
 template <class Body> void row_blocks(const RowSpans& s, Body&& body)
 {
     if (!s.parallel) {
         body(0, s.rows());
         return;
     }
+    std::atomic<int> next{0};
 #pragma omp parallel
     {
-        int first = 0, last = 0;
-        s.block(omp_get_thread_num(), omp_get_num_threads(), first, last);
-        body(first, last);
+        for (int b = next++; b < region_blocks; b = next++) {
+            int first = 0, last = 0;
+            s.block(b, region_blocks, first, last);
+            body(first, last);
+        }
     }
 }
 
 /// Like row_blocks, for a body returning a partial sum: returns the sum of the
-/// partials, added in block order (deterministic for a given thread count).
+/// partials, added in block order (the same for every thread count).
 template <class Body> double row_blocks_sum(const RowSpans& s, Body&& body)
 {
     if (!s.parallel)
         return body(0, s.rows());
-    std::vector<double> part(static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+    std::array<double, region_blocks> part{};
+    std::atomic<int> next{0};
 #pragma omp parallel
     {
-        int first = 0, last = 0;
-        const int t = omp_get_thread_num();
-        s.block(t, omp_get_num_threads(), first, last);
-        part[static_cast<std::size_t>(t)] = body(first, last);
+        for (int b = next++; b < region_blocks; b = next++) {
+            int first = 0, last = 0;
+            s.block(b, region_blocks, first, last);
+            part[static_cast<std::size_t>(b)] = body(first, last);
+        }
     }
     double sum = 0.0;
     for (double p : part)
