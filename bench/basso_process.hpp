@@ -20,6 +20,7 @@ struct ProcessResult {
     int exit = 0;           ///< exit status; 128 killed, or posix_spawn's error
     double wall_s = 0.0;    ///< from spawn to exit
     double peak_rss_mb = 0; ///< the process's maximum resident set
+    double cpu_s = 0.0;     ///< user + system CPU seconds of the process
 };
 
 /// Runs BASSO_EXE with `args` (without the program name), the environment
@@ -64,6 +65,10 @@ inline ProcessResult run_basso(const std::vector<std::string>& args,
         wait4(pid, &status, 0, &usage);
         r.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
         r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+        const auto seconds = [](const timeval& t) {
+            return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+        };
+        r.cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
     }
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     posix_spawn_file_actions_destroy(&actions);

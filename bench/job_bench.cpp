@@ -12,8 +12,12 @@
 //
 // One JSON line per run on stdout:
 //   {"bench":"job","case":"plaque1600","width_px":1600,"cells":...,"busy":0,
-//    "threads":"default","wall_s":...,"peak_rss_mb":...,"steps":{"relief":...},"exit":0}
+//    "threads":"default","wall_s":...,"cpu_s":...,"peak_rss_mb":...,"steps":{"relief":...},
+//    "exit":0}
 // wall_s is the whole process (reading the mesh to writing report.json);
+// cpu_s its user + system CPU seconds: beside N busy processes on C cores
+// its threads get at most C / (N + threads) of the cores each, so cpu_s
+// bounds how fast a loaded run can be whatever the threading;
 // peak_rss_mb is the job process's maximum resident set (getrusage).
 #include "basso_process.hpp"
 
@@ -145,9 +149,9 @@ void run_case(const JobCase& c, int busy, bool one_thread)
     if (std::regex_search(report, m, std::regex(R"re("cols":([0-9]+),"rows":([0-9]+))re")))
         cells = std::stol(m[1]) * std::stol(m[2]);
     std::printf("{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
-                "\"threads\":\"%s\",\"wall_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
+                "\"threads\":\"%s\",\"wall_s\":%.3f,\"cpu_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
                 "\"exit\":%d}\n",
-                c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s,
+                c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s, r.cpu_s,
                 r.peak_rss_mb, steps_json(report).c_str(), r.exit);
     std::fflush(stdout);
 }
