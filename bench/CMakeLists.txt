@@ -7,7 +7,7 @@ foreach(source ${bench_sources})
   basso_warnings(${name})
   # Public headers only: the library modules, and the basso executable for
   # benchmarks that time the whole command.
-  target_link_libraries(${name} PRIVATE basso::io basso::relief basso::morph basso::toolpath
+  target_link_libraries(${name} PRIVATE basso::io basso::relief basso::morph basso::toolpath basso::design
                                         basso::gcode basso::sim OpenMP::OpenMP_CXX)
   target_compile_definitions(${name} PRIVATE BASSO_EXE="$<TARGET_FILE:basso>"
                                                BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"

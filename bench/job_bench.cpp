@@ -148,11 +148,12 @@ void run_case(const JobCase& c, int busy, bool one_thread)
     long cells = 0;
     if (std::regex_search(report, m, std::regex(R"re("cols":([0-9]+),"rows":([0-9]+))re")))
         cells = std::stol(m[1]) * std::stol(m[2]);
-    std::printf("{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
-                "\"threads\":\"%s\",\"wall_s\":%.3f,\"cpu_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
-                "\"exit\":%d}\n",
-                c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s, r.cpu_s,
-                r.peak_rss_mb, steps_json(report).c_str(), r.exit);
+    std::printf(
+        "{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
+        "\"threads\":\"%s\",\"wall_s\":%.3f,\"cpu_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
+        "\"exit\":%d}\n",
+        c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s, r.cpu_s,
+        r.peak_rss_mb, steps_json(report).c_str(), r.exit);
     std::fflush(stdout);
 }
 

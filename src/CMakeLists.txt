@@ -25,6 +25,9 @@ basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX 
 target_include_directories(basso_morph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(basso_morph PRIVATE -ffp-contract=off)
 basso_module(toolpath DEPS basso::core basso::tool basso::morph PRIVATE_DEPS OpenMP::OpenMP_CXX)
+# Compositions above relief and morph: the tool-aware relief.
+basso_module(design DEPS basso::core basso::relief basso::tool basso::morph
+             PRIVATE_DEPS OpenMP::OpenMP_CXX)
 # The G-code parser (canonical motion from any program's text) needs core
 # only, so the simulator can read G-code without the toolpath and writer.
 basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
@@ -49,7 +52,7 @@ target_compile_definitions(basso_cli PRIVATE
   BASSO_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
   BASSO_INSTALLED_POST_DIR="${CMAKE_INSTALL_PREFIX}/share/basso/postprocessors")
 target_link_libraries(basso_cli PUBLIC basso::core basso::io basso::relief basso::tool
-  basso::morph basso::toolpath basso::gcode basso::sim CLI11::CLI11 tomlplusplus::tomlplusplus
+  basso::morph basso::toolpath basso::design basso::gcode basso::sim CLI11::CLI11 tomlplusplus::tomlplusplus
   OpenMP::OpenMP_CXX)
 
 add_executable(basso cli/main.cpp)

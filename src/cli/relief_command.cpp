@@ -2,15 +2,18 @@
 #include "app.hpp"
 #include "common.hpp"
 #include "relief_input.hpp"
+#include "tool_advice.hpp"
 
 #include "basso/core/error.hpp"
 #include "basso/core/units.hpp"
+#include "basso/design/tool_aware.hpp"
 #include "basso/io/depth_image.hpp"
 #include "basso/io/png.hpp"
 #include "basso/io/preview.hpp"
 #include "basso/io/stl_export.hpp"
 #include "basso/relief/compress.hpp"
 #include "basso/relief/detail.hpp"
+#include "basso/tool/tool_library.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -35,6 +38,13 @@ struct ReliefOptions {
     bool preview_compare = false;
     std::string stl;
     double stl_base = 2.0;
+    std::string tool;          ///< tool-aware relief for this finishing tool
+    std::string tools;         ///< tool library for named tools
+    double tolerance = 0.01;   ///< mm
+    std::string compare_tools; ///< T1,T2,...
+    std::optional<double> scallop;
+    std::optional<double> stepover;
+    std::string post = "linuxcnc";
 };
 
 /// What the relief solver and the input loader name -> this command's options.
@@ -46,6 +56,7 @@ const SettingNames relief_flags = {
     {"a frac", "--a-frac"},         {"view", "--view"},
     {"background", "--background"}, {"width", "--width-px"},
     {"pixel", "--pixel"},           {"size", "--size-mm"},
+    {"tolerance", "--tolerance"},   {"compare tools", "--compare-tools"},
 };
 
 void add_options(CLI::App& app, ReliefOptions& o)
@@ -84,6 +95,36 @@ void add_options(CLI::App& app, ReliefOptions& o)
                  "preview: the linear rescaling beside the relief, to see what the method bought");
     app.add_option("--stl", o.stl, "printable STL of the relief on a base");
     app.add_option("--stl-base", o.stl_base, "STL base thickness in mm (default 2)");
+    app.add_option("--tool", o.tool,
+                   "tool-aware relief for this finishing tool (SPEC or a name from --tools): "
+                   "detail it cannot follow is made shallower, the result is machinable by it");
+    app.add_option("--tools", o.tools, "tool library (TOML) for named tools");
+    app.add_option("--tolerance", o.tolerance,
+                   "mm the tool may leave above the relief (default 0.01)");
+    app.add_option("--compare-tools", o.compare_tools,
+                   "T1,T2,...: per tool, the detail its cut keeps and a finishing pass's time");
+    app.add_option("--scallop", o.scallop,
+                   "--compare-tools: stepover from this scallop height, mm (default 0.01)");
+    app.add_option("--stepover", o.stepover,
+                   "--compare-tools: this stepover (mm) for every tool instead");
+    app.add_option("--post", o.post,
+                   "--compare-tools: post-processor for the time (default linuxcnc)");
+}
+
+std::vector<tool::ToolEntry> resolve_list(const std::string& list, const tool::ToolLibrary* library,
+                                          const std::string& flag)
+{
+    std::vector<tool::ToolEntry> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string item = list.substr(start, comma - start);
+        if (item.empty())
+            throw InputError(flag, "an empty tool in the list '" + list + "'");
+        out.push_back(tool::resolve_tool(item, library, flag));
+        start = comma + 1;
+    }
+    return out;
 }
 
 relief::ReliefParams make_params(const ReliefOptions& o)
@@ -112,6 +153,16 @@ void check_outputs(const ReliefOptions& o)
         check_output(o.preview, {".png"});
     if (!o.stl.empty())
         check_output(o.stl, {".stl"});
+    if (!(o.tolerance > 0) || !std::isfinite(o.tolerance))
+        throw InputError("--tolerance", "must be > 0 mm");
+    if (o.scallop && !(*o.scallop > 0 && std::isfinite(*o.scallop)))
+        throw InputError("--scallop", "must be > 0 mm");
+    if (o.stepover && !(*o.stepover > 0 && std::isfinite(*o.stepover)))
+        throw InputError("--stepover", "must be > 0 mm");
+    if ((o.scallop || o.stepover) && o.compare_tools.empty())
+        throw InputError(o.scallop ? "--scallop" : "--stepover", "needs --compare-tools");
+    if (o.scallop && o.stepover)
+        throw InputError("--scallop", "give --scallop or --stepover, not both");
     if (o.preview_compare && o.preview.empty())
         throw InputError("--preview-compare", "needs --preview FILE.png");
     if (!std::isfinite(o.stl_base) || o.stl_base < 0.0)
@@ -147,15 +198,59 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
     };
     HeightField input =
         naming_settings(relief_flags, [&] { return load_relief_input(input_options, progress); });
+    std::optional<tool::ToolLibrary> library;
+    if (!o.tools.empty())
+        library = tool::load_tool_library(o.tools);
+    const tool::ToolLibrary* lib = library ? &*library : nullptr;
+    std::optional<tool::ToolEntry> finish;
+    if (!o.tool.empty())
+        finish = tool::resolve_tool(o.tool, lib, "--tool");
+    const std::vector<tool::ToolEntry> compared =
+        o.compare_tools.empty() ? std::vector<tool::ToolEntry>{}
+                                : resolve_list(o.compare_tools, lib, "--compare-tools");
+    AdviceSettings advice_settings;
+    if (o.scallop)
+        advice_settings.scallop_mm = *o.scallop;
+    advice_settings.stepover_mm = o.stepover;
+    advice_settings.tolerance_mm = o.tolerance;
+    naming_settings(relief_flags, [&] { check_advice(compared, advice_settings); });
+    std::optional<gcode::Post> post;
+    if (!compared.empty())
+        post = naming_settings(relief_flags, [&] {
+            return gcode::load_post(o.post, {BASSO_POST_DIR, BASSO_INSTALLED_POST_DIR});
+        });
+
     relief::ReliefStats stats;
+    design::ToolAwareStats aware;
     HeightField result;
     try {
-        result = relief::compress(input, params, progress, &stats);
+        if (finish) {
+            if (!input.pixel_known())
+                throw InputError("--tool", "a tool-aware relief needs the relief's size: give "
+                                           "--size-mm W or --pixel MM");
+            design::ToolAwareOptions options;
+            options.tolerance_mm = o.tolerance;
+            result =
+                design::tool_aware_relief(input, params, finish->cutter, options, progress, &aware);
+            stats = aware.relief;
+        } else {
+            result = relief::compress(input, params, progress, &stats);
+        }
     } catch (const InputError& e) {
         if (e.source() != "input")
             rethrow_named(e, relief_flags);
         throw InputError(o.input.path.string(), e.location(), e.problem());
     }
+
+    // Everything that can fail on the input comes before the first output.
+    HeightField source = input;
+    source.set_pixel(result.pixel());
+    const relief::DetailMeasure detail = relief::measure_detail(result, source);
+    std::vector<ToolAdvice> advice;
+    if (!compared.empty())
+        advice = naming_settings(relief_flags, [&] {
+            return advise_tools(result, source, compared, advice_settings, *post);
+        });
 
     io::write_height_field(o.output, result);
     if (!o.png.empty())
@@ -172,14 +267,25 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
     std::printf("relief: %s, %dx%d cells of %.4g mm (%.1f x %.1f mm), depth %.4g mm "
                 "(ratio %.4g), %s -> %s\n",
                 relief::method_name(params.method), result.cols(), result.rows(), result.pixel(),
-                result.width_mm(), result.height_mm(), stats.output_range, stats.achieved_ratio,
+                result.width_mm(), result.height_mm(), result.foreground_range().span(),
+                stats.input_range > 0 ? result.foreground_range().span() / stats.input_range : 0.0,
                 format_seconds(seconds).c_str(), o.output.c_str());
-    HeightField source = input;
-    source.set_pixel(result.pixel());
-    const relief::DetailMeasure detail = relief::measure_detail(result, source);
     if (detail.valid())
         std::printf("detail: shade gain %.2f (linear relief 1), shade fidelity %.2f\n",
                     detail.shade_gain, detail.shade_fidelity);
+    if (finish)
+        std::printf("tool-aware for %s: the ordinary relief's cut missed %.1f %% of the "
+                    "foreground by more than %s mm; this relief is machinable by it (depth %.3g "
+                    "mm)\n",
+                    finish->name.c_str(), 100.0 * aware.unfollowed_before,
+                    number_text(o.tolerance).c_str(), result.foreground_range().span());
+    if (!advice.empty()) {
+        const std::string basis =
+            o.stepover ? "stepover " + number_text(*o.stepover) + " mm"
+                       : "scallop " + number_text(advice_settings.scallop_mm) + " mm";
+        std::printf("tools (zigzag finishing, %s):\n%s", basis.c_str(),
+                    advice_text(advice, detail).c_str());
+    }
     return 0;
 }
 

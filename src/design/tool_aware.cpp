@@ -1,0 +1,195 @@
+#include "basso/design/tool_aware.hpp"
+
+#include "basso/core/error.hpp"
+#include "basso/morph/cl_surface.hpp"
+#include "basso/relief/filters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace basso::design {
+
+namespace {
+
+using Mask = std::vector<std::uint8_t>;
+
+Mask mask_of(const HeightField& f)
+{
+    return Mask(f.mask().begin(), f.mask().end());
+}
+
+// Normalised Gaussian smoothing of `v` over `mask` at a large sigma (px):
+// the block sums of v and of the mask on a grid coarser by f = sigma / 4 are
+// blurred at sigma / f and interpolated back, their ratio is the result.
+// What this smooths at 6 tool radii (70-120 cells) has nothing finer than
+// the blocks, and the cost no longer grows with sigma. 0 outside the mask.
+std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, int cols,
+                          double sigma)
+{
+    const int f = std::max(1, static_cast<int>(sigma / 4.0));
+    const int cr = (rows + f - 1) / f, cc = (cols + f - 1) / f;
+    const auto at = [cc](int r, int c) { return static_cast<std::size_t>(r) * cc + c; };
+    std::vector<float> num(static_cast<std::size_t>(cr) * cc, 0.0f), den(num.size(), 0.0f);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+            if (mask[k]) {
+                num[at(r / f, c / f)] += v[k];
+                den[at(r / f, c / f)] += 1.0f;
+            }
+        }
+    const Mask everywhere(num.size(), 1);
+    std::span<float> fields[] = {num, den};
+    relief::masked_blur(fields, everywhere, cr, cc, sigma / f);
+
+    std::vector<float> out(v.size(), 0.0f);
+#pragma omp parallel for schedule(dynamic, 8)
+    for (int r = 0; r < rows; ++r) {
+        // Block i's centre is at fine coordinate (i + 0.5) f - 0.5.
+        const double y = std::clamp((r + 0.5) / f - 0.5, 0.0, cr - 1.0);
+        const int r0 = std::min(static_cast<int>(y), cr - 1), r1 = std::min(r0 + 1, cr - 1);
+        const double fy = y - r0;
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+            if (!mask[k])
+                continue;
+            const double x = std::clamp((c + 0.5) / f - 0.5, 0.0, cc - 1.0);
+            const int c0 = std::min(static_cast<int>(x), cc - 1), c1 = std::min(c0 + 1, cc - 1);
+            const double fx = x - c0;
+            const auto lerp = [&](const std::vector<float>& g) {
+                const double top = (1 - fx) * g[at(r0, c0)] + fx * g[at(r0, c1)];
+                const double bottom = (1 - fx) * g[at(r1, c0)] + fx * g[at(r1, c1)];
+                return (1 - fy) * top + fy * bottom;
+            };
+            const double d = lerp(den);
+            out[k] = d > 1e-9 ? static_cast<float>(lerp(num) / d) : v[k];
+        }
+    }
+    return out;
+}
+
+// Per foreground cell: how far `opened` (the tool's opening of `t`) stands
+// above t, as min(1, gap / (4 tol)); and the fraction of the foreground with
+// gap > tol.
+double unfollowed(const HeightField& t, const HeightField& opened, double tol,
+                  std::vector<float>* share)
+{
+    long long fg = 0, off = 0;
+    if (share)
+        share->assign(t.size(), 0.0f);
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (!t.mask()[k])
+            continue;
+        const double gap = opened.heights()[k] - t.heights()[k];
+        ++fg;
+        off += gap > tol;
+        if (share)
+            (*share)[k] = static_cast<float>(std::min(1.0, gap / (4.0 * tol)));
+    }
+    return fg ? static_cast<double>(off) / static_cast<double>(fg) : 0.0;
+}
+
+void check(const ToolAwareOptions& o)
+{
+    const auto bad = [](const char* key, const char* problem) { throw InputError(key, problem); };
+    if (!(o.tolerance_mm > 0))
+        bad("tolerance", "must be > 0 mm");
+    if (!(o.fine_boost >= 0))
+        bad("fine_boost", "must be >= 0");
+    if (!(o.detail_scale > 0))
+        bad("detail_scale", "must be > 0 tool radii");
+    if (!(o.damping > 0 && o.damping <= 1))
+        bad("damping", "must be in (0, 1]");
+    if (o.passes < 0)
+        bad("passes", "must be >= 0");
+}
+
+} // namespace
+
+HeightField tool_aware_relief(const HeightField& source, const relief::ReliefParams& params,
+                              const tool::Cutter& cutter, const ToolAwareOptions& options,
+                              const Progress& progress, ToolAwareStats* stats)
+{
+    check(options);
+    ToolAwareStats s;
+    const HeightField ordinary =
+        relief::compress(source, params, progress.part(0.0, 0.4), &s.relief);
+    const int rows = ordinary.rows(), cols = ordinary.cols();
+    const Mask mask = mask_of(ordinary);
+    const std::size_t n = ordinary.size();
+    const std::vector<float>& r = ordinary.heights();
+    const double tol = options.tolerance_mm;
+
+    // Step 2: boost the fine band by the share the tool cannot follow.
+    s.unfollowed_before = unfollowed(ordinary, morph::opening(ordinary, cutter), tol, nullptr);
+    s.boost = 1.0 + options.fine_boost * s.unfollowed_before;
+    std::vector<float> boosted(r.begin(), r.end());
+    if (s.boost > 1.0) {
+        std::vector<float> fine_low(r.begin(), r.end());
+        std::span<float> fields[] = {fine_low};
+        relief::masked_blur(fields, mask, rows, cols, std::max(0.5, s.relief.sigma1_px));
+        for (std::size_t k = 0; k < n; ++k)
+            if (mask[k])
+                boosted[k] += static_cast<float>((s.boost - 1.0) * (r[k] - fine_low[k]));
+    }
+    progress.update("relief: tool-aware", 0.45);
+
+    // Step 3: the detail the tool cannot follow is made shallower.
+    const double scale_px = options.detail_scale * cutter.radius() / ordinary.pixel();
+    const std::vector<float> base = smooth(boosted, mask, rows, cols, scale_px);
+    std::vector<float> w(n, 1.0f);
+    HeightField t = ordinary;
+    const auto compose = [&] {
+        for (std::size_t k = 0; k < n; ++k)
+            t.heights()[k] = mask[k] ? base[k] + w[k] * (boosted[k] - base[k]) : 0.0f;
+    };
+    compose();
+    std::vector<float> share;
+    for (int pass = 0; pass < options.passes; ++pass) {
+        if (unfollowed(t, morph::opening(t, cutter), tol, &share) == 0.0)
+            break;
+        const std::vector<float> spread = smooth(share, mask, rows, cols, 0.5 * scale_px);
+        for (std::size_t k = 0; k < n; ++k)
+            if (mask[k])
+                w[k] *= static_cast<float>(1.0 - options.damping * std::min(1.0f, spread[k]));
+        compose();
+        progress.update("relief: tool-aware", 0.45 + 0.45 * (pass + 1) / options.passes);
+    }
+
+    // Step 4: the ordinary relief's depth. Shallower detail made T shallower;
+    // the base alone is stretched back (about its lowest point), because it
+    // is smooth at the tool's scale and stretching it adds no curvature the
+    // tool cannot follow (stretching all of T did: the cut then filled more).
+    float base_min = 0.0f;
+    bool any = false;
+    for (std::size_t k = 0; k < n; ++k)
+        if (mask[k] && (!any || base[k] < base_min))
+            base_min = base[k], any = true;
+    double stretch = 1.0;
+    for (int round = 0; round < 3 && any; ++round) {
+        const HeightField::Range range = t.foreground_range();
+        if (!(range.span() > 0))
+            break;
+        stretch *= s.relief.output_range / range.span();
+        for (std::size_t k = 0; k < n; ++k)
+            if (mask[k])
+                t.heights()[k] = static_cast<float>(base_min + (base[k] - base_min) * stretch +
+                                                    w[k] * (boosted[k] - base[k]));
+    }
+    const float lowest = t.foreground_range().min;
+    for (std::size_t k = 0; k < n; ++k)
+        if (mask[k])
+            t.heights()[k] -= lowest;
+    HeightField out = morph::opening(t, cutter);
+    s.unfollowed_after = unfollowed(t, out, tol, nullptr);
+    out.clear_background(0.0f);
+    progress.done("relief: tool-aware");
+    if (stats)
+        *stats = s;
+    return out;
+}
+
+} // namespace basso::design
