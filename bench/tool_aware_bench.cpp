@@ -1,7 +1,7 @@
 // tool_aware_bench: how much of a relief's fine detail the ideal cut of a
 // tool keeps (its opening), for the ordinary relief and the tool-aware one
 // (design::tool_aware_relief).
-//   tool_aware_bench [--width-px N] [--tool SPEC] MESH...
+//   tool_aware_bench [--width-px N] [--tool SPEC] [--fine-boost K] [--detail-scale S] MESH...
 // Each mesh is rasterized from +z at N px across 80 mm (default 640),
 // compressed to 4 mm deep, and opened by the tool (default ball:3.175).
 // One JSON line per mesh and relief: the detail measure (issue 16) of the
@@ -59,6 +59,7 @@ int main(int argc, char** argv)
 {
     int width_px = 640;
     std::string tool_spec = "ball:3.175";
+    design::ToolAwareOptions options;
     std::vector<std::string> meshes;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -66,6 +67,10 @@ int main(int argc, char** argv)
             width_px = std::atoi(argv[++i]);
         else if (a == "--tool" && i + 1 < argc)
             tool_spec = argv[++i];
+        else if (a == "--fine-boost" && i + 1 < argc)
+            options.fine_boost = std::atof(argv[++i]);
+        else if (a == "--detail-scale" && i + 1 < argc)
+            options.detail_scale = std::atof(argv[++i]);
         else
             meshes.push_back(a);
     }
@@ -83,7 +88,8 @@ int main(int argc, char** argv)
         report(mesh, "ordinary", ordinary, source, cutter, seconds_since(t));
         t = std::chrono::steady_clock::now();
         design::ToolAwareStats stats;
-        const HeightField aware = design::tool_aware_relief(source, params, cutter, {}, {}, &stats);
+        const HeightField aware =
+            design::tool_aware_relief(source, params, cutter, options, {}, &stats);
         report(mesh, "tool_aware", aware, source, cutter, seconds_since(t));
     }
 }

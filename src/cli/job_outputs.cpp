@@ -179,10 +179,17 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
       << ",\"die\":" << (job.die ? "true" : "false") << ",\"relief\":{\"method\":\""
       << relief::method_name(job.relief.method) << "\",\"cols\":" << r.relief.cols()
       << ",\"rows\":" << r.relief.rows() << ",\"pixel_mm\":" << num(r.relief.pixel())
-      << ",\"depth_mm\":" << num(r.relief_stats.output_range)
+      << ",\"depth_mm\":" << num(r.relief.foreground_range().max)
       << ",\"tau\":" << num(r.relief_stats.tau)
-      << ",\"solver_iterations\":" << r.relief_stats.solver_iterations
-      << "},\"machine_grid\":{\"cols\":" << g.cols() << ",\"rows\":" << g.rows()
+      << ",\"solver_iterations\":" << r.relief_stats.solver_iterations << ",\"tool_aware\":";
+    if (r.tool_aware_for.empty())
+        o << "null";
+    else
+        o << "{\"tool\":" << quoted(r.tool_aware_for)
+          << ",\"ordinary_unfollowed\":" << num(r.tool_aware.unfollowed_before)
+          << ",\"fine_boost\":" << num(r.tool_aware.boost)
+          << ",\"depth_mm\":" << num(r.relief.foreground_range().max) << "}";
+    o << "},\"machine_grid\":{\"cols\":" << g.cols() << ",\"rows\":" << g.rows()
       << ",\"pixel_mm\":" << num(g.pixel()) << "},\"stock\":{\"width_mm\":" << num(r.stock.width)
       << ",\"height_mm\":" << num(r.stock.height) << ",\"thickness_mm\":" << num(r.stock.thickness)
       << ",\"sim_pixel_mm\":" << num(r.stock.pixel) << "},";
@@ -201,6 +208,7 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
       << ",\"detail\":{\"relief\":" << detail_json(r.relief_detail)
       << ",\"cut\":" << detail_json(r.cut_detail) << ",\"cut_keeps\":"
       << (r.relief_detail.valid() && r.cut_detail.valid() ? num(detail_kept(r)) : "null") << "}"
+      << ",\"tool_advice\":" << advice_json(r.tool_advice)
       << ",\"total\":{\"estimated_s\":" << num(estimated)
       << ",\"simulated_accelerated_s\":" << num(simulated) << ",\"cut_length_mm\":" << num(length)
       << "},\"steps\":[";
@@ -217,8 +225,14 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
     std::printf("run %s: relief %d x %d cells of %.4g mm (%.1f x %.1f mm, %.3g mm deep), "
                 "post %s\n",
                 job.name.c_str(), r.relief.cols(), r.relief.rows(), r.relief.pixel(),
-                r.relief.width_mm(), r.relief.height_mm(), r.relief_stats.output_range,
+                r.relief.width_mm(), r.relief.height_mm(), r.relief.foreground_range().max,
                 job.post.name.c_str());
+    if (!r.tool_aware_for.empty())
+        std::printf("  relief made for %s: the ordinary relief's cut would miss %.1f %% of it by "
+                    "more than %.3g mm; this one it can cut whole (relief.tool_aware = false: "
+                    "the ordinary relief)\n",
+                    r.tool_aware_for.c_str(), 100.0 * r.tool_aware.unfollowed_before,
+                    job.tolerance_mm);
     for (std::size_t k = 0; k < r.operations.size(); ++k) {
         const OperationResult& op = r.operations[k];
         std::size_t bytes = 0;
@@ -249,6 +263,9 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     "gain %.2f (%.0f %% of the relief's), fidelity %.2f\n",
                     r.relief_detail.shade_gain, r.relief_detail.shade_fidelity,
                     r.cut_detail.shade_gain, 100.0 * detail_kept(r), r.cut_detail.shade_fidelity);
+    if (!r.tool_advice.empty())
+        std::printf("  tools (zigzag finishing, scallop %.3g mm):\n%s", job.compare_scallop_mm,
+                    advice_text(r.tool_advice, r.relief_detail).c_str());
     std::string steps;
     double total = 0.0;
     for (const StepTime& s : r.steps) {

@@ -109,9 +109,19 @@ void check_later_steps(const JobSpec& job, const Progress& progress, double rows
                        "simulating on " + cells_text(stock.cols(), stock.rows()), stock.pixel);
 }
 
-HeightField make_relief(const JobSpec& job, const Progress& progress, relief::ReliefStats& stats,
-                        HeightField& source)
+/// The tool of the job's last finishing operation, or nullptr.
+const tool::ToolEntry* last_finishing_tool(const JobSpec& job)
 {
+    for (auto op = job.operations.rbegin(); op != job.operations.rend(); ++op)
+        if (op->kind == OperationKind::finishing)
+            return &op->tool;
+    return nullptr;
+}
+
+HeightField make_relief(const JobSpec& job, const Progress& progress, JobResult& r)
+{
+    relief::ReliefStats& stats = r.relief_stats;
+    HeightField& source = r.source;
     try {
         ReliefInputOptions input_options = job.input;
         input_options.memory = {job.max_memory_gb, progress.silent()};
@@ -127,7 +137,18 @@ HeightField make_relief(const JobSpec& job, const Progress& progress, relief::Re
                 job.file.string(), "",
                 "key 'relief.width_mm': " + job.input.path.string() +
                     " does not say its pixel size: give relief.width_mm or input.pixel_mm");
-        HeightField relief = relief::compress(input, job.relief, progress, &stats);
+        const tool::ToolEntry* finish = job.tool_aware ? last_finishing_tool(job) : nullptr;
+        HeightField relief;
+        if (finish) {
+            design::ToolAwareOptions options;
+            options.tolerance_mm = job.tolerance_mm;
+            relief = design::tool_aware_relief(input, job.relief, finish->cutter, options, progress,
+                                               &r.tool_aware);
+            stats = r.tool_aware.relief;
+            r.tool_aware_for = finish->name;
+        } else {
+            relief = relief::compress(input, job.relief, progress, &stats);
+        }
         source = std::move(input);
         source.set_pixel(relief.pixel());
         return relief;
@@ -281,7 +302,7 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     JobResult r;
     StepClock clock(r.steps);
     progress.update("run: relief", 0.0);
-    r.relief = make_relief(job, progress, r.relief_stats, r.source);
+    r.relief = make_relief(job, progress, r);
     clock.lap("relief");
     r.relief_z = machine_relief(job, r.relief);
     const double thickness =
@@ -327,6 +348,15 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     r.relief_detail = relief::measure_detail(r.relief_z, source_z);
     r.cut_detail = relief::measure_detail(*simulation.stock_on_relief_grid(), source_z);
     clock.lap("detail measure");
+    if (!job.compare_tools.empty()) {
+        progress.update("run: tool advice", 0.0);
+        AdviceSettings settings;
+        settings.scallop_mm = job.compare_scallop_mm;
+        settings.tolerance_mm = job.tolerance_mm;
+        r.tool_advice = advise_tools(r.relief, r.source, job.compare_tools, settings, job.post);
+        progress.done("run: tool advice");
+        clock.lap("tool advice");
+    }
     return r;
 }
 

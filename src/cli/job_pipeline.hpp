@@ -4,9 +4,11 @@
 // here; job_outputs writes the files.
 #include "job_plan.hpp"
 #include "job_spec.hpp"
+#include "tool_advice.hpp"
 
 #include "basso/core/height_field.hpp"
 #include "basso/core/progress.hpp"
+#include "basso/design/tool_aware.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/relief/compress.hpp"
 #include "basso/relief/detail.hpp"
@@ -60,6 +62,11 @@ struct JobResult {
     /// Fine detail (relief/detail.hpp) of the relief and of the final cut,
     /// both against the source, on the machine grid.
     relief::DetailMeasure relief_detail, cut_detail;
+    /// relief.tool_aware: the tool the relief was made for ("" = an ordinary
+    /// relief) and what design::tool_aware_relief did.
+    std::string tool_aware_for;
+    design::ToolAwareStats tool_aware;
+    std::vector<ToolAdvice> tool_advice; ///< relief.compare_tools
 };
 
 /// Runs the whole job in memory. Throws InputError (naming the job file and

@@ -1,4 +1,5 @@
 #include "job_spec.hpp"
+#include "tool_advice.hpp"
 
 #include "job_plan.hpp"
 #include "job_reader.hpp"
@@ -146,6 +147,34 @@ void JobLoader::read_relief(JobTable& t)
             p.tau = std::numeric_limits<double>::infinity();
         else if (*tau != "auto")
             p.tau = parse_number(*tau, "tau");
+    }
+    const auto aware = t.boolean("tool_aware");
+    if (aware && *aware && m_job.die)
+        t.fail("tool_aware", "is for a relief, not a die (the tool cuts a die's inverse)");
+    m_job.tool_aware = aware.value_or(!m_job.die);
+    if (const auto list = t.text("compare_tools")) {
+        const tool::ToolLibrary* library = m_library ? &*m_library : nullptr;
+        std::size_t start = 0;
+        while (start <= list->size()) {
+            const std::size_t comma = std::min(list->find(',', start), list->size());
+            const std::string item = list->substr(start, comma - start);
+            if (item.empty())
+                t.fail("compare_tools", "an empty tool in the list '" + *list + "'");
+            try {
+                m_job.compare_tools.push_back(tool::resolve_tool(item, library, "compare_tools"));
+            } catch (const InputError& e) {
+                t.fail("compare_tools", e.problem());
+            }
+            start = comma + 1;
+        }
+    }
+    m_job.compare_scallop_mm = t.positive("compare_scallop_mm").value_or(0.01);
+    try {
+        AdviceSettings settings;
+        settings.scallop_mm = m_job.compare_scallop_mm;
+        check_advice(m_job.compare_tools, settings);
+    } catch (const InputError& e) {
+        t.fail("compare_tools", e.problem());
     }
     p.alpha = t.positive("alpha");
     p.sigma1 = t.positive("sigma1").value_or(p.sigma1);

@@ -42,10 +42,17 @@ struct JobOperation {
 };
 
 struct JobSpec {
-    std::filesystem::path file;      ///< the job file as given
-    std::string name;                ///< program name (default: the file's stem)
-    ReliefInputOptions input;        ///< paths already resolved from the job's folder
-    relief::ReliefParams relief;     ///< depth_mm set
+    std::filesystem::path file;  ///< the job file as given
+    std::string name;            ///< program name (default: the file's stem)
+    ReliefInputOptions input;    ///< paths already resolved from the job's folder
+    relief::ReliefParams relief; ///< depth_mm set
+    /// relief.tool_aware: the relief is made for the last finishing
+    /// operation's tool (design::tool_aware_relief). Default: on, off for a die.
+    bool tool_aware = true;
+    /// relief.compare_tools ("T1,T2,..."): tool advice in the report
+    /// (tool_advice.hpp) at relief.compare_scallop_mm.
+    std::vector<tool::ToolEntry> compare_tools;
+    double compare_scallop_mm = 0.01;
     double depth_mm = 0.0;           ///< relief depth (mm)
     double stock_width_mm = 0.0;     ///< 0 = the relief's width
     double stock_height_mm = 0.0;    ///< 0 = the relief's height

@@ -267,18 +267,18 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
     std::printf("relief: %s, %dx%d cells of %.4g mm (%.1f x %.1f mm), depth %.4g mm "
                 "(ratio %.4g), %s -> %s\n",
                 relief::method_name(params.method), result.cols(), result.rows(), result.pixel(),
-                result.width_mm(), result.height_mm(), result.foreground_range().span(),
-                stats.input_range > 0 ? result.foreground_range().span() / stats.input_range : 0.0,
+                result.width_mm(), result.height_mm(), result.foreground_range().max,
+                stats.input_range > 0 ? result.foreground_range().max / stats.input_range : 0.0,
                 format_seconds(seconds).c_str(), o.output.c_str());
     if (detail.valid())
         std::printf("detail: shade gain %.2f (linear relief 1), shade fidelity %.2f\n",
                     detail.shade_gain, detail.shade_fidelity);
     if (finish)
         std::printf("tool-aware for %s: the ordinary relief's cut missed %.1f %% of the "
-                    "foreground by more than %s mm; this relief is machinable by it (depth %.3g "
-                    "mm)\n",
+                    "foreground by more than %s mm; this relief is machinable by it (its lowest "
+                    "point %.3g mm above the background)\n",
                     finish->name.c_str(), 100.0 * aware.unfollowed_before,
-                    number_text(o.tolerance).c_str(), result.foreground_range().span());
+                    number_text(o.tolerance).c_str(), result.foreground_range().min);
     if (!advice.empty()) {
         const std::string basis =
             o.stepover ? "stepover " + number_text(*o.stepover) + " mm"

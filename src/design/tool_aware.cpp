@@ -168,17 +168,29 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     for (std::size_t k = 0; k < n; ++k)
         if (mask[k] && (!any || base[k] < base_min))
             base_min = base[k], any = true;
-    double stretch = 1.0;
-    for (int round = 0; round < 3 && any; ++round) {
-        const HeightField::Range range = t.foreground_range();
-        if (!(range.span() > 0))
-            break;
-        stretch *= s.relief.output_range / range.span();
+    const auto stretched_range = [&](double stretch) {
         for (std::size_t k = 0; k < n; ++k)
             if (mask[k])
                 t.heights()[k] = static_cast<float>(base_min + (base[k] - base_min) * stretch +
                                                     w[k] * (boosted[k] - base[k]));
+        return static_cast<double>(t.foreground_range().span());
+    };
+    // The range grows about linearly with the stretch: secant steps.
+    const double want = s.relief.output_range;
+    double s0 = 1.0, f0 = stretched_range(s0) - want;
+    double s1 = 1.1, f1 = stretched_range(s1) - want;
+    for (int step = 0; step < 12 && any && std::fabs(f1) > 1e-5 * want && f1 != f0; ++step) {
+        const double next = std::max(0.0, s1 - f1 * (s1 - s0) / (f1 - f0));
+        s0 = s1, f0 = f1;
+        s1 = next, f1 = stretched_range(s1) - want;
     }
+    // What is left (nothing, unless the base is flat) by a plain scale.
+    const HeightField::Range range = t.foreground_range();
+    if (range.span() > 0)
+        for (std::size_t k = 0; k < n; ++k)
+            if (mask[k])
+                t.heights()[k] = static_cast<float>(range.min + (t.heights()[k] - range.min) *
+                                                                    want / range.span());
     const float lowest = t.foreground_range().min;
     for (std::size_t k = 0; k < n; ++k)
         if (mask[k])

@@ -63,7 +63,7 @@ TEST_CASE("relief --tool writes a relief its tool can cut")
     const HeightField aware = io::read_depth_image(dir / "out.exr");
     CHECK(missed(plain) > 0.05); // the grooves are narrower than the ball
     CHECK(missed(aware) <= 0.01);
-    CHECK(aware.foreground_range().span() <= 3.0f + 1e-4f);
+    CHECK(aware.foreground_range().max == Approx(3.0).margin(1e-3));
 }
 
 TEST_CASE("relief --compare-tools prints each tool's detail and finishing time")

@@ -176,6 +176,31 @@ TEST_CASE("the small job runs")
     CHECK(fs::exists(dir / "out" / "job.nc"));
 }
 
+TEST_CASE("a job's relief is made for its last finishing tool, and compares tools")
+{
+    test::TempDir dir;
+    const std::string job =
+        replaced(small_job(), "depth_mm = 1", "depth_mm = 1\ncompare_tools = \"ball:3,ball:1\"");
+    test::write_file(dir / "job.toml", job);
+    const auto run = run_basso("-q run " + quoted(dir / "job.toml") + " -o " + quoted(dir / "out"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string report = test::read_file(dir / "out" / "report.json");
+    CHECK(report.find("\"tool_aware\":{\"tool\":\"ball:3\"") != std::string::npos);
+    CHECK(report_number(report, "tool_advice", "finishing_s") > 0);
+    CHECK(report.find("{\"tool\":\"ball:1\",\"cut_shade_gain\"") != std::string::npos);
+    CHECK(run.out.find("relief made for ball:3") != std::string::npos);
+    CHECK(run.out.find("  tools (zigzag finishing, scallop 0.01 mm):") != std::string::npos);
+
+    test::write_file(dir / "plain.toml",
+                     replaced(small_job(), "depth_mm = 1", "depth_mm = 1\ntool_aware = false"));
+    const auto plain =
+        run_basso("-q run " + quoted(dir / "plain.toml") + " -o " + quoted(dir / "plain"));
+    REQUIRE(plain.exit_code == 0);
+    CHECK(test::read_file(dir / "plain" / "report.json").find("\"tool_aware\":null") !=
+          std::string::npos);
+}
+
 TEST_CASE("broken job files exit 2 naming the file and the key")
 {
     const std::string job = small_job();
@@ -215,6 +240,16 @@ TEST_CASE("broken job files exit 2 naming the file and the key")
     SECTION("a surface that is neither points nor triangles")
     {
         expect_broken("surface = \"mesh\"\n" + job, "surface");
+    }
+    SECTION("a tool-aware die, and tools to compare that cannot be")
+    {
+        expect_broken("die = true\n" +
+                          replaced(job, "depth_mm = 1", "depth_mm = 1\ntool_aware = true"),
+                      "relief.tool_aware");
+        expect_broken(replaced(job, "depth_mm = 1", "depth_mm = 1\ncompare_tools = \"ball:1,,\""),
+                      "relief.compare_tools");
+        expect_broken(replaced(job, "depth_mm = 1", "depth_mm = 1\ncompare_tools = \"flat:3\""),
+                      "relief.compare_tools");
     }
     SECTION("unknown post")
     {

@@ -94,8 +94,8 @@ TEST_CASE("tool-aware relief: its tool can cut it, on random sources and every t
             if (std::string(spec) == "ball:3.175") // the ordinary relief is not machinable
                 CHECK(stats.unfollowed_before > 0.05);
             CHECK(unmachinable(out, cutter, 0.01) <= 0.01);
-            CHECK(out.foreground_range().max <= 4.0f + 1e-4f);
-            CHECK(out.foreground_range().span() >= 0.8f * 4.0f);
+            CHECK(out.foreground_range().max == Approx(4.0).margin(1e-3)); // the depth asked
+            CHECK(out.foreground_range().min >= 0.0f);
             for (std::size_t k = 0; k < out.size(); ++k)
                 if (!out.mask()[k])
                     REQUIRE(out.heights()[k] == 0.0f);

@@ -28,11 +28,16 @@
 ///     tool cannot follow (stretching all of T did, and cost fidelity). The
 ///     result is the opening of T: the tool can cut all of it (its opening
 ///     is itself, except at the silhouette's foot, where the background stays
-///     at 0). Its depth is less than R's where R's deepest points lie in
-///     pockets narrower than the tool (measured: 2-9 % at 80 mm and 4 mm
-///     with a 3.175 mm ball).
+///     at 0). Its highest point is R's depth above the background; where
+///     R's deepest points lie in pockets narrower than the tool its lowest
+///     point is above 0 (measured: 0.1-0.35 mm at 80 mm and 4 mm with a
+///     3.175 mm ball), as the tool's cut of R would be.
 ///
-/// A tool that fits everywhere (u = 0: a radius -> 0) gives R back.
+/// A tool that fits everywhere (u = 0: a radius -> 0) gives R back. The
+/// constants below were chosen with bench/tool_aware_bench on four models
+/// (armadillo, bunny, elephant, the medallion) at 640 and 1000 px: a larger
+/// detail scale keeps more fidelity up to about 10 radii and loses it beyond
+/// 14 on some models; a larger fine boost trades fidelity for shade gain.
 #include "basso/core/height_field.hpp"
 #include "basso/core/progress.hpp"
 #include "basso/relief/compress.hpp"
@@ -42,8 +47,8 @@ namespace basso::design {
 
 struct ToolAwareOptions {
     double tolerance_mm = 0.01; ///< gap at which the tool "cannot follow" (> 0)
-    double fine_boost = 2.0;    ///< step 2's factor per unit of u (>= 0)
-    double detail_scale = 6.0;  ///< base / detail split, in tool radii (> 0)
+    double fine_boost = 2.5;    ///< step 2's factor per unit of u (>= 0)
+    double detail_scale = 10.0; ///< base / detail split, in tool radii (> 0)
     double damping = 0.75;      ///< step 3's reduction where the gap is 4 tol, in (0, 1]
     int passes = 4;             ///< step 3's passes (>= 0)
 };
