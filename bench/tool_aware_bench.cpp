@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,13 @@ double seconds_since(std::chrono::steady_clock::time_point t)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+double cpu_seconds()
+{
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
 void report(const std::string& mesh, const char* relief_name, const HeightField& relief,
-            const HeightField& source, const tool::Cutter& cutter, double relief_s)
+            const HeightField& source, const tool::Cutter& cutter, double relief_s, double cpu_s)
 {
     const HeightField cut = morph::opening(relief, cutter);
     const relief::DetailMeasure v = relief::measure_detail(relief, source);
@@ -44,11 +50,11 @@ void report(const std::string& mesh, const char* relief_name, const HeightField&
             off += cut.heights()[k] - relief.heights()[k] > 0.01f;
         }
     std::printf("{\"bench\":\"tool_aware\",\"mesh\":\"%s\",\"relief\":\"%s\",\"tool\":\"%s\","
-                "\"cols\":%d,\"rows\":%d,\"relief_s\":%.3f,\"virtual_gain\":%.4f,"
+                "\"cols\":%d,\"rows\":%d,\"relief_s\":%.3f,\"cpu_s\":%.3f,\"virtual_gain\":%.4f,"
                 "\"virtual_fidelity\":%.4f,\"cut_gain\":%.4f,\"cut_fidelity\":%.4f,"
                 "\"unmachinable_fraction\":%.4f,\"depth_mm\":%.4f}\n",
                 mesh.c_str(), relief_name, cutter.spec().c_str(), relief.cols(), relief.rows(),
-                relief_s, v.shade_gain, v.shade_fidelity, c.shade_gain, c.shade_fidelity,
+                relief_s, cpu_s, v.shade_gain, v.shade_fidelity, c.shade_gain, c.shade_fidelity,
                 fg ? double(off) / double(fg) : 0.0, double(relief.foreground_range().span()));
     std::fflush(stdout);
 }
@@ -84,12 +90,14 @@ int main(int argc, char** argv)
         relief::ReliefParams params;
         params.depth_mm = 4.0;
         auto t = std::chrono::steady_clock::now();
+        double cpu = cpu_seconds();
         const HeightField ordinary = relief::compress(source, params);
-        report(mesh, "ordinary", ordinary, source, cutter, seconds_since(t));
+        report(mesh, "ordinary", ordinary, source, cutter, seconds_since(t), cpu_seconds() - cpu);
         t = std::chrono::steady_clock::now();
+        cpu = cpu_seconds();
         design::ToolAwareStats stats;
         const HeightField aware =
             design::tool_aware_relief(source, params, cutter, options, {}, &stats);
-        report(mesh, "tool_aware", aware, source, cutter, seconds_since(t));
+        report(mesh, "tool_aware", aware, source, cutter, seconds_since(t), cpu_seconds() - cpu);
     }
 }

@@ -21,10 +21,26 @@ Mask mask_of(const HeightField& f)
     return Mask(f.mask().begin(), f.mask().end());
 }
 
+// The value at fine cell (r, c) of a field given per f x f block (cr x cc
+// blocks, row-major), interpolated bilinearly between block centres (block
+// i's centre is at fine coordinate (i + 0.5) f - 0.5). With f = 1 it is the
+// field itself.
+double at_fine(const std::vector<float>& g, int cr, int cc, int f, int r, int c)
+{
+    const double y = std::clamp((r + 0.5) / f - 0.5, 0.0, cr - 1.0);
+    const double x = std::clamp((c + 0.5) / f - 0.5, 0.0, cc - 1.0);
+    const int r0 = std::min(static_cast<int>(y), cr - 1), r1 = std::min(r0 + 1, cr - 1);
+    const int c0 = std::min(static_cast<int>(x), cc - 1), c1 = std::min(c0 + 1, cc - 1);
+    const double fy = y - r0, fx = x - c0;
+    const auto v = [&](int i, int j) { return g[static_cast<std::size_t>(i) * cc + j]; };
+    return (1 - fy) * ((1 - fx) * v(r0, c0) + fx * v(r0, c1)) +
+           fy * ((1 - fx) * v(r1, c0) + fx * v(r1, c1));
+}
+
 // Normalised Gaussian smoothing of `v` over `mask` at a large sigma (px):
 // the block sums of v and of the mask on a grid coarser by f = sigma / 4 are
 // blurred at sigma / f and interpolated back, their ratio is the result.
-// What this smooths at 6 tool radii (70-120 cells) has nothing finer than
+// What this smooths at 5-10 tool radii (60-200 cells) has nothing finer than
 // the blocks, and the cost no longer grows with sigma. 0 outside the mask.
 std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, int cols,
                           double sigma)
@@ -47,27 +63,38 @@ std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, 
 
     std::vector<float> out(v.size(), 0.0f);
 #pragma omp parallel for schedule(dynamic, 8)
-    for (int r = 0; r < rows; ++r) {
-        // Block i's centre is at fine coordinate (i + 0.5) f - 0.5.
-        const double y = std::clamp((r + 0.5) / f - 0.5, 0.0, cr - 1.0);
-        const int r0 = std::min(static_cast<int>(y), cr - 1), r1 = std::min(r0 + 1, cr - 1);
-        const double fy = y - r0;
+    for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * cols + c;
             if (!mask[k])
                 continue;
-            const double x = std::clamp((c + 0.5) / f - 0.5, 0.0, cc - 1.0);
-            const int c0 = std::min(static_cast<int>(x), cc - 1), c1 = std::min(c0 + 1, cc - 1);
-            const double fx = x - c0;
-            const auto lerp = [&](const std::vector<float>& g) {
-                const double top = (1 - fx) * g[at(r0, c0)] + fx * g[at(r0, c1)];
-                const double bottom = (1 - fx) * g[at(r1, c0)] + fx * g[at(r1, c1)];
-                return (1 - fy) * top + fy * bottom;
-            };
-            const double d = lerp(den);
-            out[k] = d > 1e-9 ? static_cast<float>(lerp(num) / d) : v[k];
+            const double d = at_fine(den, cr, cc, f, r, c);
+            out[k] = d > 1e-9 ? static_cast<float>(at_fine(num, cr, cc, f, r, c) / d) : v[k];
         }
-    }
+    return out;
+}
+
+// `t` averaged over f x f blocks (foreground cells only; a block with one
+// is foreground), cells f times as large. f = 1: t itself.
+HeightField block_average(const HeightField& t, int f)
+{
+    if (f == 1)
+        return t;
+    const int cr = (t.rows() + f - 1) / f, cc = (t.cols() + f - 1) / f;
+    HeightField out(cr, cc, t.pixel() * f, 0.0f);
+    std::vector<int> count(static_cast<std::size_t>(cr) * cc, 0);
+    for (int r = 0; r < t.rows(); ++r)
+        for (int c = 0; c < t.cols(); ++c)
+            if (t.foreground(r, c)) {
+                out.at(r / f, c / f) += t.at(r, c);
+                ++count[static_cast<std::size_t>(r / f) * cc + c / f];
+            }
+    for (int r = 0; r < cr; ++r)
+        for (int c = 0; c < cc; ++c) {
+            const int k = count[static_cast<std::size_t>(r) * cc + c];
+            out.set_foreground(r, c, k > 0);
+            out.at(r, c) = k > 0 ? out.at(r, c) / static_cast<float>(k) : 0.0f;
+        }
     return out;
 }
 
@@ -123,8 +150,18 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     const std::vector<float>& r = ordinary.heights();
     const double tol = options.tolerance_mm;
 
+    // The passes below only steer w, a field smooth at the tool's scale, so
+    // they look at the relief on cells of about a tenth of the tool's radius
+    // (at 0.05 mm cells and a 3.175 mm ball: 3 x 3 blocks, 1/27 of the
+    // opening's work); only the final opening is on the relief's own cells.
+    const int f = std::max(1, static_cast<int>(cutter.radius() / ordinary.pixel() / 8.0));
+    const int cr = (rows + f - 1) / f, cc = (cols + f - 1) / f;
+
     // Step 2: boost the fine band by the share the tool cannot follow.
-    s.unfollowed_before = unfollowed(ordinary, morph::opening(ordinary, cutter), tol, nullptr);
+    {
+        const HeightField coarse = block_average(ordinary, f);
+        s.unfollowed_before = unfollowed(coarse, morph::opening(coarse, cutter), tol, nullptr);
+    }
     s.boost = 1.0 + options.fine_boost * s.unfollowed_before;
     std::vector<float> boosted(r.begin(), r.end());
     if (s.boost > 1.0) {
@@ -140,7 +177,7 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     // Step 3: the detail the tool cannot follow is made shallower.
     const double scale_px = options.detail_scale * cutter.radius() / ordinary.pixel();
     const std::vector<float> base = smooth(boosted, mask, rows, cols, scale_px);
-    std::vector<float> w(n, 1.0f);
+    std::vector<float> w(n, 1.0f), w_coarse(static_cast<std::size_t>(cr) * cc, 1.0f);
     HeightField t = ordinary;
     const auto compose = [&] {
         for (std::size_t k = 0; k < n; ++k)
@@ -149,12 +186,20 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     compose();
     std::vector<float> share;
     for (int pass = 0; pass < options.passes; ++pass) {
-        if (unfollowed(t, morph::opening(t, cutter), tol, &share) == 0.0)
+        const HeightField coarse = block_average(t, f);
+        if (unfollowed(coarse, morph::opening(coarse, cutter), tol, &share) == 0.0)
             break;
-        const std::vector<float> spread = smooth(share, mask, rows, cols, 0.5 * scale_px);
-        for (std::size_t k = 0; k < n; ++k)
-            if (mask[k])
-                w[k] *= static_cast<float>(1.0 - options.damping * std::min(1.0f, spread[k]));
+        const Mask coarse_mask = mask_of(coarse);
+        const std::vector<float> spread = smooth(share, coarse_mask, cr, cc, 0.5 * scale_px / f);
+        for (std::size_t k = 0; k < w_coarse.size(); ++k)
+            if (coarse_mask[k])
+                w_coarse[k] *=
+                    static_cast<float>(1.0 - options.damping * std::min(1.0f, spread[k]));
+#pragma omp parallel for schedule(dynamic, 8)
+        for (int row = 0; row < rows; ++row)
+            for (int c = 0; c < cols; ++c)
+                w[static_cast<std::size_t>(row) * cols + c] =
+                    static_cast<float>(at_fine(w_coarse, cr, cc, f, row, c));
         compose();
         progress.update("relief: tool-aware", 0.45 + 0.45 * (pass + 1) / options.passes);
     }
