@@ -153,19 +153,11 @@ void JobLoader::read_relief(JobTable& t)
         t.fail("tool_aware", "is for a relief, not a die (the tool cuts a die's inverse)");
     m_job.tool_aware = aware.value_or(!m_job.die);
     if (const auto list = t.text("compare_tools")) {
-        const tool::ToolLibrary* library = m_library ? &*m_library : nullptr;
-        std::size_t start = 0;
-        while (start <= list->size()) {
-            const std::size_t comma = std::min(list->find(',', start), list->size());
-            const std::string item = list->substr(start, comma - start);
-            if (item.empty())
-                t.fail("compare_tools", "an empty tool in the list '" + *list + "'");
-            try {
-                m_job.compare_tools.push_back(tool::resolve_tool(item, library, "compare_tools"));
-            } catch (const InputError& e) {
-                t.fail("compare_tools", e.problem());
-            }
-            start = comma + 1;
+        try {
+            m_job.compare_tools =
+                tool::resolve_tool_list(*list, m_library ? &*m_library : nullptr, "compare_tools");
+        } catch (const InputError& e) {
+            t.fail("compare_tools", e.problem());
         }
     }
     m_job.compare_scallop_mm = t.positive("compare_scallop_mm").value_or(0.01);

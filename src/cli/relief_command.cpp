@@ -111,22 +111,6 @@ void add_options(CLI::App& app, ReliefOptions& o)
                    "--compare-tools: post-processor for the time (default linuxcnc)");
 }
 
-std::vector<tool::ToolEntry> resolve_list(const std::string& list, const tool::ToolLibrary* library,
-                                          const std::string& flag)
-{
-    std::vector<tool::ToolEntry> out;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string item = list.substr(start, comma - start);
-        if (item.empty())
-            throw InputError(flag, "an empty tool in the list '" + list + "'");
-        out.push_back(tool::resolve_tool(item, library, flag));
-        start = comma + 1;
-    }
-    return out;
-}
-
 relief::ReliefParams make_params(const ReliefOptions& o)
 {
     relief::ReliefParams params = o.params;
@@ -207,7 +191,7 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
         finish = tool::resolve_tool(o.tool, lib, "--tool");
     const std::vector<tool::ToolEntry> compared =
         o.compare_tools.empty() ? std::vector<tool::ToolEntry>{}
-                                : resolve_list(o.compare_tools, lib, "--compare-tools");
+                                : tool::resolve_tool_list(o.compare_tools, lib, "--compare-tools");
     AdviceSettings advice_settings;
     if (o.scallop)
         advice_settings.scallop_mm = *o.scallop;

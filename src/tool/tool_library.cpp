@@ -222,4 +222,20 @@ ToolEntry resolve_tool(const std::string& spec_or_name, const ToolLibrary* libra
     return library->at(spec_or_name, source);
 }
 
+std::vector<ToolEntry> resolve_tool_list(const std::string& list, const ToolLibrary* library,
+                                         const std::string& source)
+{
+    std::vector<ToolEntry> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string item = list.substr(start, comma - start);
+        if (item.empty())
+            throw InputError(source, "'" + list + "' has an empty tool");
+        out.push_back(resolve_tool(item, library, source));
+        start = comma + 1;
+    }
+    return out;
+}
+
 } // namespace basso::tool

@@ -57,6 +57,21 @@ TEST_CASE("resolve_tool takes a SPEC or a name", "[tool_library]")
     CHECK_THROWS_WITH(resolve_tool("ball:-7", &library, "--tool"), Contains("--tool"));
 }
 
+TEST_CASE("resolve_tool_list takes comma-separated SPECs and names", "[tool_library]")
+{
+    const ToolLibrary library =
+        load_tool_library(std::string(BASSO_SOURCE_DIR) + "/examples/tools.toml");
+    const auto tools = resolve_tool_list("ball:3,ball-6,taper:0.5:10", &library, "--x");
+    REQUIRE(tools.size() == 3);
+    CHECK(tools[0].cutter.spec() == "ball:3");
+    CHECK(tools[1].name == "ball-6");
+    CHECK(tools[2].name == "taper:0.5:10");
+    CHECK(resolve_tool_list("ball:3", nullptr, "--x").size() == 1);
+    for (const char* bad : {"", "ball:3,", ",ball:3", "ball:3,,ball:1"})
+        CHECK_THROWS_WITH(resolve_tool_list(bad, &library, "--x"), Contains("empty tool"));
+    CHECK_THROWS_WITH(resolve_tool_list("ball:3,nope", &library, "--x"), Contains("nope"));
+}
+
 TEST_CASE("tool files: spec key and minimal entries", "[tool_library]")
 {
     TempDir dir;

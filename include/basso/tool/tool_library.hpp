@@ -69,4 +69,9 @@ ToolLibrary load_tool_library(const std::filesystem::path& path);
 ToolEntry resolve_tool(const std::string& spec_or_name, const ToolLibrary* library,
                        const std::string& source = "tool");
 
+/// The comma-separated SPECs or names of `list` ("ball:3.175,ball-1"), each
+/// as resolve_tool. Throws InputError(source, ...) for an empty item too.
+std::vector<ToolEntry> resolve_tool_list(const std::string& list, const ToolLibrary* library,
+                                         const std::string& source);
+
 } // namespace basso::tool
