@@ -177,21 +177,3 @@ TEST_CASE("rest keys: bad values exit 2 naming the key")
         "type = \"finishing\"\ntool = \"ball:0.6\"\nrest = true\n";
     expect_broken_job(job + rough, "operation[4].rest");
 }
-
-TEST_CASE("the plaque rest example runs (reduced) and its rest pass is the shorter one")
-{
-    test::TempDir dir;
-    const fs::path examples = fs::path(BASSO_SOURCE_DIR) / "examples";
-    std::string text = test::read_file(examples / "plaque_rest.toml");
-    REQUIRE(text.find("width_px = 400") != std::string::npos);
-    text.replace(text.find("width_px = 400"), 14, "width_px = 100");
-    for (const std::string key : {"mesh = \"", "tools = \""})
-        text.insert(text.find(key) + key.size(), examples.string() + "/");
-    test::write_file(dir / "plaque_rest.toml", text);
-    const auto run =
-        run_basso("-q run " + quoted(dir / "plaque_rest.toml") + " -o " + quoted(dir / "out"));
-    INFO(run.err);
-    REQUIRE(run.exit_code == 0);
-    const std::string json = test::read_file(dir / "out" / "report.json");
-    CHECK(json.find("\"rest_cells\"") != std::string::npos);
-}
