@@ -353,7 +353,7 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
                            steep_cells(morph::cl_surface(relief, job.finish_tool), job.finish_tool,
                                        stats.line_spacing_mm, job.scallop_mm + job.tolerance_mm,
                                        job.angle_deg))
-                    .grown(rest_default_margin(job.finish_tool));
+                    .grown(scallop_margin_mm(stats.line_spacing_mm, relief.pixel()));
             stats.steep_cells = steep.count();
             if (!steep.empty()) {
                 RasterParams cross = r;

@@ -77,4 +77,9 @@ std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter
     return out;
 }
 
+double scallop_margin_mm(double stepover_mm, double pixel_mm)
+{
+    return 0.5 * stepover_mm + 0.5 * std::sqrt(2.0) * pixel_mm;
+}
+
 } // namespace basso::toolpath

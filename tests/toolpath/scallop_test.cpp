@@ -2,6 +2,7 @@
 // tool profiles s apart, sampled finely across the cuts, for random heights
 // and every shape that leaves a scallop.
 #include "basso/core/error.hpp"
+#include "basso/morph/cl_surface.hpp"
 #include "basso/toolpath/plan.hpp"
 #include "basso/toolpath/scallop.hpp"
 
@@ -185,4 +186,77 @@ TEST_CASE("plan_mill with a scallop adds a cross pass on ground steep across the
     CHECK(steep.stats.passes > flat.stats.passes);
     CHECK(flat.stats.steep_cells < along.size() / 4);
     CHECK(steep.stats.cut_length_mm > 1.5 * flat.stats.cut_length_mm);
+}
+
+TEST_CASE("the scallop cross pass runs within half a line spacing of every steep cell", "[scallop]")
+{
+    // Random bumps: steep cells in patches of every shape. Brute force: for
+    // each steep cell (steep_cells at the plan's spacing), some cross-pass
+    // move along Y crosses the cell centre's Y within spacing / 2 of its X,
+    // so the cross lines on both sides of it are there (scallop_margin_mm).
+    std::mt19937 rng(GENERATE(1u, 2u, 3u));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const int n = 48;
+    const double px = 0.25;
+    HeightField relief(n, n, px, 0.0f);
+    for (int k = 0; k < 6; ++k) {
+        const double bx = u(rng) * n * px, by = u(rng) * n * px, br = 1.0 + 2.0 * u(rng);
+        const double bh = 0.5 + 1.5 * u(rng);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c) {
+                const double d = std::hypot(relief.x_of(c) - bx, relief.y_of(r) - by) / br;
+                relief.at(r, c) += static_cast<float>(bh * std::exp(-d * d));
+            }
+    }
+    float top = 0.0f;
+    for (float v : relief.heights())
+        top = std::max(top, v);
+    for (float& v : relief.heights())
+        v -= top;
+    MillJob job;
+    job.finish_tool = tool::Cutter::ball(2.0);
+    job.scallop_mm = 0.01;
+    job.stepover_mm = stepover_for_scallop(job.finish_tool, job.scallop_mm);
+    const MillPlan plan = plan_mill(relief, job);
+    const double s = plan.stats.line_spacing_mm;
+    REQUIRE(s > 0);
+    const std::vector<unsigned char> steep =
+        steep_cells(morph::cl_surface(relief, job.finish_tool), job.finish_tool, s,
+                    job.scallop_mm + job.tolerance_mm, 0.0);
+    // Feed moves along Y: lines, and arcs in the YZ plane (X constant).
+    struct Run {
+        double x, y0, y1;
+    };
+    std::vector<Run> runs;
+    for (const Operation& op : plan.program.operations) {
+        Vec3 at{0, 0, 0};
+        for (const Move& m : op.path.moves) {
+            const Vec3* end = motion_end(m);
+            if (!end)
+                continue;
+            const bool feed =
+                std::holds_alternative<Line>(m) ||
+                (std::holds_alternative<Arc>(m) && std::get<Arc>(m).plane == Plane::yz);
+            if (feed && std::fabs(end->x - at.x) < 1e-9 && std::fabs(end->y - at.y) > 1e-9)
+                runs.push_back({at.x, std::min(at.y, end->y), std::max(at.y, end->y)});
+            at = *end;
+        }
+    }
+    std::size_t steep_inside = 0, missed = 0;
+    const int edge = static_cast<int>(std::ceil(job.finish_tool.radius() / px));
+    for (int r = edge; r < n - edge; ++r)
+        for (int c = edge; c < n - edge; ++c) {
+            if (!steep[relief.index(r, c)])
+                continue;
+            ++steep_inside;
+            const double x = relief.x_of(c), y = relief.y_of(r);
+            const bool near = std::any_of(runs.begin(), runs.end(), [&](const Run& run) {
+                return std::fabs(run.x - x) <= 0.5 * s + 1e-9 && run.y0 <= y + 1e-9 &&
+                       y - 1e-9 <= run.y1;
+            });
+            missed += near ? 0 : 1;
+        }
+    INFO(steep_inside << " steep cells, spacing " << s);
+    CHECK(steep_inside > 0);
+    CHECK(missed == 0);
 }

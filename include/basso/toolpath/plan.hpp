@@ -41,7 +41,7 @@ struct MillJob {
     /// scallop.hpp); the program says so. Raster finishing (zigzag, oneway,
     /// not rest) then adds a pass at angle + 90 deg, clipped to the steep
     /// cells (steep_cells with an allowance of scallop + tolerance on the CL
-    /// surface, grown by the tool's tip radius). 0: the stepover was given.
+    /// surface, grown by scallop_margin_mm). 0: the stepover was given.
     double scallop_mm = 0.0;
     /// Roughing layers; contour Z spacing. Not given: default_rough_stepdown_fraction
     /// of the roughing tool's diameter, else default_contour_stepdown_fraction

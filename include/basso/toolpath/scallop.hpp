@@ -52,4 +52,13 @@ double scallop_for_stepover(const tool::Cutter& cutter, double stepover_mm);
 std::vector<unsigned char> steep_cells(const HeightField& cl, const tool::Cutter& cutter,
                                        double stepover_mm, double allowed_mm, double angle_deg);
 
+/// The margin plan_mill grows the steep cells by before it clips the cross
+/// pass to them: stepover / 2 + half a cell's diagonal. Lines `stepover_mm`
+/// apart leave every cell centre within stepover / 2 of one of them, and the
+/// point of that line nearest the centre lies in a cell whose centre is
+/// within half a diagonal of it: grown by this, the cross pass runs through
+/// that point for every steep cell, so each steep cell's cusp is bounded by
+/// that line's cut as over an unclipped cross raster.
+double scallop_margin_mm(double stepover_mm, double pixel_mm);
+
 } // namespace basso::toolpath
