@@ -398,7 +398,15 @@ Operation finishing(const HeightField& relief, const MillJob& job, const Boundar
             scallop_comment(job.scallop_mm, job.stepover_mm, stats.steep_cells, relief.size()));
     if (stats.line_spacing_mm > 0) // the machine grid is part of what was cut
         op.path.comment(grid_comment(relief.pixel(), stats.line_spacing_mm));
-    const std::vector<FittedPass> fitted = fit_all(passes, fit);
+    std::vector<FittedPass> fitted = fit_all(passes, fit);
+    // Rest pieces close to each other: on along the surface, not lifted over
+    // (where the lines may be cut either way: contours and one-way lines keep
+    // their direction of cut).
+    if (region && (job.pattern == FinishPattern::zigzag || job.pattern == FinishPattern::cross ||
+                   job.pattern == FinishPattern::pencil))
+        fitted =
+            join_on_surface(std::move(fitted), drop, rest_bridge_mm(job),
+                            profile_params(job.tolerance_mm, step), raster_lift * job.tolerance_mm);
     stats.timings.fit_s += seconds_since(clock);
     LinkParams links = finish_link_params(job, relief);
     if (region || stats.steep_cells > 0) // many short links between pieces: straight where safe

@@ -209,6 +209,32 @@ std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, 
     return out;
 }
 
+std::vector<FittedPass> join_on_surface(std::vector<FittedPass> passes, const DropCutter& drop,
+                                        double max_mm, const ProfileParams& profile, double lift_mm)
+{
+    std::vector<FittedPass> out;
+    for (FittedPass& pass : passes) {
+        if (out.empty()) {
+            out.push_back(std::move(pass));
+            continue;
+        }
+        FittedPass& into = out.back();
+        const Vec3 a = into.end(), b = pass.start;
+        if (std::hypot(b.x - a.x, b.y - a.y) > max_mm) {
+            out.push_back(std::move(pass));
+            continue;
+        }
+        const std::vector<Vec3> over = drop_profile(drop, a.x, a.y, b.x, b.y, profile);
+        for (std::size_t k = 1; k + 1 < over.size(); ++k)
+            into.moves.push_back(Line{{over[k].x, over[k].y, over[k].z + lift_mm}});
+        if (distance(into.end(), b) > 0)
+            into.moves.push_back(Line{b});
+        into.moves.insert(into.moves.end(), std::make_move_iterator(pass.moves.begin()),
+                          std::make_move_iterator(pass.moves.end()));
+    }
+    return out;
+}
+
 namespace {
 
 /// Pass ends in buckets of a square grid, for nearest-neighbour queries.

@@ -405,3 +405,63 @@ TEST_CASE("close_gaps fills the gaps of a row or column up to the length given")
     // Along columns nothing joins: every column holds one cell at most.
     CHECK(close_gaps(region, false, 10.0).cells() == region.cells());
 }
+
+TEST_CASE("join_on_surface goes on between close rest pieces on the drop-cutter")
+{
+    const HeightField relief = detailed_relief(50, 60, 0.1, GENERATE(4u, 11u));
+    RestSettings s;
+    s.enabled = true;
+    s.from = {tool::Cutter::ball(1.6)};
+    const tool::Cutter small = tool::Cutter::ball(0.5);
+    const RestRegion region = rest_region_for(relief, small, s, 0.01);
+    const DropCutter drop(relief, small);
+    RasterParams r;
+    r.stepover_mm = 0.15;
+    r.on_grid = true;
+    r.profile = profile_params(0.01, relief.pixel());
+    r.region = &region;
+    const std::vector<Pass> pieces =
+        order_nearest(raster_passes(drop, Boundary(relief, {}), r), true);
+    // Each piece as straight moves through its points (no fit).
+    std::vector<FittedPass> fitted;
+    std::size_t moves = 0;
+    for (const Pass& p : pieces) {
+        FittedPass f{p.points.front(), {}};
+        for (std::size_t k = 1; k < p.points.size(); ++k)
+            f.moves.push_back(Line{p.points[k]});
+        moves += f.moves.size();
+        fitted.push_back(std::move(f));
+    }
+    const double max_mm = 0.6, lift = 0.002;
+    const std::vector<FittedPass> joined = join_on_surface(fitted, drop, max_mm, r.profile, lift);
+    REQUIRE(joined.size() < fitted.size());
+    // Brute force: the ball's tip over every cell centre within its radius.
+    const double radius = small.radius();
+    const auto brute = [&](double x, double y) {
+        double z = -1e9;
+        for (int row = 0; row < relief.rows(); ++row)
+            for (int c = 0; c < relief.cols(); ++c) {
+                const double d = std::hypot(relief.x_of(c) - x, relief.y_of(row) - y);
+                if (d <= radius)
+                    z = std::max(z,
+                                 relief.at(row, c) + std::sqrt(radius * radius - d * d) - radius);
+            }
+        return z;
+    };
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < joined.size(); ++k) {
+        kept += joined[k].moves.size();
+        if (k + 1 < joined.size()) { // what is left unjoined is farther than max_mm
+            const Vec3 a = joined[k].end(), b = joined[k + 1].start;
+            CHECK(std::hypot(b.x - a.x, b.y - a.y) > max_mm);
+        }
+        // Never below the drop-cutter beyond the profile's own chord budget.
+        test::sample_pass(joined[k], 0.05, [&](const Vec3& p) {
+            REQUIRE(p.z >= brute(p.x, p.y) - r.profile.below_mm - 1e-9);
+        });
+    }
+    CHECK(kept >= moves); // every piece's moves are still there
+    std::size_t k = 0;    // and in order: the first piece's moves open the first joined pass
+    for (const Move& m : fitted.front().moves)
+        CHECK(std::get<Line>(m).end == std::get<Line>(joined.front().moves[k++]).end);
+}

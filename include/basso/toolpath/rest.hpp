@@ -74,6 +74,17 @@ std::vector<Pass> clip_passes(const std::vector<Pass>& passes, const RestRegion&
 std::vector<Pass> bridge_gaps(std::vector<Pass> passes, const DropCutter& drop, double max_gap_mm,
                               const ProfileParams& profile);
 
+/// Joins consecutive fitted passes whose end and next start are at most
+/// `max_mm` apart in XY: the tool goes on from the one to the other along
+/// drop_profile with `profile` (exact drop-cutter heights, lifted by lift_mm
+/// as the passes' own points were, see plan_mill), as straight feed moves,
+/// instead of a link that lifts, crosses and plunges at the plunge rate:
+/// rest pieces are short, and every such link stopped the tool four times
+/// (the armadillo rest pass: 3,996 of them). Order and moves kept.
+std::vector<FittedPass> join_on_surface(std::vector<FittedPass> passes, const DropCutter& drop,
+                                        double max_mm, const ProfileParams& profile,
+                                        double lift_mm);
+
 /// What a toolpath spends inside a rest region.
 struct RegionUse {
     double cut_mm = 0.0; ///< feed-move path (lines, arcs, splines) over region cells (XY)
