@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -46,6 +47,11 @@ struct SimulateOptions {
     gcode::InterpOptions interp;
     std::string subroutine_path;
     bool canon = false;
+    std::string tool_table;
+    std::string offsets;
+    std::string machine_units = "mm";
+    std::optional<double> stock_top;
+    std::vector<double> stock_origin;
 };
 
 void add_options(CLI::App& app, SimulateOptions& o)
@@ -54,9 +60,25 @@ void add_options(CLI::App& app, SimulateOptions& o)
         ->required();
     app.add_option("--tool", o.tool,
                    "cutter SPEC: flat:D ball:D bull:D:r vbit:D:ANGLE taper:... "
-                   "(required)");
+                   "(required without --tool-table; with one, the cutter of tools it lacks)");
+    app.add_option("--tool-table", o.tool_table,
+                   "LinuxCNC tool table (.tbl): each T..M6 / M61 switches to that tool's cutter "
+                   "(the comment's SPEC, e.g. ';ball:3.175', or 'ball', else a flat end mill "
+                   "of diameter D); Z is the length G43 applies");
+    app.add_option("--offsets", o.offsets,
+                   "LinuxCNC parameter file (.var) with the controller's offsets (G54-G59.3, "
+                   "G28/G30 positions, G92): G53/G28/G30 then move exactly");
+    app.add_option("--machine-units", o.machine_units,
+                   "units of --tool-table and --offsets: mm (default) or inch")
+        ->check(CLI::IsMember({"mm", "inch"}));
     app.add_option("--stock", o.stock,
-                   "stock WxHxT in mm; X0 Y0 at its lower left, Z0 on top (required)");
+                   "stock WxHxT in mm, its lower-left top corner at --stock-origin (default X0 "
+                   "Y0 Z0); or 'auto': the cutting moves' XY extent plus the tool radius, from "
+                   "the highest cut (or --stock-top) down to 1 mm below the lowest (required)");
+    app.add_option("--stock-origin", o.stock_origin,
+                   "X Y Z (mm, program coordinates) of the stock's lower-left top corner")
+        ->expected(3);
+    app.add_option("--stock-top", o.stock_top, "with --stock auto: Z of the stock's top (mm)");
     app.add_option("--pixel", o.pixel, "z-map cell size in mm (default: the target's, else 0.1)");
     app.add_option("-o,--output", o.output, "cut surface (.exr, heights in mm) (required)");
     app.add_option("--subroutine-path", o.subroutine_path,
@@ -89,10 +111,16 @@ void add_options(CLI::App& app, SimulateOptions& o)
 
 void check_options(const SimulateOptions& o)
 {
-    for (const auto& [value, name] : {std::pair{&o.tool, "--tool"}, std::pair{&o.stock, "--stock"},
-                                      std::pair{&o.output, "--output"}})
+    for (const auto& [value, name] :
+         {std::pair{&o.stock, "--stock"}, std::pair{&o.output, "--output"}})
         if (value->empty())
             throw InputError(name, "is required");
+    if (o.tool.empty() && o.tool_table.empty())
+        throw InputError("--tool", "is required (or --tool-table FILE)");
+    if (o.stock_top && o.stock != "auto")
+        throw InputError("--stock-top", "only means something with --stock auto");
+    if (!o.stock_origin.empty() && o.stock == "auto")
+        throw InputError("--stock-origin", "--stock auto places the stock itself");
     check_output(o.output, {".exr"});
     for (const std::string* png : {&o.png, &o.heatmap})
         if (!png->empty())
@@ -151,16 +179,24 @@ std::string detail_json(const relief::DetailMeasure& m)
            ", \"cells\": " + std::to_string(m.cells) + "}";
 }
 
-void print_summary(const sim::SimResult& r, const sim::Deviation* d,
-                   const relief::DetailMeasure& detail, bool quiet)
+void print_summary(const sim::SimResult& r, const sim::StockSpec& stock, const Vec3& origin,
+                   const sim::Deviation* d, const relief::DetailMeasure& detail, bool quiet)
 {
     const sim::TimeEstimate& t = r.stats.time;
+    std::printf("stock %s x %s x %s mm, its lower-left top corner at X%s Y%s Z%s\n",
+                number_text(stock.width).c_str(), number_text(stock.height).c_str(),
+                number_text(stock.thickness).c_str(), number_text(origin.x).c_str(),
+                number_text(origin.y).c_str(), number_text(origin.z).c_str());
     std::printf("simulated %zu motions (%zu segments) on %d x %d cells\n", r.stats.motions,
                 r.stats.segments, r.cut.cols(), r.cut.rows());
     std::printf("time: %s at feed rate (feed %s, rapid %s), %s with acceleration\n",
                 format_seconds(t.total_s).c_str(), format_seconds(t.feed_s).c_str(),
                 format_seconds(t.rapid_s).c_str(), format_seconds(t.accelerated_s).c_str());
     std::printf("removed %.1f mm^3, lowest Z %.4f mm\n", r.stats.removed_mm3, r.stats.lowest_z);
+    for (const sim::ToolStats& tool : r.stats.tools)
+        std::printf("  T%d %s: %zu motions, %.1f mm at feed (%s), removed %.1f mm^3\n", tool.tool,
+                    tool.cutter.c_str(), tool.motions, tool.feed_mm,
+                    format_seconds(tool.feed_s).c_str(), tool.removed_mm3);
     if (d)
         std::printf("deviation: max gouge %.4f mm (%zu cells, %zu lines), max leftover %.4f mm\n",
                     d->max_gouge, d->gouged_cells, d->lines.size(), d->max_leftover);
@@ -176,8 +212,22 @@ void print_summary(const sim::SimResult& r, const sim::Deviation* d,
                      r.warnings.size() - 10);
 }
 
+/// The controller's files (--tool-table, --offsets) into the interpreter's options.
+void read_controller_files(SimulateOptions& o)
+{
+    o.interp.machine_unit_mm = o.machine_units == "inch" ? 25.4 : 1.0;
+    if (!o.tool_table.empty())
+        o.interp.tools = gcode::read_tool_table(read_program(o.tool_table), o.tool_table,
+                                                o.interp.machine_unit_mm);
+    if (!o.offsets.empty())
+        o.interp.parameters = gcode::read_parameter_file(read_program(o.offsets), o.offsets);
+    // Without the controller's offsets, machine coordinates are unknown.
+    o.interp.exact_machine_moves = !o.offsets.empty();
+}
+
 gcode::Program read_and_interpret(SimulateOptions o)
 {
+    read_controller_files(o);
     for (std::size_t start = 0; start < o.subroutine_path.size();) {
         const std::size_t colon =
             std::min(o.subroutine_path.find(':', start), o.subroutine_path.size());
@@ -188,6 +238,121 @@ gcode::Program read_and_interpret(SimulateOptions o)
     return gcode::interpret(read_program(o.program), o.program, o.interp);
 }
 
+/// The cutter of a tool table entry: a SPEC as the comment's first word
+/// (";ball:3.175 finishing"), or 'ball'/'flat' and the D diameter, or a flat
+/// end mill of diameter D; none without D.
+std::optional<tool::Cutter> table_cutter(const gcode::ToolTableEntry& t, const std::string& table)
+{
+    const std::string where = table + ":line " + std::to_string(t.line);
+    const std::string word = t.comment.substr(0, t.comment.find_first_of(" \t"));
+    if (word.find(':') != std::string::npos)
+        return tool::parse_cutter_spec(word, where);
+    if (!(t.diameter_mm > 0.0))
+        return std::nullopt;
+    char spec[64];
+    std::snprintf(spec, sizeof spec, "%s:%.6g", word == "ball" ? "ball" : "flat", t.diameter_mm);
+    return tool::parse_cutter_spec(spec, where);
+}
+
+bool cutting(const gcode::Motion& m)
+{
+    return m.kind != gcode::MotionKind::rapid && m.kind != gcode::MotionKind::dwell;
+}
+
+/// The cutter of every tool the program's motions use, from the tool table
+/// (`fallback`, --tool, for tools it lacks). A tool that cuts and has no
+/// shape is an error naming the line that put it in the spindle.
+std::map<int, tool::Cutter> program_cutters(const gcode::Program& program, const SimulateOptions& o,
+                                            const std::vector<gcode::ToolTableEntry>& table,
+                                            const tool::Cutter* fallback)
+{
+    std::map<int, tool::Cutter> out;
+    std::map<int, bool> missing; // tools without a shape: do they cut?
+    for (const gcode::Motion& m : program.motions) {
+        if (m.kind == gcode::MotionKind::dwell || out.count(m.tool))
+            continue;
+        if (missing.count(m.tool) && (missing[m.tool] || !cutting(m)))
+            continue;
+        std::optional<tool::Cutter> c;
+        for (const gcode::ToolTableEntry& t : table)
+            if (t.number == m.tool)
+                c = table_cutter(t, o.tool_table);
+        if (!c && fallback)
+            c = *fallback;
+        if (c) {
+            out.emplace(m.tool, *c);
+            continue;
+        }
+        missing[m.tool] = cutting(m);
+        if (!cutting(m))
+            continue;
+        int line = m.line;
+        for (const gcode::ToolSwitch& s : program.tool_switches)
+            if (s.tool == m.tool && s.line <= m.line)
+                line = s.line;
+        throw InputError(
+            o.program, "line " + std::to_string(line),
+            "tool T" + std::to_string(m.tool) + " has no shape: " +
+                (m.tool == 0 ? "no tool is in the spindle (T0) and it cuts"
+                             : "it is not in " + o.tool_table + " or has no diameter D there") +
+                " (give its SPEC in the table's comment, or --tool)");
+    }
+    // Rapids of a tool with no shape (e.g. T0 before the first M6) sweep
+    // with the first cutter the program uses.
+    if (!out.empty())
+        for (const auto& [tool, cuts] : missing)
+            out.emplace(tool, out.begin()->second);
+    return out;
+}
+
+/// --stock auto: the cutting moves' XY extent plus the largest tool radius,
+/// from the highest cut that moves in XY (or --stock-top) to 1 mm below the
+/// lowest cut.
+sim::StockSpec auto_stock(const gcode::Program& program, const SimulateOptions& o,
+                          const std::map<int, tool::Cutter>& cutters, const tool::Cutter* cutter,
+                          Vec3& origin)
+{
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    double top = -1e300, low = 1e300, radius = 0.0;
+    for (const gcode::Motion& m : program.motions) {
+        if (!cutting(m))
+            continue;
+        const auto it = cutters.find(m.tool);
+        const tool::Cutter* c = it != cutters.end() ? &it->second : cutter;
+        if (c)
+            radius = std::max(radius, c->radius());
+        const bool planar =
+            m.kind == gcode::MotionKind::arc || m.start.x != m.end.x || m.start.y != m.end.y;
+        std::vector<Vec3> points = gcode::linearize(m, 0.01, 4096);
+        points.push_back(m.start);
+        for (const Vec3& p : points) {
+            const double z = p.z - m.tool_length;
+            x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+            y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+            low = std::min(low, z);
+            if (planar)
+                top = std::max(top, z);
+        }
+    }
+    if (low > 1e299)
+        throw InputError("--stock", "auto: the program has no cutting moves (G1 G2 G3 G5)");
+    if (o.stock_top)
+        top = *o.stock_top;
+    else if (top < -1e299)
+        top = low; // only plunges
+    if (!(top > low - 1.0 + 1e-9) && o.stock_top)
+        throw InputError("--stock-top",
+                         "is below the lowest cut less 1 mm (" + number_text(low) + " mm)");
+    sim::StockSpec stock;
+    stock.width = x1 - x0 + 2.0 * radius;
+    stock.height = y1 - y0 + 2.0 * radius;
+    stock.thickness = top - low + 1.0;
+    origin = {x0 - radius, y0 - radius, top};
+    if (!(stock.width > 0.0) || !(stock.height > 0.0))
+        throw InputError("--stock", "auto: the cutting moves have no XY extent and no tool radius");
+    return stock;
+}
+
 int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
 {
     if (o.canon) {
@@ -196,8 +361,25 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
         return 0;
     }
     check_options(o);
-    const tool::Cutter cutter = tool::parse_cutter_spec(o.tool, "--tool");
-    sim::StockSpec stock = sim::parse_stock_size(o.stock, "--stock");
+    const std::optional<tool::Cutter> given =
+        o.tool.empty() ? std::nullopt
+                       : std::optional<tool::Cutter>(tool::parse_cutter_spec(o.tool, "--tool"));
+    SimulateOptions with_files = o;
+    read_controller_files(with_files);
+    const gcode::Program program = read_and_interpret(o);
+    const std::map<int, tool::Cutter> cutters =
+        o.tool_table.empty()
+            ? std::map<int, tool::Cutter>{}
+            : program_cutters(program, o, with_files.interp.tools, given ? &*given : nullptr);
+    if (!given && cutters.empty())
+        throw InputError(o.program, "moves no tool that " + o.tool_table +
+                                        " gives a shape (give --tool SPEC)");
+    const tool::Cutter cutter = given ? *given : cutters.begin()->second;
+    Vec3 origin;
+    sim::StockSpec stock = o.stock == "auto" ? auto_stock(program, o, cutters, &cutter, origin)
+                                             : sim::parse_stock_size(o.stock, "--stock");
+    if (o.stock_origin.size() == 3)
+        origin = {o.stock_origin[0], o.stock_origin[1], o.stock_origin[2]};
     std::optional<HeightField> target;
     std::vector<std::uint8_t> silhouette; // the target's foreground
     if (!o.target.empty()) {
@@ -220,10 +402,11 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
                    [&](double share) {
                        return "cells of " + coarser_pixel(stock.pixel, share) + " mm or larger fit";
                    });
-    const gcode::Program program = read_and_interpret(o);
 
     sim::SimOptions options;
     options.time = o.time;
+    options.tools = cutters;
+    options.stock_origin = origin;
     const sim::SimResult result = naming_settings({{"stock", "--stock"}}, [&] {
         return sim::simulate(program, cutter, stock, options, console_progress(global.quiet));
     });
@@ -255,7 +438,7 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
             &options,  deviation.get(), 200,     deviation ? detail_json(detail) : ""};
         write_text_file(o.report, sim::report_json(input));
     }
-    print_summary(result, deviation.get(), detail, global.quiet);
+    print_summary(result, stock, origin, deviation.get(), detail, global.quiet);
     return 0;
 }
 

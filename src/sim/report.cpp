@@ -77,7 +77,20 @@ std::string report_json(const ReportInput& in)
         << ", \"height_mm\": " << number(in.stock->height)
         << ", \"thickness_mm\": " << number(in.stock->thickness)
         << ", \"pixel_mm\": " << number(in.stock->pixel) << ", \"cols\": " << r.cut.cols()
-        << ", \"rows\": " << r.cut.rows() << "},\n";
+        << ", \"rows\": " << r.cut.rows() << ", \"origin_mm\": ["
+        << number(in.options->stock_origin.x) << ", " << number(in.options->stock_origin.y) << ", "
+        << number(in.options->stock_origin.z) << "]},\n";
+    if (!r.stats.tools.empty()) {
+        out << "  \"tools\": [";
+        for (std::size_t i = 0; i < r.stats.tools.size(); ++i) {
+            const ToolStats& t = r.stats.tools[i];
+            out << (i ? ",\n    " : "\n    ") << "{\"tool\": " << t.tool
+                << ", \"cutter\": " << quoted(t.cutter) << ", \"motions\": " << t.motions
+                << ", \"feed_mm\": " << number(t.feed_mm) << ", \"feed_s\": " << number(t.feed_s)
+                << ", \"material_removed_mm3\": " << number(t.removed_mm3) << "}";
+        }
+        out << "],\n";
+    }
     out << "  \"motions\": " << r.stats.motions << ",\n  \"segments\": " << r.stats.segments
         << ",\n";
     write_time(out, r, *in.options);

@@ -15,32 +15,45 @@ namespace basso::sim {
 
 namespace {
 
-// Straight pieces of every motion, and the lowest tip Z reached.
+// Straight pieces of every motion's tip on the stock's grid (less the tool
+// length and the stock's origin), and the lowest tip Z reached (program Z).
 std::vector<Segment> build_segments(const gcode::Program& program, double tolerance,
-                                    double& lowest_z)
+                                    const Vec3& origin, double& lowest_z)
 {
     std::vector<Segment> segments;
     segments.reserve(program.motions.size());
+    const double x0 = origin.x, y0 = origin.y;
     lowest_z = program.motions.empty() ? 0.0 : program.motions.front().start.z;
+    double lowest = lowest_z;
+    double length = 0.0; // the tool length of the motion before (0 before the first)
     for (std::size_t i = 0; i < program.motions.size(); ++i) {
         const gcode::Motion& m = program.motions[i];
         if (m.kind == gcode::MotionKind::dwell)
             continue;
+        const double z0 = origin.z + m.tool_length;
+        // A new tool (or the first) enters from where the tool before left
+        // its start point, or higher: its own tip there is a consequence of
+        // an unknown tool-change position, not a move of the program.
+        const double start_z = m.start.z - origin.z - std::min(length, m.tool_length);
+        length = m.tool_length;
         if (m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::feed) {
             // Straight: no need to build a point list (a million-move program).
-            segments.push_back(
-                {m.start.x, m.start.y, m.start.z, m.end.x, m.end.y, m.end.z, static_cast<int>(i)});
-            lowest_z = std::min(lowest_z, m.end.z);
+            segments.push_back({m.start.x - x0, m.start.y - y0, start_z, m.end.x - x0, m.end.y - y0,
+                                m.end.z - z0, static_cast<int>(i)});
+            lowest = std::min(lowest, m.end.z - m.tool_length);
             continue;
         }
         Vec3 previous = m.start;
+        bool first = true;
         for (const Vec3& p : gcode::linearize(m, tolerance, 1 << 20)) {
-            segments.push_back(
-                {previous.x, previous.y, previous.z, p.x, p.y, p.z, static_cast<int>(i)});
-            lowest_z = std::min(lowest_z, p.z);
+            segments.push_back({previous.x - x0, previous.y - y0, first ? start_z : previous.z - z0,
+                                p.x - x0, p.y - y0, p.z - z0, static_cast<int>(i)});
+            first = false;
+            lowest = std::min(lowest, p.z - m.tool_length);
             previous = p;
         }
     }
+    lowest_z = lowest;
     return segments;
 }
 
@@ -286,6 +299,68 @@ void sweep_all(const std::vector<Segment>& segments, const std::vector<SegmentLi
     progress.done("simulate");
 }
 
+// The stock's material above its bottom (mm of height summed over the cells).
+double material(const HeightField& map, double bottom)
+{
+    double sum = 0.0;
+    for (const float h : map.heights())
+        sum += std::max(static_cast<double>(h), bottom) - bottom;
+    return sum;
+}
+
+// Several tools: the runs of segments made with one tool, swept in program
+// order, each with its tool's cutter.
+void sweep_tools(const gcode::Program& program, const std::vector<Segment>& segments,
+                 const tool::Cutter& fallback, const SimOptions& options, double bottom,
+                 SimResult& result, std::vector<MotionMarks>& parts, const Progress& progress)
+{
+    const auto cutter_of = [&](int tool) -> const tool::Cutter& {
+        const auto it = options.tools.find(tool);
+        return it == options.tools.end() ? fallback : it->second;
+    };
+    const auto stats_of = [&](int tool) -> ToolStats& {
+        for (ToolStats& t : result.stats.tools)
+            if (t.tool == tool)
+                return t;
+        result.stats.tools.push_back({tool, cutter_of(tool).spec(), 0, 0.0, 0.0, 0.0});
+        return result.stats.tools.back();
+    };
+    for (const gcode::Motion& m : program.motions) {
+        if (m.kind == gcode::MotionKind::dwell)
+            continue;
+        ToolStats& t = stats_of(m.tool);
+        ++t.motions;
+        if (m.kind != gcode::MotionKind::rapid) {
+            const double length = gcode::path_length(m);
+            t.feed_mm += length;
+            t.feed_s += length / m.feed * 60.0;
+        }
+    }
+    const double area = result.cut.pixel() * result.cut.pixel();
+    for (std::size_t first = 0; first < segments.size();) {
+        const int tool = program.motions[static_cast<std::size_t>(segments[first].motion)].tool;
+        std::size_t last = first + 1;
+        while (last < segments.size() &&
+               program.motions[static_cast<std::size_t>(segments[last].motion)].tool == tool)
+            ++last;
+        const std::vector<Segment> run(segments.begin() + static_cast<std::ptrdiff_t>(first),
+                                       segments.begin() + static_cast<std::ptrdiff_t>(last));
+        const std::vector<SegmentLinks> links = options.whole_footprints
+                                                    ? std::vector<SegmentLinks>{}
+                                                    : link_segments(run, program, bottom);
+        const double before = material(result.cut, bottom);
+        std::vector<MotionMarks> marks(1, MotionMarks(program.motions.size()));
+        sweep_all(run, links, Sweeper(cutter_of(tool)), !options.whole_footprints, result.cut,
+                  result.owner, bottom, marks, progress);
+        stats_of(tool).removed_mm3 += (before - material(result.cut, bottom)) * area;
+        for (MotionMarks& m : marks)
+            parts.push_back(std::move(m));
+        first = last;
+    }
+    if (parts.empty())
+        parts.emplace_back(program.motions.size());
+}
+
 } // namespace
 
 SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
@@ -295,7 +370,7 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
     SimResult result;
     result.stats.time = estimate_time(program, options.time);
     const std::vector<Segment> segments =
-        build_segments(program, options.arc_tolerance, result.stats.lowest_z);
+        build_segments(program, options.arc_tolerance, options.stock_origin, result.stats.lowest_z);
     result.stats.motions = program.motions.size();
     result.stats.segments = segments.size();
 
@@ -310,21 +385,26 @@ SimResult simulate(const gcode::Program& program, const tool::Cutter& cutter,
             removed_before += -static_cast<double>(h);
     }
     result.owner.assign(result.cut.size(), -1);
-    std::vector<MotionMarks> marks(1, MotionMarks(program.motions.size()));
     const double bottom = -stock.thickness;
-    const std::vector<SegmentLinks> links = options.whole_footprints
-                                                ? std::vector<SegmentLinks>{}
-                                                : link_segments(segments, program, bottom);
-    sweep_all(segments, links, Sweeper(cutter), !options.whole_footprints, result.cut, result.owner,
-              bottom, marks, progress);
-
+    std::vector<MotionMarks> parts;
+    if (options.tools.empty()) {
+        std::vector<MotionMarks> marks(1, MotionMarks(program.motions.size()));
+        const std::vector<SegmentLinks> links = options.whole_footprints
+                                                    ? std::vector<SegmentLinks>{}
+                                                    : link_segments(segments, program, bottom);
+        sweep_all(segments, links, Sweeper(cutter), !options.whole_footprints, result.cut,
+                  result.owner, bottom, marks, progress);
+        parts = std::move(marks);
+    } else {
+        sweep_tools(program, segments, cutter, options, bottom, result, parts, progress);
+    }
     double removed = 0.0;
     for (float& h : result.cut.heights()) {
         h = std::max(h, static_cast<float>(bottom));
         removed += -static_cast<double>(h);
     }
     result.stats.removed_mm3 = (removed - removed_before) * stock.pixel * stock.pixel;
-    collect_warnings(program, cutter, MotionMarks::merge(marks), options, result);
+    collect_warnings(program, cutter, MotionMarks::merge(parts), options, result);
     return result;
 }
 

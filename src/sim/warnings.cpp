@@ -71,7 +71,10 @@ void collect_warnings(const gcode::Program& program, const tool::Cutter& cutter,
                     " below the stock bottom");
     }
     int tool = -1;
+    // With a cutter for every tool (SimOptions::tools) a tool change is simulated.
     for (const gcode::Motion& m : program.motions) {
+        if (!options.tools.empty())
+            break;
         if (m.kind == gcode::MotionKind::rapid || m.kind == gcode::MotionKind::dwell)
             continue;
         if (tool >= 0 && m.tool != tool)

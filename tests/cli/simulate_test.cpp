@@ -176,3 +176,57 @@ TEST_CASE("simulate --target measures the detail the cut keeps")
     CHECK(fine > 0.6);
     CHECK(coarse < fine - 0.2);
 }
+
+TEST_CASE("a roughing and finishing program is simulated with both tools of its tool table")
+{
+    test::TempDir dir;
+    // Centred on X0 Y0, the top at Z0: T1 (6 mm flat) roughs a pocket, T2 (2 mm ball) a groove.
+    test::write_file(dir / "job.ngc",
+                     "G21 G90 G17 G94\nT1 M6\nG43 H1\nS12000 M3\nG0 X-10 Y-5 Z5\nG1 Z-2 "
+                     "F300\nG1 X10\nG1 Y5\nG1 X-10\nG1 Y-5\nG0 Z5\nT2 M6\nG43 H2\nG0 X-10 Y0\nG1 "
+                     "Z-3 F200\nG1 X10\nG0 Z5\nM5\nM30\n");
+    test::write_file(dir / "tools.tbl",
+                     "T1 P1 Z40 D6 ;flat 6 mm roughing\nT2 P2 Z31.5 D2 ;ball:2 finishing\n");
+    const auto r = run_basso("simulate " + quoted(dir / "job.ngc") + " --tool-table " +
+                             quoted(dir / "tools.tbl") + " --stock auto --pixel 0.1 -o " +
+                             quoted(dir / "cut.exr") + " --report " + quoted(dir / "r.json"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    // The stock: X -13 .. 13, Y -8 .. 8 (the moves plus the 3 mm radius), top Z -2 (the highest
+    // cut), 1 mm below the lowest (Z -3).
+    CHECK(r.out.find("stock 26 x 16 x 2 mm, its lower-left top corner at X-13 Y-8 Z-2") !=
+          std::string::npos);
+    CHECK(r.out.find("T1 flat:6:") != std::string::npos);
+    CHECK(r.out.find("T2 ball:2:") != std::string::npos);
+    CHECK(r.err.find("tool_change") == std::string::npos);
+    const HeightField cut = io::read_exr(dir / "cut.exr");
+    CHECK(cut.cols() == 260);
+    CHECK(cut.rows() == 160);
+    // The groove's bottom at X0 Y0 is 1 mm below the stock's top; the pocket's
+    // rim (the 6 mm tool went round it at Z -2, the top) is uncut.
+    CHECK(cut.at(80, 130) == Approx(-1.0).margin(2e-3));
+    CHECK(cut.at(80, 160) == Approx(-1.0).margin(2e-3));
+    const std::string report = test::read_file(dir / "r.json");
+    CHECK(report.find("\"tools\": [") != std::string::npos);
+    CHECK(report.find("\"origin_mm\": [-13, -8, -2]") != std::string::npos);
+}
+
+TEST_CASE("a tool with no shape is an error naming the line that loads it")
+{
+    test::TempDir dir;
+    test::write_file(dir / "job.ngc", "G21\nT1 M6\nG0 X1 Z1\nG1 Z-1 F100\nT7 M6\nG1 X5\nM2\n");
+    test::write_file(dir / "tools.tbl", "T1 P1 Z0 D3\nT7 P7 Z0 ;no diameter\n");
+    const std::string base = "simulate " + quoted(dir / "job.ngc") + " --tool-table " +
+                             quoted(dir / "tools.tbl") + " --stock 20x10x5 -o " +
+                             quoted(dir / "cut.exr");
+    const auto r = run_basso(base);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("job.ngc:line 5: tool T7 has no shape") != std::string::npos);
+    CHECK(r.err.find('\n') == r.err.size() - 1);
+    // --tool gives the tools the table lacks a shape for.
+    CHECK(run_basso(base + " --tool ball:1 -q").exit_code == 0);
+    // --stock-origin moves the stock under a program centred on X0 Y0.
+    const auto placed = run_basso(base + " --tool ball:1 --stock-origin -10 -5 0 --pixel 0.5");
+    CHECK(placed.exit_code == 0);
+    CHECK(placed.out.find("lower-left top corner at X-10 Y-5 Z0") != std::string::npos);
+}

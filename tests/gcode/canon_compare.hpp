@@ -53,13 +53,16 @@ inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, do
     double scale = 1.0;
     Plane plane = Plane::xy;
     Vec3 at;
-    // rs274 prints program coordinates: machine = printed + G5x + G92 offsets
-    // (printed in the units of their time, kept in mm here).
-    Vec3 g5x, g92;
+    // rs274 prints program coordinates: machine = printed + G5x + G92 + tool
+    // length offsets (printed in the units of their time, kept in mm here).
+    Vec3 g5x, g92, tlo;
     for (const Canon& c : commands) {
         const auto offset = [&](const Vec3& p) {
-            return Vec3{p.x + g5x.x + g92.x, p.y + g5x.y + g92.y, p.z + g5x.z + g92.z};
+            return Vec3{p.x + g5x.x + g92.x + tlo.x, p.y + g5x.y + g92.y + tlo.y,
+                        p.z + g5x.z + g92.z + tlo.z};
         };
+        if (c.name == "USE_TOOL_LENGTH_OFFSET" && c.args.size() >= 3)
+            tlo = {c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
         if (c.name == "SET_G92_OFFSET" && c.args.size() >= 3)
             g92 = {c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
         if (c.name == "SET_G5X_OFFSET" && c.args.size() >= 4)
@@ -190,21 +193,35 @@ inline std::string compare_moves(const std::vector<CanonMove>& ours,
     return "";
 }
 
-/// Runs `rs274 -g FILE` in `folder` (where LinuxCNC looks for subroutine
-/// files), with a tool table and, if `ini` is not empty, that INI file.
-inline Rs274Result run_rs274_in(const std::string& rs274, const std::filesystem::path& folder,
-                                const std::string& file, const std::string& ini = "")
+/// The tool table the rs274 runs get unless a program brings its own: T0-T20, D3, Z0.
+inline std::string default_tool_table()
 {
-    const std::filesystem::path tools = folder / "tools.tbl";
     std::string table;
     for (int t = 0; t <= 20; ++t)
         table += "T" + std::to_string(t) + " P" + std::to_string(t) + " Z0 D3 ;\n";
-    write_file(tools, table);
+    return table;
+}
+
+/// Runs `rs274 -g FILE` in `folder` (where LinuxCNC looks for subroutine
+/// files), with a tool table (`table`'s text, or default_tool_table()), and,
+/// if not empty, that INI file and a copy of that parameter file (rs274
+/// rewrites it).
+inline Rs274Result run_rs274_in(const std::string& rs274, const std::filesystem::path& folder,
+                                const std::string& file, const std::string& ini = "",
+                                const std::string& table = "", const std::string& var = "")
+{
+    const std::filesystem::path tools = folder / "tools.tbl";
+    write_file(tools, table.empty() ? default_tool_table() : table);
+    std::string var_option;
+    if (!var.empty()) {
+        write_file(folder / "rs274.var", var);
+        var_option = " -v rs274.var";
+    }
     const std::filesystem::path err = folder / "rs274.err";
     // HOME: the installed rs274 maps its tool table to $HOME/.tool.mmap, and
     // two runs side by side (ctest -j2) sharing it die with a bus error.
     const std::string command = "cd '" + folder.string() + "' && HOME='" + folder.string() + "' " +
-                                rs274 + (ini.empty() ? "" : " -i '" + ini + "'") +
+                                rs274 + (ini.empty() ? "" : " -i '" + ini + "'") + var_option +
                                 " -t tools.tbl -g '" + file + "' 2>rs274.err </dev/null";
     return rs274_result(command, err);
 }

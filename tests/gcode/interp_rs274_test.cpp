@@ -38,23 +38,57 @@ gcode::InterpOptions options_for(const fs::path& folder)
     return o;
 }
 
+/// NAME.tbl and NAME.var beside NAME.ngc: its tool table and parameter file,
+/// given to both (in inches: the standalone rs274's machine units).
+struct ControllerFiles {
+    std::string table, var;
+};
+
+ControllerFiles controller_files(const fs::path& program)
+{
+    ControllerFiles f;
+    fs::path p = program;
+    if (fs::exists(p.replace_extension(".tbl")))
+        f.table = test::read_file(p);
+    if (fs::exists(p.replace_extension(".var")))
+        f.var = test::read_file(p);
+    return f;
+}
+
+gcode::InterpOptions options_for(const fs::path& folder, const ControllerFiles& files)
+{
+    gcode::InterpOptions o = options_for(folder);
+    // The standalone rs274's machine unit: its external length unit is
+    // 0.03937007874016 inch a mm, not 1/25.4 (the difference shows in the
+    // last bits, and the random programs' MOD and ACOS make it larger).
+    o.machine_unit_mm = 1.0 / 0.03937007874016;
+    const std::string table = files.table.empty() ? test::default_tool_table() : files.table;
+    o.tools = gcode::read_tool_table(table, "tools.tbl", o.machine_unit_mm);
+    if (!files.var.empty())
+        o.parameters = gcode::read_parameter_file(files.var, "rs274.var");
+    return o;
+}
+
 /// "" or why basso and rs274 differ on `file` (in `folder`).
 std::string compare_program(const std::string& rs274, const fs::path& folder,
                             const std::string& file, const std::string& ini)
 {
-    const test::Rs274Result theirs = test::run_rs274_in(rs274, folder, file, ini);
+    const ControllerFiles files = controller_files(folder / file);
+    const test::Rs274Result theirs =
+        test::run_rs274_in(rs274, folder, file, ini, files.table, files.var);
     if (theirs.exit_code != 0 || !theirs.errors.empty())
         return "rs274 refused it (exit " + std::to_string(theirs.exit_code) + "): " + theirs.errors;
     gcode::Program ours;
     try {
         const fs::path path = folder / file;
-        ours = gcode::interpret(test::read_file(path), path.string(), options_for(folder));
+        ours = gcode::interpret(test::read_file(path), path.string(), options_for(folder, files));
     } catch (const InputError& e) {
         return std::string("basso refused it: ") + e.what();
     }
     // rs274 prints 4 decimals of the program's units, for the coordinates and
-    // for the offsets that make them machine coordinates: two roundings.
-    const double tolerance = (ours.uses_inches ? 25.4 : 1.0) * 1.2e-4;
+    // for the offsets that make them machine coordinates (G5x, G92, tool
+    // length): four roundings.
+    const double tolerance = (ours.uses_inches ? 25.4 : 1.0) * 2.2e-4;
     return test::compare_moves(test::basso_moves(ours, tolerance),
                                test::rs274_moves(theirs.commands, tolerance), tolerance);
 }
@@ -101,12 +135,14 @@ TEST_CASE("programs rs274 refuses are refused at their line", "[rs274]")
     CHECK(programs.size() >= 8);
     for (const std::string& program : programs) {
         INFO(program);
-        const test::Rs274Result theirs = test::run_rs274_in(rs274, folder, program);
+        const ControllerFiles files = controller_files(folder / program);
+        const test::Rs274Result theirs =
+            test::run_rs274_in(rs274, folder, program, "", files.table, files.var);
         CHECK((theirs.exit_code != 0 || !theirs.errors.empty()));
         const fs::path path = folder / program;
         std::string error;
         try {
-            gcode::interpret(test::read_file(path), path.string(), options_for(folder));
+            gcode::interpret(test::read_file(path), path.string(), options_for(folder, files));
         } catch (const InputError& e) {
             error = e.what();
         }
@@ -134,9 +170,17 @@ TEST_CASE("random programs move as in rs274", "[rs274]")
         return;
     test::TempDir dir;
     for (std::uint32_t seed = 1; seed <= 60; ++seed) {
-        const std::string text = test::NgcGenerator(seed).program(60);
+        test::NgcGenerator generator(seed);
+        const std::string text = generator.program(60);
         const std::string file = "random_" + std::to_string(seed) + ".ngc";
         test::write_file(dir / file, text);
+        // The controller's offsets, for both (controller_files reads it back).
+        const std::string var = generator.parameter_file();
+        test::write_file(dir / ("random_" + std::to_string(seed) + ".var"), var);
+        if (std::getenv("BASSO_KEEP_FAILED"))
+            test::write_file(fs::path(std::getenv("BASSO_KEEP_FAILED")) /
+                                 ("random_" + std::to_string(seed) + ".var"),
+                             var);
         // BASSO_KEEP_FAILED=DIR keeps the programs for a look with rs274 by hand.
         if (std::getenv("BASSO_KEEP_FAILED"))
             test::write_file(fs::path(std::getenv("BASSO_KEEP_FAILED")) / file, text);

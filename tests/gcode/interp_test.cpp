@@ -107,3 +107,102 @@ TEST_CASE("expressions: messages for what LinuxCNC refuses")
     CHECK(error_of("G0 X" + std::string(300, '[') + "1" + std::string(300, ']') + "\n")
               .find("nested too deeply") != std::string::npos);
 }
+
+TEST_CASE("a rotary axis that moves is refused with one line; one that stays is accepted")
+{
+    CHECK(error_of("G21 F100\nG1 X1 A0\nG1 X2 A15\n") ==
+          "p.nc:line 3: A15 turns a rotary axis: basso simulates three axes (X Y Z)");
+    CHECK(error_of("G21 G91 F100\nG1 X1 B0 C0\nG1 C-2\n").find("line 3: C-2 turns a rotary") !=
+          std::string::npos);
+    CHECK(interpret("G21 F100\nG0 X1 A0 B0 C0\nM2\n", "p.nc").motions.size() == 1);
+}
+
+TEST_CASE("feed modes: G93 and G95 feeds become mm/min")
+{
+    // G93: F is 1/minutes, so a 10 mm move at F2 takes 30 s: 20 mm/min.
+    const Program p = interpret("G21 G93\nG1 X10 F2\nG94 F300\nG1 X0\nS2000 M3\nG95 F0.05\nG1 "
+                                "X5\nG20 G95 F0.001\nG1 X0\nM2\n",
+                                "p.nc");
+    REQUIRE(p.motions.size() == 4);
+    CHECK(p.motions[0].feed == Approx(20.0));
+    CHECK(p.motions[1].feed == Approx(300.0));
+    CHECK(p.motions[2].feed == Approx(100.0));               // 0.05 mm/rev x 2000 rpm
+    CHECK(p.motions[3].feed == Approx(0.001 * 25.4 * 2000)); // inch/rev
+    CHECK(error_of("G21 G95 F0.1\nG1 X1\n")
+              .find("line 2: G1 in feed per revolution mode (G95) "
+                    "with spindle speed 0") != std::string::npos);
+    CHECK(error_of("G21 G93\nG1 X1 F1\nG1 X2\n")
+              .find("line 3: G1 in inverse time mode (G93) "
+                    "needs F on its line") != std::string::npos);
+    // G94 forgets the feed rate, as LinuxCNC does
+    CHECK(error_of("G21 F100\nG1 X1\nG94\nG1 X2\n").find("line 4: G1 with no feed rate") !=
+          std::string::npos);
+}
+
+TEST_CASE("tool changes: M6 and M61 switch the tool, its table length goes with the motions")
+{
+    InterpOptions o;
+    o.tools = read_tool_table("T1 P1 Z10 D6 ;flat\nT2 P2 Z20.5 D3 ;ball:3\n", "t.tbl");
+    const Program p = interpret("G21 F100\nT1 M6\nG43 H1\nG0 X1 Z5\nT2 M6 G43\nG1 Z-1\nM61 "
+                                "Q1\nG49\nG1 X3\nM2\n",
+                                "p.nc", o);
+    REQUIRE(p.motions.size() == 3);
+    CHECK(p.motions[0].tool == 1);
+    CHECK(p.motions[0].end.z == Approx(15.0)); // the controlled point: Z5 + 10
+    CHECK(p.motions[0].tool_length == 10.0);   // the tip is at Z5
+    CHECK(p.motions[1].tool == 2);
+    CHECK(p.motions[1].end.z == Approx(-1 + 20.5));
+    CHECK(p.motions[1].tool_length == 20.5);
+    CHECK(p.motions[2].tool == 1);
+    CHECK(p.motions[2].tool_length == 10.0);
+    CHECK(p.motions[2].end.z == Approx(19.5)); // G49 kept the machine point: Z reads 19.5
+    REQUIRE(p.tool_switches.size() == 3);
+    CHECK(p.tool_switches[2].line == 7);
+    CHECK(p.tool_switches[2].tool == 1);
+    CHECK(error_of("G21\nG43 H4\n", o) ==
+          "p.nc:line 2: G43 H4: tool 4 is not in the tool table (--tool-table)");
+}
+
+TEST_CASE("controller files: a .var parameter file and a .tbl tool table")
+{
+    const auto params = read_parameter_file("5221\t1.5\n\n5222 -2\n", "o.var");
+    REQUIRE(params.size() == 2);
+    CHECK(params[1] == std::pair<int, double>(5222, -2.0));
+    CHECK_THROWS_WITH(read_parameter_file("5221 x\n", "o.var"),
+                      "o.var:line 1: expected a parameter number and its value (\"5221 10.0\")");
+    CHECK_THROWS_WITH(read_parameter_file("6000 1\n", "o.var"),
+                      Catch::Contains("line 1: parameter number out of range"));
+    const auto tools = read_tool_table("T3 P1 X0 Z0.5 D0.125 ;1/8 ball\n", "t.tbl", 25.4);
+    REQUIRE(tools.size() == 1);
+    CHECK(tools[0].number == 3);
+    CHECK(tools[0].diameter_mm == Approx(3.175));
+    CHECK(tools[0].length_mm == Approx(12.7));
+    CHECK(tools[0].comment == "1/8 ball");
+    CHECK_THROWS_WITH(read_tool_table("T1 D3\nT1 D4\n", "t.tbl"),
+                      "t.tbl:line 2: tool T1 appears twice (also line 1)");
+    CHECK_THROWS_WITH(read_tool_table("P1 D3\n", "t.tbl"), Catch::Contains("without T"));
+    CHECK_THROWS_WITH(read_tool_table("T1 K3\n", "t.tbl"), Catch::Contains("unknown word 'K3'"));
+    // The offsets apply: G54 from the file, in machine units (an inch machine here).
+    InterpOptions o;
+    o.parameters = params;
+    o.machine_unit_mm = 25.4;
+    const Program p = interpret("G21\nG0 X1 Y1\nM2\n", "p.nc", o);
+    REQUIRE(p.motions.size() == 1);
+    CHECK(p.motions[0].end.x == Approx(1 + 1.5 * 25.4));
+    CHECK(p.motions[0].end.y == Approx(1 - 2 * 25.4));
+}
+
+TEST_CASE("without the controller's offsets G53 G28 G30 are simulated as a retract")
+{
+    InterpOptions o;
+    o.exact_machine_moves = false;
+    const Program p =
+        interpret("G21 F100\nG0 Z5\nG1 X10 Z-1\nG28 G91 Z0\nG90 G53 G0 Z-2\nM2\n", "p.nc", o);
+    REQUIRE(p.motions.size() == 3);
+    CHECK(p.motions[2].end.z == 5.0);
+    CHECK(p.machine_moves == std::vector<int>{4, 5});
+    CHECK(error_of("G21\nG10 L1 P1 Z3\n") ==
+          "p.nc:line 2: G10 L1 (writing the tool table) is not supported");
+    CHECK(error_of("G21\nG10 L2 P1 R30 X1\n").find("rotated coordinate system") !=
+          std::string::npos);
+}

@@ -1,8 +1,10 @@
 #pragma once
 /// Seeded random RS274/NGC programs that LinuxCNC accepts: parameters,
 /// expressions with every operator and function, O-word subs, ifs and loops,
-/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3
-/// (header-only test support).
+/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3,
+/// G54-G59.3 with G10 L2/L20, G43.1/G49, G53, G28/G30 and G28.1/G30.1,
+/// polar @ ^ (header-only test support). parameter_file() gives the
+/// controller's offsets the program starts with (a .var file, inches).
 ///
 /// Every arc is valid wherever the tool is: full circles from centre offsets,
 /// and half circles whose end is written from the current point (#<_x> ...
@@ -36,6 +38,21 @@ public:
         out += "M2\n";
         if (percent)
             out += "%\n";
+        return out;
+    }
+
+    /// Offsets for the G28/G30 positions and the nine coordinate systems, in
+    /// inches (the standalone rs274's machine units), as a .var file.
+    std::string parameter_file()
+    {
+        std::string out;
+        for (const int base : {5161, 5181})
+            for (int i = 0; i < 3; ++i)
+                out += std::to_string(base + i) + "\t" + number(-1, 1) + "\n";
+        out += "5220\t" + std::to_string(uniform(1, 9)) + ".000000\n";
+        for (int system = 1; system <= 9; ++system)
+            for (int i = 0; i < 3; ++i)
+                out += std::to_string(5201 + 20 * system + i) + "\t" + number(-1, 1) + "\n";
         return out;
     }
 
@@ -122,6 +139,8 @@ private:
     std::string straight()
     {
         std::string s = chance(0.5) ? "G0" : "G1";
+        if (!m_incremental && m_plane == 0 && chance(0.15)) // polar: both words, valid anywhere
+            return s + " @" + coordinate() + " ^" + number(-180, 180) + "\n";
         static const char axes[] = {'X', 'Y', 'Z'};
         const int first = uniform(0, 2), count = uniform(1, 3);
         for (int i = 0; i < count; ++i)
@@ -167,8 +186,84 @@ private:
         return s + "\n";
     }
 
+    void offsets(std::string& out)
+    {
+        static const char* const systems[] = {"G54", "G55",   "G56",   "G57",  "G58",
+                                              "G59", "G59.1", "G59.2", "G59.3"};
+        const double range = m_inch ? 1.0 : 25.0;
+        switch (uniform(0, 6)) {
+        case 0:
+            out += std::string(systems[uniform(0, 8)]) + "\n";
+            break;
+        case 1:
+            out += "G10 L2 P" + std::to_string(uniform(0, 9)) + " X" + number(-range, range) +
+                   (chance(0.5) ? " Y" + number(-range, range) : "") +
+                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
+            break;
+        case 2:
+            out += "G10 L20 P" + std::to_string(uniform(0, 9)) + " X" + coordinate() +
+                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
+            break;
+        case 3:
+            out += chance(0.6) ? "G43.1 Z" + number(-range / 5, range / 5) + "\n" : "G49\n";
+            break;
+        case 4:
+            if (m_incremental)
+                out += chance(0.5) ? "G28 Z0\n" : "G30 X0 Y0\n"; // the waypoint: no move
+            else
+                out += std::string(chance(0.5) ? "G28" : "G30") +
+                       (chance(0.5) ? "" : " Z" + number(-range / 5, range / 5)) + "\n";
+            break;
+        case 5:
+            out += chance(0.5) ? "G28.1\n" : "G30.1\n";
+            break;
+        default:
+            if (!m_incremental)
+                out += std::string(chance(0.5) ? "G53 G0" : "G53 G1") + " Z" +
+                       number(-range / 5, range / 5) + (chance(0.5) ? " X" + coordinate() : "") +
+                       "\n";
+            break;
+        }
+    }
+
+    // A canned cycle (R above the bottom in either distance mode), maybe
+    // repeated, maybe continued by a block of axis words, then G80.
+    void cycle(std::string& out)
+    {
+        static const char* const codes[] = {"G81", "G82", "G83", "G73", "G85", "G86", "G89"};
+        const int k = uniform(0, 6);
+        const double range = m_inch ? 1.0 : 25.0, step = m_inch ? 0.04 : 1.0;
+        static const char axes[3][3] = {{'X', 'Y', 'Z'}, {'Z', 'X', 'Y'}, {'Y', 'Z', 'X'}};
+        const char* ax = axes[m_plane];
+        std::string words =
+            std::string(" ") + ax[0] + number(-range, range) + " " + ax[1] + number(-range, range);
+        if (m_incremental)
+            words += std::string(" ") + ax[2] + number(-3 * step, -0.5 * step) + " R" +
+                     number(-2 * step, 2 * step);
+        else {
+            const std::string bottom = number(-3 * step, 0);
+            words += std::string(" ") + ax[2] + bottom + " R[" + bottom + " + " +
+                     number(0.1 * step, 3 * step) + "]";
+        }
+        if (k == 1 || k == 5 || k == 6)
+            words += " P" + number(0, 1);
+        if (k == 2 || k == 3)
+            words += " Q" + number(0.3 * step, 2 * step);
+        if (chance(0.3))
+            words += " L" + std::to_string(uniform(1, 3));
+        out += std::string(chance(0.5) ? "G98 " : "G99 ") + (k == 5 ? "M3 S1000 " : "") + codes[k] +
+               words + "\n";
+        if (chance(0.5))
+            out += std::string(1, ax[0]) + number(-range, range) + "\n";
+        out += "G80\n";
+    }
+
     void modal(std::string& out)
     {
+        if (chance(0.2))
+            return cycle(out);
+        if (chance(0.4))
+            return offsets(out);
         switch (uniform(0, 3)) {
         case 3: {
             static const char* const g92[] = {"G92.1\n", "G92.2\n", "G92.3\n"};

@@ -157,7 +157,8 @@ TEST_CASE("errors name the line and the word")
     CHECK(error_of("G0 X1\nG38.2 Z-5\n") == "p.nc:line 2: unsupported word G38.2");
     CHECK(error_of("G1 X1\n") == "p.nc:line 1: G1 with no feed rate (F) set");
     CHECK(error_of("G1 X1 F0\n") == "p.nc:line 1: feed rate must be > 0 (F0)");
-    CHECK(error_of("\n\nG0 X1 A3\n") == "p.nc:line 3: unsupported word A3");
+    CHECK(error_of("\n\nG0 X1 A3\n") ==
+          "p.nc:line 3: A3 turns a rotary axis: basso simulates three axes (X Y Z)");
     CHECK(error_of("G0 Xu\n").find("line 1: word X has no number (found 'u')") !=
           std::string::npos);
     CHECK(error_of("G0 X#<depth>\n") ==

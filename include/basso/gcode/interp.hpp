@@ -33,9 +33,20 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace basso::gcode {
+
+/// One tool of a controller's tool table (LinuxCNC's .tbl), sizes in mm.
+struct ToolTableEntry {
+    int number = 0;           ///< T
+    int pocket = 0;           ///< P
+    double length_mm = 0.0;   ///< Z: the tool length offset G43 applies
+    double diameter_mm = 0.0; ///< D
+    std::string comment;      ///< the text after ';', blanks trimmed
+    int line = 0;             ///< line of the table
+};
 
 struct InterpOptions {
     /// Folders searched, after the program's own, for NAME.ngc when
@@ -44,7 +55,39 @@ struct InterpOptions {
     /// Blocks (lines read, including skipped and repeated ones) after which
     /// the program is stopped as an endless loop.
     std::uint64_t max_blocks = 10'000'000;
+    /// Parameters the controller already holds (number, value in machine
+    /// units), as a LinuxCNC .var file keeps them (read_parameter_file):
+    /// #5161-#5169 the G28 position, #5181-#5189 G30's, #5211-#5219 the G92
+    /// offset, #5220 the coordinate system in use at the start (1 = G54 ..
+    /// 9 = G59.3), #5221-#5390 the G54-G59.3 offsets (20 a system).
+    std::vector<std::pair<int, double>> parameters;
+    /// The tool table: G43 H<n> applies tool n's length (G43 alone: the tool
+    /// in the spindle's); every motion carries its tool's length
+    /// (Motion::tool_length).
+    std::vector<ToolTableEntry> tools;
+    /// mm per machine unit, the unit of `parameters`: 1 for a mm machine,
+    /// 25.4 for an inch machine (LinuxCNC's standalone rs274 is one).
+    double machine_unit_mm = 1.0;
+    /// G53, G28 and G30 move to their machine positions (the offsets are the
+    /// controller's, given above or zero). False: the machine's coordinates
+    /// are unknown and each such move is simulated as a vertical rapid to the
+    /// highest Z so far (at least Z 0), listed in Program::machine_moves.
+    bool exact_machine_moves = true;
 };
+
+/// A LinuxCNC parameter file (.var): one "NUMBER VALUE" a line, numbers
+/// 1 .. 5601, blank lines ignored. Throws InputError(source, "line N", ...)
+/// for anything else.
+std::vector<std::pair<int, double>> read_parameter_file(std::string_view text,
+                                                        const std::string& source);
+
+/// A LinuxCNC tool table (.tbl): one tool a line, "T1 P1 Z12.5 D3.175
+/// ;comment" (words in any order, X Y A B C U V W I J Q and R read and
+/// ignored), lengths and diameters in `unit_mm` mm (the machine's units:
+/// 25.4 for an inch machine). Throws InputError(source, "line N", ...) for
+/// a line without T, an unknown word, a malformed number, a tool twice.
+std::vector<ToolTableEntry> read_tool_table(std::string_view text, const std::string& source,
+                                            double unit_mm = 1.0);
 
 /// Interprets a whole program. `source` is the file's path: it names the file
 /// in messages and its folder is searched for subroutine files. Throws

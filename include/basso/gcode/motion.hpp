@@ -23,10 +23,13 @@ struct Motion {
     MotionKind kind = MotionKind::rapid;
     Vec3 start;               ///< mm
     Vec3 end;                 ///< mm (equal to start for a dwell)
-    double feed = 0.0;        ///< mm/min; > 0 for feed, arc and spline moves
+    double feed = 0.0;        ///< mm/min; > 0 for feed, arc and spline moves (G93 and G95
+                              ///< feeds converted: length x F, F x rpm)
     bool spindle_on = false;  ///< M3/M4 active and S not 0
     double spindle_rpm = 0.0; ///< last S word (0 if none)
-    int tool = 0;             ///< last T word
+    int tool = 0;             ///< the tool in the spindle (M6, M61; before any: the first T)
+    double tool_length = 0.0; ///< mm: the tool table's length of that tool; its tip is
+                              ///< this far below start and end (which include G43's offset)
     int line = 0;             ///< 1-based line of the program text
 
     // Arcs (kind == arc)

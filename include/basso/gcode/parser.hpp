@@ -8,17 +8,20 @@
 /// G4 P (seconds), G5 (cubic spline in XY: I J = first control point from the
 /// start, P Q = second control point from the end; I J may be omitted after a
 /// G5 to continue tangentially), G17-G19, G20/G21, G90/G91, G90.1/G91.1,
-/// G40, G43 H / G49 (tool length offsets: ignored, the tool is assumed
-/// measured), G54-G59 (zero offsets), G92/G92.1/G92.2/G92.3 (LinuxCNC's offset,
-/// kept in program units; motions are in machine coordinates: program + offset),
-/// G61/G61.1/G64 [P Q], G80, G94, G53 and G28 with Z only
-/// (see below), F S T, M0 M1 M2 M3 M4 M5 M6 M7 M8 M9 M30, N line numbers,
-/// ( ) and ; comments, '/' block delete (executed), several words per block,
-/// '%' lines. Lines after M2/M30 are not read.
+/// G40, G43 [H] / G43.1 / G43.2 H / G49 (tool length offsets from the tool
+/// table, interp.hpp), G54-G59.3 with G10 L2/L20, G92/G92.1/G92.2/G92.3
+/// (LinuxCNC's offset, kept in program units), G53, G28/G30 and G28.1/G30.1
+/// (InterpOptions::exact_machine_moves), polar @ ^, G61/G61.1/G64 [P Q],
+/// canned cycles G73 G81 G82 G83 G85 G86 G87 (G17) G89 with G98/G99, L and
+/// G80, G93/G94/G95 (Motion::feed in mm/min), F S T, M0 M1 M2 M3 M4 M5 M6
+/// M61 Q M7 M8 M9 M30 M48 M49 M50-M53 M60, A B C words that do not move, N
+/// line numbers, ( ) and ; comments, '/' block delete (executed), several
+/// words per block, '%' lines. Lines after M2/M30 are not read. Motions are
+/// in machine coordinates: program + G5x + G92 + tool length offset.
 ///
-/// G53 G0/G1 Z and G28 [Z] move in machine coordinates, which a program file
-/// does not define: they are simulated as a vertical rapid retract to the
-/// highest Z the program has reached so far (at least Z 0).
+/// parse_program does not know the machine: its G53, G28 and G30 are
+/// simulated as a vertical rapid retract to the highest Z the program has
+/// reached so far (at least Z 0).
 /// Motion mode before the first G0/G1/... is G0 (as GRBL and Mach3 start).
 #include "basso/gcode/motion.hpp"
 
@@ -37,11 +40,18 @@ constexpr double max_feed_mm_min = 1.0e7;
 constexpr double max_dwell_s = 1.0e6;
 constexpr int max_arc_turns = 1000;
 
+/// Where the tool in the spindle changes: an M6 or M61 line and the tool after it.
+struct ToolSwitch {
+    int line = 0;
+    int tool = 0;
+};
+
 struct Program {
     std::vector<Motion> motions;
-    bool uses_inches = false;       ///< the program switched to G20 at some point
-    int tool_changes = 0;           ///< M6 count
-    std::vector<int> machine_moves; ///< lines of G53/G28 moves (approximated)
+    bool uses_inches = false;              ///< the program switched to G20 at some point
+    int tool_changes = 0;                  ///< M6 count
+    std::vector<ToolSwitch> tool_switches; ///< every M6 and M61, in order
+    std::vector<int> machine_moves;        ///< lines of G53/G28 moves (approximated)
 };
 
 /// Interprets a whole program: interpret(text, source) of interp.hpp with its

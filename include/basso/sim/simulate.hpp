@@ -9,6 +9,7 @@
 #include "basso/tool/cutter.hpp"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ struct SimOptions {
     /// touches the stock with a fraction of its shank's disc). With this, every
     /// segment sweeps its tool's whole disc: the brute-force reference of the tests.
     bool whole_footprints = false;
+    /// Cutters by tool number (Motion::tool): each motion is swept with the
+    /// cutter of the tool in the spindle, a tool change switching the cutter
+    /// between two motions. A motion whose tool is not here is swept with
+    /// simulate()'s `cutter`. Empty: every motion is swept with `cutter`, and
+    /// a cut with another tool number is a tool_change warning.
+    std::map<int, tool::Cutter> tools;
+    /// Program coordinates (mm) of the stock's lower-left top corner: the
+    /// stock is not at X0 Y0 Z0 (a program centred on X0 Y0). The cut map's
+    /// heights stay relative to the stock's top.
+    Vec3 stock_origin;
 };
 
 enum class WarningKind {
@@ -54,6 +65,16 @@ struct SimWarning {
 /// Short name of a warning kind ("rapid_cut", ...), for reports.
 const char* warning_name(WarningKind kind);
 
+/// What one tool did (SimOptions::tools given), in the order the tools first cut.
+struct ToolStats {
+    int tool = 0;             ///< tool number
+    std::string cutter;       ///< its cutter's SPEC
+    std::size_t motions = 0;  ///< motions made with it
+    double feed_mm = 0.0;     ///< path length of its feed, arc and spline moves
+    double feed_s = 0.0;      ///< their time at the programmed feed rate
+    double removed_mm3 = 0.0; ///< material it removed
+};
+
 struct SimStats {
     TimeEstimate time;
     double removed_mm3 = 0.0; ///< material removed from the stock
@@ -61,6 +82,7 @@ struct SimStats {
     std::size_t motions = 0;
     std::size_t segments = 0; ///< straight pieces swept (arcs and splines split)
     std::size_t warning_counts[5] = {0, 0, 0, 0, 0}; ///< by WarningKind, all of them
+    std::vector<ToolStats> tools; ///< per tool, when SimOptions::tools is not empty
 };
 
 struct SimResult {
@@ -73,7 +95,9 @@ struct SimResult {
     std::vector<SimWarning> warnings; ///< at most max_listed_warnings per kind
 };
 
-/// Simulates `program` cutting `stock` with `cutter`. Uses every OpenMP
+/// Simulates `program` cutting `stock` with `cutter` (or the cutters of
+/// SimOptions::tools). The tool's tip is a motion's point less its
+/// tool_length along Z; the stock sits at SimOptions::stock_origin. Uses every OpenMP
 /// thread: the stock is split into bands of rows and each thread sweeps all
 /// motions, in program order, over its bands, so warnings that depend on
 /// the order (a rapid that cuts) are exact. Reports progress as "simulate".

@@ -39,6 +39,11 @@ Interpreter::Interpreter(std::string_view text, const std::string& source,
     m_files.push_back(std::move(file));
     m_frames.emplace_back();
     m_numbered[5220] = 1.0; // the G54 system is the current one
+    for (const auto& [index, value] : m_options.parameters)
+        if (index < 1 || index >= max_parameter)
+            throw InputError(source, "parameter #" + std::to_string(index) +
+                                         " given by the controller is out of range (1-5601)");
+    m_machine.attach(m_numbered, m_options);
     m_machine.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
 }
 
@@ -143,7 +148,7 @@ void Interpreter::run_block(LineReader& reader)
                 m_named_settings.emplace_back(std::move(name), value);
             continue;
         }
-        if (c < 'a' || c > 'z') {
+        if ((c < 'a' || c > 'z') && c != '@' && c != '^') {
             const std::string shown =
                 c >= 0x20 && c < 0x7f ? std::string("'") + c + "'" : std::string("a control byte");
             reader.fail("unexpected character " + shown);
@@ -188,6 +193,12 @@ double Interpreter::numbered(int index)
     switch (index) {
     case 5400:
         return m_machine.tool();
+    case 5401:
+        return m_machine.tool_offset().x;
+    case 5402:
+        return m_machine.tool_offset().y;
+    case 5403:
+        return m_machine.tool_offset().z;
     case 5210:
         return m_machine.g92_on() ? 1.0 : 0.0;
     case 5211:
@@ -230,7 +241,8 @@ double system_parameter(const Machine& m, std::string_view name)
         {"_selected_tool", static_cast<double>(m.next_tool())},
         {"_plane", plane},
         {"_motion_mode", m.motion_mode() < 0 ? 800.0 : m.motion_mode()},
-        {"_coord_system", 540.0},
+        {"_coord_system", m.coordinate_system() <= 6 ? 530.0 + 10.0 * m.coordinate_system()
+                                                     : 583.0 + m.coordinate_system()},
         {"_a", 0.0},
         {"_b", 0.0},
         {"_c", 0.0}};

@@ -6,7 +6,9 @@ namespace basso::gcode {
 
 Program parse_program(std::string_view text, const std::string& source)
 {
-    return interpret(text, source);
+    InterpOptions options;
+    options.exact_machine_moves = false; // a program file does not say where the machine is
+    return interpret(text, source, options);
 }
 
 } // namespace basso::gcode

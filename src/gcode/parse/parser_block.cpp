@@ -18,10 +18,22 @@ int g_group(int code)
     case 20:
     case 30:
     case 50:
+    case 730:
     case 800:
+    case 810:
+    case 820:
+    case 830:
+    case 850:
+    case 860:
+    case 870:
+    case 890:
         return 1; // motion
     case 40:
+    case 100:
     case 280:
+    case 281:
+    case 300:
+    case 301:
     case 530:
     case 920:
     case 921:
@@ -44,6 +56,8 @@ int g_group(int code)
     case 400:
         return 7;
     case 430:
+    case 431:
+    case 432:
     case 490:
         return 8;
     case 540:
@@ -52,13 +66,21 @@ int g_group(int code)
     case 570:
     case 580:
     case 590:
+    case 591:
+    case 592:
+    case 593:
         return 12;
     case 610:
     case 611:
     case 640:
         return 13;
+    case 930:
     case 940:
+    case 950:
         return 5;
+    case 980:
+    case 990:
+        return 10;
     default:
         return -1;
     }
@@ -77,7 +99,17 @@ int m_group(int code)
     case 5:
         return 7;
     case 6:
+    case 61:
         return 6;
+    case 48:
+    case 49:
+    case 50:
+    case 51:
+    case 52:
+    case 53:
+        return 9;
+    case 60:
+        return 4;
     case 7:
     case 8:
     case 9:
@@ -130,6 +162,9 @@ Block Machine::collect(const std::vector<Word>& words, int line_number) const
                 word.value >= 0.0 && scaled < 10000.0 && std::abs(scaled - rounded) < 1e-6;
             const int code = whole ? static_cast<int>(rounded) : -1;
             const int group = letter == 'G' ? g_group(code) : m_group(code);
+            if (group < 0 && letter == 'G' && (code == 740 || code == 840 || code == 880))
+                fail(word.text + (code == 880 ? " (boring with a manual retract)" : " (tapping)") +
+                     " is not supported");
             if (group < 0)
                 fail("unsupported word " + word.text);
             auto& groups = letter == 'G' ? g_groups : m_groups;
@@ -147,7 +182,15 @@ Block Machine::collect(const std::vector<Word>& words, int line_number) const
             (letter == 'G' ? block.g_codes : block.m_codes).push_back(code);
             continue;
         }
-        static const std::string value_letters = "FHIJKPQRSTXYZ";
+        if (letter == '@' || letter == '^') { // polar radius and angle
+            auto& polar = letter == '@' ? block.radius : block.theta;
+            if (polar)
+                fail(std::string("word ") + letter + " appears twice in the block");
+            polar = word.value;
+            (letter == '@' ? block.radius_word : block.theta_word) = &word;
+            continue;
+        }
+        static const std::string value_letters = "ABCFHIJKLPQRSTXYZ";
         if (value_letters.find(letter) == std::string::npos)
             fail("unsupported word " + word.text);
         auto& slot = block.values[letter - 'A'];
@@ -180,19 +223,28 @@ void Machine::apply_settings(Block& block)
         const bool inches = block.has_g(200);
         if (inches != m_inches) { // LinuxCNC converts its position and offsets
             const double f = inches ? 1.0 / 25.4 : 25.4;
-            for (Vec3* v : {&m_units_pos, &m_g92, &m_g92_saved})
+            for (Vec3* v : {&m_units_pos, &m_g92, &m_g92_saved, &m_g5x, &m_tlo})
                 *v = {v->x * f, v->y * f, v->z * f};
+            m_feed_units *= f;
         }
         m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
     }
+    for (const int code : {930, 940, 950})
+        if (block.has_g(code)) { // LinuxCNC forgets the feed rate in G94 and G95
+            m_feed_mode = code;
+            if (code != 930)
+                m_feed = m_feed_units = 0.0;
+        }
     if (block.has('F')) {
-        const double feed = block.take('F') * (m_inches ? 25.4 : 1.0);
-        if (!(feed > 0.0))
+        const double written = block.take('F');
+        const double feed = written * (m_inches ? 25.4 : 1.0);
+        if (feed < 0.0 || (m_feed_mode == 940 && !(feed > 0.0)))
             fail("feed rate must be > 0 (" + block.text('F') + ")");
         if (feed > max_feed_mm_min)
             fail("feed rate out of range (" + block.text('F') + ")");
         m_feed = feed;
+        m_feed_units = written;
     }
     if (block.has('S')) {
         const double rpm = block.take('S');
@@ -229,12 +281,12 @@ void Machine::apply_settings(Block& block)
         case 901:
             m_arc_incremental = false;
             break;
+        case 980:
+        case 990:
+            m_retract_r_plane = code == 990;
+            break;
         case 911:
             m_arc_incremental = true;
-            break;
-        case 430:
-            if (block.has('H'))
-                block.take('H');
             break;
         case 640: // blending tolerances: the simulator follows the exact path
             if (block.has('P'))
@@ -248,33 +300,76 @@ void Machine::apply_settings(Block& block)
     }
 }
 
-void Machine::apply_m_codes(const Block& block)
+void Machine::apply_m_codes(Block& block)
 {
     for (const int code : block.m_codes) {
-        if (code == 6) {
-            m_tool = m_next_tool;
-            ++m_program.tool_changes;
+        if (code == 6 || code == 61) {
+            if (code == 61) {
+                if (!block.has('Q'))
+                    fail("M61 needs Q (the tool in the spindle)");
+                const double q = block.take('Q');
+                if (q < 0.0 || q > 1e6 || q != std::floor(q))
+                    fail("M61 Q must be a whole number >= 0 (" + block.text('Q') + ")");
+                m_tool = static_cast<int>(q);
+            } else {
+                m_tool = m_next_tool;
+                ++m_program.tool_changes;
+            }
+            m_tool_length = 0.0;
+            if (m_options)
+                for (const ToolTableEntry& t : m_options->tools)
+                    if (t.number == m_tool)
+                        m_tool_length = t.length_mm;
+            m_program.tool_switches.push_back({m_line, m_tool});
         } else if (code == 3 || code == 4 || code == 5) {
             m_spindle = code;
+        } else if (code >= 50 && code <= 53 && block.has('P')) {
+            block.take('P'); // override switches: the simulator ignores them
         }
     }
+    for (const int code : block.g_codes) // after M6, so that G43 alone takes the new tool
+        if (code == 430 || code == 431 || code == 432 || code == 490)
+            tool_length(block, code);
+    for (const int code : block.g_codes)
+        if (code >= 540 && code <= 593 && g_group(code) == 12)
+            select_system(code < 590 ? (code - 540) / 10 + 1 : code == 590 ? 6 : code - 584);
 }
 
 void Machine::run_motion(Block& block)
 {
     if (block.has_g(40))
         dwell(block); // before the motion of its block, as LinuxCNC orders them
+    const int previous = m_motion;
     int motion = m_motion;
+    bool explicit_motion = false;
     for (const int code : block.g_codes)
-        if (g_group(code) == 1)
+        if (g_group(code) == 1) {
             motion = m_motion = code == 800 ? -1 : code;
+            explicit_motion = true;
+        }
+    if (block.has_g(100))
+        return set_g10(block);
+    if (block.has_g(431) || (block.has_g(432) && !block.has('H')))
+        return; // the axis words were the tool length offset
     for (const int code : {920, 921, 922, 923})
         if (block.has_g(code))
             return set_g92(block, code);
-    if (block.has_g(530) || block.has_g(280)) {
-        machine_retract(block, block.has_g(280));
+    if (block.has_g(281) || block.has_g(301))
+        return store_home(block.has_g(301));
+    const bool exact = !m_options || m_options->exact_machine_moves;
+    if (!exact && (block.has_g(530) || block.has_g(280) || block.has_g(300))) {
+        machine_retract(block, !block.has_g(530));
         return;
     }
+    if (block.has_g(280) || block.has_g(300))
+        return home(block, block.has_g(300));
+    if (block.has_g(530))
+        return machine_move(block);
+    const bool cycle = motion == 730 || (motion >= 810 && motion <= 890);
+    if ((block.has_axis() || explicit_motion) && !cycle)
+        m_cycle_il_flag = false; // a motion that is not a cycle ends the cycles' initial level
+    if (cycle && (block.has_axis() || explicit_motion))
+        return canned_cycle(block, motion, previous);
     if (!block.has_axis()) {
         const bool offsets = block.has('I') || block.has('J') || block.has('K');
         // Centre offsets and no end point: a full circle (LinuxCNC's reading).

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to the parser: the modal state machine that executes blocks.
-#include "basso/gcode/parser.hpp"
+#include "basso/gcode/interp.hpp"
 #include "parser_words.hpp"
 
 #include <array>
@@ -19,13 +19,20 @@ struct Block {
     std::vector<int> g_codes;
     std::vector<int> m_codes;
     std::array<bool, 26> used{};
+    std::optional<double> radius, theta; // polar @ and ^
+    const Word* radius_word = nullptr;
+    const Word* theta_word = nullptr;
 
     bool has(char letter) const { return values[letter - 'A'].has_value(); }
     /// The word as written ("F0"); the letter must be present.
     const std::string& text(char letter) const { return words[letter - 'A']->text; }
     /// The value, and marks the word as used.
     double take(char letter);
-    bool has_axis() const { return has('X') || has('Y') || has('Z'); }
+    bool has_axis() const
+    {
+        return has('X') || has('Y') || has('Z') || has('A') || has('B') || has('C') || radius ||
+               theta;
+    }
     bool has_g(int code) const;
     bool has_m(int code) const;
 };
@@ -35,6 +42,11 @@ struct Block {
 class Machine {
 public:
     explicit Machine(const std::string& source) : m_source(&source) {}
+
+    /// The controller's state: numbered parameters (#5161.. in machine
+    /// units, kept by the interpreter), tool lengths, units. Call once, before
+    /// the first block.
+    void attach(std::vector<double>& parameters, const InterpOptions& options);
 
     void execute(const std::vector<Word>& words, int line_number);
     bool finished() const noexcept { return m_finished; }
@@ -51,6 +63,8 @@ public:
     const Vec3& units_position() const noexcept { return m_units_pos; }
     /// G92: the offset in program units (#5211-#5213) and whether it applies (#5210).
     const Vec3& g92_offset() const noexcept { return m_g92_saved; }
+    int coordinate_system() const noexcept { return m_system; } ///< 1 (G54) .. 9 (G59.3)
+    const Vec3& tool_offset() const noexcept { return m_tlo; }  ///< G43's, program units
     bool g92_on() const noexcept { return m_g92_on; }
     bool inches() const noexcept { return m_inches; }
     bool incremental() const noexcept { return m_incremental; }
@@ -67,7 +81,7 @@ private:
     Block collect(const std::vector<Word>& words, int line_number) const;
     void check_g(int code, const std::string& text) const;
     void apply_settings(Block& block);
-    void apply_m_codes(const Block& block);
+    void apply_m_codes(Block& block);
     void run_motion(Block& block);
     void check_unused(const Block& block) const;
 
@@ -82,9 +96,40 @@ private:
     void dwell(Block& block);
     void machine_retract(Block& block, bool home);
     void set_g92(Block& block, int code);
+    void check_rotary(Block& block) const;
+    void polar(const Block& block, Vec3& u) const;
+    // mm/min in the feed mode; `name` for messages
+    double motion_feed(const Motion& m, const Block& block, const std::string& name) const;
+
+    // parser_cycles.cpp
+    void canned_cycle(Block& block, int motion, int previous);
+    void cycle_move(bool feed, const Vec3& u, const Block& block, int motion);
+
+    // parser_offsets.cpp
+    Vec3 offsets() const; // G5x + G92 + tool length, program units
+    void select_system(int system);
+    void set_g10(Block& block);
+    void machine_move(Block& block);
+    void home(Block& block, bool g30);
+    void store_home(bool g30);
+    void tool_length(Block& block, int code);
+    double machine_unit() const; // program units per machine unit
 
     const std::string* m_source;
     Program m_program;
+    std::vector<double>* m_params = nullptr;
+    const InterpOptions* m_options = nullptr;
+    int m_system = 1;              // G54 .. G59.3: 1 .. 9
+    Vec3 m_g5x;                    // the coordinate system's offset (program units)
+    Vec3 m_tlo;                    // G43's tool length offset (program units)
+    double m_tool_length = 0.0;    // mm: the table's length of the tool in the spindle
+    int m_feed_mode = 940;         // G93 inverse time, G94 per minute, G95 per revolution (x 10)
+    bool m_retract_r_plane = true; // G99 (rs274's start); G98 retracts to the initial level
+    bool m_cycle_il_flag = false;  // the cycles' initial level is set
+    double m_cycle_il = 0.0;       // that level along the plane's normal (program units)
+    double m_cycle_r = 0.0, m_cycle_cc = 0.0, m_cycle_p = 0.0, m_cycle_q = 0.0;
+    double m_cycle_i = 0.0, m_cycle_j = 0.0, m_cycle_k = 0.0;
+    double m_feed_units = 0.0; // F as written in G93/G95 (program units)
     int m_line = 0;
     bool m_finished = false;
 

@@ -29,14 +29,101 @@ Vec3 Machine::target(Block& block) const
         length(v); // range check
         *axes[i] = m_incremental ? *axes[i] + v : v;
     }
+    if (block.radius || block.theta)
+        polar(block, u);
+    check_rotary(block);
     m_target_units = u;
     m_target_pending = true;
     const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 p{(u.x + m_g92.x) * scale, (u.y + m_g92.y) * scale, (u.z + m_g92.z) * scale};
+    const Vec3 off{m_g92.x + m_g5x.x + m_tlo.x, m_g92.y + m_g5x.y + m_tlo.y,
+                   m_g92.z + m_g5x.z + m_tlo.z};
+    const Vec3 p{(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
     for (int i = 0; i < 3; ++i)
         if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
             fail(std::string("position out of range on ") + letters[i]);
     return p;
+}
+
+// @ (radius) and ^ (angle, degrees) about the origin of the XY plane, as
+// LinuxCNC's find_ends reads them.
+void Machine::polar(const Block& block, Vec3& u) const
+{
+    if (m_plane != Plane::xy)
+        fail("polar coordinates (@ ^) outside the XY plane (G17)");
+    if (block.has('X') || block.has('Y'))
+        fail("X or Y words with polar coordinates (@ ^)");
+    const double cx = m_units_pos.x, cy = m_units_pos.y;
+    const double degree = 3.14159265358979323846 / 180.0;
+    double x = cx, y = cy;
+    if (!m_incremental) {
+        if (block.radius && block.theta) {
+            x = *block.radius * std::cos(*block.theta * degree);
+            y = *block.radius * std::sin(*block.theta * degree);
+        } else if (block.radius) {
+            if (cx == 0.0 && cy == 0.0)
+                fail("polar radius (@) without an angle (^) at the origin");
+            const double theta = std::atan2(cy, cx);
+            x = *block.radius * std::cos(theta);
+            y = *block.radius * std::sin(theta);
+        } else {
+            const double r = std::hypot(cy, cx);
+            x = r * std::cos(*block.theta * degree);
+            y = r * std::sin(*block.theta * degree);
+        }
+    } else {
+        if (cx == 0.0 && cy == 0.0)
+            fail("incremental (G91) polar coordinates (@ ^) at the origin");
+        if (block.radius) {
+            const double theta = std::atan2(y, x);
+            const double r = std::hypot(y, x) + *block.radius;
+            x = r * std::cos(theta);
+            y = r * std::sin(theta);
+        }
+        if (block.theta) {
+            const double theta = std::atan2(y, x) + *block.theta * degree;
+            const double r = std::hypot(y, x);
+            x = r * std::cos(theta);
+            y = r * std::sin(theta);
+        }
+    }
+    length(x);
+    length(y);
+    u.x = x;
+    u.y = y;
+}
+
+// A B C: accepted where they do not move (the simulator has three axes).
+void Machine::check_rotary(Block& block) const
+{
+    for (const char letter : {'A', 'B', 'C'}) {
+        if (!block.has(letter))
+            continue;
+        if (block.take(letter) != 0.0)
+            fail(block.text(letter) + " turns a rotary axis: basso simulates three axes (X Y Z)");
+    }
+}
+
+// The feed rate of a move in mm/min: F (G94), F x length (G93: F is 1/minutes),
+// F x rpm (G95: F per revolution).
+double Machine::motion_feed(const Motion& m, const Block& block, const std::string& name) const
+{
+    if (m_feed_mode == 930) {
+        if (!block.has('F'))
+            fail(name + " in inverse time mode (G93) needs F on its line");
+        if (!(m_feed_units > 0.0))
+            fail(name + " in inverse time mode (G93) with F0");
+        return std::max(path_length(m) * m_feed_units, 1e-9);
+    }
+    if (m_feed_mode == 950) {
+        if (!(m_feed_units > 0.0))
+            fail(name + " with no feed rate (F) set");
+        if (!(m_rpm > 0.0))
+            fail(name + " in feed per revolution mode (G95) with spindle speed 0: give S");
+        return std::min(m_feed_units * (m_inches ? 25.4 : 1.0) * m_rpm, max_feed_mm_min);
+    }
+    if (!(m_feed > 0.0))
+        fail(name + " with no feed rate (F) set");
+    return m_feed;
 }
 
 Motion Machine::base_motion(MotionKind kind) const
@@ -49,6 +136,7 @@ Motion Machine::base_motion(MotionKind kind) const
     m.spindle_on = (m_spindle == 3 || m_spindle == 4) && !(m_rpm_given && m_rpm == 0.0);
     m.spindle_rpm = m_rpm;
     m.tool = m_tool;
+    m.tool_length = m_tool_length;
     m.line = m_line;
     m.plane = m_plane;
     return m;
@@ -59,8 +147,9 @@ void Machine::push(Motion motion)
     m_pos = motion.end;
     const double scale = m_inches ? 25.4 : 1.0;
     m_units_pos = m_target_pending ? m_target_units
-                                   : Vec3{m_pos.x / scale - m_g92.x, m_pos.y / scale - m_g92.y,
-                                          m_pos.z / scale - m_g92.z};
+                                   : Vec3{m_pos.x / scale - m_g92.x - m_g5x.x - m_tlo.x,
+                                          m_pos.y / scale - m_g92.y - m_g5x.y - m_tlo.y,
+                                          m_pos.z / scale - m_g92.z - m_g5x.z - m_tlo.z};
     m_target_pending = false;
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
@@ -74,8 +163,8 @@ void Machine::straight(Block& block, bool rapid)
 {
     Motion m = base_motion(rapid ? MotionKind::rapid : MotionKind::feed);
     m.end = target(block);
-    if (!rapid && !(m_feed > 0.0))
-        fail("G1 with no feed rate (F) set");
+    if (!rapid)
+        m.feed = motion_feed(m, block, "G1");
     if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z)
         return; // no motion
     push(m);
@@ -84,7 +173,7 @@ void Machine::straight(Block& block, bool rapid)
 void Machine::arc(Block& block, bool clockwise)
 {
     const std::string name = clockwise ? "G2" : "G3";
-    if (!(m_feed > 0.0))
+    if (m_feed_mode == 940 && !(m_feed > 0.0))
         fail(name + " with no feed rate (F) set");
     Motion m = base_motion(MotionKind::arc);
     m.clockwise = clockwise;
@@ -110,7 +199,13 @@ void Machine::arc(Block& block, bool clockwise)
             fail(name + " needs a centre (I J K) or a radius (R)");
         const double ou = block.has(words[0]) ? length(block.take(words[0])) : 0.0;
         const double ov = block.has(words[1]) ? length(block.take(words[1])) : 0.0;
-        c = m_arc_incremental ? PlaneCoords{s.u + ou, s.v + ov, s.w} : PlaneCoords{ou, ov, s.w};
+        const double scale = m_inches ? 25.4 : 1.0;
+        const PlaneCoords zero =
+            to_plane({(m_g92.x + m_g5x.x + m_tlo.x) * scale, (m_g92.y + m_g5x.y + m_tlo.y) * scale,
+                      (m_g92.z + m_g5x.z + m_tlo.z) * scale},
+                     m_plane); // G90.1: I J K are program coordinates
+        c = m_arc_incremental ? PlaneCoords{s.u + ou, s.v + ov, s.w}
+                              : PlaneCoords{zero.u + ou, zero.v + ov, s.w};
         const double r0 = std::hypot(s.u - c.u, s.v - c.v);
         const double r1 = std::hypot(e.u - c.u, e.v - c.v);
         if (r0 < 1e-6)
@@ -127,6 +222,7 @@ void Machine::arc(Block& block, bool clockwise)
                  std::to_string(max_arc_turns));
         m.extra_turns = static_cast<int>(p) - 1;
     }
+    m.feed = motion_feed(m, block, name);
     push(m);
 }
 
@@ -134,8 +230,6 @@ void Machine::spline(Block& block)
 {
     if (m_plane != Plane::xy)
         fail("G5 is only allowed in the XY plane (G17)");
-    if (!(m_feed > 0.0))
-        fail("G5 with no feed rate (F) set");
     if (block.has('Z'))
         fail("G5 with a Z word (splines move in XY only)");
     if (!block.has('P') || !block.has('Q'))
@@ -156,6 +250,7 @@ void Machine::spline(Block& block)
     const double p = length(block.take('P'));
     const double q = length(block.take('Q'));
     m.control2 = {m.end.x + p, m.end.y + q, m.end.z};
+    m.feed = motion_feed(m, block, "G5");
     push(m);
 }
 

@@ -1,0 +1,265 @@
+// Canned cycles G73 G81 G82 G83 G85 G86 G87 G89 with G98/G99, L repeats and
+// G91, in G17/G18/G19, as LinuxCNC's interpreter runs them (its
+// convert_cycle_xy/_zx/_yz and CYCLE_MACRO).
+#include "parser_block.hpp"
+
+#include <cmath>
+
+namespace basso::gcode::detail {
+
+namespace {
+
+double& axis(Vec3& v, int i)
+{
+    return i == 0 ? v.x : i == 1 ? v.y : v.z;
+}
+
+double axis(const Vec3& v, int i)
+{
+    return i == 0 ? v.x : i == 1 ? v.y : v.z;
+}
+
+std::string cycle_name(int motion)
+{
+    return "G" + std::to_string(motion / 10);
+}
+
+} // namespace
+
+// A rapid or a feed of a cycle to `u` (program coordinates).
+void Machine::cycle_move(bool feed, const Vec3& u, const Block& block, int motion)
+{
+    const double scale = m_inches ? 25.4 : 1.0;
+    const Vec3 off = offsets();
+    Motion m = base_motion(feed ? MotionKind::feed : MotionKind::rapid);
+    m.end = {(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
+    if (feed)
+        m.feed = motion_feed(m, block, cycle_name(motion));
+    m_target_units = u;
+    m_target_pending = true;
+    if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {
+        m_units_pos = u;
+        m_target_pending = false;
+        return;
+    }
+    push(m);
+}
+
+void Machine::canned_cycle(Block& block, int motion, int previous)
+{
+    const std::string name = cycle_name(motion);
+    if (m_feed_mode == 930)
+        fail(name + ": canned cycles cannot use inverse time feed (G93)");
+    if (!(m_feed_units > 0.0 || m_feed > 0.0))
+        fail(name + " with no feed rate (F) set");
+    // The plane's first, second and normal axes (G17: X Y Z, G18: Z X Y, G19: Y Z X).
+    static const int axes[3][3] = {{0, 1, 2}, {2, 0, 1}, {1, 2, 0}};
+    const int* ax = axes[static_cast<int>(m_plane)];
+    const char letters[3] = {'X', 'Y', 'Z'};
+    const char normal = letters[ax[2]];
+    const bool same = previous == motion;
+    double r_word = m_cycle_r;
+    if (block.has('R'))
+        r_word = block.take('R');
+    else if (!same)
+        fail(name + " needs R (the retract plane)");
+    int repeats = 1;
+    if (block.has('L')) {
+        const double l = block.take('L');
+        if (l < 1.0 || l > 1e6 || l != std::floor(l))
+            fail(name + " L (repeats) must be a whole number >= 1 (" + block.text('L') + ")");
+        repeats = static_cast<int>(l);
+    }
+    if (!same && !block.has(normal))
+        fail(name + std::string(" needs ") + normal + " (the bottom of the cycle)");
+    double depth = m_cycle_cc;
+    if (block.has(normal)) {
+        depth = block.take(normal);
+        length(depth);
+    }
+    const Vec3 current = m_units_pos;
+    if (!m_cycle_il_flag) {
+        m_cycle_il = axis(current, ax[2]);
+        m_cycle_il_flag = true;
+    }
+    double old = m_cycle_il;
+    double current_cc = axis(current, ax[2]);
+    double a = axis(current, ax[0]), b = axis(current, ax[1]);
+    double inc_a = 0.0, inc_b = 0.0, r = 0.0, cc = 0.0;
+    const bool polar = block.radius || block.theta;
+    if (polar && m_plane != Plane::xy)
+        fail("polar coordinates (@ ^) in a canned cycle outside G17");
+    for (const int i : {ax[0], ax[1]})
+        if (block.has(letters[i]))
+            length(*block.values[static_cast<std::size_t>(letters[i] - 'A')]);
+    const double degree = 3.14159265358979323846 / 180.0;
+    double inc_radius = 0.0, inc_theta = 0.0;
+    if (!m_incremental) {
+        r = r_word;
+        cc = depth;
+        if (polar) {
+            const double radius = block.radius ? *block.radius : std::hypot(current.y, current.x);
+            const double theta =
+                block.theta ? *block.theta * degree : std::atan2(current.y, current.x);
+            a = radius * std::cos(theta);
+            b = radius * std::sin(theta);
+        } else {
+            if (block.has(letters[ax[0]]))
+                a = block.take(letters[ax[0]]);
+            if (block.has(letters[ax[1]]))
+                b = block.take(letters[ax[1]]);
+        }
+    } else {
+        if (block.has(letters[ax[0]]))
+            inc_a = block.take(letters[ax[0]]);
+        if (block.has(letters[ax[1]]))
+            inc_b = block.take(letters[ax[1]]);
+        if (block.radius)
+            inc_radius = *block.radius;
+        if (block.theta)
+            inc_theta = *block.theta * degree;
+        r = r_word + old;
+        cc = r + depth;
+    }
+    if (r < cc)
+        fail(name + ": R is below the bottom (" + std::string(1, normal) + ") of the cycle");
+    check_rotary(block);
+    const auto point = [&](double pa, double pb, double pc) {
+        Vec3 p = m_units_pos;
+        axis(p, ax[0]) = pa;
+        axis(p, ax[1]) = pb;
+        axis(p, ax[2]) = pc;
+        return p;
+    };
+    if (old < r) { // below the R plane: straight up to it first
+        cycle_move(false, point(axis(current, ax[0]), axis(current, ax[1]), r), block, motion);
+        old = current_cc = r;
+    }
+    const double clear = m_retract_r_plane ? r : old;
+
+    // The words of each cycle, kept for the next blocks of the same cycle.
+    double p = m_cycle_p, q = m_cycle_q;
+    if (motion == 820 || motion == 860 || motion == 890) {
+        if (!same && !block.has('P'))
+            fail(name + " needs P (the dwell, seconds)");
+        if (block.has('P'))
+            p = block.take('P');
+        if (p < 0.0 || p > max_dwell_s)
+            fail(name + " P (dwell) out of range");
+        m_cycle_p = p;
+    }
+    if (motion == 730 || motion == 830) {
+        if (!same && !block.has('Q'))
+            fail(name + " needs Q (the peck depth)");
+        if (block.has('Q'))
+            q = block.take('Q');
+        if (!(q > 0.0))
+            fail(name + " Q (the peck depth) must be > 0");
+        m_cycle_q = q;
+    }
+    double ci = m_cycle_i, cj = m_cycle_j, ck = m_cycle_k;
+    if (motion == 870) {
+        if (m_plane != Plane::xy)
+            fail("G87 (back boring) outside G17 is not supported");
+        if (!same)
+            for (const char w : {'I', 'J', 'K'})
+                if (!block.has(w))
+                    fail(std::string("G87 needs ") + w);
+        if (block.has('I'))
+            ci = block.take('I');
+        if (block.has('J'))
+            cj = block.take('J');
+        if (block.has('K'))
+            ck = block.take('K');
+        m_cycle_i = ci, m_cycle_j = cj, m_cycle_k = ck;
+    }
+    if ((motion == 860 || motion == 870) && !(m_spindle == 3 || m_spindle == 4))
+        fail(name + " needs the spindle turning (M3 or M4)");
+    const double unit = m_inches ? 25.4 : 1.0;
+    const double peck_clearance = 0.010 * 25.4 / unit; // LinuxCNC's default, 0.010 inch
+    const auto dwell_for = [&](double seconds) {
+        Motion d = base_motion(MotionKind::dwell);
+        d.dwell_s = seconds;
+        m_program.motions.push_back(d);
+        m_spline_chain = false;
+    };
+
+    for (int repeat = repeats; repeat > 0; --repeat) {
+        a += inc_a;
+        b += inc_b;
+        for (int k = 0; k < 2; ++k) { // LinuxCNC's order: the radius, then the angle
+            const double inc = k == 0 ? inc_radius : inc_theta;
+            if (inc == 0.0)
+                continue;
+            if (a == 0.0 && b == 0.0)
+                fail("incremental (G91) polar coordinates (@ ^) at the origin");
+            double theta = std::atan2(b, a), radius = std::hypot(b, a);
+            if (k == 0)
+                radius += inc;
+            else
+                theta += inc;
+            a = radius * std::cos(theta);
+            b = radius * std::sin(theta);
+        }
+        if (repeat == repeats && current_cc > r) {
+            cycle_move(false, point(a, b, current_cc), block, motion);
+            cycle_move(false, point(a, b, r), block, motion);
+        } else {
+            cycle_move(false, point(a, b, clear), block, motion);
+            if (clear > r)
+                cycle_move(false, point(a, b, r), block, motion);
+        }
+        switch (motion) {
+        case 810:
+            cycle_move(true, point(a, b, cc), block, motion);
+            cycle_move(false, point(a, b, clear), block, motion);
+            break;
+        case 820:
+        case 860:
+            cycle_move(true, point(a, b, cc), block, motion);
+            dwell_for(p);
+            cycle_move(false, point(a, b, clear), block, motion);
+            break;
+        case 730:
+        case 830: {
+            double at = r - q;
+            for (; at > cc; at -= q) {
+                cycle_move(true, point(a, b, at), block, motion);
+                if (motion == 830)
+                    cycle_move(false, point(a, b, r), block, motion);
+                cycle_move(false, point(a, b, at + peck_clearance), block, motion);
+            }
+            cycle_move(true, point(a, b, cc), block, motion);
+            cycle_move(false, point(a, b, clear), block, motion);
+            break;
+        }
+        case 850:
+            cycle_move(true, point(a, b, cc), block, motion);
+            cycle_move(true, point(a, b, r), block, motion);
+            cycle_move(false, point(a, b, clear), block, motion);
+            break;
+        case 870: {
+            const double top = m_incremental ? cc + ck : ck;
+            const double oa = a + ci, ob = b + cj;
+            cycle_move(false, point(oa, ob, r), block, motion);
+            cycle_move(false, point(oa, ob, cc), block, motion);
+            cycle_move(false, point(a, b, cc), block, motion);
+            cycle_move(true, point(a, b, top), block, motion);
+            cycle_move(true, point(a, b, cc), block, motion);
+            cycle_move(false, point(oa, ob, cc), block, motion);
+            cycle_move(false, point(oa, ob, clear), block, motion);
+            cycle_move(false, point(a, b, clear), block, motion);
+            break;
+        }
+        default: // 890
+            cycle_move(true, point(a, b, cc), block, motion);
+            dwell_for(p);
+            cycle_move(true, point(a, b, clear), block, motion);
+            break;
+        }
+    }
+    m_cycle_cc = depth;
+    m_cycle_r = r_word;
+}
+
+} // namespace basso::gcode::detail
