@@ -159,6 +159,7 @@ TEST_CASE("tool changes: M6 and M61 switch the tool, its table length goes with 
     REQUIRE(p.tool_switches.size() == 3);
     CHECK(p.tool_switches[2].line == 7);
     CHECK(p.tool_switches[2].tool == 1);
+    CHECK(error_of("G21\nG43 H4\nG0 Z1\n") == "no error"); // no table: measured tools
     CHECK(error_of("G21\nG43 H4\n", o) ==
           "p.nc:line 2: G43 H4: tool 4 is not in the tool table (--tool-table)");
 }

@@ -62,7 +62,8 @@ struct InterpOptions {
     /// 9 = G59.3), #5221-#5390 the G54-G59.3 offsets (20 a system).
     std::vector<std::pair<int, double>> parameters;
     /// The tool table: G43 H<n> applies tool n's length (G43 alone: the tool
-    /// in the spindle's); every motion carries its tool's length
+    /// in the spindle's; a tool not in a table is an error, and without a
+    /// table every length is 0); every motion carries its tool's length
     /// (Motion::tool_length).
     std::vector<ToolTableEntry> tools;
     /// mm per machine unit, the unit of `parameters`: 1 for a mm machine,

@@ -228,8 +228,8 @@ void Machine::tool_length(Block& block, int code)
             for (const ToolTableEntry& t : m_options->tools)
                 if (t.number == tool)
                     return t.length_mm / (m_inches ? 25.4 : 1.0);
-        if (tool == 0)
-            return 0.0;
+        if (tool == 0 || !m_options || m_options->tools.empty())
+            return 0.0; // no tool table: the tools are measured, their offsets 0
         fail("G43 H" + std::to_string(tool) + ": tool " + std::to_string(tool) +
              " is not in the tool table (--tool-table)");
     };
