@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 
 using namespace basso;
@@ -206,4 +207,27 @@ TEST_CASE("without the controller's offsets G53 G28 G30 are simulated as a retra
           "p.nc:line 2: G10 L1 (writing the tool table) is not supported");
     CHECK(error_of("G21\nG10 L2 P1 R30 X1\n").find("rotated coordinate system") !=
           std::string::npos);
+}
+
+TEST_CASE("canned cycles basso does not run are refused naming them")
+{
+    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG84 X1 Z-2 R1\n") ==
+          "p.nc:line 3: G84 (tapping) is not supported");
+    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG88 X1 Z-2 R1 P1\n") ==
+          "p.nc:line 3: G88 (boring with a manual retract) is not supported");
+    CHECK(error_of("G21 F100\nG0 Z5\nG83 X1 Z-1000 R1 Q0.0001\n")
+              .find("more than a million "
+                    "pecks") != std::string::npos);
+    CHECK(error_of("G21 G93 F1\nG0 Z5\nG81 X1 Z-1 R1\n").find("inverse time") != std::string::npos);
+    // G91: R from the initial level, Z from R; L repeats step along X.
+    const Program p = interpret("G21 F100\nG0 Z5\nG91 G81 X2 Z-3 R-4 L3\nM2\n", "p.nc");
+    double lowest = 0.0;
+    int feeds = 0;
+    for (const Motion& m : p.motions) {
+        lowest = std::min(lowest, m.end.z);
+        feeds += m.kind == MotionKind::feed;
+    }
+    CHECK(feeds == 3);
+    CHECK(lowest == Approx(-2.0)); // 5 - 4 - 3
+    CHECK(p.motions.back().end.x == Approx(6.0));
 }

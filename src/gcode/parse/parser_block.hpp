@@ -113,7 +113,8 @@ private:
     void home(Block& block, bool g30);
     void store_home(bool g30);
     void tool_length(Block& block, int code);
-    double machine_unit() const; // program units per machine unit
+    double machine_unit() const;               // program units per machine unit
+    void check_position(const Vec3& mm) const; // within max_coordinate_mm
 
     const std::string* m_source;
     Program m_program;

@@ -33,6 +33,7 @@ void Machine::cycle_move(bool feed, const Vec3& u, const Block& block, int motio
     const Vec3 off = offsets();
     Motion m = base_motion(feed ? MotionKind::feed : MotionKind::rapid);
     m.end = {(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
+    check_position(m.end);
     if (feed)
         m.feed = motion_feed(m, block, cycle_name(motion));
     m_target_units = u;
@@ -66,8 +67,9 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
     int repeats = 1;
     if (block.has('L')) {
         const double l = block.take('L');
-        if (l < 1.0 || l > 1e6 || l != std::floor(l))
-            fail(name + " L (repeats) must be a whole number >= 1 (" + block.text('L') + ")");
+        if (l < 1.0 || l > 1e5 || l != std::floor(l))
+            fail(name + " L (repeats) must be a whole number from 1 to 100000 (" + block.text('L') +
+                 ")");
         repeats = static_cast<int>(l);
     }
     if (!same && !block.has(normal))
@@ -175,6 +177,8 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
     }
     if ((motion == 860 || motion == 870) && !(m_spindle == 3 || m_spindle == 4))
         fail(name + " needs the spindle turning (M3 or M4)");
+    if ((motion == 730 || motion == 830) && (r - cc) / q * repeats > 1e6)
+        fail(name + ": more than a million pecks (Q too small for the depth)");
     const double unit = m_inches ? 25.4 : 1.0;
     const double peck_clearance = 0.010 * 25.4 / unit; // LinuxCNC's default, 0.010 inch
     const auto dwell_for = [&](double seconds) {

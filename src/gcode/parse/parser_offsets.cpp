@@ -65,6 +65,13 @@ double Machine::machine_unit() const
     return mm / (m_inches ? 25.4 : 1.0);
 }
 
+void Machine::check_position(const Vec3& mm) const
+{
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(axis(mm, i)) <= max_coordinate_mm))
+            fail(std::string("position out of range on ") + axis_letters[i]);
+}
+
 Vec3 Machine::offsets() const
 {
     return m_g5x + m_g92 + m_tlo;
@@ -158,6 +165,7 @@ void Machine::machine_move(Block& block)
     const Vec3 w = u + off;
     Motion m = base_motion(m_motion == 0 ? MotionKind::rapid : MotionKind::feed);
     m.end = {w.x * scale, w.y * scale, w.z * scale};
+    check_position(m.end);
     if (m_motion == 10)
         m.feed = motion_feed(m, block, "G53 G1");
     m_target_units = u;
@@ -195,6 +203,7 @@ void Machine::home(Block& block, bool g30)
     const Vec3 w = u + off;
     Motion m = base_motion(MotionKind::rapid);
     m.end = {w.x * scale, w.y * scale, w.z * scale};
+    check_position(m.end);
     m_target_units = u;
     m_target_pending = true;
     if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {

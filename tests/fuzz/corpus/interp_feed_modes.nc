@@ -1,0 +1,18 @@
+(G93 inverse time, G95 feed per revolution, G94; positions as in rs274)
+G21 G90 G17
+G94 F600
+G1 X10 Y0
+G93
+G1 X20 F2
+G2 X30 Y0 I5 J0 F4
+G1 Y10 Z-1 F0.5
+G94 F300
+G1 X0
+M3 S10000
+G95 F0.05
+G1 Y0
+G3 X10 Y0 I5 J0
+G94 F400
+G1 X0 Y0 Z0
+M5
+M2

@@ -1,0 +1,23 @@
+(G54-G59.3 from the controller's parameter file beside this program)
+G21 G90 G17 F600
+G54 G0 X0 Y0 Z5
+G1 Z-1
+G1 X10 Y5
+G55 G0 X0 Y0
+G1 X5 Y5 Z-0.5
+G2 X10 Y5 I2.5 J0
+G56 G0 X1 Y1
+G57 G1 X2 Y2
+G58 G0 X3
+G59 G0 Y3
+G59.1 G0 X-2 Y-2
+G59.2 G1 Z-2
+G59.3 G0 X0 Y0 Z0
+G90.1 G55 G0 X0 Y0
+G3 X4 Y0 I2 J0
+G91.1
+G54
+G0 X[#5221 * 25.4] Y#5242
+(MSG, current system #5220)
+G0 X[#5220]
+M2
