@@ -230,9 +230,9 @@ void Machine::apply_settings(Block& block)
         m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
     }
-    for (const int code : {930, 940, 950})
-        if (block.has_g(code)) { // LinuxCNC forgets the feed rate in G94 and G95
-            m_feed_mode = code;
+    for (const int code : block.g_codes)
+        if (code == 930 || code == 940 || code == 950) {
+            m_feed_mode = code; // LinuxCNC forgets the feed rate in G94 and G95
             if (code != 930)
                 m_feed = m_feed_units = 0.0;
         }
@@ -327,12 +327,12 @@ void Machine::apply_m_codes(Block& block)
             block.take('P'); // override switches: the simulator ignores them
         }
     }
-    for (const int code : block.g_codes) // after M6, so that G43 alone takes the new tool
+    for (const int code : block.g_codes) { // after M6, so that G43 alone takes the new tool
         if (code == 430 || code == 431 || code == 432 || code == 490)
             tool_length(block, code);
-    for (const int code : block.g_codes)
-        if (code >= 540 && code <= 593 && g_group(code) == 12)
+        else if (code >= 540 && code <= 593 && g_group(code) == 12)
             select_system(code < 590 ? (code - 540) / 10 + 1 : code == 590 ? 6 : code - 584);
+    }
 }
 
 void Machine::run_motion(Block& block)

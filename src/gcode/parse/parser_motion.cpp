@@ -164,7 +164,7 @@ void Machine::straight(Block& block, bool rapid)
     Motion m = base_motion(rapid ? MotionKind::rapid : MotionKind::feed);
     m.end = target(block);
     if (!rapid)
-        m.feed = motion_feed(m, block, "G1");
+        m.feed = m_feed_mode == 940 && m_feed > 0.0 ? m_feed : motion_feed(m, block, "G1");
     if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z)
         return; // no motion
     push(m);
@@ -222,7 +222,7 @@ void Machine::arc(Block& block, bool clockwise)
                  std::to_string(max_arc_turns));
         m.extra_turns = static_cast<int>(p) - 1;
     }
-    m.feed = motion_feed(m, block, name);
+    m.feed = m_feed_mode == 940 && m_feed > 0.0 ? m_feed : motion_feed(m, block, name);
     push(m);
 }
 
