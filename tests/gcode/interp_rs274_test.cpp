@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -169,7 +170,10 @@ TEST_CASE("random programs move as in rs274", "[rs274]")
     if (rs274.empty())
         return;
     test::TempDir dir;
-    for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    // BASSO_NGC_SEEDS=N runs N seeds instead of 60 (a longer look by hand).
+    const char* seeds = std::getenv("BASSO_NGC_SEEDS");
+    const std::uint32_t last = seeds ? static_cast<std::uint32_t>(std::atoi(seeds)) : 60u;
+    for (std::uint32_t seed = 1; seed <= last; ++seed) {
         test::NgcGenerator generator(seed);
         const std::string text = generator.program(60);
         const std::string file = "random_" + std::to_string(seed) + ".ngc";

@@ -71,9 +71,15 @@ private:
     // An atom an expression may read here.
     std::string atom()
     {
-        std::vector<std::string> atoms = {number(-9, 9), "#" + std::to_string(uniform(1, 9)),
-                                          "#<_g1>",      "#<_x>",
-                                          "#5421",       "#<_y>"};
+        // Positions are read rounded to 1 um: with offsets they differ from
+        // rs274's in the last bits (it converts units by 1/0.03937007874016
+        // in places, by 25.4 in others), which MOD and ACOS would magnify.
+        std::vector<std::string> atoms = {number(-9, 9),
+                                          "#" + std::to_string(uniform(1, 9)),
+                                          "#<_g1>",
+                                          "[ROUND[#<_x> * 1000] / 1000]",
+                                          "[ROUND[#5421 * 1000] / 1000]",
+                                          "[ROUND[#<_y> * 1000] / 1000]"};
         if (m_in_sub)
             atoms.push_back("#<s>");
         else
@@ -205,9 +211,15 @@ private:
                    (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
             break;
         case 3:
-            out += chance(0.6) ? "G43.1 Z" + number(-range / 5, range / 5) + "\n" : "G49\n";
+            m_tool_offset = chance(0.6);
+            out += m_tool_offset ? "G43.1 Z" + number(-range / 5, range / 5) + "\n" : "G49\n";
             break;
         case 4:
+            // rs274 2.9.0's G53/G28/G30 take a G43.1 offset set in other units
+            // unconverted: the generator keeps them apart.
+            if (m_tool_offset)
+                out += "G49\n";
+            m_tool_offset = false;
             if (m_incremental)
                 out += chance(0.5) ? "G28 Z0\n" : "G30 X0 Y0\n"; // the waypoint: no move
             else
@@ -218,6 +230,9 @@ private:
             out += chance(0.5) ? "G28.1\n" : "G30.1\n";
             break;
         default:
+            if (m_tool_offset)
+                out += "G49\n";
+            m_tool_offset = false;
             if (!m_incremental)
                 out += std::string(chance(0.5) ? "G53 G0" : "G53 G1") + " Z" +
                        number(-range / 5, range / 5) + (chance(0.5) ? " X" + coordinate() : "") +
@@ -448,6 +463,7 @@ private:
     bool m_inch = false;
     bool m_incremental = false;
     bool m_in_sub = false;
+    bool m_tool_offset = false; // a G43.1 offset is in effect
 };
 
 } // namespace basso::test
