@@ -1,8 +1,10 @@
 #pragma once
 /// Seeded random RS274/NGC programs that LinuxCNC accepts: parameters,
 /// expressions with every operator and function, O-word subs, ifs and loops,
-/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3
-/// (header-only test support).
+/// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3,
+/// G54-G59.3 with G10 L2/L20, G43.1/G49, G53, G28/G30 and G28.1/G30.1,
+/// polar @ ^ (header-only test support). parameter_file() gives the
+/// controller's offsets the program starts with (a .var file, inches).
 ///
 /// Every arc is valid wherever the tool is: full circles from centre offsets,
 /// and half circles whose end is written from the current point (#<_x> ...
@@ -39,6 +41,21 @@ public:
         return out;
     }
 
+    /// Offsets for the G28/G30 positions and the nine coordinate systems, in
+    /// inches (the standalone rs274's machine units), as a .var file.
+    std::string parameter_file()
+    {
+        std::string out;
+        for (const int base : {5161, 5181})
+            for (int i = 0; i < 3; ++i)
+                out += std::to_string(base + i) + "\t" + number(-1, 1) + "\n";
+        out += "5220\t" + std::to_string(uniform(1, 9)) + ".000000\n";
+        for (int system = 1; system <= 9; ++system)
+            for (int i = 0; i < 3; ++i)
+                out += std::to_string(5201 + 20 * system + i) + "\t" + number(-1, 1) + "\n";
+        return out;
+    }
+
 private:
     int uniform(int a, int b) { return std::uniform_int_distribution<int>(a, b)(m_rng); }
     bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(m_rng) < p; }
@@ -54,9 +71,15 @@ private:
     // An atom an expression may read here.
     std::string atom()
     {
-        std::vector<std::string> atoms = {number(-9, 9), "#" + std::to_string(uniform(1, 9)),
-                                          "#<_g1>",      "#<_x>",
-                                          "#5421",       "#<_y>"};
+        // Positions are read rounded to 1 um: with offsets they differ from
+        // rs274's in the last bits (it converts units by 1/0.03937007874016
+        // in places, by 25.4 in others), which MOD and ACOS would magnify.
+        std::vector<std::string> atoms = {number(-9, 9),
+                                          "#" + std::to_string(uniform(1, 9)),
+                                          "#<_g1>",
+                                          "[ROUND[#<_x> * 1000] / 1000]",
+                                          "[ROUND[#5421 * 1000] / 1000]",
+                                          "[ROUND[#<_y> * 1000] / 1000]"};
         if (m_in_sub)
             atoms.push_back("#<s>");
         else
@@ -122,6 +145,8 @@ private:
     std::string straight()
     {
         std::string s = chance(0.5) ? "G0" : "G1";
+        if (!m_incremental && m_plane == 0 && chance(0.15)) // polar: both words, valid anywhere
+            return s + " @" + coordinate() + " ^" + number(-180, 180) + "\n";
         static const char axes[] = {'X', 'Y', 'Z'};
         const int first = uniform(0, 2), count = uniform(1, 3);
         for (int i = 0; i < count; ++i)
@@ -167,8 +192,93 @@ private:
         return s + "\n";
     }
 
+    void offsets(std::string& out)
+    {
+        static const char* const systems[] = {"G54", "G55",   "G56",   "G57",  "G58",
+                                              "G59", "G59.1", "G59.2", "G59.3"};
+        const double range = m_inch ? 1.0 : 25.0;
+        switch (uniform(0, 6)) {
+        case 0:
+            out += std::string(systems[uniform(0, 8)]) + "\n";
+            break;
+        case 1:
+            out += "G10 L2 P" + std::to_string(uniform(0, 9)) + " X" + number(-range, range) +
+                   (chance(0.5) ? " Y" + number(-range, range) : "") +
+                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
+            break;
+        case 2:
+            out += "G10 L20 P" + std::to_string(uniform(0, 9)) + " X" + coordinate() +
+                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
+            break;
+        case 3:
+            m_tool_offset = chance(0.6);
+            out += m_tool_offset ? "G43.1 Z" + number(-range / 5, range / 5) + "\n" : "G49\n";
+            break;
+        case 4:
+            // rs274 2.9.0's G53/G28/G30 take a G43.1 offset set in other units
+            // unconverted: the generator keeps them apart.
+            if (m_tool_offset)
+                out += "G49\n";
+            m_tool_offset = false;
+            if (m_incremental)
+                out += chance(0.5) ? "G28 Z0\n" : "G30 X0 Y0\n"; // the waypoint: no move
+            else
+                out += std::string(chance(0.5) ? "G28" : "G30") +
+                       (chance(0.5) ? "" : " Z" + number(-range / 5, range / 5)) + "\n";
+            break;
+        case 5:
+            out += chance(0.5) ? "G28.1\n" : "G30.1\n";
+            break;
+        default:
+            if (m_tool_offset)
+                out += "G49\n";
+            m_tool_offset = false;
+            if (!m_incremental)
+                out += std::string(chance(0.5) ? "G53 G0" : "G53 G1") + " Z" +
+                       number(-range / 5, range / 5) + (chance(0.5) ? " X" + coordinate() : "") +
+                       "\n";
+            break;
+        }
+    }
+
+    // A canned cycle (R above the bottom in either distance mode), maybe
+    // repeated, maybe continued by a block of axis words, then G80.
+    void cycle(std::string& out)
+    {
+        static const char* const codes[] = {"G81", "G82", "G83", "G73", "G85", "G86", "G89"};
+        const int k = uniform(0, 6);
+        const double range = m_inch ? 1.0 : 25.0, step = m_inch ? 0.04 : 1.0;
+        static const char axes[3][3] = {{'X', 'Y', 'Z'}, {'Z', 'X', 'Y'}, {'Y', 'Z', 'X'}};
+        const char* ax = axes[m_plane];
+        std::string words =
+            std::string(" ") + ax[0] + number(-range, range) + " " + ax[1] + number(-range, range);
+        if (m_incremental)
+            words += std::string(" ") + ax[2] + number(-3 * step, -0.5 * step) + " R" +
+                     number(-2 * step, 2 * step);
+        else {
+            const std::string bottom = number(-3 * step, 0);
+            words += std::string(" ") + ax[2] + bottom + " R[" + bottom + " + " +
+                     number(0.1 * step, 3 * step) + "]";
+        }
+        if (k == 1 || k == 5 || k == 6)
+            words += " P" + number(0, 1);
+        if (k == 2 || k == 3)
+            words += " Q" + number(0.3 * step, 2 * step);
+        if (chance(0.3))
+            words += " L" + std::to_string(uniform(1, 3));
+        out += std::string(chance(0.5) ? "G98 " : "G99 ") + (k == 5 ? "M3 S1000 " : "") + codes[k] +
+               words + "\n";
+        if (chance(0.5))
+            out += std::string(1, ax[0]) + number(-range, range) + "\n";
+        out += "G80\n";
+    }
+
     void modal(std::string& out)
     {
+        if (chance(0.2))
+            return cycle(out);
+        if (chance(0.4))
+            return offsets(out);
         switch (uniform(0, 3)) {
         case 3: {
             static const char* const g92[] = {"G92.1\n", "G92.2\n", "G92.3\n"};
@@ -353,6 +463,7 @@ private:
     bool m_inch = false;
     bool m_incremental = false;
     bool m_in_sub = false;
+    bool m_tool_offset = false; // a G43.1 offset is in effect
 };
 
 } // namespace basso::test
