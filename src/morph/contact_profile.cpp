@@ -122,6 +122,52 @@ double ContactProfile::curvature(double r) const noexcept
     }
 }
 
+double ContactProfile::hessian_bound(double lo, double hi) const noexcept
+{
+    // x = r - margin on the base profile (t_m = 0 for x <= 0, and t_m' is 0
+    // there and continuous at x = 0 for the ball, bull and tapered ball).
+    // On an arc rc - sqrt(rc^2 - x^2), t'' = rc^2 / (rc^2 - x^2)^(3/2)
+    // grows with x, and t'(x) / r <= t'(x) / x = 1 / sqrt(rc^2 - x^2) <= t''
+    // (r >= x; for the bull, x measured from the flat's edge, nearer still):
+    // the radial curvature is the larger eigenvalue, largest at hi. On a cone
+    // t'' = 0 and t' / r = cone / r: largest at lo. A V-bit's t' jumps at its
+    // tip's edge (at the apex for a sharp one): no bound across it, but on
+    // the cone's side alone t_m = cone (|q| - edge) is smooth.
+    if (!(hi <= m_reach) || lo < 0.0 || lo > hi)
+        return infinity;
+    const double xlo = lo - m_margin, xhi = hi - m_margin;
+    if (xhi < 0.0)
+        return 0.0;
+    const auto arc = [](double rc, double x) {
+        const double under = rc * rc - x * x;
+        return under > 0.0 ? rc * rc / (under * std::sqrt(under)) : infinity;
+    };
+    double k = infinity;
+    switch (m_cutter.shape()) {
+    case tool::Shape::flat:
+        k = 0.0;
+        break;
+    case tool::Shape::ball:
+        k = arc(m_r, xhi);
+        break;
+    case tool::Shape::bull:
+        k = xhi <= m_flat ? 0.0 : arc(m_arc, xhi - m_flat);
+        break;
+    case tool::Shape::vbit:
+        k = xhi <= m_flat ? 0.0 : xlo < m_flat || !(lo > 0.0) ? infinity : m_cone / lo;
+        break;
+    case tool::Shape::tapered_ball:
+        if (xhi <= m_tangent)
+            k = arc(m_arc, xhi);
+        else if (xlo >= m_tangent)
+            k = m_cone / lo;
+        else
+            k = arc(m_arc, m_tangent); // >= cone / r beyond the tangent: t'(tangent) / tangent
+        break;
+    }
+    return k * (1.0 + 1e-9);
+}
+
 double ContactProfile::along_line(double m, double p, double w) const noexcept
 {
     return along_line(m, p, w, -w, w);

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace basso::morph {
 
@@ -195,6 +198,8 @@ private:
 TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter, double margin_mm)
     : m_field(&field), m_rows(field.rows()), m_cols(field.cols()), m_profile(cutter, margin_mm)
 {
+    static std::atomic<std::uint64_t> next_id{1};
+    m_id = next_id.fetch_add(1);
     m_h = detail::material_heights(field, "drop cutter", m_storage);
     m_reach = m_profile.radius() * (1.0 + 1e-12);
     // t' continuous on [0, reach) (the margin's flat start joins t'(0) = 0).
@@ -260,8 +265,52 @@ double TriangleDrop::face_local(const Face& f, double x, double y) const
     return face_local(f, x, y, gx, gy, false);
 }
 
+namespace {
+
+/// The last face solves of this thread: a chord's bound, its halves' and the
+/// samples between them ask for the same faces at the same points again.
+struct SolveCache {
+    struct Entry {
+        std::uint64_t owner = 0; // TriangleDrop::m_id (0: empty)
+        int r = -1, c = 0, k = 0;
+        double x = 0.0, y = 0.0, v = 0.0, gx = 0.0, gy = 0.0;
+    };
+    static constexpr std::size_t size = 4096;
+    std::array<Entry, size> entries;
+    static std::size_t slot(int r, int c, int k, double x, double y)
+    {
+        std::uint64_t bx = 0, by = 0;
+        std::memcpy(&bx, &x, sizeof bx);
+        std::memcpy(&by, &y, sizeof by);
+        std::uint64_t h = static_cast<std::uint64_t>(r) * 0x9E3779B97F4A7C15ull ^
+                          static_cast<std::uint64_t>(c) * 0xC2B2AE3D27D4EB4Full ^
+                          static_cast<std::uint64_t>(k) ^ bx * 0x165667B19E3779F9ull ^
+                          (by + 0x27D4EB2F165667C5ull) * 0x85EBCA77C2B2AE63ull;
+        h ^= h >> 29;
+        return static_cast<std::size_t>(h) & (size - 1);
+    }
+};
+
+} // namespace
+
 double TriangleDrop::face_local(const Face& f, double x, double y, double& gx, double& gy,
                                 bool gradient) const
+{
+    thread_local SolveCache cache;
+    SolveCache::Entry& e = cache.entries[SolveCache::slot(f.r, f.c, f.k, x, y)];
+    if (e.owner == m_id && e.r == f.r && e.c == f.c && e.k == f.k && e.x == x && e.y == y) {
+        if (gradient) {
+            gx = e.gx;
+            gy = e.gy;
+        }
+        return e.v;
+    }
+    const double v = solve_face(f, x, y, gx, gy);
+    e = {m_id, f.r, f.c, f.k, x, y, v, gx, gy};
+    return v;
+}
+
+double TriangleDrop::solve_face(const Face& f, double x, double y, double& gx, double& gy) const
 {
     const HeightField& fld = *m_field;
     std::array<int, 3> rr{}, cc{};
@@ -276,7 +325,7 @@ double TriangleDrop::face_local(const Face& f, double x, double y, double& gx, d
     }
     P2 at;
     const double v = Solver(m_profile).triangle(p, z, at);
-    if (gradient) {
+    {
         // g(p) = max over q of h(q) - t(|q - p|) is concave, and >= the
         // concave h(q*) - t(|q* - p'|) that touches it at p: where that is
         // differentiable in p' (t' continuous at rho = |q* - p|, the contact
@@ -304,51 +353,54 @@ double TriangleDrop::face_at(const Face& f, double x, double y) const
 
 TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) const
 {
-    const HeightField& fld = *m_field;
     const double reach = m_profile.radius();
     const Box b = blocks_near(x - reach, y - reach, x + reach, y + reach);
-    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
     Contact best{floor, {}};
-    for (int r = b.r0; r <= b.r1; ++r) {
-        const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
-        const double by = std::max({0.0, ys - y, y - yn});
-        if (by > m_reach)
-            continue;
-        for (int c = b.c0; c <= b.c1; ++c) {
-            const double bx = std::max({0.0, fld.x_of(c) - x, x - fld.x_of(c + dc)});
-            const double near2 = bx * bx + by * by;
-            if (near2 > m_reach * m_reach)
-                continue;
-            const double top = std::max(
-                {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
-            // No point of the block is higher or nearer the axis.
-            if (!(top - t_below(near2) > best.z))
-                continue;
-            if (dr == 1 && dc == 1) {
-                std::array<double, 4> corner{};
-                const double off = block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0, corner);
-                if (off < std::numeric_limits<double>::infinity()) {
-                    if (!(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > best.z))
-                        continue;
-                    for (int k = 0; k < 2; ++k) {
-                        const Face f{r, c, k};
-                        if (!(face_tangent(f, corner) + off > best.z))
-                            continue;
-                        const double v = face_local(f, x, y);
-                        if (v > best.z)
-                            best = {v, f};
-                    }
+    for (int r = b.r0; r <= b.r1; ++r)
+        for (int c = b.c0; c <= b.c1; ++c)
+            above_block(r, c, x, y, best);
+    return best;
+}
+
+void TriangleDrop::above_block(int r, int c, double x, double y, Contact& best) const
+{
+    const HeightField& fld = *m_field;
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+    const double by = std::max({0.0, ys - y, y - yn});
+    if (by > m_reach)
+        return;
+    const double bx = std::max({0.0, fld.x_of(c) - x, x - fld.x_of(c + dc)});
+    const double near2 = bx * bx + by * by;
+    if (near2 > m_reach * m_reach)
+        return;
+    const double top =
+        std::max({height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
+    // No point of the block is higher or nearer the axis.
+    if (!(top - t_below(near2) > best.z))
+        return;
+    if (dr == 1 && dc == 1) {
+        std::array<double, 4> corner{};
+        const double off = block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0, corner);
+        if (off < std::numeric_limits<double>::infinity()) {
+            if (!(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > best.z))
+                return;
+            for (int k = 0; k < 2; ++k) {
+                const Face f{r, c, k};
+                if (!(face_tangent(f, corner) + off > best.z))
                     continue;
-                }
-            }
-            faces_of(r, c, [&](const Face& f) {
                 const double v = face_local(f, x, y);
                 if (v > best.z)
                     best = {v, f};
-            });
+            }
+            return;
         }
     }
-    return best;
+    faces_of(r, c, [&](const Face& f) {
+        const double v = face_local(f, x, y);
+        if (v > best.z)
+            best = {v, f};
+    });
 }
 
 double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex, double ey,
@@ -389,124 +441,148 @@ double TriangleDrop::face_tangent(const Face& f, const std::array<double, 4>& co
                     : std::max({corner[3], corner[1], corner[0]});
 }
 
+TriangleDrop::Segment TriangleDrop::segment(double ax, double ay, double bx, double by, double z0,
+                                            double z1, double prune) const
+{
+    Segment g;
+    g.ax = ax;
+    g.ay = ay;
+    g.bx = bx;
+    g.by = by;
+    g.z0 = z0;
+    g.z1 = z1;
+    g.prune = prune;
+    g.len = norm(bx - ax, by - ay);
+    g.ex = g.len > 0.0 ? (bx - ax) / g.len : 1.0;
+    g.ey = g.len > 0.0 ? (by - ay) / g.len : 0.0;
+    g.mx = 0.5 * (ax + bx);
+    g.my = 0.5 * (ay + by);
+    g.slope = g.len > 0.0 ? (z1 - z0) / g.len : 0.0;
+    g.low = std::min(z0, z1) + prune;
+    return g;
+}
+
 double TriangleDrop::dip(double ax, double ay, double bx, double by, double z0, double z1,
                          double prune) const
 {
-    const HeightField& fld = *m_field;
     const double reach = m_profile.radius();
     const Box bx_ = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
                                 std::max(ax, bx) + reach, std::max(ay, by) + reach);
-    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
-    const double len = norm(bx - ax, by - ay);
-    const double ex = len > 0.0 ? (bx - ax) / len : 1.0, ey = len > 0.0 ? (by - ay) / len : 0.0;
-    const double mx = 0.5 * (ax + bx), my = 0.5 * (ay + by);
-    const double slope = len > 0.0 ? (z1 - z0) / len : 0.0;
-    const double low = std::min(z0, z1) + prune;
-    constexpr double e = 1e-6; // secant length (mm), as GridLineScan's
+    const Segment seg = segment(ax, ay, bx, by, z0, z1, prune);
     double worst = minus_inf;
-    for (int r = bx_.r0; r <= bx_.r1; ++r) {
-        const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+    for (int r = bx_.r0; r <= bx_.r1; ++r)
         for (int c = bx_.c0; c <= bx_.c1; ++c) {
-            const double d = box_segment(fld.x_of(c), fld.x_of(c + dc), ys, yn, {ax, ay}, {bx, by});
-            if (d > m_reach)
-                continue;
-            const double top = std::max(
-                {height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
-            const double bound = top - t_below(d * d);
-            if (!(bound > low))
-                continue;
-            std::array<double, 4> corner{};
-            const double off = dr == 1 && dc == 1 ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len,
-                                                                  0.5 * (z0 + z1), slope, corner)
-                                                  : std::numeric_limits<double>::infinity();
-            const bool has_tangent = off < std::numeric_limits<double>::infinity();
-            if (has_tangent &&
-                !(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > prune))
-                continue;
-            faces_of(r, c, [&](const Face& f) {
-                if (worst > prune)
-                    return;
-                const double tangent = has_tangent ? face_tangent(f, corner) + off
-                                                   : std::numeric_limits<double>::infinity();
-                if (!(tangent > prune))
-                    return;
-                // The face's own bound: its highest vertex minus t at its
-                // distance from the segment (the block's other face may be
-                // nearer and higher).
-                std::array<int, 3> rr{}, cc{};
-                corners(f, rr, cc);
-                std::array<P2, 3> q;
-                double face_top = minus_inf;
-                for (std::size_t i = 0; i < 3; ++i) {
-                    q[i] = {fld.x_of(cc[i]), fld.y_of(rr[i])};
-                    face_top = std::max(face_top, height(rr[i], cc[i]));
-                }
-                const double fd = triangle_segment(q, {ax, ay}, {bx, by});
-                if (fd > m_reach || !(face_top - t_below(fd * fd) > low))
-                    return;
-                const double face_bound = std::min(bound, face_top - t_below(fd * fd));
-                const auto g = [&](double u) { return face_local(f, ax + u * ex, ay + u * ey); };
-                // At each end the tangent (the exact gradient, where there
-                // is one) or else the secant just outside.
-                const auto g_slope = [&](double u, double& slope_out) {
-                    double gx = 0.0, gy = 0.0;
-                    const double val = face_local(f, ax + u * ex, ay + u * ey, gx, gy, true);
-                    slope_out = gx * ex + gy * ey; // NaN: none
-                    return val;
-                };
-                double v[3] = {face_bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
-                int n = 1;
-                double k0 = 0.0, k1 = 0.0;
-                const double g0 = g_slope(0.0, k0), g1 = g_slope(len, k1);
-                if (g0 > minus_inf) {
-                    if (std::isfinite(k0)) {
-                        v[n] = g0;
-                        k[n++] = k0;
-                    } else {
-                        const double gm = g(-e);
-                        if (gm > minus_inf) {
-                            v[n] = g0;
-                            k[n++] = (g0 - gm) / e;
-                        }
-                    }
-                }
-                if (g1 > minus_inf) {
-                    if (!std::isfinite(k1)) {
-                        const double gp = g(len + e);
-                        k1 = gp > minus_inf ? (gp - g1) / e
-                                            : std::numeric_limits<double>::quiet_NaN();
-                    }
-                    if (std::isfinite(k1)) {
-                        k[n] = k1;
-                        v[n] = g1 - k1 * len;
-                        ++n;
-                    }
-                }
-                // min over the lines minus the chord: concave, piecewise
-                // linear, so at an end or where two lines cross.
-                const auto env = [&](double u) {
-                    double m = v[0] + k[0] * u;
-                    for (int i = 1; i < n; ++i)
-                        m = std::min(m, v[i] + k[i] * u);
-                    return m - (z0 + slope * u);
-                };
-                double top_dip = std::max(env(0.0), env(len));
-                for (int i = 0; i < n; ++i)
-                    for (int j = i + 1; j < n; ++j)
-                        if (k[i] != k[j]) {
-                            const double u = (v[j] - v[i]) / (k[i] - k[j]);
-                            if (u > 0.0 && u < len)
-                                top_dip = std::max(top_dip, env(u));
-                        }
-                // Rounding of the secants' slopes: ~1e-8, over a segment; a
-                // tangent's slope from a contact point solved to ~1e-13 mm in
-                // value may be off by ~sqrt(1e-13 / R): 1e-6 covers both.
-                worst = std::max(worst, std::min(tangent, top_dip + 1e-6 * (1.0 + len)));
-            });
+            worst = dip_block(r, c, seg, worst);
             if (worst > prune)
                 return worst;
         }
-    }
+    return worst;
+}
+
+double TriangleDrop::dip_block(int r, int c, const Segment& seg, double worst) const
+{
+    const HeightField& fld = *m_field;
+    const int dr = m_rows > 1 ? 1 : 0, dc = m_cols > 1 ? 1 : 0;
+    const double ax = seg.ax, ay = seg.ay, bx = seg.bx, by = seg.by, z0 = seg.z0, z1 = seg.z1;
+    const double prune = seg.prune, len = seg.len, ex = seg.ex, ey = seg.ey, mx = seg.mx,
+                 my = seg.my;
+    const double slope = seg.slope, low = seg.low;
+    constexpr double e = 1e-6; // secant length (mm), as GridLineScan's
+    const double yn = fld.y_of(r), ys = fld.y_of(r + dr);
+    const double d = box_segment(fld.x_of(c), fld.x_of(c + dc), ys, yn, {ax, ay}, {bx, by});
+    if (d > m_reach)
+        return worst;
+    const double top =
+        std::max({height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
+    const double bound = top - t_below(d * d);
+    if (!(bound > low))
+        return worst;
+    std::array<double, 4> corner{};
+    const double off = dr == 1 && dc == 1 ? block_tangent(r, c, mx, my, ex, ey, 0.5 * len,
+                                                          0.5 * (z0 + z1), slope, corner)
+                                          : std::numeric_limits<double>::infinity();
+    const bool has_tangent = off < std::numeric_limits<double>::infinity();
+    if (has_tangent && !(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > prune))
+        return worst;
+    faces_of(r, c, [&](const Face& f) {
+        if (worst > prune)
+            return;
+        const double tangent =
+            has_tangent ? face_tangent(f, corner) + off : std::numeric_limits<double>::infinity();
+        if (!(tangent > prune))
+            return;
+        // The face's own bound: its highest vertex minus t at its
+        // distance from the segment (the block's other face may be
+        // nearer and higher).
+        std::array<int, 3> rr{}, cc{};
+        corners(f, rr, cc);
+        std::array<P2, 3> q;
+        double face_top = minus_inf;
+        for (std::size_t i = 0; i < 3; ++i) {
+            q[i] = {fld.x_of(cc[i]), fld.y_of(rr[i])};
+            face_top = std::max(face_top, height(rr[i], cc[i]));
+        }
+        const double fd = triangle_segment(q, {ax, ay}, {bx, by});
+        if (fd > m_reach || !(face_top - t_below(fd * fd) > low))
+            return;
+        const double face_bound = std::min(bound, face_top - t_below(fd * fd));
+        const auto g = [&](double u) { return face_local(f, ax + u * ex, ay + u * ey); };
+        // At each end the tangent (the exact gradient, where there
+        // is one) or else the secant just outside.
+        const auto g_slope = [&](double u, double& slope_out) {
+            double gx = 0.0, gy = 0.0;
+            const double val = face_local(f, ax + u * ex, ay + u * ey, gx, gy, true);
+            slope_out = gx * ex + gy * ey; // NaN: none
+            return val;
+        };
+        double v[3] = {face_bound, 0.0, 0.0}, k[3] = {0.0, 0.0, 0.0};
+        int n = 1;
+        double k0 = 0.0, k1 = 0.0;
+        const double g0 = g_slope(0.0, k0), g1 = g_slope(len, k1);
+        if (g0 > minus_inf) {
+            if (std::isfinite(k0)) {
+                v[n] = g0;
+                k[n++] = k0;
+            } else {
+                const double gm = g(-e);
+                if (gm > minus_inf) {
+                    v[n] = g0;
+                    k[n++] = (g0 - gm) / e;
+                }
+            }
+        }
+        if (g1 > minus_inf) {
+            if (!std::isfinite(k1)) {
+                const double gp = g(len + e);
+                k1 = gp > minus_inf ? (gp - g1) / e : std::numeric_limits<double>::quiet_NaN();
+            }
+            if (std::isfinite(k1)) {
+                k[n] = k1;
+                v[n] = g1 - k1 * len;
+                ++n;
+            }
+        }
+        // min over the lines minus the chord: concave, piecewise
+        // linear, so at an end or where two lines cross.
+        const auto env = [&](double u) {
+            double m = v[0] + k[0] * u;
+            for (int i = 1; i < n; ++i)
+                m = std::min(m, v[i] + k[i] * u);
+            return m - (z0 + slope * u);
+        };
+        double top_dip = std::max(env(0.0), env(len));
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j)
+                if (k[i] != k[j]) {
+                    const double u = (v[j] - v[i]) / (k[i] - k[j]);
+                    if (u > 0.0 && u < len)
+                        top_dip = std::max(top_dip, env(u));
+                }
+        // Rounding of the secants' slopes: ~1e-8, over a segment; a
+        // tangent's slope from a contact point solved to ~1e-13 mm in
+        // value may be off by ~sqrt(1e-13 / R): 1e-6 covers both.
+        worst = std::max(worst, std::min(tangent, top_dip + 1e-6 * (1.0 + len)));
+    });
     return worst;
 }
 

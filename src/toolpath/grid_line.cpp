@@ -68,9 +68,12 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
     // A float row maximum h - t is off by at most half an ulp of its
     // magnitude (t is rounded down): pad by a few ulps of the largest one.
     double largest = drop.cutter().radius() + 1.0;
-    for (float h : f.heights())
+    for (float h : f.heights()) {
         if (std::isfinite(h))
             largest = std::max(largest, std::fabs(static_cast<double>(h)) + drop.cutter().radius());
+        else
+            m_finite = false;
+    }
     m_pad = 4.0 * std::numeric_limits<float>::epsilon() * largest;
 }
 
@@ -117,6 +120,8 @@ GridLineScan::GridLineScan(const GridRaster& g, double perp_mm)
     lift_tables();
     row_scans();
     bracket_bounds();
+    if (m_faces_cover)
+        face_tables();
 }
 
 void GridLineScan::row_scans()
@@ -275,9 +280,21 @@ GridLineScan::Hit GridLineScan::at(double s) const
         if (bound[jj] > best.z && jj != first)
             scan_row(jj, b, s, best);
     if (m_tri) {
-        // The faces only where they beat the vertices (DropCutter::at).
+        // The faces only where they beat the vertices (DropCutter::at); in a
+        // bracket the row tables cover, only the blocks they let through.
         const Vec3 q = point(s, 0.0);
-        const morph::TriangleDrop::Contact c = m_tri->above(q.x, q.y, best.z);
+        morph::TriangleDrop::Contact c{best.z, {}};
+        if (tabled(b, s, s)) {
+            thread_local std::vector<int> blocks;
+            blocks_above(b, s, s, best.z, blocks);
+            for (int k : blocks) {
+                int r = 0, col = 0;
+                field_block(k, r, col);
+                m_tri->above_block(r, col, q.x, q.y, c);
+            }
+        } else {
+            c = m_tri->above(q.x, q.y, best.z);
+        }
         if (c.face.r >= 0) {
             best.z = c.z;
             best.face = c.face;

@@ -91,7 +91,23 @@ double GridLineScan::face_dip(double s0, double z0, double s1, double z1, double
     if (!m_tri)
         return minus_inf;
     const Vec3 a = point(s0, 0.0), b = point(s1, 0.0);
-    return m_tri->dip(a.x, a.y, b.x, b.y, z0, z1, prune);
+    const int br = bracket_of(0.5 * (s0 + s1));
+    if (!tabled(br, s0, s1))
+        return m_tri->dip(a.x, a.y, b.x, b.y, z0, z1, prune);
+    // Only the blocks whose faces the row tables cannot keep under the
+    // chord's lower end plus `prune` (the chord is above that end).
+    const morph::TriangleDrop::Segment seg = m_tri->segment(a.x, a.y, b.x, b.y, z0, z1, prune);
+    thread_local std::vector<int> blocks;
+    blocks_above(br, s0, s1, seg.low, blocks);
+    double worst = minus_inf;
+    for (int k : blocks) {
+        int r = 0, c = 0;
+        field_block(k, r, c);
+        worst = m_tri->dip_block(r, c, seg, worst);
+        if (worst > prune)
+            return worst;
+    }
+    return worst;
 }
 
 double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h1,
@@ -213,9 +229,15 @@ struct GridRefiner {
             // higher end's height (no cell peaks inside), raised by what a
             // face may peak above that (triangles), vertically on the low side.
             double top = std::max(z0, z1);
-            const double faces = line.face_dip(s0, top, s1, top, 0.0);
-            if (faces > 0.0)
-                top += faces;
+            // face_dip stops at the first face above the level: raise the
+            // level by it until none is (each face at most once).
+            // (Rounding may leave a face 1e-15 above: a nanometre more ends it.)
+            for (int i = 0; i < 100000; ++i) {
+                const double faces = line.face_dip(s0, top, s1, top, 0.0);
+                if (!(faces > 0.0))
+                    break;
+                top += faces + 1e-9;
+            }
             if (top > z0 + p.below_mm)
                 out.push_back(line.point(s0, top));
             if (top > z1 + p.below_mm)

@@ -51,15 +51,17 @@ std::vector<Pass> grid_raster(const DropCutter& drop, double angle, double tol)
 
 } // namespace
 
-TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dense samples")
+namespace {
+
+/// Grid lines on and between rows of `relief` (triangles, margin `margin`):
+/// every height equals DropCutter::at, every chord that fits lies within
+/// its bound of 64 samples of the triangle drop, and some chords fit.
+void check_grid_lines(const HeightField& relief, const tool::Cutter& cutter, std::uint32_t seed,
+                      GridAxis axis, double margin)
 {
-    const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
-    const std::uint32_t seed = GENERATE(1u, 2u);
-    const HeightField relief = test::faceted_relief(seed, 30, 34, 0.13);
-    const DropCutter drop(relief, cutter, 0.0, Surface::triangles);
-    const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
+    const DropCutter drop(relief, cutter, margin, Surface::triangles);
     const GridRaster grid(drop, axis);
-    INFO(cutter.describe() << " seed " << seed);
+    INFO(cutter.describe() << " seed " << seed << " pixel " << relief.pixel());
     const double perp_len = axis == GridAxis::x ? relief.height_mm() : relief.width_mm();
     const int n = axis == GridAxis::x ? relief.cols() : relief.rows();
     std::mt19937 rng(seed + 20);
@@ -108,6 +110,26 @@ TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dens
     INFO(fitting << " of " << checked << " chords fit");
     CHECK(fitting > checked / 10);
     CHECK(fitting < checked);
+}
+
+} // namespace
+
+TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dense samples")
+{
+    const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
+    const std::uint32_t seed = GENERATE(1u, 2u);
+    const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
+    check_grid_lines(test::faceted_relief(seed, 30, 34, 0.13), cutter, seed, axis, 0.0);
+}
+
+TEST_CASE("grid line on triangles, fine cells and steep walls: the face tables miss no face")
+{
+    // 0.05 mm cells under a 0.7 mm radius (the row tables' kernels 16 cells
+    // wide), steps of 0.3-1.8 mm over one cell, mill's 1 um rim margin.
+    const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
+    const std::uint32_t seed = GENERATE(3u, 4u);
+    const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
+    check_grid_lines(test::faceted_relief(seed, 40, 36, 0.05), cutter, seed, axis, 0.001);
 }
 
 TEST_CASE("grid rasters on triangles keep the rule and planned on points would not")

@@ -34,6 +34,17 @@ public:
     /// far uphill of the axis a plane of slope g touches. Closed form.
     double along_ray(double g) const noexcept;
 
+    /// An upper bound of the largest eigenvalue of the Hessian of
+    /// q -> t_m(|q|) over the annulus lo <= |q| <= hi (0 <= lo <= hi):
+    /// max(t_m''(r), t_m'(r) / r) for r in [lo, hi], where t_m' is Lipschitz
+    /// there; +inf where it is not (a V-bit's tip edge or apex inside, a
+    /// ball's rim) or hi > radius(). Then for every triangle in the annulus,
+    /// vertices v_i and s = sum l_i v_i in it,
+    ///   sum l_i t_m(|v_i|) - t_m(|s|) <= bound / 2 * sum l_i |v_i - s|^2
+    /// (Taylor along s -> v_i with the Hessian at most `bound`, summed with
+    /// the weights: the gradient terms cancel).
+    double hessian_bound(double lo, double hi) const noexcept;
+
 private:
     double base_slope(double r) const noexcept;
     double curvature(double r) const noexcept;

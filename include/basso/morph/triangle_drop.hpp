@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -80,6 +81,25 @@ public:
     double dip(double ax, double ay, double bx, double by, double z0, double z1,
                double prune) const;
 
+    /// One block's part of above(): the faces of the block with NW corner
+    /// (r, c) (0 <= r < rows - 1, 0 <= c < cols - 1; a single-row or
+    /// single-column field: its segment) that beat best.z at (x, y) raise
+    /// `best`. above() is this over every block; a caller that knows which
+    /// blocks can beat best.z (GridLineScan's row tables) asks only those.
+    void above_block(int r, int c, double x, double y, Contact& best) const;
+    /// A chord of dip(): the XY segment a-b with heights z0, z1 and the prune level.
+    struct Segment {
+        double ax = 0, ay = 0, bx = 0, by = 0, z0 = 0, z1 = 0, prune = 0;
+        double len = 0, ex = 1, ey = 0, mx = 0, my = 0, slope = 0, low = 0;
+    };
+    Segment segment(double ax, double ay, double bx, double by, double z0, double z1,
+                    double prune) const;
+    /// One block's part of dip(): max(worst, the bound of the block's faces
+    /// that can get more than seg.prune above the chord); unchanged when none
+    /// can. dip() is this over every block near the segment, from -inf,
+    /// stopping once the result is > prune.
+    double dip_block(int r, int c, const Segment& seg, double worst) const;
+
     const ContactProfile& profile() const noexcept { return m_profile; }
     /// Surface height of vertex (r, c) (a non-finite height as 0).
     double height(int r, int c) const
@@ -99,6 +119,8 @@ private:
     /// (gx, gy), NaN where it has none (a kink of t, the rim).
     double face_local(const Face& f, double x, double y, double& gx, double& gy,
                       bool gradient) const;
+    /// face_local's solve (with the gradient); face_local keeps the last ones per thread.
+    double solve_face(const Face& f, double x, double y, double& gx, double& gy) const;
     /// The (row, column) of face f's three vertices.
     void corners(const Face& f, std::array<int, 3>& rr, std::array<int, 3>& cc) const;
     /// The tangent bound: max over the faces of block (r, c) of face_at at
@@ -126,7 +148,8 @@ private:
     int m_rows = 0, m_cols = 0;
     ContactProfile m_profile;
     double m_reach = 0.0;
-    bool m_smooth = false; // t' continuous: face gradients from the contact point
+    bool m_smooth = false;  // t' continuous: face gradients from the contact point
+    std::uint64_t m_id = 0; // unique per constructed drop: face_local's cache key
 };
 
 } // namespace basso::morph

@@ -13,7 +13,11 @@
 // face's highest vertex minus t at its distance, under the tangent bound, and
 // under its secants just outside either end of the bracket. The heights
 // still start from the row machinery (the vertices' drop), and only faces
-// that can beat it are solved.
+// that can beat it are solved. Which blocks can is found from the faces' row
+// tables (grid_faces.cpp: per line of vertices and bracket, a max-plus scan
+// like the points' row maxima bounds every face by its vertices' drop plus
+// the cutter's convexity gap over one face), so neither a height nor a
+// chord bound visits the (R / pixel)^2 blocks within reach.
 #include "basso/toolpath/grid_line.hpp"
 
 #include <limits>
@@ -89,6 +93,28 @@ private:
     const morph::TriangleDrop* m_tri = nullptr;
     bool m_faces_cover =
         false; // triangles, and every cell a vertex of a face (>= 2 rows and columns)
+
+    // The faces' row tables (m_faces_cover; grid_faces.cpp): per row of
+    // vertices that a face within reach can have, and per bracket b (1..n-1),
+    // an upper bound of every face with a vertex in that row, anywhere in the
+    // bracket, as max over the row's vertices of h - K[column - b].
+    void face_tables();
+    /// The blocks (p0 * n + a0: lines p0, p0 + 1, along a0, a0 + 1) whose faces
+    /// may beat `level` somewhere on [s0, s1] (inside bracket b), into `out`
+    /// (sorted, unique).
+    void blocks_above(int b, double s0, double s1, double level, std::vector<int>& out) const;
+    /// Whether [s0, s1] lies in bracket b (1..n-1) and the face tables cover it.
+    bool tabled(int b, double s0, double s1) const;
+    void field_block(int block, int& r, int& c) const;
+    bool m_tables = false;       // the face tables are built (finite heights, faces near)
+    int m_fp0 = 0;               // first line of the face tables
+    int m_frows = 0;             // lines in them
+    int m_J = 0;                 // kernel offsets -J..J
+    std::vector<float> m_K;      // per face-table line: K at offset j (m_frows x (2J + 1))
+    std::vector<float> m_Kp;     // ... the plain blocks' part of K (+inf: none)
+    std::vector<float> m_Es;     // ... the slack blocks' largest E (-inf: none)
+    std::vector<float> m_FB;     // per bracket (n + 1) and face-table line: the bound
+    std::vector<double> m_FBtop; // per bracket: the largest bound, padded
 };
 
 } // namespace basso::toolpath

@@ -1,0 +1,248 @@
+// The faces' row tables of a grid line on triangles (grid_line_scan.hpp):
+// which blocks of faces can beat a level in a bracket, found without visiting
+// the (R / pixel)^2 blocks within reach.
+//
+// Why the bound holds. Let q be the axis (any point of the bracket's
+// segment S), phi(s) = t(|s - q|) the cutter's profile over the surface
+// point s, and F a face with vertices v_i, all within reach of q. For s in F,
+// s = sum l_i v_i (l_i >= 0, sum 1), h_lin(s) = sum l_i h(v_i), and
+//
+//   h_lin(s) - phi(s) = sum l_i (h(v_i) - phi(v_i)) + (sum l_i phi(v_i) - phi(s))
+//                    <= max_i (h(v_i) - phi(v_i)) + E,
+//
+// where E bounds the convexity gap of phi on F. If the Hessian of phi is at
+// most L on F (ContactProfile::hessian_bound over F's distances from q),
+// Taylor along each segment s -> v_i (inside F) gives
+// phi(v_i) <= phi(s) + grad phi(s).(v_i - s) + L/2 |v_i - s|^2; the weighted
+// sum cancels the gradient terms, so E = L/2 max_s sum l_i |v_i - s|^2 =
+// L/2 (circumradius)^2 = L pixel^2 / 4 for the grid's right isosceles
+// triangles (legs one pixel). Over the segment S the vertex term is at most
+// h(v) - t(dist(v, S)) and L is taken over the block's distances from S, so
+//
+//   every face of block B, anywhere on S  <=  max over B's vertices v of h(v) - K(v, B),
+//   K(v, B) = t(dist(v, S)) - L(B, S) pixel^2 / 4     (B within reach from all of S), or
+//   K(v, B) = t(dist(B, S))                            (the plain bound: no point of B is
+//                                                       higher than its top or nearer)
+//
+// (either may be used for any block; the second where L is infinite or the
+// first would be looser). This is where the faces can exceed the vertices'
+// drop: E is the whole excess in the interior of the footprint (a ball's
+// a^2 / (4 R) on smooth ground), and the plain bound takes the rest: faces
+// cut by the rim (steep walls beyond a vertex out of reach), a V-bit's apex
+// and tip edge, a ball's rim. K depends on the vertex's offset from the
+// bracket only, so per line of vertices one max-plus scan (as the points'
+// row maxima) gives each bracket's bound with K(v) = min over v's blocks, and
+// per vertex the test h(v) - K(v) > level finds every block whose faces can
+// beat the level (a block's bound is its vertices' largest h - K(v, B) <=
+// h - K(v) at one of them). Only those blocks are solved or bounded.
+#include "basso/toolpath/grid_line_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace basso::toolpath {
+
+namespace detail {
+
+/// out[b] = max over j in [-J, J] with 0 <= b + j < n of row[b + j] - K[j + J],
+/// for b in [1, n) (NaN never wins).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
+row_bounds(const float* row, int n, const float* K, int J, float* out)
+{
+    for (int b = 0; b <= n; ++b)
+        out[b] = -std::numeric_limits<float>::infinity();
+    for (int j = -J; j <= J; ++j) {
+        const float k = K[j + J];
+        if (!(k < std::numeric_limits<float>::infinity()))
+            continue;
+        const int lo = std::max(1, -j), hi = std::min(n, n - j);
+        const float* src = row + j;
+        for (int b = lo; b < hi; ++b) {
+            const float v = src[b] - k;
+            out[b] = v > out[b] ? v : out[b];
+        }
+    }
+}
+
+} // namespace detail
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// The gap between the intervals [a0, a1] and [b0, b1] (0 when they meet).
+double gap(double a0, double a1, double b0, double b1)
+{
+    return std::max({0.0, b0 - a1, a0 - b1});
+}
+
+} // namespace
+
+void GridLineScan::face_tables()
+{
+    const int n = m_g.m_along_n;
+    const double px = m_g.m_px;
+    const morph::ContactProfile& prof = m_tri->profile();
+    const double radius = prof.radius();
+    const double reach = radius * (1.0 + 1e-12); // TriangleDrop's
+    // Every line with a vertex of a face within reach: within reach + a pixel.
+    const double wide = reach + px * (1.0 + 1e-9);
+    int p_lo = m_g.m_perp_n, p_hi = -1;
+    for (int p = 0; p < m_g.m_perp_n; ++p) {
+        if (std::fabs(m_g.perp_of(p) - m_perp) <= wide) {
+            p_lo = std::min(p_lo, p);
+            p_hi = std::max(p_hi, p);
+        }
+    }
+    m_fp0 = p_lo;
+    m_frows = std::max(0, p_hi - p_lo + 1);
+    m_J = static_cast<int>(std::ceil(wide / px)) + 1;
+    const int J = m_J, width = 2 * J + 1;
+    m_K.assign(static_cast<std::size_t>(m_frows) * width, std::numeric_limits<float>::infinity());
+    m_Kp = m_K;
+    m_Es.assign(m_K.size(), -std::numeric_limits<float>::infinity());
+    m_FB.assign(static_cast<std::size_t>(n + 1) * m_frows, -std::numeric_limits<float>::infinity());
+    m_FBtop.assign(static_cast<std::size_t>(n + 1), -inf);
+    if (m_frows == 0 || n < 2 || !m_g.m_finite)
+        return;
+    m_tables = true;
+    const auto t_lo = [&](double d) { return prof.t(d) * (1.0 - 1e-12) - 1e-12; };
+    const auto down = [](double k) { // to float, rounded down: h - K stays an upper bound
+        float f = static_cast<float>(k);
+        if (static_cast<double>(f) > k)
+            f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+        return f;
+    };
+    const double rho2_half = 0.25 * px * px; // circumradius^2 / 2 of a face
+    // The bracket's segment S: along [0, px] (from along(b - 1)); vertex
+    // column b + j at along (j + 1) px; block a0 = b + i spans [(i + 1) px, (i + 2) px].
+    for (int jj = 0; jj < m_frows; ++jj) {
+        const int p = m_fp0 + jj;
+        const double dp = m_g.perp_of(p) - m_perp;
+        float* K = m_K.data() + static_cast<std::size_t>(jj) * width;
+        float* Kp = m_Kp.data() + static_cast<std::size_t>(jj) * width;
+        float* Es = m_Es.data() + static_cast<std::size_t>(jj) * width;
+        for (int j = -J; j <= J; ++j) {
+            const double vs = (j + 1) * px;
+            const double dv = std::hypot(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
+            double kp = inf, es = -inf; // the plain blocks' least t, the slack blocks' largest E
+            for (int p0 : {p - 1, p}) {
+                if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
+                    continue;
+                const double w0 = m_g.perp_of(p0) - m_perp, w1 = m_g.perp_of(p0 + 1) - m_perp;
+                const double wlo = std::min(w0, w1), whi = std::max(w0, w1);
+                for (int i : {j - 1, j}) {
+                    const double u0 = (i + 1) * px, u1 = (i + 2) * px;
+                    const double d_lo =
+                        std::hypot(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) * (1.0 - 1e-12);
+                    if (d_lo > reach)
+                        continue; // no point of the block within reach from S
+                    double du = 0.0;
+                    for (double x : {0.0, px})
+                        for (double y : {u0, u1})
+                            du = std::max(du, std::fabs(x - y));
+                    const double d_hi =
+                        std::hypot(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
+                    // One form per block, from the block alone (a vertex may not
+                    // mix them): the first where it is the tighter, roughly.
+                    bool slack = false;
+                    double e = 0.0;
+                    if (d_hi <= radius) {
+                        e = prof.hessian_bound(d_lo, d_hi) * rho2_half * (1.0 + 1e-9) + 1e-12;
+                        slack = e <= prof.t(d_hi) - prof.t(d_lo);
+                    }
+                    if (slack)
+                        es = std::max(es, e);
+                    else
+                        kp = std::min(kp, t_lo(d_lo));
+                }
+            }
+            // K(v) = min over v's blocks: min(plain ones' t, t(dist) - the slack ones' largest E).
+            const double k = std::min(kp, es > -inf ? t_lo(dv) - es : inf);
+            K[j + J] = down(k);
+            Kp[j + J] = down(kp);
+            float ef = static_cast<float>(es);
+            if (static_cast<double>(ef) < es)
+                ef = std::nextafter(ef, std::numeric_limits<float>::infinity());
+            Es[j + J] = ef;
+        }
+        std::vector<float> out(static_cast<std::size_t>(n + 1));
+        const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
+        detail::row_bounds(row, n, K, J, out.data());
+        for (int b = 1; b < n; ++b) {
+            const float v = out[static_cast<std::size_t>(b)];
+            m_FB[static_cast<std::size_t>(b) * m_frows + jj] = v;
+            m_FBtop[static_cast<std::size_t>(b)] =
+                std::max(m_FBtop[static_cast<std::size_t>(b)], v + m_g.m_pad);
+        }
+    }
+}
+
+bool GridLineScan::tabled(int b, double s0, double s1) const
+{
+    if (!m_tables || b < 1 || b >= m_g.m_along_n)
+        return false;
+    const double slack = 1e-9;
+    return s0 >= along(b - 1) - slack && s1 <= along(b) + slack && s0 <= s1;
+}
+
+void GridLineScan::blocks_above(int b, double s0, double s1, double level,
+                                std::vector<int>& out) const
+{
+    out.clear();
+    if (!(m_FBtop[static_cast<std::size_t>(b)] > level))
+        return;
+    const int n = m_g.m_along_n, J = m_J, width = 2 * J + 1;
+    const morph::ContactProfile& prof = m_tri->profile();
+    const float* bound = m_FB.data() + static_cast<std::size_t>(b) * m_frows;
+    const double pad = m_g.m_pad;
+    for (int jj = 0; jj < m_frows; ++jj) {
+        if (!(bound[jj] + pad > level))
+            continue;
+        const int p = m_fp0 + jj;
+        const double dp = m_g.perp_of(p) - m_perp;
+        const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
+        const std::size_t at = static_cast<std::size_t>(jj) * width;
+        const float* K = m_K.data() + at;
+        const float* Kp = m_Kp.data() + at;
+        const float* Es = m_Es.data() + at;
+        const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
+        for (int c = lo; c <= hi; ++c) {
+            const int j = c - b + J;
+            const double h = row[c];
+            if (!(h - K[j] + pad > level)) // over the whole bracket
+                continue;
+            // Over [s0, s1] only: the vertex at its own distance from it.
+            const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
+            const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
+            const double v = std::max(h - Kp[j], h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j]);
+            if (!(v + pad > level))
+                continue;
+            for (int p0 : {p - 1, p}) {
+                if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
+                    continue;
+                for (int a0 : {c - 1, c})
+                    if (a0 >= 0 && a0 + 1 < n)
+                        out.push_back(p0 * n + a0);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void GridLineScan::field_block(int block, int& r, int& c) const
+{
+    const int n = m_g.m_along_n;
+    const int p0 = block / n, a0 = block % n;
+    if (m_g.m_axis == GridAxis::x) {
+        r = p0;
+        c = a0;
+    } else { // line p0 is column p0; along a counts rows from the south
+        c = p0;
+        r = n - 2 - a0;
+    }
+}
+
+} // namespace basso::toolpath
