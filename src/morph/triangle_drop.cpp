@@ -118,24 +118,41 @@ public:
     /// axis) that attains it.
     double triangle(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
     {
+        // h_lin - t is concave on the disk of reach, its free maximum x* at
+        // the facet point d* uphill (facet()). x* in the triangle: that is
+        // the maximum. Else the maximum over the triangle is where the
+        // segment from it towards x* leaves the triangle (concave along the
+        // segment, and no lower at x*): on an edge whose line has x* on its
+        // outer side or on it, so the edges with x* strictly inside are skipped.
+        P2 q, free{};
+        bool has_free = false;
+        const double vf = facet(p, z, q, free, has_free);
+        if (vf > minus_inf) {
+            at = q;
+            return vf;
+        }
+        const auto cross = [](P2 o, P2 a, P2 b) {
+            return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+        };
         double best = minus_inf;
-        P2 q;
         for (int i = 0; i < 3; ++i) {
             const double d = norm(p[i].x, p[i].y);
             if (d <= m_r * (1.0 + 1e-12) && z[i] - m_p.t(d) > best) {
                 best = z[i] - m_p.t(d);
                 at = p[i];
             }
-            const double v = edge(p[i], z[i], p[(i + 1) % 3], z[(i + 1) % 3], q);
+            const P2 a = p[i], b = p[(i + 1) % 3], o = p[(i + 2) % 3];
+            if (has_free) {
+                const double side = cross(a, b, o), xs = cross(a, b, free);
+                if ((side > 0.0 && xs > 1e-12 * std::fabs(side)) ||
+                    (side < 0.0 && xs < -1e-12 * std::fabs(side)))
+                    continue; // x* strictly on the triangle's side of this edge
+            }
+            const double v = edge(a, z[i], b, z[(i + 1) % 3], q);
             if (v > best) {
                 best = v;
                 at = q;
             }
-        }
-        const double v = facet(p, z, q);
-        if (v > best) {
-            best = v;
-            at = q;
         }
         return best;
     }
@@ -165,8 +182,10 @@ private:
 
     /// The facet's interior: the point d* uphill of the axis (the axis on a
     /// level facet), when it lies in the triangle.
-    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at) const
+    double facet(const std::array<P2, 3>& p, const std::array<double, 3>& z, P2& at, P2& free,
+                 bool& has_free) const
     {
+        has_free = false;
         const double ux = p[1].x - p[0].x, uy = p[1].y - p[0].y;
         const double vx = p[2].x - p[0].x, vy = p[2].y - p[0].y;
         const double det = ux * vy - uy * vx;
@@ -181,6 +200,8 @@ private:
             x = d * gx / g;
             y = d * gy / g;
         }
+        free = {x, y};
+        has_free = true;
         const double wx = x - p[0].x, wy = y - p[0].y;
         const double l1 = (wx * vy - wy * vx) / det, l2 = (ux * wy - uy * wx) / det;
         if (!(l1 >= 0.0 && l2 >= 0.0 && l1 + l2 <= 1.0))
