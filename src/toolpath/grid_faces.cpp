@@ -188,7 +188,7 @@ bool GridLineScan::tabled(int b, double s0, double s1) const
 }
 
 void GridLineScan::blocks_above(int b, double s0, double s1, double level,
-                                std::vector<int>& out) const
+                                std::vector<std::pair<int, double>>& out) const
 {
     out.clear();
     if (!(m_FBtop[static_cast<std::size_t>(b)] > level))
@@ -224,12 +224,24 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                     continue;
                 for (int a0 : {c - 1, c})
                     if (a0 >= 0 && a0 + 1 < n)
-                        out.push_back(p0 * n + a0);
+                        out.emplace_back(p0 * n + a0, v + pad);
             }
         }
     }
+    // Each block once with its largest vertex bound (a vertex left out is at
+    // most `level`), the highest first: a caller raising its level as it goes
+    // can stop at the first block that cannot beat it.
     std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (m > 0 && out[m - 1].first == out[i].first)
+            out[m - 1].second = std::max(out[m - 1].second, out[i].second);
+        else
+            out[m++] = out[i];
+    }
+    out.resize(m);
+    std::sort(out.begin(), out.end(),
+              [](const auto& x, const auto& y) { return x.second > y.second; });
 }
 
 void GridLineScan::field_block(int block, int& r, int& c) const

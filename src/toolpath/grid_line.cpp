@@ -285,9 +285,11 @@ GridLineScan::Hit GridLineScan::at(double s) const
         const Vec3 q = point(s, 0.0);
         morph::TriangleDrop::Contact c{best.z, {}};
         if (tabled(b, s, s)) {
-            thread_local std::vector<int> blocks;
+            thread_local std::vector<std::pair<int, double>> blocks;
             blocks_above(b, s, s, best.z, blocks);
-            for (int k : blocks) {
+            for (const auto& [k, top] : blocks) {
+                if (!(top > c.z)) // highest bound first: no later block beats c
+                    break;
                 int r = 0, col = 0;
                 field_block(k, r, col);
                 m_tri->above_block(r, col, q.x, q.y, c);

@@ -97,12 +97,12 @@ double GridLineScan::face_dip(double s0, double z0, double s1, double z1, double
     // Only the blocks whose faces the row tables cannot keep under the
     // chord's lower end plus `prune` (the chord is above that end).
     const morph::TriangleDrop::Segment seg = m_tri->segment(a.x, a.y, b.x, b.y, z0, z1, prune);
-    thread_local std::vector<int> blocks;
+    thread_local std::vector<std::pair<int, double>> blocks;
     blocks_above(br, s0, s1, seg.low, blocks);
     double worst = minus_inf;
-    for (int k : blocks) {
+    for (const auto& kb : blocks) {
         int r = 0, c = 0;
-        field_block(k, r, c);
+        field_block(kb.first, r, c);
         worst = m_tri->dip_block(r, c, seg, worst);
         if (worst > prune)
             return worst;

@@ -21,6 +21,7 @@
 #include "basso/toolpath/grid_line.hpp"
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace basso::toolpath {
@@ -100,9 +101,10 @@ private:
     // bracket, as max over the row's vertices of h - K[column - b].
     void face_tables();
     /// The blocks (p0 * n + a0: lines p0, p0 + 1, along a0, a0 + 1) whose faces
-    /// may beat `level` somewhere on [s0, s1] (inside bracket b), into `out`
-    /// (sorted, unique).
-    void blocks_above(int b, double s0, double s1, double level, std::vector<int>& out) const;
+    /// may beat `level` somewhere on [s0, s1] (inside bracket b), each once
+    /// with an upper bound of its faces there, into `out`, highest bound first.
+    void blocks_above(int b, double s0, double s1, double level,
+                      std::vector<std::pair<int, double>>& out) const;
     /// Whether [s0, s1] lies in bracket b (1..n-1) and the face tables cover it.
     bool tabled(int b, double s0, double s1) const;
     void field_block(int block, int& r, int& c) const;
