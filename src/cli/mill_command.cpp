@@ -183,15 +183,8 @@ struct Tools {
 std::vector<tool::Cutter> rest_tools(const std::string& list, const tool::ToolLibrary* library)
 {
     std::vector<tool::Cutter> out;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string item = list.substr(start, comma - start);
-        if (item.empty())
-            throw InputError("--rest-from", "'" + list + "' has an empty tool SPEC");
-        out.push_back(tool::resolve_tool(item, library, "--rest-from").cutter);
-        start = comma + 1;
-    }
+    for (const tool::ToolEntry& t : tool::resolve_tool_list(list, library, "--rest-from"))
+        out.push_back(t.cutter);
     return out;
 }
 
