@@ -21,7 +21,11 @@ double axis(const Vec3& v, int i)
 
 std::string cycle_name(int motion)
 {
-    return "G" + std::to_string(motion / 10);
+    // Appended, not "G" + to_string(): GCC 12 at -O3 warns (-Wrestrict) on
+    // that expression, a known false positive in its char_traits.
+    std::string name = "G";
+    name += std::to_string(motion / 10);
+    return name;
 }
 
 } // namespace
