@@ -90,6 +90,9 @@ private:
     Vec3 target(Block& block) const;   // X Y Z words in the current distance mode
     Motion base_motion(MotionKind kind) const;
     void push(Motion motion);
+    // A move to `u` (program units, current system): pushed, or only the
+    // position set when it does not move.
+    void move_to(const Motion& motion, const Vec3& u);
     void straight(Block& block, bool rapid);
     void arc(Block& block, bool clockwise);
     void spline(Block& block);

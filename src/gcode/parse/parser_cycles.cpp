@@ -40,14 +40,7 @@ void Machine::cycle_move(bool feed, const Vec3& u, const Block& block, int motio
     check_position(m.end);
     if (feed)
         m.feed = motion_feed(m, block, cycle_name(motion));
-    m_target_units = u;
-    m_target_pending = true;
-    if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {
-        m_units_pos = u;
-        m_target_pending = false;
-        return;
-    }
-    push(m);
+    move_to(m, u);
 }
 
 void Machine::canned_cycle(Block& block, int motion, int previous)

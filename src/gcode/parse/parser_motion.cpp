@@ -142,6 +142,18 @@ Motion Machine::base_motion(MotionKind kind) const
     return m;
 }
 
+void Machine::move_to(const Motion& m, const Vec3& u)
+{
+    m_target_units = u;
+    m_target_pending = true;
+    if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {
+        m_units_pos = u;
+        m_target_pending = false;
+        return;
+    }
+    push(m);
+}
+
 void Machine::push(Motion motion)
 {
     m_pos = motion.end;

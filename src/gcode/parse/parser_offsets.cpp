@@ -168,14 +168,7 @@ void Machine::machine_move(Block& block)
     check_position(m.end);
     if (m_motion == 10)
         m.feed = motion_feed(m, block, "G53 G1");
-    m_target_units = u;
-    m_target_pending = true;
-    if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {
-        m_units_pos = u;
-        m_target_pending = false;
-        return;
-    }
-    push(m);
+    move_to(m, u);
 }
 
 // G28 / G30: a rapid to the block's point (if any), then to the stored
@@ -204,14 +197,7 @@ void Machine::home(Block& block, bool g30)
     Motion m = base_motion(MotionKind::rapid);
     m.end = {w.x * scale, w.y * scale, w.z * scale};
     check_position(m.end);
-    m_target_units = u;
-    m_target_pending = true;
-    if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z) {
-        m_units_pos = u;
-        m_target_pending = false;
-        return;
-    }
-    push(m);
+    move_to(m, u);
 }
 
 // G28.1 / G30.1: the current machine position becomes the stored one.
