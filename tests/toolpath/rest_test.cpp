@@ -75,6 +75,26 @@ double segment_distance(double px, double py, const Vec3& a, const Vec3& b)
     return std::hypot(a.x + t * vx - px, a.y + t * vy - py);
 }
 
+/// The rest region of `tool` after a 1.6 mm ball, tolerance 0.01 mm.
+RestRegion region_after_big_ball(const HeightField& relief, const tool::Cutter& tool)
+{
+    RestSettings s;
+    s.enabled = true;
+    s.from = {tool::Cutter::ball(1.6)};
+    return rest_region_for(relief, tool, s, 0.01);
+}
+
+/// Grid-line rasters 0.15 mm apart clipped to `region`, tolerance 0.01 mm.
+RasterParams rest_raster(const HeightField& relief, const RestRegion& region)
+{
+    RasterParams r;
+    r.stepover_mm = 0.15;
+    r.on_grid = true;
+    r.profile = profile_params(0.01, relief.pixel());
+    r.region = &region;
+    return r;
+}
+
 } // namespace
 
 TEST_CASE("rest region equals brute-force openings thresholded and grown")
@@ -357,17 +377,10 @@ TEST_CASE("split_by_runs sends each region piece to the axis with fewer runs")
 TEST_CASE("bridge_gaps joins the rest pieces of a line over short gaps on the drop-cutter")
 {
     const HeightField relief = detailed_relief(50, 60, 0.1, 4);
-    RestSettings s;
-    s.enabled = true;
-    s.from = {tool::Cutter::ball(1.6)};
     const tool::Cutter small = tool::Cutter::ball(0.5);
-    const RestRegion region = rest_region_for(relief, small, s, 0.01);
+    const RestRegion region = region_after_big_ball(relief, small);
     const DropCutter drop(relief, small);
-    RasterParams r;
-    r.stepover_mm = 0.15;
-    r.on_grid = true;
-    r.profile = profile_params(0.01, relief.pixel());
-    r.region = &region;
+    const RasterParams r = rest_raster(relief, region);
     const std::vector<Pass> pieces = raster_passes(drop, Boundary(relief, {}), r);
     const std::vector<Pass> joined = bridge_gaps(pieces, drop, 1.0, r.profile);
     REQUIRE(joined.size() < pieces.size());
@@ -409,17 +422,10 @@ TEST_CASE("close_gaps fills the gaps of a row or column up to the length given")
 TEST_CASE("join_on_surface goes on between close rest pieces on the drop-cutter")
 {
     const HeightField relief = detailed_relief(50, 60, 0.1, GENERATE(4u, 11u));
-    RestSettings s;
-    s.enabled = true;
-    s.from = {tool::Cutter::ball(1.6)};
     const tool::Cutter small = tool::Cutter::ball(0.5);
-    const RestRegion region = rest_region_for(relief, small, s, 0.01);
+    const RestRegion region = region_after_big_ball(relief, small);
     const DropCutter drop(relief, small);
-    RasterParams r;
-    r.stepover_mm = 0.15;
-    r.on_grid = true;
-    r.profile = profile_params(0.01, relief.pixel());
-    r.region = &region;
+    const RasterParams r = rest_raster(relief, region);
     const std::vector<Pass> pieces =
         order_nearest(raster_passes(drop, Boundary(relief, {}), r), true);
     // Each piece as straight moves through its points (no fit).
