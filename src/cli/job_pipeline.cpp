@@ -353,7 +353,8 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
         AdviceSettings settings;
         settings.scallop_mm = job.compare_scallop_mm;
         settings.tolerance_mm = job.tolerance_mm;
-        r.tool_advice = advise_tools(r.relief, r.source, job.compare_tools, settings, job.post);
+        r.tool_advice = advise_tools(r.relief, r.source, relief::measure_detail(r.relief, r.source),
+                                     job.compare_tools, settings, job.post);
         progress.done("run: tool advice");
         clock.lap("tool advice");
     }

@@ -233,7 +233,7 @@ int run_relief(const ReliefOptions& o, const GlobalOptions& global)
     std::vector<ToolAdvice> advice;
     if (!compared.empty())
         advice = naming_settings(relief_flags, [&] {
-            return advise_tools(result, source, compared, advice_settings, *post);
+            return advise_tools(result, source, detail, compared, advice_settings, *post);
         });
 
     io::write_height_field(o.output, result);

@@ -61,24 +61,25 @@ void check_advice(const std::vector<tool::ToolEntry>& tools, const AdviceSetting
 }
 
 std::vector<ToolAdvice> advise_tools(const HeightField& relief, const HeightField& source,
+                                     const relief::DetailMeasure& relief_detail,
                                      const std::vector<tool::ToolEntry>& tools,
                                      const AdviceSettings& settings, const gcode::Post& post)
 {
-    const relief::DetailMeasure virtual_detail = relief::measure_detail(relief, source);
     std::vector<ToolAdvice> out;
     for (const tool::ToolEntry& t : tools) {
         ToolAdvice a;
         a.tool = t.name;
         a.stepover_mm = stepover_for(t, settings);
         a.cut = relief::measure_detail(morph::opening(relief, t.cutter), source);
-        a.kept = virtual_detail.shade_gain > 0 ? a.cut.shade_gain / virtual_detail.shade_gain : 0;
+        a.kept = relief_detail.shade_gain > 0 ? a.cut.shade_gain / relief_detail.shade_gain : 0;
         finishing_time(relief, t, a.stepover_mm, settings, post, a);
         out.push_back(a);
     }
     return out;
 }
 
-std::string advice_text(const std::vector<ToolAdvice>& advice, const relief::DetailMeasure& relief)
+std::string advice_text(const std::vector<ToolAdvice>& advice,
+                        const relief::DetailMeasure& relief_detail)
 {
     std::string text;
     char line[512];
@@ -88,7 +89,7 @@ std::string advice_text(const std::vector<ToolAdvice>& advice, const relief::Det
                           "  %-22s cut keeps %3.0f %% of the shade gain (%.2f), fidelity %.2f of "
                           "%.2f; finishing %.1f min (lines %.3g mm apart, cut %.1f m)\n",
                           a.tool.c_str(), 100.0 * a.kept, a.cut.shade_gain, a.cut.shade_fidelity,
-                          relief.shade_fidelity, a.finishing_s / 60.0, a.stepover_mm,
+                          relief_detail.shade_fidelity, a.finishing_s / 60.0, a.stepover_mm,
                           a.cut_length_mm / 1000.0);
         else
             std::snprintf(line, sizeof line,

@@ -33,17 +33,20 @@ struct ToolAdvice {
 void check_advice(const std::vector<tool::ToolEntry>& tools, const AdviceSettings& settings);
 
 /// Advice for each tool on `relief` (heights in mm, background 0) made from
-/// `source` (the same grid). The time is the one estimate (estimate_seconds)
+/// `source` (the same grid), whose own detail measure against it is
+/// `relief_detail` (what `kept` divides by). The time is the one estimate (estimate_seconds)
 /// of a zigzag finishing at 0 deg over the whole relief on the stock of its
 /// size, with the tool's cutting data (or the defaults) and `post`. Throws
 /// InputError("compare tools", ...) for a flat end mill without a stepover
 /// (it leaves no scallop to size one by).
 std::vector<ToolAdvice> advise_tools(const HeightField& relief, const HeightField& source,
+                                     const relief::DetailMeasure& relief_detail,
                                      const std::vector<tool::ToolEntry>& tools,
                                      const AdviceSettings& settings, const gcode::Post& post);
 
 /// One line per tool, for the terminal.
-std::string advice_text(const std::vector<ToolAdvice>& advice, const relief::DetailMeasure& relief);
+std::string advice_text(const std::vector<ToolAdvice>& advice,
+                        const relief::DetailMeasure& relief_detail);
 
 /// [{"tool":..,"cut_shade_gain":..,...}, ...] for a report.
 std::string advice_json(const std::vector<ToolAdvice>& advice);
