@@ -397,18 +397,21 @@ void TriangleDrop::above_block(int r, int c, double x, double y, Contact& best) 
         return;
     const double top =
         std::max({height(r, c), height(r, c + dc), height(r + dr, c), height(r + dr, c + dc)});
-    // No point of the block is higher or nearer the axis.
-    if (!(top - t_below(near2) > best.z))
+    // No point of the block is higher or nearer the axis. A face that
+    // cannot beat best.z by more than bound_tie is not solved: on level
+    // ground every bound ties with the vertices' drop, within its rounding slack.
+    const auto beats = [&](double bound) { return bound > best.z + bound_tie; };
+    if (!beats(top - t_below(near2)))
         return;
     if (dr == 1 && dc == 1) {
         std::array<double, 4> corner{};
         const double off = block_tangent(r, c, x, y, 1.0, 0.0, 0.0, 0.0, 0.0, corner);
         if (off < std::numeric_limits<double>::infinity()) {
-            if (!(std::max({corner[0], corner[1], corner[2], corner[3]}) + off > best.z))
+            if (!beats(std::max({corner[0], corner[1], corner[2], corner[3]}) + off))
                 return;
             for (int k = 0; k < 2; ++k) {
                 const Face f{r, c, k};
-                if (!(face_tangent(f, corner) + off > best.z))
+                if (!beats(face_tangent(f, corner) + off))
                     continue;
                 const double v = face_local(f, x, y);
                 if (v > best.z)
@@ -446,7 +449,7 @@ double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex
     const double ku = k * (ux * ex + uy * ey);
     const double along = std::max((ku - z_slope) * half, -(ku - z_slope) * half);
     // Rounding: the terms are a few mm, each off by ~1e-16 of it.
-    return -m_profile.t(d) + along - z_mid + 1e-9;
+    return -m_profile.t(d) + along - z_mid + 1e-11;
 }
 
 double TriangleDrop::face_tangent(const Face& f, const std::array<double, 4>& corner) const

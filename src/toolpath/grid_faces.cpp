@@ -210,21 +210,22 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
         const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
         for (int c = lo; c <= hi; ++c) {
             const int j = c - b + J;
+            // (Exact heights and K rounded down: no float pad needed here.)
             const double h = row[c];
-            if (!(h - K[j] + pad > level)) // over the whole bracket
+            if (!(h - K[j] > level)) // over the whole bracket
                 continue;
             // Over [s0, s1] only: the vertex at its own distance from it.
             const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
             const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
             const double v = std::max(h - Kp[j], h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j]);
-            if (!(v + pad > level))
+            if (!(v > level))
                 continue;
             for (int p0 : {p - 1, p}) {
                 if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
                     continue;
                 for (int a0 : {c - 1, c})
                     if (a0 >= 0 && a0 + 1 < n)
-                        out.emplace_back(p0 * n + a0, v + pad);
+                        out.emplace_back(p0 * n + a0, v);
             }
         }
     }

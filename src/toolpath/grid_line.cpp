@@ -286,9 +286,12 @@ GridLineScan::Hit GridLineScan::at(double s) const
         morph::TriangleDrop::Contact c{best.z, {}};
         if (tabled(b, s, s)) {
             thread_local std::vector<std::pair<int, double>> blocks;
-            blocks_above(b, s, s, best.z, blocks);
+            // Faces that cannot beat the vertices by more than the bounds'
+            // rounding are not solved (TriangleDrop::bound_tie).
+            constexpr double tie = morph::TriangleDrop::bound_tie;
+            blocks_above(b, s, s, best.z + tie, blocks);
             for (const auto& [k, top] : blocks) {
-                if (!(top > c.z)) // highest bound first: no later block beats c
+                if (!(top > c.z + tie)) // highest bound first: no later block beats c
                     break;
                 int r = 0, col = 0;
                 field_block(k, r, col);

@@ -34,6 +34,11 @@ namespace basso::morph {
 class TriangleDrop {
 public:
     static constexpr double minus_inf = -std::numeric_limits<double>::infinity();
+    /// above() and above_block() skip a face whose bound beats the floor by
+    /// no more than this (mm): the bounds carry rounding slack of about
+    /// 1e-11, so on level ground every face would tie with the vertices and be
+    /// solved for nothing. The contact is exact to within it.
+    static constexpr double bound_tie = 1e-10;
 
     /// One triangle of the surface: the block with NW corner (r, c), k = 0 or
     /// 1 its two triangles; k = 2 the segment from (r, c) to the next centre
