@@ -39,6 +39,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace basso::toolpath {
@@ -102,6 +103,7 @@ void GridLineScan::face_tables()
     m_K.assign(static_cast<std::size_t>(m_frows) * width, std::numeric_limits<float>::infinity());
     m_Kp = m_K;
     m_Es.assign(m_K.size(), -std::numeric_limits<float>::infinity());
+    m_Krun = m_K;
     m_FB.assign(static_cast<std::size_t>(n + 1) * m_frows, -std::numeric_limits<float>::infinity());
     m_FBtop.assign(static_cast<std::size_t>(n + 1), -inf);
     if (m_frows == 0 || n < 2 || !m_g.m_finite)
@@ -167,6 +169,13 @@ void GridLineScan::face_tables()
                 ef = std::nextafter(ef, std::numeric_limits<float>::infinity());
             Es[j + J] = ef;
         }
+        float* Kr = m_Krun.data() + static_cast<std::size_t>(jj) * width;
+        for (int j = 0; j < width; ++j) {
+            float m = K[j];
+            for (int i = j + 1; i < std::min(width, j + GridRaster::chunk); ++i)
+                m = std::min(m, K[i]);
+            Kr[j] = m;
+        }
         std::vector<float> out(static_cast<std::size_t>(n + 1));
         const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
         detail::row_bounds(row, n, K, J, out.data());
@@ -197,6 +206,36 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
     const morph::ContactProfile& prof = m_tri->profile();
     const float* bound = m_FB.data() + static_cast<std::size_t>(b) * m_frows;
     const double pad = m_g.m_pad;
+    // Each block once, with its largest vertex bound (a vertex left out is at
+    // most `level`): a stamp per block of the window this bracket can reach.
+    const int first_p0 = m_fp0 - 1, first_a0 = b - J - 1, span = 2 * J + 2;
+    thread_local std::vector<std::uint32_t> stamp;
+    thread_local std::vector<std::uint32_t> slot;
+    thread_local std::uint32_t generation = 0;
+    const std::size_t window =
+        static_cast<std::size_t>(m_frows + 1) * static_cast<std::size_t>(span);
+    if (stamp.size() < window) {
+        stamp.assign(window, 0);
+        slot.assign(window, 0);
+        generation = 0;
+    }
+    if (++generation == 0) { // wrapped: no stamp may look current
+        std::fill(stamp.begin(), stamp.end(), 0u);
+        generation = 1;
+    }
+    const auto add = [&](int p0, int a0, double v) {
+        const std::size_t i =
+            static_cast<std::size_t>(p0 - first_p0) * static_cast<std::size_t>(span) +
+            static_cast<std::size_t>(a0 - first_a0);
+        if (stamp[i] == generation) {
+            double& best = out[slot[i]].second;
+            best = std::max(best, v);
+            return;
+        }
+        stamp[i] = generation;
+        slot[i] = static_cast<std::uint32_t>(out.size());
+        out.emplace_back(p0 * n + a0, v);
+    };
     for (int jj = 0; jj < m_frows; ++jj) {
         if (!(bound[jj] + pad > level))
             continue;
@@ -207,40 +246,40 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
         const float* K = m_K.data() + at;
         const float* Kp = m_Kp.data() + at;
         const float* Es = m_Es.data() + at;
+        const float* Kr = m_Krun.data() + at;
+        const float* run_max = m_g.m_chunk_max.data() + static_cast<std::size_t>(p) * m_g.m_chunks;
         const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
-        for (int c = lo; c <= hi; ++c) {
-            const int j = c - b + J;
-            // (Exact heights and K rounded down: no float pad needed here.)
-            const double h = row[c];
-            if (!(h - K[j] > level)) // over the whole bracket
+        constexpr int chunk = GridRaster::chunk;
+        for (int c0 = lo; c0 <= hi; c0 = (c0 / chunk + 1) * chunk) {
+            const int c1 = std::min(hi, (c0 / chunk + 1) * chunk - 1);
+            // The run's highest cell against the least K of its offsets.
+            if (!(static_cast<double>(run_max[c0 / chunk]) - Kr[c0 - b + J] > level))
                 continue;
-            // Over [s0, s1] only: the vertex at its own distance from it.
-            const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
-            const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
-            const double v = std::max(h - Kp[j], h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j]);
-            if (!(v > level))
-                continue;
-            for (int p0 : {p - 1, p}) {
-                if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
+            for (int c = c0; c <= c1; ++c) {
+                const int j = c - b + J;
+                // (Exact heights and K rounded down: no float pad needed here.)
+                const double h = row[c];
+                if (!(h - K[j] > level)) // over the whole bracket
                     continue;
-                for (int a0 : {c - 1, c})
-                    if (a0 >= 0 && a0 + 1 < n)
-                        out.emplace_back(p0 * n + a0, v);
+                // Over [s0, s1] only: the vertex at its own distance from it.
+                const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
+                const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
+                const double v =
+                    std::max(h - Kp[j], h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j]);
+                if (!(v > level))
+                    continue;
+                for (int p0 : {p - 1, p}) {
+                    if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
+                        continue;
+                    for (int a0 : {c - 1, c})
+                        if (a0 >= 0 && a0 + 1 < n)
+                            add(p0, a0, v);
+                }
             }
         }
     }
-    // Each block once with its largest vertex bound (a vertex left out is at
-    // most `level`), the highest first: a caller raising its level as it goes
-    // can stop at the first block that cannot beat it.
-    std::sort(out.begin(), out.end());
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        if (m > 0 && out[m - 1].first == out[i].first)
-            out[m - 1].second = std::max(out[m - 1].second, out[i].second);
-        else
-            out[m++] = out[i];
-    }
-    out.resize(m);
+    // The highest first: a caller raising its level as it goes can stop at
+    // the first block that cannot beat it.
     std::sort(out.begin(), out.end(),
               [](const auto& x, const auto& y) { return x.second > y.second; });
 }

@@ -75,6 +75,15 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
             m_finite = false;
     }
     m_pad = 4.0 * std::numeric_limits<float>::epsilon() * largest;
+    m_chunks = (m_along_n + chunk - 1) / chunk;
+    m_chunk_max.assign(static_cast<std::size_t>(m_chunks) * static_cast<std::size_t>(m_perp_n),
+                       -std::numeric_limits<float>::infinity());
+    for (int i = 0; i < m_perp_n; ++i) {
+        const float* line = m_data + static_cast<std::size_t>(i) * m_along_n;
+        float* out = m_chunk_max.data() + static_cast<std::size_t>(i) * m_chunks;
+        for (int a = 0; a < m_along_n; ++a)
+            out[a / chunk] = std::max(out[a / chunk], line[a]);
+    }
 }
 
 double GridRaster::perp_of(int i) const noexcept

@@ -71,7 +71,12 @@ private:
     std::vector<float> m_transposed; // Axis::y: column c is row c here, north last
     const float* m_data = nullptr;   // line i's cells at m_data + i * m_along_n
     double m_pad = 0.0;              // float rounding of a row maximum, at most (mm)
-    bool m_finite = true;            // every height finite (the faces' row tables need it)
+    /// Per line, the highest cell of each run of chunk cells (the faces' row
+    /// tables skip a run whose highest cell cannot pass).
+    static constexpr int chunk = 8;
+    int m_chunks = 0; // runs per line
+    std::vector<float> m_chunk_max;
+    bool m_finite = true; // every height finite (the faces' row tables need it)
     double perp_of(int i) const noexcept;
 };
 

@@ -115,6 +115,7 @@ private:
     std::vector<float> m_K;      // per face-table line: K at offset j (m_frows x (2J + 1))
     std::vector<float> m_Kp;     // ... the plain blocks' part of K (+inf: none)
     std::vector<float> m_Es;     // ... the slack blocks' largest E (-inf: none)
+    std::vector<float> m_Krun;   // ... min of K over offsets j..j + chunk - 1
     std::vector<float> m_FB;     // per bracket (n + 1) and face-table line: the bound
     std::vector<double> m_FBtop; // per bracket: the largest bound, padded
 };
