@@ -66,7 +66,7 @@ struct JobSpec {
     double max_gcode_mb = default_max_gcode_mb; ///< max_gcode_mb
     double safe_z_mm = toolpath::default_safe_z_mm;
     /// What the finishing rasters are exact for (key `surface`: "points" or "triangles").
-    toolpath::Surface surface = toolpath::Surface::points;
+    toolpath::Surface surface = toolpath::Surface::triangles;
     std::optional<double> grid_mm; ///< machine grid (default: the relief's)
     bool arcs = true;
     std::vector<JobOperation> operations;

@@ -34,7 +34,7 @@ struct MillOptions {
     double angle = 0.0, tolerance = toolpath::default_tolerance_mm, margin = 0.0;
     double max_gcode_mb = default_max_gcode_mb;
     std::string pattern = "zigzag", boundary = "stock", direction = "climb";
-    std::string surface = "points";
+    std::string surface = "triangles";
     std::string toolpath_png;
     bool die = false, force = false, no_arcs = false;
 };
@@ -118,8 +118,9 @@ void add_options(CLI::App& app, MillOptions& o)
                    "one-way passes: climb (default) | conventional (M3 spindle)")
         ->check(CLI::IsMember({"climb", "conventional"}));
     app.add_option("--surface", o.surface,
-                   "finishing rasters exact for the cell centres (points, default) or for the "
-                   "triangulated surface relief.stl shows (triangles: 5-30x the planning time)")
+                   "finishing rasters exact for the triangulated surface relief.stl shows "
+                   "(triangles, default) or for the cell centres only (points: faster, may dip "
+                   "below the faces between centres)")
         ->check(CLI::IsMember({"points", "triangles"}));
     app.add_option("--tolerance", o.tolerance,
                    "mm the path may rise above the surface (10% of it below; default " +
