@@ -43,6 +43,25 @@ set_source_files_properties(sim/sweep.cpp PROPERTIES COMPILE_OPTIONS
 # The command-line tool: the only target that links CLI11.
 file(GLOB basso_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER basso_cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
+# The report page (src/cli/report_page/) and three.js r111 with its
+# OrbitControls from Debian's libjs-three, compiled into basso as text
+# (cmake/embed_text.cmake), so every report.html is self-contained and a
+# copied basso binary still writes working pages.
+find_file(BASSO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(BASSO_ORBIT_CONTROLS_JS OrbitControls.js
+          PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH REQUIRED)
+set(basso_page_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page)
+set(basso_page_files ${basso_page_dir}/report.html ${basso_page_dir}/report.js
+    ${basso_page_dir}/summary.js ${BASSO_THREE_JS} ${BASSO_ORBIT_CONTROLS_JS})
+set(basso_report_assets ${PROJECT_BINARY_DIR}/generated/report_assets.cpp)
+string(JOIN "|" basso_page_files_arg ${basso_page_files})
+add_custom_command(OUTPUT ${basso_report_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${basso_report_assets} -DNAMESPACE=basso::cli::assets
+          "-DNAMES=report_page_html|report_page_js|report_summary_js|three_js|orbit_controls_js"
+          "-DFILES=${basso_page_files_arg}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${basso_page_files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the report page and three.js" VERBATIM)
+list(APPEND basso_cli_sources ${basso_report_assets})
 add_library(basso_cli STATIC ${basso_cli_sources})
 target_include_directories(basso_cli PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            ${CMAKE_CURRENT_SOURCE_DIR}/cli)

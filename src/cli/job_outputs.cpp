@@ -1,6 +1,7 @@
 #include "job_outputs.hpp"
 
 #include "common.hpp"
+#include "job_html.hpp"
 #include "job_stl.hpp"
 #include "mill_support.hpp"
 
@@ -59,10 +60,13 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
         progress.update("run: writing outputs", double(done) / double(writes.size()));
     });
     names.push_back("report.json");
+    names.push_back("report.html");
     r.steps.push_back(
         {"write outputs",
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
-    write_text_file(folder / "report.json", job_report_json(job, r, names));
+    const std::string report = job_report_json(job, r, names);
+    write_text_file(folder / "report.json", report);
+    write_job_html(folder, job, r, report, names);
     progress.done("run: writing outputs");
     return names;
 }

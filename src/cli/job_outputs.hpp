@@ -10,7 +10,7 @@
 namespace basso::cli {
 
 /// Writes relief.exr, relief.png, relief.stl, the G-code, cut.exr, cut.png,
-/// deviation.png, toolpath.png and report.json into `folder` (which exists).
+/// deviation.png, toolpath.png, report.json and report.html into `folder` (which exists).
 /// Adds a "write outputs" step to result.steps. Returns the file names
 /// written, in order. Throws InputError.
 std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& result,

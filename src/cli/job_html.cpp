@@ -1,0 +1,61 @@
+#include "job_html.hpp"
+
+#include "html_report.hpp"
+
+namespace basso::cli {
+
+HeightField struck_coin(const HeightField& die_cut)
+{
+    HeightField coin = die_cut;
+    const int cols = die_cut.cols();
+    for (int r = 0; r < die_cut.rows(); ++r)
+        for (int c = 0; c < cols; ++c)
+            coin.at(r, c) = -die_cut.at(r, cols - 1 - c);
+    return coin;
+}
+
+namespace {
+
+/// The cut as the deviation compared it (on the relief's grid: relief +
+/// leftover - gouge), and the signed deviation (leftover - gouge).
+void cut_on_relief_grid(const JobResult& r, HeightField& cut, HeightField& deviation)
+{
+    cut = r.relief_z;
+    deviation = r.relief_z;
+    for (std::size_t i = 0; i < cut.size(); ++i) {
+        const float d = r.deviation.leftover.heights()[i] - r.deviation.gouge.heights()[i];
+        deviation.heights()[i] = d;
+        cut.heights()[i] += d;
+    }
+}
+
+} // namespace
+
+void write_job_html(const std::filesystem::path& folder, const JobSpec& job, const JobResult& r,
+                    const std::string& report_json, const std::vector<std::string>& outputs)
+{
+    PageInput page;
+    page.title = job.name;
+    page.kind = "job";
+    page.report_json = report_json;
+    page.tolerance_mm = job.tolerance_mm;
+    const double base = -r.stock.thickness;
+    HeightField cut, deviation;
+    cut_on_relief_grid(r, cut, deviation);
+    page.surfaces.push_back({"cut", "Simulated cut", &r.cut, 0.0, 0.0, false, nullptr, base});
+    page.surfaces.push_back(
+        {"relief", "Relief as designed", &r.relief_z, 0.0, 0.0, false, nullptr, base});
+    page.surfaces.push_back({"deviation", "Deviation", &cut, 0.0, 0.0, false, &deviation, base});
+    HeightField coin;
+    if (job.die) {
+        coin = struck_coin(r.cut);
+        page.surfaces.push_back({"coin", "Struck coin", &coin, 0.0, 0.0, false, nullptr, -1.0});
+    }
+    for (std::size_t k = 0; k < r.planned.operation_programs.size() && k < job.operations.size();
+         ++k)
+        page.paths.push_back({job.operations[k].label(), &r.planned.operation_programs[k], -1});
+    page.previews = read_previews(folder, outputs);
+    write_html_page(folder / "report.html", page);
+}
+
+} // namespace basso::cli
