@@ -35,6 +35,7 @@ int run(int argc, char** argv)
         add_relief_command(app, global), add_machinable_command(app, global),
         add_mill_command(app, global),   add_simulate_command(app, global),
         add_run_command(app, global),    add_posts_command(app, global),
+        add_view_command(app, global),
     };
     for (Command& command : commands)
         if (!command.app->get_allow_extras()) // placeholders swallow everything

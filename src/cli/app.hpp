@@ -31,6 +31,7 @@ Command add_mill_command(CLI::App& parent, const GlobalOptions& global);
 Command add_simulate_command(CLI::App& parent, const GlobalOptions& global);
 Command add_run_command(CLI::App& parent, const GlobalOptions& global);
 Command add_posts_command(CLI::App& parent, const GlobalOptions& global);
+Command add_view_command(CLI::App& parent, const GlobalOptions& global);
 
 int run(int argc, char** argv);
 

@@ -151,8 +151,16 @@ std::string html_page(const PageInput& in)
          << ",\"tolerance_mm\":" << num(in.tolerance_mm)
          << ",\"report\":" << (in.report_json.empty() ? "null" : in.report_json)
          << ",\"surfaces\":[";
-    for (std::size_t i = 0; i < in.surfaces.size(); ++i)
-        data << (i ? "," : "") << surface_json(in.surfaces[i], in.max_vertices, blobs);
+    std::vector<std::string> keys;
+    for (std::size_t i = 0; i < in.surfaces.size(); ++i) {
+        PageSurface s = in.surfaces[i];
+        // Keys select a view (#view=KEY): several files may bring the same.
+        const std::string key = s.key;
+        for (int n = 2; std::find(keys.begin(), keys.end(), s.key) != keys.end(); ++n)
+            s.key = key + "-" + std::to_string(n);
+        keys.push_back(s.key);
+        data << (i ? "," : "") << surface_json(s, in.max_vertices, blobs);
+    }
     data << "],\"paths\":" << paths_json(in, blobs) << "}";
     std::string page(assets::report_page_html());
     replace_once(page, "<!--BASSO_TITLE-->", html_escape(in.title));

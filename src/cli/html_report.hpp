@@ -8,6 +8,7 @@
 #include "basso/gcode/parser.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,8 @@ struct PageInput {
     std::vector<std::pair<std::string, std::string>> previews; ///< file name, PNG bytes
     std::size_t max_vertices = 1'000'000;    ///< per surface (view_data.hpp decimate)
     std::size_t max_path_points = 1'000'000; ///< all paths together
+    /// Owners of what the pointers above point into, when the page owns them.
+    std::vector<std::shared_ptr<const void>> keep;
 };
 
 /// The page as one HTML text. Throws InputError for a surface without heights.

@@ -1,6 +1,8 @@
 // basso simulate: run any G-code program on a stock z-map (ARCHITECTURE.md).
 #include "app.hpp"
 #include "common.hpp"
+#include "html_report.hpp"
+#include "simulation_html.hpp"
 
 #include "basso/core/error.hpp"
 #include "basso/core/output_file.hpp"
@@ -27,6 +29,8 @@
 
 namespace basso::cli {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 struct SimulateOptions {
@@ -39,6 +43,7 @@ struct SimulateOptions {
     std::optional<double> depth;
     std::string png;
     std::string report;
+    std::string html;
     std::string heatmap;
     std::string gouge_map;
     std::string leftover_map;
@@ -94,6 +99,9 @@ void add_options(CLI::App& app, SimulateOptions& o)
     app.add_option("--depth", o.depth, "relief depth in mm, placed as basso mill places it");
     app.add_option("--png", o.png, "shaded preview of the cut (.png)");
     app.add_option("--report", o.report, "report (.json): times, lengths, material, warnings");
+    app.add_option("--html", o.html,
+                   "self-contained page (.html): the cut in 3D (and the target and deviation), "
+                   "the toolpath per tool, the report");
     app.add_option("--heatmap", o.heatmap,
                    "with --target: deviation heat map, blue left, red gouged");
     app.add_option("--gouge-map", o.gouge_map, "with --target: gouge depth per cell (.exr, mm)");
@@ -130,6 +138,8 @@ void check_options(const SimulateOptions& o)
             check_output(*exr, {".exr"});
     if (!o.report.empty())
         check_output(o.report, {".json"});
+    if (!o.html.empty())
+        check_output(o.html, {".html"});
     const bool needs_target = !o.heatmap.empty() || !o.gouge_map.empty() || !o.leftover_map.empty();
     if (needs_target && o.target.empty())
         throw InputError("--heatmap", "deviation maps need --target RELIEF.exr");
@@ -353,20 +363,30 @@ sim::StockSpec auto_stock(const gcode::Program& program, const SimulateOptions& 
     return stock;
 }
 
-int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
+/// What simulating the options gives, before any file is written.
+struct Simulated {
+    gcode::Program program;
+    std::optional<tool::Cutter> cutter;
+    sim::StockSpec stock;
+    Vec3 origin;
+    sim::SimOptions options;
+    std::optional<HeightField> target;
+    std::vector<std::uint8_t> silhouette;
+    sim::SimResult result;
+    std::unique_ptr<sim::Deviation> deviation;
+    relief::DetailMeasure detail;
+};
+
+std::unique_ptr<Simulated> simulate_options(const SimulateOptions& o, const GlobalOptions& global)
 {
-    if (o.canon) {
-        const std::string text = gcode::canonical_text(read_and_interpret(o));
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        return 0;
-    }
-    check_options(o);
     const std::optional<tool::Cutter> given =
         o.tool.empty() ? std::nullopt
                        : std::optional<tool::Cutter>(tool::parse_cutter_spec(o.tool, "--tool"));
     SimulateOptions with_files = o;
     read_controller_files(with_files);
-    const gcode::Program program = read_and_interpret(o);
+    auto s = std::make_unique<Simulated>();
+    s->program = read_and_interpret(o);
+    const gcode::Program& program = s->program;
     const std::map<int, tool::Cutter> cutters =
         o.tool_table.empty()
             ? std::map<int, tool::Cutter>{}
@@ -374,14 +394,16 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     if (!given && cutters.empty())
         throw InputError(o.program, "moves no tool that " + o.tool_table +
                                         " gives a shape (give --tool SPEC)");
-    const tool::Cutter cutter = given ? *given : cutters.begin()->second;
-    Vec3 origin;
-    sim::StockSpec stock = o.stock == "auto" ? auto_stock(program, o, cutters, &cutter, origin)
-                                             : sim::parse_stock_size(o.stock, "--stock");
+    s->cutter = given ? *given : cutters.begin()->second;
+    const tool::Cutter& cutter = *s->cutter;
+    Vec3& origin = s->origin;
+    sim::StockSpec& stock = s->stock;
+    stock = o.stock == "auto" ? auto_stock(program, o, cutters, &cutter, origin)
+                              : sim::parse_stock_size(o.stock, "--stock");
     if (o.stock_origin.size() == 3)
         origin = {o.stock_origin[0], o.stock_origin[1], o.stock_origin[2]};
-    std::optional<HeightField> target;
-    std::vector<std::uint8_t> silhouette; // the target's foreground
+    std::optional<HeightField>& target = s->target;
+    std::vector<std::uint8_t>& silhouette = s->silhouette; // the target's foreground
     if (!o.target.empty()) {
         const HeightField relief = io::read_exr(o.target);
         silhouette = relief.mask();
@@ -403,20 +425,51 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
                        return "cells of " + coarser_pixel(stock.pixel, share) + " mm or larger fit";
                    });
 
-    sim::SimOptions options;
+    sim::SimOptions& options = s->options;
     options.time = o.time;
     options.tools = cutters;
     options.stock_origin = origin;
-    const sim::SimResult result = naming_settings({{"stock", "--stock"}}, [&] {
+    s->result = naming_settings({{"stock", "--stock"}}, [&] {
         return sim::simulate(program, cutter, stock, options, console_progress(global.quiet));
     });
-    std::unique_ptr<sim::Deviation> deviation;
     if (target)
-        deviation = std::make_unique<sim::Deviation>(
-            sim::compare_with_target(result, program, *target, o.tolerance));
-    const relief::DetailMeasure detail =
-        deviation ? cut_detail(*target, silhouette, *deviation) : relief::DetailMeasure{};
+        s->deviation = std::make_unique<sim::Deviation>(
+            sim::compare_with_target(s->result, program, *target, o.tolerance));
+    if (s->deviation)
+        s->detail = cut_detail(*target, silhouette, *s->deviation);
+    return s;
+}
 
+std::string simulation_report(const SimulateOptions& o, const Simulated& s)
+{
+    sim::ReportInput input{
+        o.program,  &s.result,         &*s.cutter, &s.stock,
+        &s.options, s.deviation.get(), 200,        s.deviation ? detail_json(s.detail) : ""};
+    return sim::report_json(input);
+}
+
+/// The simulation's surfaces and paths added to `page`, which keeps `s` alive.
+void add_to_page(const SimulateOptions& o, std::shared_ptr<const Simulated> s, PageInput& page,
+                 const std::string& prefix)
+{
+    add_simulation({prefix, &s->program, &s->result, &s->stock, s->origin,
+                    s->target ? &*s->target : nullptr, s->deviation.get()},
+                   page);
+    page.tolerance_mm = o.tolerance;
+    page.keep.push_back(std::move(s));
+}
+
+int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
+{
+    if (o.canon) {
+        const std::string text = gcode::canonical_text(read_and_interpret(o));
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return 0;
+    }
+    check_options(o);
+    const std::shared_ptr<const Simulated> s = simulate_options(o, global);
+    const sim::SimResult& result = s->result;
+    const sim::Deviation* deviation = s->deviation.get();
     io::write_exr(o.output, result.cut);
     if (!o.png.empty()) {
         io::PreviewOptions look;
@@ -432,17 +485,35 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
         if (!o.leftover_map.empty())
             io::write_exr(o.leftover_map, deviation->leftover);
     }
-    if (!o.report.empty()) {
-        sim::ReportInput input{
-            o.program, &result,         &cutter, &stock,
-            &options,  deviation.get(), 200,     deviation ? detail_json(detail) : ""};
-        write_text_file(o.report, sim::report_json(input));
+    if (!o.report.empty())
+        write_text_file(o.report, simulation_report(o, *s));
+    if (!o.html.empty()) {
+        PageInput page;
+        page.title = fs::path(o.program).filename().string();
+        page.kind = "simulation";
+        page.report_json = simulation_report(o, *s);
+        add_to_page(o, s, page, "");
+        page.previews = read_previews("", {o.png, o.heatmap});
+        write_html_page(o.html, page);
     }
-    print_summary(result, stock, origin, deviation.get(), detail, global.quiet);
+    print_summary(result, s->stock, s->origin, deviation, s->detail, global.quiet);
     return 0;
 }
 
 } // namespace
+
+void add_program_view(const ProgramView& view, const GlobalOptions& global, PageInput& page)
+{
+    SimulateOptions o;
+    o.program = view.program;
+    o.tool = view.tool;
+    o.tool_table = view.tool_table;
+    o.stock = view.stock;
+    o.pixel = view.pixel;
+    if (o.tool.empty() && o.tool_table.empty())
+        throw InputError("--tool", "is required to view a program (or --tool-table FILE)");
+    add_to_page(o, simulate_options(o, global), page, view.prefix);
+}
 
 Command add_simulate_command(CLI::App& parent, const GlobalOptions& global)
 {
