@@ -61,7 +61,8 @@ std::string surface_json(const PageSurface& s, std::size_t max_vertices, Blobs& 
       << ",\"base_z\":" << num(s.base_z) << ",\"heights\":{"
       << quantised_json(quantise(sample_vertices(h, d, s.masked)), blobs) << "}";
     if (s.deviation)
-        o << ",\"deviation\":{"
+        o << ",\"deviation\":{\"full_left_mm\":" << num(s.full_left_mm)
+          << ",\"full_gouge_mm\":" << num(s.full_gouge_mm) << ","
           << quantised_json(quantise(sample_vertices(*s.deviation, d, false)), blobs) << "}";
     o << "}";
     return o.str();

@@ -27,6 +27,9 @@ struct PageSurface {
     /// gouge), shown as a colour map with a legend.
     const HeightField* deviation = nullptr;
     double base_z = 0.0; ///< bottom of the block's sides (mm); >= the lowest height: no sides
+    /// Deviations at which the colours are full (mm); 0: the page takes the
+    /// 98th percentile of the deviations beyond the tolerance.
+    double full_left_mm = 0.0, full_gouge_mm = 0.0;
 };
 
 /// The motions of one operation: those of `program` made with `tool` (< 0: all).

@@ -2,6 +2,8 @@
 
 #include "html_report.hpp"
 
+#include <algorithm>
+
 namespace basso::cli {
 
 HeightField struck_coin(const HeightField& die_cut)
@@ -45,7 +47,12 @@ void write_job_html(const std::filesystem::path& folder, const JobSpec& job, con
     page.surfaces.push_back({"cut", "Simulated cut", &r.cut, 0.0, 0.0, false, nullptr, base});
     page.surfaces.push_back(
         {"relief", "Relief as designed", &r.relief_z, 0.0, 0.0, false, nullptr, base});
-    page.surfaces.push_back({"deviation", "Deviation", &cut, 0.0, 0.0, false, &deviation, base});
+    // Full colour at the leftover 95 % of the cells inside the boundary keep
+    // (outside it the stock is left on purpose) and at the deepest gouge.
+    const double tol2 = 2.0 * job.tolerance_mm;
+    page.surfaces.push_back({"deviation", "Deviation", &cut, 0.0, 0.0, false, &deviation, base,
+                             std::max(r.final_deviation.p95_leftover, tol2),
+                             std::max(r.final_deviation.max_gouge, tol2)});
     HeightField coin;
     if (job.die) {
         coin = struck_coin(r.cut);

@@ -113,7 +113,8 @@
     if (s.deviation) {
       const dev = valuesOf(s.deviation);
       const tol = data.tolerance_mm;
-      const left = quantile(dev, 1, 0.98, tol), gouge = quantile(dev, -1, 0.98, tol);
+      const left = s.deviation.full_left_mm > 0 ? s.deviation.full_left_mm : quantile(dev, 1, 0.98, tol);
+      const gouge = s.deviation.full_gouge_mm > 0 ? s.deviation.full_gouge_mm : quantile(dev, -1, 0.98, tol);
       const colours = new Float32Array(n * 3);
       for (let k = 0; k < n; ++k) colours.set(colourOf(dev[k], left, gouge, tol), 3 * k);
       geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
@@ -207,9 +208,9 @@
   function legendHtml(l) {
     return '<b>deviation from the relief (mm)</b>' +
       '<div>material left (blue)</div><canvas id="lg-left" width="220" height="10"></canvas>' +
-      '<div class="scale"><span>' + l.tol + '</span><span>' + l.left.toPrecision(3) + '</span></div>' +
+      '<div class="scale"><span>' + l.tol + '</span><span>&ge; ' + l.left.toPrecision(3) + '</span></div>' +
       '<div>gouge (red)</div><canvas id="lg-gouge" width="220" height="10"></canvas>' +
-      '<div class="scale"><span>' + l.tol + '</span><span>' + l.gouge.toPrecision(3) + '</span></div>' +
+      '<div class="scale"><span>' + l.tol + '</span><span>&ge; ' + l.gouge.toPrecision(3) + '</span></div>' +
       '<div>white: within ' + l.tol + ' mm</div>';
   }
   function drawBar(id, sign, l) {
