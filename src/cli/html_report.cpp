@@ -131,6 +131,8 @@ std::string previews_html(const PageInput& in)
     for (const auto& [name, png] : in.previews)
         out += "<figure><img alt=\"" + html_escape(name) + "\" src=\"data:image/png;base64," +
                base64(png) + "\"><figcaption>" + html_escape(name) + "</figcaption></figure>\n";
+    for (const std::string& name : in.skipped_previews)
+        out += "<p>" + html_escape(name) + ": not embedded (too large), beside this page</p>\n";
     return out;
 }
 
@@ -181,10 +183,10 @@ void write_html_page(const fs::path& path, const PageInput& input)
     write_text_file(path, html_page(input));
 }
 
-std::vector<std::pair<std::string, std::string>>
-read_previews(const fs::path& folder, const std::vector<std::string>& names)
+void read_previews(PageInput& page, const fs::path& folder, const std::vector<std::string>& names,
+                   std::size_t max_bytes)
 {
-    std::vector<std::pair<std::string, std::string>> out;
+    std::size_t total = 0;
     for (const std::string& name : names) {
         if (fs::path(name).extension() != ".png")
             continue;
@@ -193,9 +195,12 @@ read_previews(const fs::path& folder, const std::vector<std::string>& names)
             continue;
         std::ostringstream bytes;
         bytes << in.rdbuf();
-        out.emplace_back(name, bytes.str());
+        total += bytes.str().size();
+        if (total > max_bytes)
+            page.skipped_previews.push_back(fs::path(name).filename().string());
+        else
+            page.previews.emplace_back(fs::path(name).filename().string(), bytes.str());
     }
-    return out;
 }
 
 } // namespace basso::cli

@@ -47,6 +47,7 @@ struct PageInput {
     std::vector<PageSurface> surfaces; ///< the first is shown first
     std::vector<PagePaths> paths;
     std::vector<std::pair<std::string, std::string>> previews; ///< file name, PNG bytes
+    std::vector<std::string> skipped_previews;                 ///< named on the page, not embedded
     std::size_t max_vertices = 1'000'000;    ///< per surface (view_data.hpp decimate)
     std::size_t max_path_points = 1'000'000; ///< all paths together
     /// Owners of what the pointers above point into, when the page owns them.
@@ -60,8 +61,11 @@ std::string html_page(const PageInput& input);
 /// Throws InputError.
 void write_html_page(const std::filesystem::path& path, const PageInput& input);
 
-/// Reads previews: each existing file of `names` in `folder` ending in .png.
-std::vector<std::pair<std::string, std::string>>
-read_previews(const std::filesystem::path& folder, const std::vector<std::string>& names);
+/// Reads previews into page.previews: each existing file of `names` in
+/// `folder` ending in .png, while they add up to at most max_bytes (a large
+/// job's full-size PNGs would make the page too heavy to open); the others
+/// go to page.skipped_previews.
+void read_previews(PageInput& page, const std::filesystem::path& folder,
+                   const std::vector<std::string>& names, std::size_t max_bytes = 8'000'000);
 
 } // namespace basso::cli

@@ -61,7 +61,7 @@ void write_job_html(const std::filesystem::path& folder, const JobSpec& job, con
     for (std::size_t k = 0; k < r.planned.operation_programs.size() && k < job.operations.size();
          ++k)
         page.paths.push_back({job.operations[k].label(), &r.planned.operation_programs[k], -1});
-    page.previews = read_previews(folder, outputs);
+    read_previews(page, folder, outputs);
     write_html_page(folder / "report.html", page);
 }
 

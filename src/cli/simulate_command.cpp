@@ -493,7 +493,7 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
         page.kind = "simulation";
         page.report_json = simulation_report(o, *s);
         add_to_page(o, s, page, "");
-        page.previews = read_previews("", {o.png, o.heatmap});
+        read_previews(page, "", {o.png, o.heatmap});
         write_html_page(o.html, page);
     }
     print_summary(result, s->stock, s->origin, deviation, s->detail, global.quiet);
