@@ -13,6 +13,9 @@ foreach(source ${bench_sources})
                                                BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
                                                BASSO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(${name} basso)
+  if(name STREQUAL "report_bench") # the report page is the command line's (src/cli)
+    target_link_libraries(${name} PRIVATE basso_cli)
+  endif()
   if(name STREQUAL "rest_gallery") # reads the job's PNGs back
     target_link_libraries(${name} PRIVATE PNG::PNG)
   endif()
