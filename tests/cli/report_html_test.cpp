@@ -296,3 +296,38 @@ TEST_CASE("simplified paths stay within the tolerance of every original point")
         CHECK(best <= tolerance + 1e-9);
     }
 }
+
+TEST_CASE("simulate --html and view write the page, bad inputs exit 2 and write nothing")
+{
+    test::TempDir dir;
+    test::write_file(dir / "groove.nc", "G21 G90\nG0 Z5\nG0 X2 Y5\nG1 Z-1 F300\nG1 X18 F600\n"
+                                        "G0 Z5\nM2\n");
+    const auto sim = run_basso("-q simulate " + quoted(dir / "groove.nc") +
+                               " --tool flat:2 --stock 20x10x5 --pixel 0.1 -o " +
+                               quoted(dir / "cut.exr") + " --html " + quoted(dir / "sim.html"));
+    INFO(sim.err);
+    REQUIRE(sim.exit_code == 0);
+    const std::string page = test::read_file(dir / "sim.html");
+    CHECK(page.find("\"kind\":\"simulation\"") != std::string::npos);
+    check_heights(embedded_surface(page, "cut"), io::read_exr(dir / "cut.exr"));
+    // The path of T0 (no M6): one feed polyline.
+    CHECK(page.find("\"label\":\"T0") != std::string::npos);
+
+    const auto view = run_basso("-q view " + quoted(dir / "cut.exr") + " " +
+                                quoted(dir / "groove.nc") + " --tool flat:2");
+    INFO(view.err);
+    REQUIRE(view.exit_code == 0);
+    const std::string both = test::read_file(dir / "cut.html"); // named after the first file
+    CHECK(both.find("\"key\":\"height\"") != std::string::npos);
+    CHECK(both.find("\"key\":\"cut\"") != std::string::npos);
+    CHECK(dir.listing() == "cut.exr\ncut.html\ngroove.nc\nsim.html\n");
+
+    const auto no_tool =
+        run_basso("-q view " + quoted(dir / "groove.nc") + " -o " + quoted(dir / "x.html"));
+    CHECK(no_tool.exit_code == 2);
+    CHECK(no_tool.err.find("--tool") != std::string::npos);
+    const auto bad = run_basso("-q view " + quoted(dir / "groove.nc") + " -o " +
+                               quoted(dir / "x.txt") + " --tool flat:2");
+    CHECK(bad.exit_code == 2);
+    CHECK(dir.listing() == "cut.exr\ncut.html\ngroove.nc\nsim.html\n");
+}
