@@ -52,18 +52,18 @@ std::string find_chromium()
 class Browser {
 public:
     explicit Browser(std::string exe) : m_exe(std::move(exe)) {}
-    /// The page's DOM after it loaded.
-    std::string dom(const std::string& url) const
+    /// The page loaded: its DOM afterwards, and a 480 x 360 screenshot as
+    /// grey levels (one browser start for both).
+    struct Loaded {
+        std::string dom;
+        HeightField shot;
+    };
+    Loaded load(const std::string& url, const fs::path& png) const
     {
-        const fs::path out = m_profile / "dom.html";
-        run("--dump-dom '" + url + "' >'" + out.string() + "'");
-        return test::read_file(out);
-    }
-    /// A screenshot of the page (w x h) as grey levels.
-    HeightField screenshot(const std::string& url, const fs::path& png) const
-    {
-        run("--window-size=480,360 --screenshot='" + png.string() + "' '" + url + "' >/dev/null");
-        return io::read_png(png, std::numeric_limits<float>::quiet_NaN());
+        const fs::path dom = m_profile / "dom.html";
+        run("--window-size=480,360 --screenshot='" + png.string() + "' --dump-dom '" + url +
+            "' >'" + dom.string() + "'");
+        return {test::read_file(dom), io::read_png(png, std::numeric_limits<float>::quiet_NaN())};
     }
 
 private:
@@ -177,15 +177,18 @@ void check_example(const std::string& name,
         return;
     const Browser browser(chromium);
     const std::string url = "file://" + page.string();
-    const std::string status = status_of(browser.dom(url + "#view=deviation"));
-    INFO(status);
-    CHECK(std::regex_search(status, std::regex("^rendered [1-9][0-9]* triangles, view deviation")));
-    const HeightField cut = browser.screenshot(url + "#view=cut&shot=1", dir / "cut.png");
-    const HeightField deviation =
-        browser.screenshot(url + "#view=deviation&shot=1", dir / "deviation.png");
-    CHECK(drawn_share(cut) > 0.1);
-    CHECK(drawn_share(deviation) > 0.1);
-    CHECK(differing_share(cut, deviation) > 0.05);
+    HeightField shots[2];
+    for (const std::string view : {"cut", "deviation"}) {
+        const Browser::Loaded page_view =
+            browser.load(url + "#view=" + view + "&shot=1", dir / (view + ".png"));
+        const std::string status = status_of(page_view.dom);
+        INFO(status);
+        CHECK(
+            std::regex_search(status, std::regex("^rendered [1-9][0-9]* triangles, view " + view)));
+        CHECK(drawn_share(page_view.shot) > 0.1);
+        shots[view == "cut" ? 0 : 1] = page_view.shot;
+    }
+    CHECK(differing_share(shots[0], shots[1]) > 0.05);
 }
 
 } // namespace
