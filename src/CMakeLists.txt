@@ -25,9 +25,11 @@ basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX 
 target_include_directories(basso_morph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(basso_morph PRIVATE -ffp-contract=off)
 basso_module(toolpath DEPS basso::core basso::tool basso::morph PRIVATE_DEPS OpenMP::OpenMP_CXX)
-# Compositions above relief and morph: the tool-aware relief.
+# Compositions above relief and morph: the tool-aware relief, coin faces and
+# their lettering (FreeType, HarfBuzz and fontconfig stay private to design).
 basso_module(design DEPS basso::core basso::relief basso::tool basso::morph
-             PRIVATE_DEPS OpenMP::OpenMP_CXX)
+             PRIVATE_DEPS OpenMP::OpenMP_CXX Freetype::Freetype harfbuzz::harfbuzz
+                          Fontconfig::Fontconfig)
 # The G-code parser (canonical motion from any program's text) needs core
 # only, so the simulator can read G-code without the toolpath and writer.
 basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
