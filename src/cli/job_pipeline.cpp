@@ -1,5 +1,6 @@
 #include "job_pipeline.hpp"
 
+#include "job_coin.hpp"
 #include "mill_support.hpp"
 
 #include "basso/core/error.hpp"
@@ -304,6 +305,12 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     progress.update("run: relief", 0.0);
     r.relief = make_relief(job, progress, r);
     clock.lap("relief");
+    if (job.coin) {
+        r.coin = compose_job_coin(*job.coin, r.relief, job.file);
+        r.relief = r.coin->heights;
+        r.source = r.relief;
+        clock.lap("coin face");
+    }
     r.relief_z = machine_relief(job, r.relief);
     const double thickness =
         job.stock_thickness_mm > 0 ? job.stock_thickness_mm : job.depth_mm + job.top_mm + 3.0;

@@ -8,6 +8,7 @@
 
 #include "basso/core/height_field.hpp"
 #include "basso/core/progress.hpp"
+#include "basso/design/coin.hpp"
 #include "basso/design/tool_aware.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/relief/compress.hpp"
@@ -15,6 +16,7 @@
 #include "basso/sim/deviation.hpp"
 #include "basso/sim/simulate.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,9 @@ struct JobResult {
     std::string tool_aware_for;
     design::ToolAwareStats tool_aware;
     std::vector<ToolAdvice> tool_advice; ///< relief.compare_tools
+    /// [coin]: the composed face (then also `relief` and `source`) and its
+    /// element masks; `relief_stats` are the portrait's.
+    std::optional<design::CoinFace> coin;
 };
 
 /// Runs the whole job in memory. Throws InputError (naming the job file and

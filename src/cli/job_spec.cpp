@@ -1,6 +1,7 @@
 #include "job_spec.hpp"
 #include "tool_advice.hpp"
 
+#include "job_coin.hpp"
 #include "job_plan.hpp"
 #include "job_reader.hpp"
 
@@ -443,6 +444,7 @@ JobSpec JobLoader::load()
     section(root, "boundary", false, [&](JobTable& t) { read_boundary(t); });
     section(root, "output", false, [&](JobTable& t) { read_output(t); });
     section(root, "machine", false, [&](JobTable& t) { read_machine(t); });
+    section(root, "coin", false, [&](JobTable& t) { m_job.coin = read_coin(t, m_folder); });
     read_operations(root);
     root.check_unknown();
     return std::move(m_job);

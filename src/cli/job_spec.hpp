@@ -4,6 +4,7 @@
 // second with the file, line and key, not after the relief is solved.
 #include "relief_input.hpp"
 
+#include "basso/design/coin.hpp"
 #include "basso/gcode/post.hpp"
 #include "basso/relief/compress.hpp"
 #include "basso/tool/tool_library.hpp"
@@ -60,6 +61,9 @@ struct JobSpec {
     double top_mm = 0.0;             ///< material above the relief's highest point
     toolpath::BoundaryParams boundary;
     bool die = false;
+    /// [coin]: the relief is the portrait of a coin face composed around it
+    /// (job_coin.hpp); the face is what is cut.
+    std::optional<design::CoinSpec> coin;
     gcode::Post post; ///< loaded and checked
     double tolerance_mm = toolpath::default_tolerance_mm;
     double max_memory_gb = 0.0; ///< max_memory_gb (or --max-memory); 0: the machine's

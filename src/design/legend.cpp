@@ -4,6 +4,7 @@
 #include "basso/core/error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace basso::design {
@@ -52,6 +53,13 @@ PlacedGlyph place(const ShapedGlyph& g, Point2 mid, double angle)
     return p;
 }
 
+std::string fixed(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", v);
+    return text;
+}
+
 } // namespace
 
 LaidOutLegend lay_out_legend(const LegendSpec& spec, const Font& font, double tolerance_mm,
@@ -76,10 +84,9 @@ LaidOutLegend lay_out_legend(const LegendSpec& spec, const Font& font, double to
     out.span_deg = shaped.advance / r / deg;
     if (out.span_deg > spec.max_arc_deg || out.span_deg >= 360.0)
         throw InputError(source, "text",
-                         "'" + spec.text + "' spans " + std::to_string(out.span_deg) +
-                             " degrees at radius " + std::to_string(r) +
-                             " mm, more than its arc (" +
-                             std::to_string(std::min(spec.max_arc_deg, 360.0)) + ")");
+                         "'" + spec.text + "' spans " + fixed(out.span_deg) +
+                             " degrees at radius " + fixed(r) + " mm, more than its arc (" +
+                             fixed(std::min(spec.max_arc_deg, 360.0)) + " degrees)");
     const bool cw = spec.direction == TextDirection::clockwise;
     for (const ShapedGlyph& g : shaped.glyphs) {
         const double s = g.pen_x + 0.5 * g.advance - 0.5 * shaped.advance; // from the centre
