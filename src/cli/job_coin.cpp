@@ -3,9 +3,13 @@
 #include "common.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/json.hpp"
 #include "basso/io/preview.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
 
 namespace basso::cli {
 
@@ -143,6 +147,143 @@ HeightField struck_coin(const HeightField& cut)
             coin.set_foreground(r, c, cut.foreground(r, cols - 1 - c));
         }
     return coin;
+}
+
+namespace {
+
+const char* const element_names[] = {"rim", "beads", "portrait", "lettering"};
+
+const std::vector<std::uint8_t>& element_mask(const design::CoinFace& face, const std::string& name)
+{
+    return name == "rim"        ? face.masks.rim
+           : name == "beads"    ? face.masks.beads
+           : name == "portrait" ? face.masks.portrait
+                                : face.masks.lettering;
+}
+
+/// The face cell under machine XY (x, y) of `grid`, or -1 off the face.
+long face_cell(const HeightField& face, const HeightField& grid, double x, double y, bool die)
+{
+    double fx = x - 0.5 * (grid.width_mm() - face.width_mm());
+    const double fy = y - 0.5 * (grid.height_mm() - face.height_mm());
+    if (die)
+        fx = face.width_mm() - fx;
+    const int c = static_cast<int>(std::floor(fx / face.pixel()));
+    const int r = face.rows() - 1 - static_cast<int>(std::floor(fy / face.pixel()));
+    if (r < 0 || c < 0 || r >= face.rows() || c >= face.cols())
+        return -1;
+    return static_cast<long>(face.index(r, c));
+}
+
+} // namespace
+
+std::vector<std::string> read_coin_elements(JobTable& t, bool job_has_coin)
+{
+    const auto text = t.text("elements");
+    if (!text)
+        return {};
+    if (!job_has_coin)
+        t.fail("elements", "needs a [coin] section (the elements are a coin face's)");
+    std::vector<std::string> out;
+    std::stringstream list(*text);
+    for (std::string name; std::getline(list, name, ',');) {
+        name.erase(0, name.find_first_not_of(' '));
+        name.erase(name.find_last_not_of(' ') + 1);
+        if (std::find(std::begin(element_names), std::end(element_names), name) ==
+            std::end(element_names))
+            t.fail("elements", "'" + name + "' is not rim, beads, portrait or lettering");
+        out.push_back(name);
+    }
+    if (out.empty())
+        t.fail("elements", "is empty");
+    return out;
+}
+
+std::shared_ptr<const toolpath::RestRegion> coin_region(const design::CoinFace& face,
+                                                        const std::vector<std::string>& elements,
+                                                        const tool::Cutter& cutter,
+                                                        const HeightField& relief_z, bool die)
+{
+    const HeightField& f = face.heights;
+    std::vector<unsigned char> in_face(f.size(), 0);
+    float lo = 1e30f, hi = -1e30f;
+    for (const std::string& name : elements) {
+        const auto& mask = element_mask(face, name);
+        for (std::size_t i = 0; i < mask.size(); ++i)
+            if (mask[i]) {
+                in_face[i] = 1;
+                lo = std::min(lo, f.heights()[i]), hi = std::max(hi, f.heights()[i]);
+            }
+    }
+    std::vector<unsigned char> cells(relief_z.size(), 0);
+    for (int r = 0; r < relief_z.rows(); ++r)
+        for (int c = 0; c < relief_z.cols(); ++c) {
+            const long k = face_cell(f, relief_z, relief_z.x_of(c), relief_z.y_of(r), die);
+            cells[relief_z.index(r, c)] = k >= 0 && in_face[static_cast<std::size_t>(k)] ? 1 : 0;
+        }
+    const double height = hi > lo ? static_cast<double>(hi - lo) : 0.0;
+    const double grow = std::min(cutter.radius(), cutter.radius_at(height)) + relief_z.pixel();
+    return std::make_shared<const toolpath::RestRegion>(
+        toolpath::RestRegion(relief_z.rows(), relief_z.cols(), relief_z.pixel(), std::move(cells))
+            .grown(grow));
+}
+
+std::vector<CoinElementCut> coin_element_cuts(const design::CoinFace& face,
+                                              const HeightField& leftover,
+                                              const HeightField& relief_z, bool die,
+                                              double tolerance_mm)
+{
+    std::vector<CoinElementCut> out;
+    for (const char* name : element_names) {
+        const auto& mask = element_mask(face, name);
+        CoinElementCut cut{name, 0, 0.0};
+        std::size_t good = 0;
+        for (int r = 0; r < leftover.rows(); ++r)
+            for (int c = 0; c < leftover.cols(); ++c) {
+                const long k =
+                    face_cell(face.heights, relief_z, leftover.x_of(c), leftover.y_of(r), die);
+                if (k < 0 || !mask[static_cast<std::size_t>(k)])
+                    continue;
+                ++cut.cells;
+                good += leftover.at(r, c) <= tolerance_mm ? 1 : 0;
+            }
+        if (cut.cells == 0)
+            continue;
+        cut.cut_fraction = static_cast<double>(good) / static_cast<double>(cut.cells);
+        out.push_back(cut);
+    }
+    return out;
+}
+
+std::string coin_report_json(const std::vector<CoinElementCut>& cuts)
+{
+    std::string elements, warnings;
+    for (const CoinElementCut& c : cuts) {
+        elements += (elements.empty() ? "" : ",") + json_string(c.name) +
+                    ":{\"cells\":" + std::to_string(c.cells) +
+                    ",\"cut_fraction\":" + json_number(c.cut_fraction, 4) + "}";
+        if (c.cut_fraction < 0.9)
+            warnings +=
+                std::string(warnings.empty() ? "" : ",") +
+                json_string(c.name + ": the tools cut only " +
+                            std::to_string(static_cast<int>(std::lround(100 * c.cut_fraction))) +
+                            " % of it within the tolerance (a finer tool would cut more)");
+    }
+    return "{\"elements\":{" + elements + "},\"warnings\":[" + warnings + "]}";
+}
+
+std::string coin_summary_text(const std::vector<CoinElementCut>& cuts)
+{
+    std::string out;
+    for (const CoinElementCut& c : cuts) {
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "  coin %-9s %8zu cells, %5.1f %% cut within the tolerance%s\n",
+                      c.name.c_str(), c.cells, 100.0 * c.cut_fraction,
+                      c.cut_fraction < 0.9 ? "  (warning: a finer tool would cut more)" : "");
+        out += line;
+    }
+    return out;
 }
 
 void write_coin_png(const fs::path& path, const HeightField& cut, const HeightField& face)

@@ -212,6 +212,7 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
       << ",\"cut\":" << detail_json(r.cut_detail) << ",\"cut_keeps\":"
       << (r.relief_detail.valid() && r.cut_detail.valid() ? num(detail_kept(r)) : "null") << "}"
       << ",\"tool_advice\":" << advice_json(r.tool_advice)
+      << ",\"coin\":" << (r.coin ? coin_report_json(r.coin_cuts) : "null")
       << ",\"total\":{\"estimated_s\":" << num(estimated)
       << ",\"simulated_accelerated_s\":" << num(simulated) << ",\"cut_length_mm\":" << num(length)
       << "},\"steps\":[";
@@ -266,6 +267,8 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     "gain %.2f (%.0f %% of the relief's), fidelity %.2f\n",
                     r.relief_detail.shade_gain, r.relief_detail.shade_fidelity,
                     r.cut_detail.shade_gain, 100.0 * detail_kept(r), r.cut_detail.shade_fidelity);
+    if (r.coin)
+        std::printf("%s", coin_summary_text(r.coin_cuts).c_str());
     if (!r.tool_advice.empty())
         std::printf("  tools (zigzag finishing, scallop %.3g mm):\n%s", job.compare_scallop_mm,
                     advice_text(r.tool_advice, r.relief_detail).c_str());

@@ -319,11 +319,16 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     sim::check_stock(r.stock, "output.sim_pixel_mm"); // its memory: check_later_steps
     progress.update("run: toolpaths", 0.0);
     Simulation simulation(job, r, progress);
-    r.planned = plan_job(job, r.relief_z, thickness, progress,
-                         [&](const PlannedJob& planned, std::size_t k) {
-                             simulation.run_to(planned.operation_programs, k);
-                             return simulation.stock_on_relief_grid();
-                         });
+    r.planned = plan_job(
+        job, r.relief_z, thickness, progress,
+        [&](const PlannedJob& planned, std::size_t k) {
+            simulation.run_to(planned.operation_programs, k);
+            return simulation.stock_on_relief_grid();
+        },
+        [&](std::size_t k) {
+            const JobOperation& op = job.operations[k];
+            return coin_region(*r.coin, op.coin_elements, op.tool.cutter, r.relief_z, job.die);
+        });
     clock.lap("toolpaths");
     r.gcode = gcode::write_gcode(r.planned.program, job.post);
     double bytes = 0.0;
@@ -348,6 +353,9 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     progress.update("run: simulation", 0.0);
     simulation.run_to(r.planned.operation_programs, r.planned.operation_programs.size());
     r.final_deviation = r.operations.back().after;
+    if (r.coin)
+        r.coin_cuts =
+            coin_element_cuts(*r.coin, r.deviation.leftover, r.relief_z, job.die, job.tolerance_mm);
     clock.lap("simulation");
     // The source placed as the relief is (mirrored for a die), its heights
     // rescaled by the measure itself.

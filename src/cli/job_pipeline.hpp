@@ -2,6 +2,7 @@
 // The computing half of `basso run`: relief, machine grid, toolpaths, G-code
 // text and the simulation of every operation in order. Nothing is written
 // here; job_outputs writes the files.
+#include "job_coin.hpp"
 #include "job_plan.hpp"
 #include "job_spec.hpp"
 #include "tool_advice.hpp"
@@ -72,6 +73,7 @@ struct JobResult {
     /// [coin]: the composed face (then also `relief` and `source`) and its
     /// element masks; `relief_stats` are the portrait's.
     std::optional<design::CoinFace> coin;
+    std::vector<CoinElementCut> coin_cuts; ///< how much of each element the tools cut
 };
 
 /// Runs the whole job in memory. Throws InputError (naming the job file and

@@ -157,7 +157,8 @@ std::string job_key(const std::string& setting, const JobSpec& spec, std::size_t
 }
 
 PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thickness,
-                    const Progress& progress, const StockBefore& stock_before)
+                    const Progress& progress, const StockBefore& stock_before,
+                    const RegionFor& region_for)
 {
     PlannedJob planned;
     planned.program.name = spec.name;
@@ -173,6 +174,8 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
             toolpath::MillJob job = mill_job(spec, k, thickness);
             if (op.rest && stock_before) // roughing and earlier finishing as they really cut
                 job.rest.left = stock_before(planned, k);
+            if (!op.coin_elements.empty() && region_for)
+                job.region = region_for(k);
             plan = toolpath::plan_mill(relief_z, job, progress);
         } catch (const InputError& e) {
             rethrow_for_job(e, spec, k);

@@ -30,13 +30,17 @@ struct PlannedJob {
 using StockBefore =
     std::function<std::shared_ptr<const HeightField>(const PlannedJob& planned, std::size_t k)>;
 
+/// The region a finishing operation k with coin elements cuts (job_coin.hpp).
+using RegionFor = std::function<std::shared_ptr<const toolpath::RestRegion>(std::size_t k)>;
+
 /// Plans every operation of `job` over `relief_z` (machine Z on the machine
 /// grid). stock_thickness_mm goes into the program header. Throws
 /// InputError(job file, ...) naming the operation's key for bad parameters,
 /// JobError when there is nothing to cut. A rest operation starts from
 /// stock_before (when given), else from its earlier finishing tools' openings.
 PlannedJob plan_job(const JobSpec& job, const HeightField& relief_z, double stock_thickness_mm,
-                    const Progress& progress, const StockBefore& stock_before = {});
+                    const Progress& progress, const StockBefore& stock_before = {},
+                    const RegionFor& region_for = {});
 
 /// The plan_mill job of finishing operation k of `job` (with the roughing
 /// just before it, if any), its real feeds and speeds.

@@ -370,6 +370,9 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
         t.fail("strategy",
                "pencil follows the creases the earlier tools left: it needs rest = true");
     read_cutting_data(t, op);
+    op.coin_elements = read_coin_elements(t, m_job.coin.has_value());
+    if (op.rest && !op.coin_elements.empty())
+        t.fail("elements", "a rest operation has its own region: give rest or elements");
     return op;
 }
 

@@ -38,6 +38,9 @@ struct JobOperation {
     /// more than rest_min_mm above what this tool can leave (toolpath/rest.hpp).
     bool rest = false;
     std::optional<double> rest_min_mm, rest_margin_mm; ///< none: the defaults
+    /// elements ("lettering,beads"): only these [coin] elements, grown by the
+    /// tool's radius (job_coin.hpp).
+    std::vector<std::string> coin_elements;
     /// A readable name: "roughing flat-6", "finishing ball-3.175 at 90 deg".
     std::string label() const;
 };

@@ -493,6 +493,10 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
         plan.stats.rest_cells = region->count();
         plan.stats.timings.rest_s = seconds_since(clock);
     }
+    if (!region && job.region) {
+        region = *job.region;
+        plan.stats.rest_cells = region->count();
+    }
     progress.update("mill: finishing", job.rough_tool ? 0.5 : 0.0);
     program.tools.push_back(
         {tool, job.finish_description.empty() ? job.finish_tool.spec() : job.finish_description,
@@ -507,7 +511,7 @@ MillPlan plan_mill(const HeightField& relief_z, const MillJob& job, const Progre
     if (region)
         plan.stats.rest_use = use_inside(program.operations.back().path, *region);
     plan.stats.timings.estimate_s = seconds_since(clock);
-    if (plan.stats.cut_length_mm <= 0 && !job.rest.enabled)
+    if (plan.stats.cut_length_mm <= 0 && !job.rest.enabled && !job.region)
         throw JobError("mill: nothing to cut inside the boundary");
     return plan;
 }

@@ -73,6 +73,10 @@ struct MillJob {
     /// can leave less than the earlier tools did; passes clipped to that
     /// region and ordered nearest-neighbour. Not with a roughing tool.
     RestSettings rest;
+    /// Not null: the finishing cuts only these cells (on the relief's grid),
+    /// clipped and ordered as a rest region is, e.g. a coin's lettering and
+    /// beads grown by the tool's radius (design). Not with rest.
+    std::shared_ptr<const RestRegion> region;
 };
 
 /// The stepdown plan_mill uses: job.stepdown_mm, or its default.
