@@ -13,7 +13,7 @@ foreach(source ${bench_sources})
                                                BASSO_SOURCE_POST_DIR="${PROJECT_SOURCE_DIR}/postprocessors"
                                                BASSO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(${name} basso)
-  if(name STREQUAL "rest_gallery") # reads the job's PNGs back
+  if(name STREQUAL "rest_gallery" OR name STREQUAL "coin_gallery") # read the job's PNGs back
     target_link_libraries(${name} PRIVATE PNG::PNG)
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,104 @@
+// The README's gallery picture of the medal example (issue 17): `basso run`
+// of examples/medal_die.toml; one row of four panels: the composed coin face
+// (relief.png), the toolpaths over the die, the coin the simulated die
+// strikes (coin.png) and the die cut's deviation (blue = material left,
+// red = gouge).
+//
+//   coin_gallery [OUT.png] [--dir DIR]     (default docs/example-medal-die.png)
+//
+// Prints one JSON line with the run's exit code and the output.
+#include "basso_process.hpp"
+
+#include "basso/io/preview.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace fs = std::filesystem;
+using basso::io::Image;
+
+namespace {
+
+Image read_rgb(const fs::path& path)
+{
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&png, path.c_str()))
+        throw std::runtime_error("cannot read " + path.string());
+    png.format = PNG_FORMAT_RGB;
+    Image img;
+    img.width = static_cast<int>(png.width);
+    img.height = static_cast<int>(png.height);
+    img.rgb.resize(PNG_IMAGE_SIZE(png));
+    if (!png_image_finish_read(&png, nullptr, img.rgb.data(), 0, nullptr))
+        throw std::runtime_error("cannot decode " + path.string());
+    return img;
+}
+
+/// Box-filtered to `width` pixels wide.
+Image scaled(const Image& in, int width)
+{
+    const double f = static_cast<double>(in.width) / width;
+    Image out;
+    out.width = width;
+    out.height = std::max(1, static_cast<int>(in.height / f));
+    out.rgb.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 3);
+    auto at = [](const Image& im, int x, int y, int ch) {
+        return (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
+                static_cast<std::size_t>(x)) *
+                   3 +
+               static_cast<std::size_t>(ch);
+    };
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            const int x0 = static_cast<int>(x * f),
+                      x1 = std::max(x0 + 1, static_cast<int>((x + 1) * f));
+            const int y0 = static_cast<int>(y * f),
+                      y1 = std::max(y0 + 1, static_cast<int>((y + 1) * f));
+            for (int ch = 0; ch < 3; ++ch) {
+                double sum = 0;
+                int n = 0;
+                for (int yy = y0; yy < std::min(y1, in.height); ++yy)
+                    for (int xx = x0; xx < std::min(x1, in.width); ++xx, ++n)
+                        sum += in.rgb[at(in, xx, yy, ch)];
+                out.rgb[at(out, x, y, ch)] = static_cast<std::uint8_t>(n ? sum / n + 0.5 : 255);
+            }
+        }
+    return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const fs::path examples = BASSO_SOURCE_EXAMPLES_DIR;
+    fs::path out = examples.parent_path() / "docs" / "example-medal-die.png";
+    fs::path dir = "coin_gallery_out";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--dir" && i + 1 < argc)
+            dir = argv[++i];
+        else
+            out = a;
+    }
+    fs::create_directories(dir);
+    const int code = bench::run_basso({"-q", "run", (examples / "medal_die.toml").string(), "-o",
+                                       (dir / "medal").string()})
+                         .exit;
+    if (code == 0) {
+        Image row;
+        for (const char* file : {"relief.png", "toolpath.png", "coin.png", "deviation.png"})
+            row = basso::io::side_by_side(row, scaled(read_rgb(dir / "medal" / file), 300),
+                                          row.width ? 4 : 0);
+        basso::io::write_image_png(out, row);
+    }
+    std::printf("{\"bench\":\"coin_gallery\",\"exit\":%d,\"png\":\"%s\"}\n", code,
+                out.string().c_str());
+    return code;
+}
