@@ -74,6 +74,17 @@ int main(int argc, char** argv)
     }
     const HeightField portrait = dome_portrait();
     const CoinSpec spec = medal(pixel);
+    CoinSpec plain = spec; // the same face without its legends: what the lettering costs
+    plain.legends.clear();
+    for (int run = 0; run < repeat; ++run) {
+        const auto t = std::chrono::steady_clock::now();
+        const CoinFace face = compose_coin(plain, portrait, "bench");
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        std::printf("{\"bench\":\"coin_compose_no_legends\",\"run\":%d,\"pixel_mm\":%g,\"rows\":%d,"
+                    "\"seconds\":%.4f}\n",
+                    run, pixel, face.heights.rows(), s);
+    }
     for (int run = 0; run < repeat; ++run) {
         const auto t = std::chrono::steady_clock::now();
         const CoinFace face = compose_coin(spec, portrait, "bench");

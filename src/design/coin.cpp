@@ -65,11 +65,15 @@ void raise(std::vector<float>& h, const std::vector<float>& element, float field
            std::vector<std::uint8_t>& mask)
 {
     mask.resize(h.size(), 0);
-    for (std::size_t i = 0; i < h.size(); ++i)
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(h.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t j = 0; j < n; ++j) {
+        const std::size_t i = static_cast<std::size_t>(j);
         if (element[i] > 1e-6f) {
             h[i] = std::max(h[i], field + element[i]);
             mask[i] = 1;
         }
+    }
 }
 
 void compose_legends(const CoinSpec& spec, const GridWindow& g, CoinFace& face,
@@ -126,6 +130,7 @@ CoinFace compose_coin(const CoinSpec& spec, const HeightField& portrait, const s
     std::vector<float>& h = face.heights.heights();
     const float field = static_cast<float>(spec.field_mm);
     const double radius = 0.5 * spec.diameter_mm;
+#pragma omp parallel for schedule(static)
     for (int r = 0; r < g.rows; ++r)
         for (int c = 0; c < g.cols; ++c) {
             const bool in = detail::cell_radius(g, r, c) <= radius;
