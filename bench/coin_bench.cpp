@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 using namespace basso;
@@ -87,17 +88,19 @@ int main(int argc, char** argv)
     }
     for (int run = 0; run < repeat; ++run) {
         const auto t = std::chrono::steady_clock::now();
+        const std::clock_t cpu = std::clock(); // all threads
         const CoinFace face = compose_coin(spec, portrait, "bench");
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        const double cpu_s = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
         std::size_t glyphs = 0;
         for (const auto& l : face.legends)
             glyphs += l.glyphs.size();
         std::printf(
             "{\"bench\":\"coin_compose\",\"run\":%d,\"pixel_mm\":%g,\"rows\":%d,\"cols\":%d,"
-            "\"glyphs\":%zu,\"beads\":%zu,\"seconds\":%.4f}\n",
+            "\"glyphs\":%zu,\"beads\":%zu,\"seconds\":%.4f,\"cpu_seconds\":%.4f}\n",
             run, pixel, face.heights.rows(), face.heights.cols(), glyphs, face.bead_centres.size(),
-            s);
+            s, cpu_s);
     }
     return 0;
 }

@@ -84,6 +84,10 @@ std::vector<std::uint8_t> inside_cells(const Outline& outline, const GridWindow&
 
 double wall_profile(double s, double height, double wall, double pixel) noexcept
 {
+    if (s >= 0.5 * pixel) // the flat top, or the field, across the whole cell
+        return height;
+    if (s <= -wall - 0.5 * pixel)
+        return 0.0;
     return (profile_integral(s + 0.5 * pixel, height, wall) -
             profile_integral(s - 0.5 * pixel, height, wall)) /
            pixel;
