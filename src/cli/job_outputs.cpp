@@ -50,7 +50,7 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     add("cut.png", [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
     });
-    if (r.coin) // the coin the die strikes (job_coin.hpp)
+    if (r.coin && job.die) // the coin the die strikes (job_coin.hpp)
         add("coin.png", [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
     add("deviation.png", [&](const fs::path& p) {
         io::write_rgb_png(p, r.deviation.gouge.cols(), r.deviation.gouge.rows(),

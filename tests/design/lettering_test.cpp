@@ -183,3 +183,26 @@ TEST_CASE("lettering errors: a missing font, an empty legend, a legend longer th
     CHECK(Font("DejaVu Serif:bold").family() == "DejaVu Serif");
     CHECK(Font(Font(serif).file()).family() == "Nimbus Roman");
 }
+
+TEST_CASE("straight text is centred on its position along its direction")
+{
+    const Font font(serif);
+    LegendSpec spec;
+    spec.text = "FIVE CENTS";
+    spec.layout = LegendLayout::straight;
+    spec.x_mm = 1.5;
+    spec.y_mm = -4.0;
+    spec.rotation_deg = 30;
+    const ShapedText shaped = font.shape(spec.text, spec.cap_height_mm, 0.0, 0.002);
+    const LaidOutLegend laid = lay_out_legend(spec, font, 0.002, "test");
+    const double a = 30 * std::numbers::pi / 180;
+    for (std::size_t i = 0; i < laid.glyphs.size(); ++i) {
+        const PlacedGlyph& g = laid.glyphs[i];
+        const double s =
+            shaped.glyphs[i].pen_x + 0.5 * shaped.glyphs[i].advance - 0.5 * shaped.advance;
+        CHECK(g.baseline_mid.x == Approx(1.5 + s * std::cos(a)).margin(1e-9));
+        CHECK(g.baseline_mid.y == Approx(-4.0 + s * std::sin(a)).margin(1e-9));
+        CHECK(g.baseline_angle == Approx(a));
+    }
+    CHECK(laid.span_deg == 0.0);
+}
