@@ -16,7 +16,7 @@ foreach(source ${bench_sources})
   if(name STREQUAL "report_bench") # the report page is the command line's (src/cli)
     target_link_libraries(${name} PRIVATE basso_cli)
   endif()
-  if(name STREQUAL "rest_gallery") # reads the job's PNGs back
+  if(name STREQUAL "rest_gallery" OR name STREQUAL "coin_gallery") # read the job's PNGs back
     target_link_libraries(${name} PRIVATE PNG::PNG)
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

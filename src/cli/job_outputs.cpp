@@ -1,6 +1,7 @@
 #include "job_outputs.hpp"
 
 #include "common.hpp"
+#include "job_coin.hpp"
 #include "job_html.hpp"
 #include "job_stl.hpp"
 #include "mill_support.hpp"
@@ -50,6 +51,8 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     add("cut.png", [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
     });
+    if (r.coin && job.die) // the coin the die strikes (job_coin.hpp)
+        add("coin.png", [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
     add("deviation.png", [&](const fs::path& p) {
         io::write_rgb_png(p, r.deviation.gouge.cols(), r.deviation.gouge.rows(),
                           sim::heat_map_rgb(r.deviation));
@@ -213,6 +216,7 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
       << ",\"cut\":" << detail_json(r.cut_detail) << ",\"cut_keeps\":"
       << (r.relief_detail.valid() && r.cut_detail.valid() ? num(detail_kept(r)) : "null") << "}"
       << ",\"tool_advice\":" << advice_json(r.tool_advice)
+      << ",\"coin\":" << (r.coin ? coin_report_json(r.coin_cuts) : "null")
       << ",\"total\":{\"estimated_s\":" << num(estimated)
       << ",\"simulated_accelerated_s\":" << num(simulated) << ",\"cut_length_mm\":" << num(length)
       << "},\"steps\":[";
@@ -267,6 +271,8 @@ void print_job_summary(const JobSpec& job, const JobResult& r, const fs::path& f
                     "gain %.2f (%.0f %% of the relief's), fidelity %.2f\n",
                     r.relief_detail.shade_gain, r.relief_detail.shade_fidelity,
                     r.cut_detail.shade_gain, 100.0 * detail_kept(r), r.cut_detail.shade_fidelity);
+    if (r.coin)
+        std::printf("%s", coin_summary_text(r.coin_cuts).c_str());
     if (!r.tool_advice.empty())
         std::printf("  tools (zigzag finishing, scallop %.3g mm):\n%s", job.compare_scallop_mm,
                     advice_text(r.tool_advice, r.relief_detail).c_str());

@@ -2,12 +2,14 @@
 // The computing half of `basso run`: relief, machine grid, toolpaths, G-code
 // text and the simulation of every operation in order. Nothing is written
 // here; job_outputs writes the files.
+#include "job_coin.hpp"
 #include "job_plan.hpp"
 #include "job_spec.hpp"
 #include "tool_advice.hpp"
 
 #include "basso/core/height_field.hpp"
 #include "basso/core/progress.hpp"
+#include "basso/design/coin.hpp"
 #include "basso/design/tool_aware.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/relief/compress.hpp"
@@ -15,6 +17,7 @@
 #include "basso/sim/deviation.hpp"
 #include "basso/sim/simulate.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +70,10 @@ struct JobResult {
     std::string tool_aware_for;
     design::ToolAwareStats tool_aware;
     std::vector<ToolAdvice> tool_advice; ///< relief.compare_tools
+    /// [coin]: the composed face (then also `relief` and `source`) and its
+    /// element masks; `relief_stats` are the portrait's.
+    std::optional<design::CoinFace> coin;
+    std::vector<CoinElementCut> coin_cuts; ///< how much of each element the tools cut
 };
 
 /// Runs the whole job in memory. Throws InputError (naming the job file and

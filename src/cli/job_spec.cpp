@@ -1,6 +1,7 @@
 #include "job_spec.hpp"
 #include "tool_advice.hpp"
 
+#include "job_coin.hpp"
 #include "job_plan.hpp"
 #include "job_reader.hpp"
 
@@ -369,6 +370,9 @@ JobOperation JobLoader::read_operation(JobTable& t, const tool::ToolLibrary* lib
         t.fail("strategy",
                "pencil follows the creases the earlier tools left: it needs rest = true");
     read_cutting_data(t, op);
+    op.coin_elements = read_coin_elements(t, m_job.coin.has_value());
+    if (op.rest && !op.coin_elements.empty())
+        t.fail("elements", "a rest operation has its own region: give rest or elements");
     return op;
 }
 
@@ -443,6 +447,7 @@ JobSpec JobLoader::load()
     section(root, "boundary", false, [&](JobTable& t) { read_boundary(t); });
     section(root, "output", false, [&](JobTable& t) { read_output(t); });
     section(root, "machine", false, [&](JobTable& t) { read_machine(t); });
+    section(root, "coin", false, [&](JobTable& t) { m_job.coin = read_coin(t, m_folder); });
     read_operations(root);
     root.check_unknown();
     return std::move(m_job);
