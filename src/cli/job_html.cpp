@@ -1,20 +1,11 @@
 #include "job_html.hpp"
 
 #include "html_report.hpp"
+#include "job_coin.hpp"
 
 #include <algorithm>
 
 namespace basso::cli {
-
-HeightField struck_coin(const HeightField& die_cut)
-{
-    HeightField coin = die_cut;
-    const int cols = die_cut.cols();
-    for (int r = 0; r < die_cut.rows(); ++r)
-        for (int c = 0; c < cols; ++c)
-            coin.at(r, c) = -die_cut.at(r, cols - 1 - c);
-    return coin;
-}
 
 namespace {
 

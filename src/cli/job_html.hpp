@@ -11,10 +11,6 @@
 
 namespace basso::cli {
 
-/// The struck coin of a die's cut: heights negated and mirrored in X (what
-/// fills the die), so it reads the right way.
-HeightField struck_coin(const HeightField& die_cut);
-
 /// Writes folder/report.html for the job: `report_json` is report.json's
 /// text; the PNGs among `outputs` (already written in `folder`) are embedded.
 /// Throws InputError.
