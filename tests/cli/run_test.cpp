@@ -52,9 +52,9 @@ void expect_ran(const test::RunResult& run, const fs::path& out,
         CHECK(entry.path().filename().string().rfind(".basso-run", 0) != 0);
 }
 
-const std::vector<std::string> common_outputs = {"relief.exr",   "relief.png", "relief.stl",
-                                                 "cut.exr",      "cut.png",    "deviation.png",
-                                                 "toolpath.png", "report.json"};
+const std::vector<std::string> common_outputs = {"relief.exr",   "relief.png",  "relief.stl",
+                                                 "cut.exr",      "cut.png",     "deviation.png",
+                                                 "toolpath.png", "report.json", "report.html"};
 
 } // namespace
 
