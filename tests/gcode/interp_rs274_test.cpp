@@ -3,6 +3,7 @@
 // the programs of tests/data/ngc/errors must be refused by both.
 // Without rs274 the tests are skipped, except under CI=true where they fail.
 #include "canon_compare.hpp"
+#include "comp_generator.hpp"
 #include "ngc_generator.hpp"
 #include "rs274_support.hpp"
 #include "test_support.hpp"
@@ -192,4 +193,65 @@ TEST_CASE("random programs move as in rs274", "[rs274]")
         INFO("seed " << seed << ": " << difference << "\n" << text);
         CHECK(difference.empty());
     }
+}
+
+namespace {
+
+/// The text of line `number` (1-based) of `text`.
+std::string line_text(const std::string& text, int number)
+{
+    std::istringstream lines(text);
+    std::string line;
+    for (int i = 1; std::getline(lines, line); ++i)
+        if (i == number)
+            return line;
+    return "";
+}
+
+} // namespace
+
+TEST_CASE("random compensated profiles move as in rs274, or both refuse them", "[rs274]")
+{
+    const std::string rs274 = test::find_rs274();
+    if (rs274.empty())
+        return;
+    test::TempDir dir;
+    const char* seeds = std::getenv("BASSO_COMP_SEEDS");
+    const std::uint32_t last = seeds ? static_cast<std::uint32_t>(std::atoi(seeds)) : 80u;
+    int accepted = 0;
+    for (std::uint32_t seed = 1; seed <= last; ++seed) {
+        test::CompGenerator generator(seed);
+        const std::string text = generator.program(3);
+        const std::string file = "comp_" + std::to_string(seed) + ".ngc";
+        test::write_file(dir / file, text);
+        test::write_file(dir / ("comp_" + std::to_string(seed) + ".tbl"), generator.table());
+        if (std::getenv("BASSO_KEEP_FAILED")) {
+            const fs::path keep = std::getenv("BASSO_KEEP_FAILED");
+            test::write_file(keep / file, text);
+            test::write_file(keep / ("comp_" + std::to_string(seed) + ".tbl"), generator.table());
+        }
+        const ControllerFiles files = controller_files(dir / file);
+        const test::Rs274Result theirs =
+            test::run_rs274_in(rs274, dir.path(), file, "", files.table, files.var);
+        INFO("seed " << seed << "\n" << text << "rs274: " << theirs.errors);
+        if (theirs.exit_code == 0 && theirs.errors.empty()) {
+            ++accepted;
+            CHECK(compare_program(rs274, dir.path(), file, "") == "");
+            continue;
+        }
+        std::string error;
+        try {
+            gcode::interpret(text, (dir / file).string(), options_for(dir.path(), files));
+        } catch (const InputError& e) {
+            error = e.what();
+        }
+        INFO("basso: " << error);
+        const std::size_t at = error.find(":line ");
+        REQUIRE(at != std::string::npos);
+        const int number = std::atoi(error.c_str() + at + 6);
+        const std::string errors = theirs.errors.substr(0, theirs.errors.size() - 1);
+        CHECK(line_text(text, number) == errors.substr(errors.rfind('\n') + 1));
+    }
+    // Most of them are valid programs: the comparison is of motion, mostly.
+    CHECK(accepted * 2 > static_cast<int>(last));
 }

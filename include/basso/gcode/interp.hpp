@@ -43,7 +43,7 @@ struct ToolTableEntry {
     int number = 0;           ///< T
     int pocket = 0;           ///< P
     double length_mm = 0.0;   ///< Z: the tool length offset G43 applies
-    double diameter_mm = 0.0; ///< D
+    double diameter_mm = 0.0; ///< D; negative puts G41/G42 on the other side
     std::string comment;      ///< the text after ';', blanks trimmed
     int line = 0;             ///< line of the table
 };

@@ -128,9 +128,7 @@ std::vector<ToolTableEntry> read_tool_table(std::string_view text, const std::st
             case 'Z':
                 t.length_mm = v * unit_mm;
                 break;
-            case 'D':
-                if (v < 0)
-                    fail("negative tool diameter (" + std::string(w) + ")");
+            case 'D': // negative: cutter compensation on the other side (LinuxCNC)
                 t.diameter_mm = v * unit_mm;
                 break;
             default:

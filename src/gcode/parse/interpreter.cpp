@@ -64,7 +64,8 @@ Program Interpreter::run()
                 fail(f.m98 ? "subprogram O" + f.label + " has no M99"
                            : "O-word 'o" + f.label + " sub' without 'endsub'");
             }
-            break; // the end of the program file
+            m_machine.end_program(); // the end of the program file
+            break;
         }
         const std::size_t newline = text.find('\n', m_at.pos);
         const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
@@ -115,7 +116,7 @@ void Interpreter::read_line(std::string_view raw, const OLine& where)
         return m98(reader);
     if (first == 'm' && starts_with_code(m_clean.text, reader.pos(), "m99")) {
         if (m_frames.size() == 1) {
-            m_machine.finish(); // the end of a main program (LinuxCNC stops there too)
+            m_machine.end_program(); // the end of a main program (LinuxCNC stops there, as at M2)
             return;
         }
         return end_call(nullptr);
@@ -190,6 +191,8 @@ void Interpreter::set_parameters()
 
 double Interpreter::numbered(int index)
 {
+    if (index >= 5420 && index <= 5428 && m_machine.compensation_on())
+        fail("cannot read the current position (#5420-#5428) with cutter radius compensation on");
     switch (index) {
     case 5400:
         return m_machine.tool();

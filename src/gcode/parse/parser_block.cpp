@@ -54,6 +54,10 @@ int g_group(int code)
     case 911:
         return 4;
     case 400:
+    case 410:
+    case 411:
+    case 420:
+    case 421:
         return 7;
     case 430:
     case 431:
@@ -190,7 +194,7 @@ Block Machine::collect(const std::vector<Word>& words, int line_number) const
             (letter == '@' ? block.radius_word : block.theta_word) = &word;
             continue;
         }
-        static const std::string value_letters = "ABCFHIJKLPQRSTXYZ";
+        static const std::string value_letters = "ABCDFHIJKLPQRSTXYZ";
         if (value_letters.find(letter) == std::string::npos)
             fail("unsupported word " + word.text);
         auto& slot = block.values[letter - 'A'];
@@ -211,8 +215,13 @@ void Machine::execute(const std::vector<Word>& words, int line_number)
     apply_m_codes(block);
     run_motion(block);
     check_unused(block);
-    if (block.has_m(2) || block.has_m(30))
+    for (const int stop : {0, 1, 2, 30, 60})
+        if (block.has_m(stop))
+            comp_stop(); // LinuxCNC's convert_stop: the queued moves go out
+    if (block.has_m(2) || block.has_m(30)) {
+        m_comp.reset();
         m_finished = true;
+    }
 }
 
 // Everything that changes state but does not move, in RS274/NGC order
@@ -226,6 +235,7 @@ void Machine::apply_settings(Block& block)
             for (Vec3* v : {&m_units_pos, &m_g92, &m_g92_saved, &m_g5x, &m_tlo})
                 *v = {v->x * f, v->y * f, v->z * f};
             m_feed_units *= f;
+            m_comp.scale(f);
         }
         m_inches = inches;
         m_program.uses_inches = m_program.uses_inches || m_inches;
@@ -262,6 +272,14 @@ void Machine::apply_settings(Block& block)
             m_tool = m_next_tool; // a program's first T selects the tool in the spindle
     }
     for (const int code : block.g_codes) {
+        const bool plane_code = code == 170 || code == 180 || code == 190;
+        const Plane plane = code == 170 ? Plane::xy : code == 180 ? Plane::zx : Plane::yz;
+        if (plane_code && plane != m_plane)
+            refuse_with_comp("change planes");
+        if (code == 980 || code == 990)
+            refuse_with_comp("change the retract mode (G98/G99)");
+        if (code == 610 || code == 611 || code == 640)
+            refuse_with_comp("change the path control mode (G61/G64)");
         switch (code) {
         case 170:
             m_plane = Plane::xy;
@@ -312,9 +330,11 @@ void Machine::apply_m_codes(Block& block)
                     fail("M61 Q must be a whole number >= 0 (" + block.text('Q') + ")");
                 m_tool = static_cast<int>(q);
             } else {
+                refuse_with_comp("change tools (M6)");
                 m_tool = m_next_tool;
                 ++m_program.tool_changes;
             }
+            m_spindle_tool = m_tool;
             m_tool_length = 0.0;
             if (m_options)
                 for (const ToolTableEntry& t : m_options->tools)
@@ -323,11 +343,19 @@ void Machine::apply_m_codes(Block& block)
             m_program.tool_switches.push_back({m_line, m_tool});
         } else if (code == 3 || code == 4 || code == 5) {
             m_spindle = code;
-        } else if (code >= 50 && code <= 53 && block.has('P')) {
-            block.take('P'); // override switches: the simulator ignores them
+        } else if (code >= 48 && code <= 53) {
+            refuse_with_comp("switch the overrides (M48-M53)");
+            if (block.has('P'))
+                block.take('P'); // override switches: the simulator ignores them
         }
     }
+    for (const int code : block.g_codes) // after M6 and the plane, before G43 (LinuxCNC's order)
+        if (g_group(code) == 7)
+            cutter_compensation(block, code);
     for (const int code : block.g_codes) { // after M6, so that G43 alone takes the new tool
+        if (g_group(code) == 8 || g_group(code) == 12)
+            refuse_with_comp(g_group(code) == 8 ? "change the tool length offset"
+                                                : "change coordinate systems");
         if (code == 430 || code == 431 || code == 432 || code == 490)
             tool_length(block, code);
         else if (code >= 540 && code <= 593 && g_group(code) == 12)
@@ -352,10 +380,18 @@ void Machine::run_motion(Block& block)
     if (block.has_g(431) || (block.has_g(432) && !block.has('H')))
         return; // the axis words were the tool length offset
     for (const int code : {920, 921, 922, 923})
-        if (block.has_g(code))
+        if (block.has_g(code)) {
+            refuse_with_comp("change the axis offsets (G92)");
             return set_g92(block, code);
-    if (block.has_g(281) || block.has_g(301))
+        }
+    if (block.has_g(281) || block.has_g(301)) {
+        refuse_with_comp("set a reference point (G28.1/G30.1)");
         return store_home(block.has_g(301));
+    }
+    if (block.has_g(280) || block.has_g(300))
+        refuse_with_comp("use G28 or G30");
+    if (block.has_g(530) && m_comp.active())
+        fail("cannot use G53 with cutter radius compensation on (G41/G42)");
     const bool exact = !m_options || m_options->exact_machine_moves;
     if (!exact && (block.has_g(530) || block.has_g(280) || block.has_g(300))) {
         machine_retract(block, !block.has_g(530));
@@ -368,8 +404,10 @@ void Machine::run_motion(Block& block)
     const bool cycle = motion == 730 || (motion >= 810 && motion <= 890);
     if ((block.has_axis() || explicit_motion) && !cycle)
         m_cycle_il_flag = false; // a motion that is not a cycle ends the cycles' initial level
-    if (cycle && (block.has_axis() || explicit_motion))
+    if (cycle && (block.has_axis() || explicit_motion)) {
+        refuse_with_comp("use canned cycles");
         return canned_cycle(block, motion, previous);
+    }
     if (!block.has_axis()) {
         const bool offsets = block.has('I') || block.has('J') || block.has('K');
         // Centre offsets and no end point: a full circle (LinuxCNC's reading).

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to the parser: the modal state machine that executes blocks.
 #include "basso/gcode/interp.hpp"
+#include "cutter_comp.hpp"
 #include "parser_words.hpp"
 
 #include <array>
@@ -51,6 +52,9 @@ public:
     void execute(const std::vector<Word>& words, int line_number);
     bool finished() const noexcept { return m_finished; }
     void finish() noexcept { m_finished = true; }
+    /// The end of the program where M2 would be (M99 in the main program,
+    /// the end of the file): cutter compensation's queued moves go out.
+    void end_program();
     void reserve(std::size_t motions) { m_program.motions.reserve(motions); }
     Program take_program() { return std::move(m_program); }
     /// The file that later messages name (a subroutine's file while it runs).
@@ -75,6 +79,7 @@ public:
     int tool() const noexcept { return m_tool; }
     int next_tool() const noexcept { return m_next_tool; }
     bool spindle_on() const noexcept { return m_spindle == 3 || m_spindle == 4; }
+    bool compensation_on() const noexcept { return m_comp.on(); } ///< G41/G42 in effect
 
 private:
     [[noreturn]] void fail(const std::string& problem) const;
@@ -84,6 +89,20 @@ private:
     void apply_m_codes(Block& block);
     void run_motion(Block& block);
     void check_unused(const Block& block) const;
+    void append(const Motion& motion); // out, the position in program units aside
+
+    // parser_comp.cpp: cutter radius compensation (cutter_comp.hpp)
+    void cutter_compensation(Block& block, int code);
+    double comp_radius(Block& block, int code) const; // program units
+    /// Fails with "cannot `what` with cutter radius compensation on" while it is.
+    void refuse_with_comp(const char* what) const;
+    CompPoint comp_point(const Vec3& u) const;    // program -> compensation plane
+    Vec3 program_point(const CompPoint& c) const; // and back
+    Vec3 to_machine(const Vec3& u) const;         // program units and system -> mm
+    void comp_straight(const Motion& m, bool rapid);
+    void comp_arc(Block& block, const Motion& m, const std::string& name);
+    void comp_stop(); // M0 M1 M2 M30 M60
+    void emit_comp();
 
     // parser_motion.cpp
     double length(double value) const; // program units -> mm, range-checked
@@ -95,6 +114,7 @@ private:
     void move_to(const Motion& motion, const Vec3& u);
     void straight(Block& block, bool rapid);
     void arc(Block& block, bool clockwise);
+    int arc_turns(Block& block, const std::string& name) const; // P, 1 without
     void spline(Block& block);
     void dwell(Block& block);
     void machine_retract(Block& block, bool home);
@@ -156,6 +176,8 @@ private:
     mutable Vec3 m_target_units;           // the last target(), in program units
     mutable bool m_target_pending = false; // push() takes m_target_units
     double m_highest_z = 0.0;
+    CutterComp m_comp;
+    int m_spindle_tool = -1;     // LinuxCNC's tool in the spindle (M6, M61): -1 none yet
     bool m_spline_chain = false; // the last motion was a G5
     Vec3 m_spline_tangent;       // end minus second control point of that G5
 };

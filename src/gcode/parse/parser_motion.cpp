@@ -19,7 +19,9 @@ double Machine::length(double value) const
 // in inches and #5420.. read back exactly what it reads.
 Vec3 Machine::target(Block& block) const
 {
-    Vec3 u = m_units_pos;
+    // With compensated moves made, the words not given read the programmed
+    // point (LinuxCNC's find_ends).
+    Vec3 u = m_comp.middle() ? program_point(m_comp.programmed()) : m_units_pos;
     double* axes[3] = {&u.x, &u.y, &u.z};
     const char letters[3] = {'X', 'Y', 'Z'};
     for (int i = 0; i < 3; ++i) {
@@ -52,7 +54,7 @@ void Machine::polar(const Block& block, Vec3& u) const
         fail("polar coordinates (@ ^) outside the XY plane (G17)");
     if (block.has('X') || block.has('Y'))
         fail("X or Y words with polar coordinates (@ ^)");
-    const double cx = m_units_pos.x, cy = m_units_pos.y;
+    const double cx = u.x, cy = u.y; // the current (or programmed) point: no X Y here
     const double degree = 3.14159265358979323846 / 180.0;
     double x = cx, y = cy;
     if (!m_incremental) {
@@ -156,13 +158,18 @@ void Machine::move_to(const Motion& m, const Vec3& u)
 
 void Machine::push(Motion motion)
 {
-    m_pos = motion.end;
+    append(motion);
     const double scale = m_inches ? 25.4 : 1.0;
     m_units_pos = m_target_pending ? m_target_units
                                    : Vec3{m_pos.x / scale - m_g92.x - m_g5x.x - m_tlo.x,
                                           m_pos.y / scale - m_g92.y - m_g5x.y - m_tlo.y,
                                           m_pos.z / scale - m_g92.z - m_g5x.z - m_tlo.z};
     m_target_pending = false;
+}
+
+void Machine::append(const Motion& motion)
+{
+    m_pos = motion.end;
     m_highest_z = std::max(m_highest_z, m_pos.z);
     m_spline_chain = motion.kind == MotionKind::spline;
     if (m_spline_chain)
@@ -177,6 +184,9 @@ void Machine::straight(Block& block, bool rapid)
     m.end = target(block);
     if (!rapid)
         m.feed = m_feed_mode == 940 && m_feed > 0.0 ? m_feed : motion_feed(m, block, "G1");
+    m_comp.allow_arcs();
+    if (m_comp.active())
+        return comp_straight(m, rapid);
     if (m.end.x == m.start.x && m.end.y == m.start.y && m.end.z == m.start.z)
         return; // no motion
     push(m);
@@ -185,11 +195,21 @@ void Machine::straight(Block& block, bool rapid)
 void Machine::arc(Block& block, bool clockwise)
 {
     const std::string name = clockwise ? "G2" : "G3";
+    if (m_comp.arc_not_allowed())
+        fail("the move just after turning cutter compensation off (G40) must be straight, not "
+             "an arc");
     if (m_feed_mode == 940 && !(m_feed > 0.0))
         fail(name + " with no feed rate (F) set");
     Motion m = base_motion(MotionKind::arc);
     m.clockwise = clockwise;
     m.end = target(block);
+    if (m_comp.active()) {
+        m.extra_turns = arc_turns(block, name) - 1;
+        Motion chord = m; // G93: the programmed chord's length (the arc is not known yet)
+        chord.kind = MotionKind::feed;
+        m.feed = m_feed_mode == 940 && m_feed > 0.0 ? m_feed : motion_feed(chord, block, name);
+        return comp_arc(block, m, name);
+    }
     const PlaneCoords s = to_plane(m.start, m_plane), e = to_plane(m.end, m_plane);
     // The offset words of the plane's u and v axes (G17: I J, G18: K I, G19: J K).
     const char plane_words[3][2] = {{'I', 'J'}, {'K', 'I'}, {'J', 'K'}};
@@ -227,19 +247,24 @@ void Machine::arc(Block& block, bool clockwise)
                  " at the start, " + std::to_string(r1) + " at the end)");
     }
     m.centre = from_plane(c, m_plane);
-    if (block.has('P')) {
-        const double p = block.take('P');
-        if (p < 1.0 || p > max_arc_turns || p != std::floor(p))
-            fail(name + " P (turns) must be a whole number from 1 to " +
-                 std::to_string(max_arc_turns));
-        m.extra_turns = static_cast<int>(p) - 1;
-    }
+    m.extra_turns = arc_turns(block, name) - 1;
     m.feed = m_feed_mode == 940 && m_feed > 0.0 ? m_feed : motion_feed(m, block, name);
     push(m);
 }
 
+int Machine::arc_turns(Block& block, const std::string& name) const
+{
+    if (!block.has('P'))
+        return 1;
+    const double p = block.take('P');
+    if (p < 1.0 || p > max_arc_turns || p != std::floor(p))
+        fail(name + " P (turns) must be a whole number from 1 to " + std::to_string(max_arc_turns));
+    return static_cast<int>(p);
+}
+
 void Machine::spline(Block& block)
 {
+    refuse_with_comp("make a spline (G5)");
     if (m_plane != Plane::xy)
         fail("G5 is only allowed in the XY plane (G17)");
     if (block.has('Z'))
@@ -275,8 +300,14 @@ void Machine::dwell(Block& block)
         fail("dwell out of range (" + block.text('P') + ")");
     Motion m = base_motion(MotionKind::dwell);
     m.dwell_s = seconds;
-    m_program.motions.push_back(m);
     m_spline_chain = false;
+    if (m_comp.queued()) { // behind the compensated moves that wait for their ends
+        CompMove call;
+        call.motion = m;
+        m_comp.other(call);
+        return;
+    }
+    m_program.motions.push_back(m);
 }
 
 // G53 and G28 name machine positions the program does not define; the one

@@ -124,6 +124,8 @@ void Machine::set_g10(Block& block)
         if (block.has(rotary) && block.take(rotary) != 0.0)
             fail(std::string("G10 with ") + rotary + ": basso simulates three axes (X Y Z)");
     const int system = p_int == 0 ? m_system : p_int;
+    if (system == m_system)
+        refuse_with_comp("change the active coordinate system (G10)");
     std::vector<double>& p = *m_params;
     const std::size_t base = 5201 + 20 * static_cast<std::size_t>(system);
     const double k = machine_unit();
