@@ -210,7 +210,7 @@ std::string line_text(const std::string& text, int number)
 
 } // namespace
 
-TEST_CASE("random compensated profiles move as in rs274, or both refuse them", "[rs274]")
+TEST_CASE("random compensated profiles move as in rs274 or both refuse them", "[rs274]")
 {
     const std::string rs274 = test::find_rs274();
     if (rs274.empty())

@@ -73,8 +73,12 @@ void Machine::cutter_compensation(Block& block, int code)
 {
     m_comp.set_inches(m_inches);
     if (code == 400) {
-        if (m_comp.stop(comp_point(m_units_pos)))
-            m_units_pos = program_point(m_comp.programmed());
+        try {
+            if (m_comp.stop(comp_point(m_units_pos)))
+                m_units_pos = program_point(m_comp.programmed());
+        } catch (const CompError& e) {
+            fail(e.what());
+        }
         emit_comp();
         return;
     }
