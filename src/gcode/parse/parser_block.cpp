@@ -336,10 +336,9 @@ void Machine::apply_m_codes(Block& block)
             }
             m_spindle_tool = m_tool;
             m_tool_length = 0.0;
-            if (m_options)
-                for (const ToolTableEntry& t : m_options->tools)
-                    if (t.number == m_tool)
-                        m_tool_length = t.length_mm;
+            for (const ToolTableEntry& t : m_tools)
+                if (t.number == m_tool)
+                    m_tool_length = t.length_mm;
             m_program.tool_switches.push_back({m_line, m_tool});
         } else if (code == 3 || code == 4 || code == 5) {
             m_spindle = code;

@@ -132,6 +132,7 @@ private:
     Vec3 offsets() const; // G5x + G92 + tool length, program units
     void select_system(int system);
     void set_g10(Block& block);
+    void set_tool_entry(Block& block, int l); // parser_tools.cpp: G10 L1 / L10 / L11
     void machine_move(Block& block);
     void home(Block& block, bool g30);
     void store_home(bool g30);
@@ -143,10 +144,11 @@ private:
     Program m_program;
     std::vector<double>* m_params = nullptr;
     const InterpOptions* m_options = nullptr;
-    int m_system = 1;              // G54 .. G59.3: 1 .. 9
-    Vec3 m_g5x;                    // the coordinate system's offset (program units)
-    Vec3 m_tlo;                    // G43's tool length offset (program units)
-    double m_tool_length = 0.0;    // mm: the table's length of the tool in the spindle
+    std::vector<ToolTableEntry> m_tools; // the tool table (G10 L1 writes it)
+    int m_system = 1;                    // G54 .. G59.3: 1 .. 9
+    Vec3 m_g5x;                          // the coordinate system's offset (program units)
+    Vec3 m_tlo;                          // G43's tool length offset (program units)
+    double m_tool_length = 0.0;          // mm: the table's length of the tool in the spindle
     int m_feed_mode = 940;         // G93 inverse time, G94 per minute, G95 per revolution (x 10)
     bool m_retract_r_plane = true; // G99 (rs274's start); G98 retracts to the initial level
     bool m_cycle_il_flag = false;  // the cycles' initial level is set

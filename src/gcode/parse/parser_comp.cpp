@@ -58,9 +58,9 @@ double Machine::comp_radius(Block& block, int code) const
             fail(name + " with a negative D (" + block.text('D') + ")");
         tool = number == 0 ? m_spindle_tool : number;
     }
-    if (!m_options || m_options->tools.empty())
+    if (m_tools.empty())
         fail(name + " with tool radius 0: no tool table (--tool-table) gives the tool's diameter");
-    for (const ToolTableEntry& t : m_options->tools)
+    for (const ToolTableEntry& t : m_tools)
         if (t.number == tool && tool >= 0)
             return t.diameter_mm / (m_inches ? 25.4 : 1.0) / 2.0;
     if (tool != m_spindle_tool)

@@ -44,6 +44,7 @@ void Machine::attach(std::vector<double>& parameters, const InterpOptions& optio
 {
     m_params = &parameters;
     m_options = &options;
+    m_tools = options.tools;
     std::vector<double>& p = parameters;
     for (const auto& [index, value] : options.parameters)
         p[static_cast<std::size_t>(index)] = value;
@@ -104,9 +105,8 @@ void Machine::set_g10(Block& block)
     const double l = block.take('L');
     if (l != 2.0 && l != 20.0) {
         if (l == 1.0 || l == 10.0 || l == 11.0)
-            fail("G10 L" + std::to_string(static_cast<int>(l)) +
-                 " (writing the tool table) is not supported");
-        fail("G10 with " + block.text('L') + ": L must be 2 or 20");
+            return set_tool_entry(block, static_cast<int>(l));
+        fail("G10 with " + block.text('L') + ": L must be 1, 2, 10, 11 or 20");
     }
     if (!block.has('P'))
         fail("G10 L" + std::to_string(static_cast<int>(l)) + " needs P (the system, 0-9)");
@@ -221,11 +221,10 @@ void Machine::tool_length(Block& block, int code)
         if (h < 0.0 || h != std::floor(h))
             fail("H must be a whole number >= 0 (" + block.text('H') + ")");
         const int tool = h == 0.0 ? m_tool : static_cast<int>(h);
-        if (m_options)
-            for (const ToolTableEntry& t : m_options->tools)
-                if (t.number == tool)
-                    return t.length_mm / (m_inches ? 25.4 : 1.0);
-        if (tool == 0 || !m_options || m_options->tools.empty())
+        for (const ToolTableEntry& t : m_tools)
+            if (t.number == tool)
+                return t.length_mm / (m_inches ? 25.4 : 1.0);
+        if (tool == 0 || m_tools.empty())
             return 0.0; // no tool table: the tools are measured, their offsets 0
         fail("G43 H" + std::to_string(tool) + ": tool " + std::to_string(tool) +
              " is not in the tool table (--tool-table)");
