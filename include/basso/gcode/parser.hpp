@@ -8,11 +8,15 @@
 /// G4 P (seconds), G5 (cubic spline in XY: I J = first control point from the
 /// start, P Q = second control point from the end; I J may be omitted after a
 /// G5 to continue tangentially), G17-G19, G20/G21, G90/G91, G90.1/G91.1,
-/// G40, G43 [H] / G43.1 / G43.2 H / G49 (tool length offsets from the tool
-/// table, interp.hpp), G54-G59.3 with G10 L2/L20, G92/G92.1/G92.2/G92.3
+/// G40 G41 G42 G41.1 G42.1 (cutter radius compensation in G17 and G18, D from
+/// the tool table or, with .1, the diameter; the compensated path is
+/// LinuxCNC's, its errors too), G43 [H] / G43.1 / G43.2 H / G49 (tool length offsets from the tool
+/// table, interp.hpp; G10 L1/L10/L11 write its lengths and radii), G54-G59.3
+/// with G10 L2/L20, G92/G92.1/G92.2/G92.3
 /// (LinuxCNC's offset, kept in program units), G53, G28/G30 and G28.1/G30.1
 /// (InterpOptions::exact_machine_moves), polar @ ^, G61/G61.1/G64 [P Q],
-/// canned cycles G73 G81 G82 G83 G85 G86 G87 (G17) G89 with G98/G99, L and
+/// canned cycles G73 G74 (G17) G81 G82 G83 G84 (G17) G85 G86 G87 (G17) G88 G89
+/// with G98/G99, L and
 /// G80, G93/G94/G95 (Motion::feed in mm/min), F S T, M0 M1 M2 M3 M4 M5 M6
 /// M61 Q M7 M8 M9 M30 M48 M49 M50-M53 M60, A B C words that do not move, N
 /// line numbers, ( ) and ; comments, '/' block delete (executed), several

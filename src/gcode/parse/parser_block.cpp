@@ -19,13 +19,16 @@ int g_group(int code)
     case 30:
     case 50:
     case 730:
+    case 740:
     case 800:
     case 810:
     case 820:
     case 830:
+    case 840:
     case 850:
     case 860:
     case 870:
+    case 880:
     case 890:
         return 1; // motion
     case 40:
@@ -166,9 +169,6 @@ Block Machine::collect(const std::vector<Word>& words, int line_number) const
                 word.value >= 0.0 && scaled < 10000.0 && std::abs(scaled - rounded) < 1e-6;
             const int code = whole ? static_cast<int>(rounded) : -1;
             const int group = letter == 'G' ? g_group(code) : m_group(code);
-            if (group < 0 && letter == 'G' && (code == 740 || code == 840 || code == 880))
-                fail(word.text + (code == 880 ? " (boring with a manual retract)" : " (tapping)") +
-                     " is not supported");
             if (group < 0)
                 fail("unsupported word " + word.text);
             auto& groups = letter == 'G' ? g_groups : m_groups;
@@ -400,7 +400,7 @@ void Machine::run_motion(Block& block)
         return home(block, block.has_g(300));
     if (block.has_g(530))
         return machine_move(block);
-    const bool cycle = motion == 730 || (motion >= 810 && motion <= 890);
+    const bool cycle = motion == 730 || motion == 740 || (motion >= 810 && motion <= 890);
     if ((block.has_axis() || explicit_motion) && !cycle)
         m_cycle_il_flag = false; // a motion that is not a cycle ends the cycles' initial level
     if (cycle && (block.has_axis() || explicit_motion)) {

@@ -1,4 +1,4 @@
-// Canned cycles G73 G81 G82 G83 G85 G86 G87 G89 with G98/G99, L repeats and
+// Canned cycles G73 G74 G81 G82 G83 G84 G85 G86 G87 G88 G89 with G98/G99, L repeats and
 // G91, in G17/G18/G19, as LinuxCNC's interpreter runs them (its
 // convert_cycle_xy/_zx/_yz and CYCLE_MACRO).
 #include "parser_block.hpp"
@@ -62,6 +62,8 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
     else if (!same)
         fail(name + " needs R (the retract plane)");
     int repeats = 1;
+    if (block.has('L') && motion == 740)
+        fail("G74 takes no L (repeats)"); // rs274 2.9.0 refuses it
     if (block.has('L')) {
         const double l = block.take('L');
         if (l < 1.0 || l > 1e5 || l != std::floor(l))
@@ -138,8 +140,10 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
 
     // The words of each cycle, kept for the next blocks of the same cycle.
     double p = m_cycle_p, q = m_cycle_q;
-    if (motion == 820 || motion == 860 || motion == 890) {
-        if (!same && !block.has('P'))
+    if (motion == 740 || motion == 840 || motion == 820 || motion == 860 || motion == 880 ||
+        motion == 890) {
+        // G74/G84 dwell for the last P of any cycle when they have none.
+        if (!same && !block.has('P') && motion != 740 && motion != 840)
             fail(name + " needs P (the dwell, seconds)");
         if (block.has('P'))
             p = block.take('P');
@@ -172,8 +176,19 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
             ck = block.take('K');
         m_cycle_i = ci, m_cycle_j = cj, m_cycle_k = ck;
     }
-    if ((motion == 860 || motion == 870) && !(m_spindle == 3 || m_spindle == 4))
+    if ((motion == 860 || motion == 870 || motion == 880) && !(m_spindle == 3 || m_spindle == 4))
         fail(name + " needs the spindle turning (M3 or M4)");
+    if ((motion == 740 || motion == 840) && m_plane != Plane::xy)
+        fail(name + " outside the XY plane (G17) is not simulated: LinuxCNC 2.9 feeds its G18 "
+                    "and G19 tapping along the wrong axes");
+    if (motion == 840 && m_spindle != 3)
+        fail(m_spindle == 4 ? "G84 with the spindle turning counterclockwise (M4): right-hand "
+                              "tapping needs M3"
+                            : "G84 needs the spindle turning (M3)");
+    if (motion == 740 && m_spindle != 4)
+        fail(m_spindle == 3 ? "G74 with the spindle turning clockwise (M3): left-hand tapping "
+                              "needs M4"
+                            : "G74 needs the spindle turning (M4)");
     if ((motion == 730 || motion == 830) && (r - cc) / q * repeats > 1e6)
         fail(name + ": more than a million pecks (Q too small for the depth)");
     const double unit = m_inches ? 25.4 : 1.0;
@@ -234,6 +249,19 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
             cycle_move(false, point(a, b, clear), block, motion);
             break;
         }
+        case 740: // tapping: in, reverse the spindle, dwell, out at the feed rate
+        case 840:
+            cycle_move(true, point(a, b, cc), block, motion);
+            dwell_for(p);
+            cycle_move(true, point(a, b, clear), block, motion);
+            break;
+        case 880: // in, dwell, stop: the operator retracts by hand
+            cycle_move(true, point(a, b, cc), block, motion);
+            dwell_for(p);
+            // LinuxCNC then takes the tool to be at the clear plane, as after
+            // every cycle: the next move starts down here but reads that.
+            axis(m_units_pos, ax[2]) = clear;
+            break;
         case 850:
             cycle_move(true, point(a, b, cc), block, motion);
             cycle_move(true, point(a, b, r), block, motion);
