@@ -15,9 +15,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -109,7 +111,9 @@ void run_case(const char* name, double pixel, int cols, int rows, int passes, in
 // The same zigzag raster written out and as an O-word program (a while loop
 // over rows calling a subroutine with a loop over moves): the interpreter's
 // time per move for each (issue 15: loops within the same order as the moves
-// written out). Only the interpretation is timed.
+// written out), then both simulated on 80 x 70 mm at 0.125 mm with a ball
+// nose 3: "cpu_s" is the CPU seconds of interpreting and simulating (both
+// threads), the figure to compare on a shared machine.
 void run_loops_case(int rows, int moves_per_row)
 {
     const double width = 80.0, height = 70.0;
@@ -139,15 +143,30 @@ void run_loops_case(int rows, int moves_per_row)
                   "G0 Z5\nM5\nM30\n",
                   moves_per_row, moves_per_row, width / moves_per_row, 0.5 * height / rows, rows,
                   height / rows);
+    basso::sim::StockSpec stock;
+    stock.width = width;
+    stock.height = height;
+    stock.thickness = 10;
+    stock.pixel = 0.125;
+    const basso::tool::Cutter cutter = basso::tool::parse_cutter_spec("ball:3", "tool");
     for (const auto& [name, program] :
          {std::pair{"plain", plain}, std::pair{"loops", std::string(text)}}) {
         const auto start = clock_type::now();
+        const std::clock_t cpu = std::clock();
         const basso::gcode::Program p = basso::gcode::parse_program(program, "bench.nc");
         const double seconds = seconds_since(start);
+        const double parse_cpu = double(std::clock() - cpu) / CLOCKS_PER_SEC;
+        // Simulated too: the time a user waits for either way of writing it.
+        const auto sim_start = clock_type::now();
+        const basso::sim::SimResult result = basso::sim::simulate(p, cutter, stock);
+        const double sim_s = seconds_since(sim_start);
+        const double cpu_s = double(std::clock() - cpu) / CLOCKS_PER_SEC;
         std::printf("{\"bench\":\"sim\",\"case\":\"interpret_%s\",\"moves\":%zu,"
-                    "\"bytes\":%zu,\"parse_s\":%.3f,\"us_per_move\":%.3f}\n",
-                    name, p.motions.size(), program.size(), seconds,
-                    1e6 * seconds / static_cast<double>(p.motions.size()));
+                    "\"bytes\":%zu,\"parse_s\":%.3f,\"parse_cpu_s\":%.3f,\"us_per_move\":%.3f,"
+                    "\"sim_s\":%.3f,\"segments\":%zu,\"cpu_s\":%.3f}\n",
+                    name, p.motions.size(), program.size(), seconds, parse_cpu,
+                    1e6 * seconds / static_cast<double>(p.motions.size()), sim_s,
+                    result.stats.segments, cpu_s);
         std::fflush(stdout);
     }
 }
@@ -156,8 +175,11 @@ void run_loops_case(int rows, int moves_per_row)
 
 int main(int argc, char** argv)
 {
-    const bool big = !(argc > 1 && std::string(argv[1]) == "--small");
+    const std::string_view arg = argc > 1 ? argv[1] : "";
+    const bool big = arg != "--small";
     run_loops_case(big ? 1000 : 200, big ? 1000 : 500);
+    if (arg == "--loops")
+        return 0; // only the 1 M-move loops against the same moves written out
     run_case("raster_50k", 0.125, 640, 436, 218, 229, false);
     if (big)
         run_case("raster_1M", 0.125, 2000, 2000, 1000, 1000, true);

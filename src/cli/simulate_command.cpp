@@ -14,6 +14,7 @@
 #include "basso/sim/report.hpp"
 #include "basso/sim/simulate.hpp"
 #include "basso/tool/cutter.hpp"
+#include "basso/tool/tool_library.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +53,7 @@ struct SimulateOptions {
     std::string machine_units = "mm";
     std::optional<double> stock_top;
     std::vector<double> stock_origin;
+    std::map<int, tool::Cutter> library_cutters; // --tool-table TOOLS.toml: by T number
 };
 
 void add_options(CLI::App& app, SimulateOptions& o)
@@ -64,7 +66,9 @@ void add_options(CLI::App& app, SimulateOptions& o)
     app.add_option("--tool-table", o.tool_table,
                    "LinuxCNC tool table (.tbl): each T..M6 / M61 switches to that tool's cutter "
                    "(the comment's SPEC, e.g. ';ball:3.175', or 'ball', else a flat end mill "
-                   "of diameter D); Z is the length G43 applies");
+                   "of diameter D); Z is the length G43 applies, D the diameter G41/G42 use; "
+                   "or basso's tool library (.toml) whose [[tool]]s have a 'number' (and "
+                   "'length')");
     app.add_option("--offsets", o.offsets,
                    "LinuxCNC parameter file (.var) with the controller's offsets (G54-G59.3, "
                    "G28/G30 positions, G92): G53/G28/G30 then move exactly");
@@ -212,11 +216,36 @@ void print_summary(const sim::SimResult& r, const sim::StockSpec& stock, const V
                      r.warnings.size() - 10);
 }
 
+/// --tool-table TOOLS.toml: basso's tool library as a tool table, the tools
+/// that have a `number` (sizes in mm whatever --machine-units says).
+void read_library_table(SimulateOptions& o)
+{
+    const tool::ToolLibrary library = tool::load_tool_library(o.tool_table);
+    for (const tool::ToolEntry& e : library.entries()) {
+        if (e.number == 0)
+            continue;
+        if (o.library_cutters.count(e.number))
+            throw InputError(o.tool_table, "tool number " + std::to_string(e.number) +
+                                               " is given twice ('" + e.name + "')");
+        gcode::ToolTableEntry t;
+        t.number = t.pocket = e.number;
+        t.length_mm = e.length;
+        t.diameter_mm = e.cutter.diameter();
+        t.comment = e.name;
+        o.interp.tools.push_back(t);
+        o.library_cutters.emplace(e.number, e.cutter);
+    }
+    if (o.interp.tools.empty())
+        throw InputError(o.tool_table, "no [[tool]] has a 'number' (its T number in programs)");
+}
+
 /// The controller's files (--tool-table, --offsets) into the interpreter's options.
 void read_controller_files(SimulateOptions& o)
 {
     o.interp.machine_unit_mm = o.machine_units == "inch" ? 25.4 : 1.0;
-    if (!o.tool_table.empty())
+    if (o.tool_table.size() > 5 && o.tool_table.substr(o.tool_table.size() - 5) == ".toml")
+        read_library_table(o);
+    else if (!o.tool_table.empty())
         o.interp.tools = gcode::read_tool_table(read_program(o.tool_table), o.tool_table,
                                                 o.interp.machine_unit_mm);
     if (!o.offsets.empty())
@@ -276,7 +305,8 @@ std::map<int, tool::Cutter> program_cutters(const gcode::Program& program, const
         std::optional<tool::Cutter> c;
         for (const gcode::ToolTableEntry& t : table)
             if (t.number == m.tool)
-                c = table_cutter(t, o.tool_table);
+                c = o.library_cutters.count(t.number) ? o.library_cutters.at(t.number)
+                                                      : table_cutter(t, o.tool_table);
         if (!c && fallback)
             c = *fallback;
         if (c) {
@@ -368,9 +398,9 @@ int run_simulate(const SimulateOptions& o, const GlobalOptions& global)
     read_controller_files(with_files);
     const gcode::Program program = read_and_interpret(o);
     const std::map<int, tool::Cutter> cutters =
-        o.tool_table.empty()
-            ? std::map<int, tool::Cutter>{}
-            : program_cutters(program, o, with_files.interp.tools, given ? &*given : nullptr);
+        o.tool_table.empty() ? std::map<int, tool::Cutter>{}
+                             : program_cutters(program, with_files, with_files.interp.tools,
+                                               given ? &*given : nullptr);
     if (!given && cutters.empty())
         throw InputError(o.program, "moves no tool that " + o.tool_table +
                                         " gives a shape (give --tool SPEC)");

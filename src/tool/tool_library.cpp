@@ -42,9 +42,10 @@ void ToolLibrary::add(ToolEntry entry)
 
 namespace {
 
-constexpr std::array<std::string_view, 13> known_keys = {
-    "name",         "shape", "spec",   "diameter", "corner_radius", "angle",         "tip_diameter",
-    "flute_length", "feed",  "plunge", "rpm",      "description",   "shank_diameter"};
+constexpr std::array<std::string_view, 15> known_keys = {
+    "name",  "shape",        "spec",           "diameter", "corner_radius",
+    "angle", "tip_diameter", "flute_length",   "feed",     "plunge",
+    "rpm",   "description",  "shank_diameter", "number",   "length"};
 
 /// Reads one [[tool]] table; every error names the file, the line and the key.
 class EntryReader {
@@ -157,13 +158,20 @@ ToolEntry EntryReader::read()
         // A factory names only the parameter; say where it came from.
         fail(m_table, "tool '" + m_name + "': " + e.problem());
     }
-    ToolEntry entry{m_name, *cutter, 0.0, 0.0, 0.0, 0.0, std::string()};
+    ToolEntry entry{m_name, *cutter, 0.0, 0.0, 0.0, 0.0, std::string(), 0, 0.0};
     entry.flute_length = number("flute_length").value_or(0.0);
     entry.cutter.set_flute_length(entry.flute_length);
     entry.feed = number("feed").value_or(0.0);
     entry.plunge = number("plunge").value_or(0.0);
     entry.rpm = number("rpm").value_or(0.0);
     entry.description = text("description").value_or(std::string());
+    if (const auto number = this->number("number")) {
+        if (*number != std::floor(*number) || *number < 1.0 || *number > 1e6)
+            fail(*m_table.get("number"),
+                 "tool '" + m_name + "': key 'number' must be a whole number from 1 (a T number)");
+        entry.number = static_cast<int>(*number);
+    }
+    entry.length = number("length").value_or(0.0);
     return entry;
 }
 
@@ -213,8 +221,15 @@ ToolEntry resolve_tool(const std::string& spec_or_name, const ToolLibrary* libra
                        const std::string& source)
 {
     if (spec_or_name.find(':') != std::string::npos)
-        return ToolEntry{spec_or_name, parse_cutter_spec(spec_or_name, source), 0.0, 0.0, 0.0, 0.0,
-                         std::string()};
+        return ToolEntry{spec_or_name,
+                         parse_cutter_spec(spec_or_name, source),
+                         0.0,
+                         0.0,
+                         0.0,
+                         0.0,
+                         std::string(),
+                         0,
+                         0.0};
     if (!library)
         throw InputError(source, "'" + spec_or_name +
                                      "' is not a tool SPEC (e.g. ball:3.175) and no tool file "

@@ -230,3 +230,36 @@ TEST_CASE("a tool with no shape is an error naming the line that loads it")
     CHECK(placed.exit_code == 0);
     CHECK(placed.out.find("lower-left top corner at X-10 Y-5 Z0") != std::string::npos);
 }
+
+TEST_CASE("basso's tool library with tool numbers is a --tool-table and G41 reads its diameter")
+{
+    test::TempDir dir;
+    test::write_file(dir / "tools.toml", "[[tool]]\nname = \"rough\"\nnumber = 1\nshape = "
+                                         "\"flat\"\ndiameter = 6\nlength = 40\n\n[[tool]]\nname "
+                                         "= \"fine\"\nnumber = 2\nspec = \"ball:2\"\n\n[[tool]]\n"
+                                         "name = \"spare\"\nshape = \"flat\"\ndiameter = 1\n");
+    // A 20 x 10 rectangle cut with G41 by the 6 mm tool, then a groove by the ball.
+    test::write_file(dir / "job.ngc",
+                     "G21 G90 G17 F500\nT1 M6\nG43 H1\nG0 X-5 Y-5 Z5\nG1 Z-1\nG41 D1\nG1 X0 Y0\n"
+                     "G1 X20\nG1 Y10\nG1 X0\nG1 Y0\nG40 G1 X-5 Y-5\nG0 Z5\nT2 M6\nG43 H2\n"
+                     "G0 X5 Y5\nG1 Z-2\nG1 X15\nG0 Z5\nM30\n");
+    const auto r = run_basso("simulate " + quoted(dir / "job.ngc") + " --tool-table " +
+                             quoted(dir / "tools.toml") + " --stock auto --pixel 0.1 -o " +
+                             quoted(dir / "cut.exr"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("T1 flat:6") != std::string::npos);
+    CHECK(r.out.find("T2 ball:2") != std::string::npos);
+    // Compensated: G41 on a counter-clockwise path is inside the rectangle, the
+    // tool's centre 3 mm in (X3..X17): the stock ends at X20, not X23 + 3.
+    CHECK(r.out.find("stock 28 x 18 x 2 mm, its lower-left top corner at X-8 Y-8") !=
+          std::string::npos);
+    // A library without numbers is no tool table.
+    test::write_file(dir / "plain.toml",
+                     "[[tool]]\nname = \"a\"\nshape = \"flat\"\ndiameter = 1\n");
+    const auto plain =
+        run_basso("simulate " + quoted(dir / "job.ngc") + " --tool-table " +
+                  quoted(dir / "plain.toml") + " --stock auto -o " + quoted(dir / "cut2.exr"));
+    CHECK(plain.exit_code == 2);
+    CHECK(plain.err.find("no [[tool]] has a 'number'") != std::string::npos);
+}

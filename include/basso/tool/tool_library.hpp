@@ -14,6 +14,8 @@
 ///   plunge = 500.0                # mm/min (optional)
 ///   rpm = 18000                   # (optional)
 ///   description = "..."           # (optional)
+///   number = 3                    # T number, for `simulate --tool-table` (optional)
+///   length = 42.5                 # mm: the length G43 applies (optional)
 ///
 /// Instead of shape + sizes a tool may give `spec = "ball:3.175"`.
 #include "basso/tool/cutter.hpp"
@@ -33,6 +35,8 @@ struct ToolEntry {
     double rpm = 0.0;          ///< spindle revolutions per minute
     double flute_length = 0.0; ///< mm (also set on `cutter`)
     std::string description;
+    int number = 0;      ///< T number in a machine's tool table (0: none)
+    double length = 0.0; ///< mm: its tool length offset
 };
 
 class ToolLibrary {
