@@ -204,17 +204,22 @@ TEST_CASE("without the controller's offsets G53 G28 G30 are simulated as a retra
     CHECK(p.motions[2].end.z == 5.0);
     CHECK(p.machine_moves == std::vector<int>{4, 5});
     CHECK(error_of("G21\nG10 L1 P1 Z3\n") ==
-          "p.nc:line 2: G10 L1 (writing the tool table) is not supported");
+          "p.nc:line 2: G10 L1 P1: tool 1 is not in the tool table (--tool-table)");
+    CHECK(error_of("G21 F100\nG41 D1\n") == "p.nc:line 2: G41 with tool radius 0: no tool table "
+                                            "(--tool-table) gives the tool's diameter");
     CHECK(error_of("G21\nG10 L2 P1 R30 X1\n").find("rotated coordinate system") !=
           std::string::npos);
 }
 
 TEST_CASE("canned cycles basso does not run are refused naming them")
 {
-    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG84 X1 Z-2 R1\n") ==
-          "p.nc:line 3: G84 (tapping) is not supported");
-    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG88 X1 Z-2 R1 P1\n") ==
-          "p.nc:line 3: G88 (boring with a manual retract) is not supported");
+    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG18 G84 X1 Y-2 Z1 R1\n")
+              .find("G84 outside the XY plane (G17) is not simulated") != std::string::npos);
+    CHECK(error_of("G21 F100 M4 S1000\nG0 Z5\nG84 X1 Z-2 R1\n") ==
+          "p.nc:line 3: G84 with the spindle turning counterclockwise (M4): right-hand tapping "
+          "needs M3");
+    CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG88 X1 Z-2 R1\n") ==
+          "p.nc:line 3: G88 needs P (the dwell, seconds)");
     CHECK(error_of("G21 F100\nG0 Z5\nG83 X1 Z-1000 R1 Q0.0001\n")
               .find("more than a million "
                     "pecks") != std::string::npos);
