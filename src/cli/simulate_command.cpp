@@ -67,7 +67,8 @@ void add_options(CLI::App& app, SimulateOptions& o)
         ->required();
     app.add_option("--tool", o.tool,
                    "cutter SPEC: flat:D ball:D bull:D:r vbit:D:ANGLE taper:... "
-                   "(required without --tool-table; with one, the cutter of tools it lacks)");
+                   "(required without --tool-table, and then G41/G42 compensate by its diameter; "
+                   "with a table, the cutter of tools it lacks)");
     app.add_option("--tool-table", o.tool_table,
                    "LinuxCNC tool table (.tbl): each T..M6 / M61 switches to that tool's cutter "
                    "(the comment's SPEC, e.g. ';ball:3.175', or 'ball', else a flat end mill "
@@ -260,6 +261,9 @@ void read_controller_files(SimulateOptions& o)
                                                 o.interp.machine_unit_mm);
     if (!o.offsets.empty())
         o.interp.parameters = gcode::read_parameter_file(read_program(o.offsets), o.offsets);
+    // Without a table, G41/G42 compensate by the one cutter's diameter.
+    if (o.interp.tools.empty() && !o.tool.empty())
+        o.interp.comp_diameter_mm = tool::parse_cutter_spec(o.tool, "--tool").diameter();
     // Without the controller's offsets, machine coordinates are unknown.
     o.interp.exact_machine_moves = !o.offsets.empty();
 }

@@ -53,14 +53,21 @@ inline std::vector<CanonMove> rs274_moves(const std::vector<Canon>& commands, do
     double scale = 1.0;
     Plane plane = Plane::xy;
     Vec3 at;
-    // rs274 prints program coordinates: machine = printed + G5x + G92 + tool
-    // length offsets (printed in the units of their time, kept in mm here).
+    // rs274 prints program coordinates: machine = (printed + G92) turned by
+    // the XY rotation, + G5x + tool length offsets, as LinuxCNC's canon maps
+    // them (offsets printed in the units of their time, kept in mm here).
     Vec3 g5x, g92, tlo;
+    double rotation = 0.0; // degrees
     for (const Canon& c : commands) {
         const auto offset = [&](const Vec3& p) {
-            return Vec3{p.x + g5x.x + g92.x + tlo.x, p.y + g5x.y + g92.y + tlo.y,
+            const double t = rotation * (3.14159265358979323846 / 180.0);
+            const double x = p.x + g92.x, y = p.y + g92.y;
+            return Vec3{x * std::cos(t) - y * std::sin(t) + g5x.x + tlo.x,
+                        x * std::sin(t) + y * std::cos(t) + g5x.y + tlo.y,
                         p.z + g5x.z + g92.z + tlo.z};
         };
+        if (c.name == "SET_XY_ROTATION" && !c.args.empty())
+            rotation = c.args[0];
         if (c.name == "USE_TOOL_LENGTH_OFFSET" && c.args.size() >= 3)
             tlo = {c.args[0] * scale, c.args[1] * scale, c.args[2] * scale};
         if (c.name == "SET_G92_OFFSET" && c.args.size() >= 3)
@@ -183,7 +190,10 @@ inline std::string compare_moves(const std::vector<CanonMove>& ours,
             same = std::fabs(a.seconds - b.seconds) <= 1e-4;
         if (!same)
             return "move " + std::to_string(i) + ": basso " + describe(a) + ", rs274 " +
-                   describe(b);
+                   describe(b) +
+                   (i > 0 ? " (after basso " + describe(ours[i - 1]) + ", rs274 " +
+                                describe(theirs[i - 1]) + ")"
+                          : "");
     }
     if (ours.size() != theirs.size())
         return "basso has " + std::to_string(ours.size()) + " moves, rs274 " +

@@ -165,34 +165,52 @@ TEST_CASE("programs rs274 refuses are refused at their line", "[rs274]")
     }
 }
 
+namespace {
+
+/// Seeds 1..BASSO_NGC_SEEDS (default `seeds`) of the generator, each
+/// program and its controller's offsets run through both interpreters.
+void compare_random_programs(const std::string& rs274, bool rotations, std::uint32_t seeds)
+{
+    test::TempDir dir;
+    // BASSO_NGC_SEEDS=N runs N seeds instead (a longer look by hand).
+    const char* env = std::getenv("BASSO_NGC_SEEDS");
+    const std::uint32_t last = env ? static_cast<std::uint32_t>(std::atoi(env)) : seeds;
+    const std::string prefix = rotations ? "turned_" : "random_";
+    for (std::uint32_t seed = 1; seed <= last; ++seed) {
+        test::NgcGenerator generator(seed, rotations);
+        const std::string text = generator.program(60);
+        const std::string name = prefix + std::to_string(seed);
+        test::write_file(dir / (name + ".ngc"), text);
+        // The controller's offsets, for both (controller_files reads it back).
+        const std::string var = generator.parameter_file();
+        test::write_file(dir / (name + ".var"), var);
+        // BASSO_KEEP_FAILED=DIR keeps the programs for a look with rs274 by hand.
+        if (const char* keep = std::getenv("BASSO_KEEP_FAILED")) {
+            test::write_file(fs::path(keep) / (name + ".var"), var);
+            test::write_file(fs::path(keep) / (name + ".ngc"), text);
+        }
+        const std::string difference = compare_program(rs274, dir.path(), name + ".ngc", "");
+        INFO("seed " << seed << ": " << difference << "\n" << text);
+        CHECK(difference.empty());
+    }
+}
+
+} // namespace
+
 TEST_CASE("random programs move as in rs274", "[rs274]")
 {
     const std::string rs274 = test::find_rs274();
     if (rs274.empty())
         return;
-    test::TempDir dir;
-    // BASSO_NGC_SEEDS=N runs N seeds instead of 60 (a longer look by hand).
-    const char* seeds = std::getenv("BASSO_NGC_SEEDS");
-    const std::uint32_t last = seeds ? static_cast<std::uint32_t>(std::atoi(seeds)) : 60u;
-    for (std::uint32_t seed = 1; seed <= last; ++seed) {
-        test::NgcGenerator generator(seed);
-        const std::string text = generator.program(60);
-        const std::string file = "random_" + std::to_string(seed) + ".ngc";
-        test::write_file(dir / file, text);
-        // The controller's offsets, for both (controller_files reads it back).
-        const std::string var = generator.parameter_file();
-        test::write_file(dir / ("random_" + std::to_string(seed) + ".var"), var);
-        if (std::getenv("BASSO_KEEP_FAILED"))
-            test::write_file(fs::path(std::getenv("BASSO_KEEP_FAILED")) /
-                                 ("random_" + std::to_string(seed) + ".var"),
-                             var);
-        // BASSO_KEEP_FAILED=DIR keeps the programs for a look with rs274 by hand.
-        if (std::getenv("BASSO_KEEP_FAILED"))
-            test::write_file(fs::path(std::getenv("BASSO_KEEP_FAILED")) / file, text);
-        const std::string difference = compare_program(rs274, dir.path(), file, "");
-        INFO("seed " << seed << ": " << difference << "\n" << text);
-        CHECK(difference.empty());
-    }
+    compare_random_programs(rs274, false, 60);
+}
+
+TEST_CASE("random programs in turned coordinate systems move as in rs274", "[rs274]")
+{
+    const std::string rs274 = test::find_rs274();
+    if (rs274.empty())
+        return;
+    compare_random_programs(rs274, true, 40);
 }
 
 namespace {

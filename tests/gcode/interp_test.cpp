@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 using namespace basso;
@@ -165,6 +166,26 @@ TEST_CASE("tool changes: M6 and M61 switch the tool, its table length goes with 
           "p.nc:line 2: G43 H4: tool 4 is not in the tool table (--tool-table)");
 }
 
+// The real controller loads the table's entry into the spindle on M61 as on
+// M6, so G41 without D uses its diameter. (The standalone rs274's canon does
+// not, and compensates by 0 there: M6 is what interp_rs274_test compares.)
+TEST_CASE("G41 after M61 compensates by the diameter of the tool M61 names, as after M6")
+{
+    InterpOptions o;
+    o.tools = read_tool_table("T2 P2 Z0 D4 ;flat\nT3 P3 Z0 D2 ;flat\n", "t.tbl");
+    const std::string profile = "G0 X-10 Y-10 Z1\nG41\nG1 X0 Y0\nG1 X20\nG1 Y20\n"
+                                "G40 G1 X30 Y30\n";
+    const Program m61 = interpret("G21 F300\nM61 Q2\n" + profile + "M2\n", "p.nc", o);
+    const Program m6 = interpret("G21 F300\nT2 M6\n" + profile + "M2\n", "p.nc", o);
+    REQUIRE(m61.motions.size() == m6.motions.size());
+    for (std::size_t i = 0; i < m6.motions.size(); ++i) {
+        CHECK(m61.motions[i].end.x == m6.motions[i].end.x);
+        CHECK(m61.motions[i].end.y == m6.motions[i].end.y);
+    }
+    // The left side of the +X line at Y0, by tool 2's radius.
+    CHECK(m61.motions[2].end.y == Approx(2.0));
+}
+
 TEST_CASE("controller files: a .var parameter file and a .tbl tool table")
 {
     const auto params = read_parameter_file("5221\t1.5\n\n5222 -2\n", "o.var");
@@ -207,8 +228,33 @@ TEST_CASE("without the controller's offsets G53 G28 G30 are simulated as a retra
           "p.nc:line 2: G10 L1 P1: tool 1 is not in the tool table (--tool-table)");
     CHECK(error_of("G21 F100\nG41 D1\n") == "p.nc:line 2: G41 with tool radius 0: no tool table "
                                             "(--tool-table) gives the tool's diameter");
-    CHECK(error_of("G21\nG10 L2 P1 R30 X1\n").find("rotated coordinate system") !=
-          std::string::npos);
+    InterpOptions one_cutter; // simulate --tool flat:4 without a table
+    one_cutter.comp_diameter_mm = 4.0;
+    const Program comp = interpret("G21 F100\nG0 X-5 Y-5\nG42 D1\nG1 X0 Y0\nG1 X10\nG40 G1 X15 "
+                                   "Y-5\nM2\n",
+                                   "p.nc", one_cutter);
+    REQUIRE(comp.motions.size() >= 3);
+    CHECK(comp.motions[2].end.y == Approx(-2.0)); // right of +X by the cutter's radius
+}
+
+TEST_CASE("a system turned by G10 L2 R turns the moves, arcs and offsets in it")
+{
+    const Program p = interpret("G21 F100\nG10 L2 P1 X10 R90\nG1 X1 Y0\nG2 X0 Y1 I-1 J0\n"
+                                "G91 G1 X1\nG90 G92 X0 Y0\nG1 X1\nM2\n",
+                                "p.nc");
+    REQUIRE(p.motions.size() == 4);
+    const auto near = [](const Vec3& a, double x, double y) {
+        return std::abs(a.x - x) < 1e-12 && std::abs(a.y - y) < 1e-12;
+    };
+    CHECK(near(p.motions[0].end, 10.0, 1.0)); // X1 in a system turned a quarter left
+    CHECK(near(p.motions[1].end, 9.0, 0.0));  // the arc about the system's origin
+    CHECK(near(p.motions[1].centre, 10.0, 0.0));
+    CHECK(p.motions[1].clockwise);           // a turn keeps the sense of rotation
+    CHECK(near(p.motions[2].end, 9.0, 1.0)); // G91 X1 is along the system's X
+    CHECK(near(p.motions[3].end, 9.0, 2.0)); // G92 offsets are turned too
+    CHECK(error_of("G21\nG10 L20 P1 X0 R30\n") == "p.nc:line 2: R not allowed in G10 L20");
+    CHECK(error_of("G21 F100\nG10 L2 P1 R30\nG18 G2 X1 Z0 I0.5\n")
+              .find("G2 in G18/G19 in a rotated coordinate system") != std::string::npos);
 }
 
 TEST_CASE("canned cycles basso does not run are refused naming them")

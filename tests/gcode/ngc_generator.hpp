@@ -3,8 +3,8 @@
 /// expressions with every operator and function, O-word subs, ifs and loops,
 /// G0/G1/G2/G3 in G17/G18/G19, G20/G21, G90/G91, G92/G92.1/G92.2/G92.3,
 /// G54-G59.3 with G10 L2/L20, G43.1/G49, G53, G28/G30 and G28.1/G30.1,
-/// polar @ ^ (header-only test support). parameter_file() gives the
-/// controller's offsets the program starts with (a .var file, inches).
+/// polar @ ^, turned systems (G10 L2 R) if asked (header-only test support). parameter_file() gives
+/// the controller's offsets the program starts with (a .var file, inches).
 ///
 /// Every arc is valid wherever the tool is: full circles from centre offsets,
 /// and half circles whose end is written from the current point (#<_x> ...
@@ -21,7 +21,13 @@ namespace basso::test {
 
 class NgcGenerator {
 public:
-    explicit NgcGenerator(std::uint32_t seed) : m_rng(seed) {}
+    /// `rotations`: the coordinate systems are turned (G10 L2 R, and R in
+    /// the parameter file), and the program stays in G17: basso refuses
+    /// G18/G19 arcs in a turned system.
+    explicit NgcGenerator(std::uint32_t seed, bool rotations = false)
+        : m_rng(seed), m_rotations(rotations)
+    {
+    }
 
     std::string program(int statements)
     {
@@ -32,6 +38,11 @@ public:
         if (chance(0.3))
             out += "O1000 (PROGRAM NUMBER)\n";
         out += "G21 G90 G17 F500\n#<a> = 1.5\n#<b> = -2\n#<_g1> = 3\n";
+        // The standalone rs274 starts at program point -G5x, unturned (its
+        // canon ignores the rotation there), basso at machine 0: a first move
+        // that names X Y Z puts both at the same point.
+        if (m_rotations)
+            out += "G0 X0 Y0 Z0\n";
         define_subs(out);
         for (int i = 0; i < statements; ++i)
             statement(out, 0);
@@ -50,9 +61,12 @@ public:
             for (int i = 0; i < 3; ++i)
                 out += std::to_string(base + i) + "\t" + number(-1, 1) + "\n";
         out += "5220\t" + std::to_string(uniform(1, 9)) + ".000000\n";
-        for (int system = 1; system <= 9; ++system)
+        for (int system = 1; system <= 9; ++system) {
             for (int i = 0; i < 3; ++i)
                 out += std::to_string(5201 + 20 * system + i) + "\t" + number(-1, 1) + "\n";
+            if (m_rotations && chance(0.6))
+                out += std::to_string(5210 + 20 * system) + "\t" + number(-180, 180) + "\n";
+        }
         return out;
     }
 
@@ -204,7 +218,8 @@ private:
         case 1:
             out += "G10 L2 P" + std::to_string(uniform(0, 9)) + " X" + number(-range, range) +
                    (chance(0.5) ? " Y" + number(-range, range) : "") +
-                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") + "\n";
+                   (chance(0.5) ? " Z" + number(-range / 5, range / 5) : "") +
+                   (m_rotations && chance(0.6) ? " R" + number(-360, 360) : "") + "\n";
             break;
         case 2:
             out += "G10 L20 P" + std::to_string(uniform(0, 9)) + " X" + coordinate() +
@@ -289,10 +304,15 @@ private:
             break;
         }
         case 0:
-            m_plane = uniform(0, 2);
+            m_plane = m_rotations ? 0 : uniform(0, 2);
             out += m_plane == 0 ? "G17\n" : m_plane == 1 ? "G18\n" : "G19\n";
             break;
         case 1:
+            // rs274 2.9.0 keeps a G43.1 offset's number across G20/G21 and
+            // moves by the difference unconverted when it next changes.
+            if (m_tool_offset)
+                out += "G49\n";
+            m_tool_offset = false;
             m_inch = !m_inch;
             out += m_inch ? "G20\n" : "G21\n";
             break;
@@ -459,6 +479,7 @@ private:
 
     std::mt19937 m_rng;
     int m_label = 100;
+    bool m_rotations = false;
     int m_plane = 0; // 0 G17, 1 G18, 2 G19
     bool m_inch = false;
     bool m_incremental = false;

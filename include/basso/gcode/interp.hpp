@@ -66,6 +66,10 @@ struct InterpOptions {
     /// table every length is 0); every motion carries its tool's length
     /// (Motion::tool_length).
     std::vector<ToolTableEntry> tools;
+    /// mm: the diameter G41/G42 compensate by when there is no tool table
+    /// (simulate's --tool, the one cutter of the program); 0: none, and
+    /// G41/G42 without a table are an error.
+    double comp_diameter_mm = 0.0;
     /// mm per machine unit, the unit of `parameters`: 1 for a mm machine,
     /// 25.4 for an inch machine (LinuxCNC's standalone rs274 is one).
     double machine_unit_mm = 1.0;

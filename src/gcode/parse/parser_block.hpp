@@ -38,6 +38,9 @@ struct Block {
     bool has_m(int code) const;
 };
 
+/// Turns (x, y) by `degrees` counter-clockwise, as LinuxCNC's Interp::rotate.
+void rotate(double& x, double& y, double degrees);
+
 /// The modal state machine: executes one block's words in RS274/NGC order
 /// and appends the canonical motions to its program.
 class Machine {
@@ -98,7 +101,7 @@ private:
     void refuse_with_comp(const char* what) const;
     CompPoint comp_point(const Vec3& u) const;    // program -> compensation plane
     Vec3 program_point(const CompPoint& c) const; // and back
-    Vec3 to_machine(const Vec3& u) const;         // program units and system -> mm
+    Vec3 to_machine(const Vec3& u) const;         // program units and system -> mm, checked
     void comp_straight(const Motion& m, bool rapid);
     void comp_arc(Block& block, const Motion& m, const std::string& name);
     void comp_stop(); // M0 M1 M2 M30 M60
@@ -129,7 +132,12 @@ private:
     void cycle_move(bool feed, const Vec3& u, const Block& block, int motion);
 
     // parser_offsets.cpp
-    Vec3 offsets() const; // G5x + G92 + tool length, program units
+    // A point in program coordinates to the machine frame, both in program
+    // units, as LinuxCNC's canon maps it: G92 added, the sum turned by the
+    // system's XY rotation (G10 L2 R), then G5x and the tool offset added.
+    Vec3 machine_units(const Vec3& u) const;
+    Vec3 program_units(const Vec3& w) const; // the inverse
+    bool rotated() const noexcept { return m_rotation != 0.0; }
     void select_system(int system);
     void set_g10(Block& block);
     void set_tool_entry(Block& block, int l); // parser_tools.cpp: G10 L1 / L10 / L11
@@ -147,6 +155,7 @@ private:
     std::vector<ToolTableEntry> m_tools; // the tool table (G10 L1 writes it)
     int m_system = 1;                    // G54 .. G59.3: 1 .. 9
     Vec3 m_g5x;                          // the coordinate system's offset (program units)
+    double m_rotation = 0.0;             // its XY rotation, degrees (#5210 + 20 n)
     Vec3 m_tlo;                          // G43's tool length offset (program units)
     double m_tool_length = 0.0;          // mm: the table's length of the tool in the spindle
     int m_feed_mode = 940;         // G93 inverse time, G94 per minute, G95 per revolution (x 10)

@@ -27,8 +27,8 @@ Vec3 Machine::program_point(const CompPoint& c) const
 Vec3 Machine::to_machine(const Vec3& u) const
 {
     const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 off = offsets();
-    const Vec3 p{(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
+    const Vec3 w = machine_units(u);
+    const Vec3 p{w.x * scale, w.y * scale, w.z * scale};
     check_position(p);
     return p;
 }
@@ -42,8 +42,14 @@ double Machine::comp_radius(Block& block, int code) const
     if (code == 411 || code == 421) {
         if (!block.has('D'))
             fail(name + " with no D word (the tool's diameter)");
-        if (block.has('L'))
-            fail(name + " L (a lathe tool's orientation) is not supported");
+        if (block.has('L')) { // a lathe tool's orientation, LinuxCNC's in G18 only
+            const double l = block.take('L');
+            if (m_plane != Plane::zx)
+                fail(name + " with L word, but plane is not G18");
+            if (l != 0.0 && l != 9.0)
+                fail(name + " " + block.text('L') +
+                     ": a lathe tool's orientation (1-8) is not simulated: basso simulates mills");
+        }
         const double d = block.take('D');
         length(d);
         return d / 2.0;
@@ -58,8 +64,11 @@ double Machine::comp_radius(Block& block, int code) const
             fail(name + " with a negative D (" + block.text('D') + ")");
         tool = number == 0 ? m_spindle_tool : number;
     }
-    if (m_tools.empty())
+    if (m_tools.empty()) {
+        if (m_options && m_options->comp_diameter_mm > 0.0)
+            return m_options->comp_diameter_mm / (m_inches ? 25.4 : 1.0) / 2.0;
         fail(name + " with tool radius 0: no tool table (--tool-table) gives the tool's diameter");
+    }
     for (const ToolTableEntry& t : m_tools)
         if (t.number == tool && tool >= 0)
             return t.diameter_mm / (m_inches ? 25.4 : 1.0) / 2.0;

@@ -33,11 +33,8 @@ std::string cycle_name(int motion)
 // A rapid or a feed of a cycle to `u` (program coordinates).
 void Machine::cycle_move(bool feed, const Vec3& u, const Block& block, int motion)
 {
-    const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 off = offsets();
     Motion m = base_motion(feed ? MotionKind::feed : MotionKind::rapid);
-    m.end = {(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
-    check_position(m.end);
+    m.end = to_machine(u);
     if (feed)
         m.feed = motion_feed(m, block, cycle_name(motion));
     move_to(m, u);

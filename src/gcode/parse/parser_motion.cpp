@@ -37,9 +37,8 @@ Vec3 Machine::target(Block& block) const
     m_target_units = u;
     m_target_pending = true;
     const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 off{m_g92.x + m_g5x.x + m_tlo.x, m_g92.y + m_g5x.y + m_tlo.y,
-                   m_g92.z + m_g5x.z + m_tlo.z};
-    const Vec3 p{(u.x + off.x) * scale, (u.y + off.y) * scale, (u.z + off.z) * scale};
+    const Vec3 w = machine_units(u);
+    const Vec3 p{w.x * scale, w.y * scale, w.z * scale};
     for (int i = 0; i < 3; ++i)
         if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
             fail(std::string("position out of range on ") + letters[i]);
@@ -160,10 +159,9 @@ void Machine::push(Motion motion)
 {
     append(motion);
     const double scale = m_inches ? 25.4 : 1.0;
-    m_units_pos = m_target_pending ? m_target_units
-                                   : Vec3{m_pos.x / scale - m_g92.x - m_g5x.x - m_tlo.x,
-                                          m_pos.y / scale - m_g92.y - m_g5x.y - m_tlo.y,
-                                          m_pos.z / scale - m_g92.z - m_g5x.z - m_tlo.z};
+    m_units_pos = m_target_pending
+                      ? m_target_units
+                      : program_units({m_pos.x / scale, m_pos.y / scale, m_pos.z / scale});
     m_target_pending = false;
 }
 
@@ -200,6 +198,9 @@ void Machine::arc(Block& block, bool clockwise)
              "an arc");
     if (m_feed_mode == 940 && !(m_feed > 0.0))
         fail(name + " with no feed rate (F) set");
+    if (rotated() && m_plane != Plane::xy)
+        fail(name + " in G18/G19 in a rotated coordinate system (G10 L2 R): the arc would "
+                    "leave the XZ/YZ plane, and basso's arcs lie in XY, XZ or YZ");
     Motion m = base_motion(MotionKind::arc);
     m.clockwise = clockwise;
     m.end = target(block);
@@ -229,15 +230,17 @@ void Machine::arc(Block& block, bool clockwise)
     } else {
         if (!block.has(words[0]) && !block.has(words[1]))
             fail(name + " needs a centre (I J K) or a radius (R)");
-        const double ou = block.has(words[0]) ? length(block.take(words[0])) : 0.0;
-        const double ov = block.has(words[1]) ? length(block.take(words[1])) : 0.0;
-        const double scale = m_inches ? 25.4 : 1.0;
-        const PlaneCoords zero =
-            to_plane({(m_g92.x + m_g5x.x + m_tlo.x) * scale, (m_g92.y + m_g5x.y + m_tlo.y) * scale,
-                      (m_g92.z + m_g5x.z + m_tlo.z) * scale},
-                     m_plane); // G90.1: I J K are program coordinates
-        c = m_arc_incremental ? PlaneCoords{s.u + ou, s.v + ov, s.w}
-                              : PlaneCoords{zero.u + ou, zero.v + ov, s.w};
+        double ou = block.has(words[0]) ? length(block.take(words[0])) : 0.0;
+        double ov = block.has(words[1]) ? length(block.take(words[1])) : 0.0;
+        if (m_arc_incremental) { // an offset from the start, turned with the system (G17)
+            rotate(ou, ov, m_rotation);
+            c = {s.u + ou, s.v + ov, s.w};
+        } else { // G90.1: I J K are a point in program coordinates
+            const double scale = m_inches ? 25.4 : 1.0;
+            const Vec3 w = machine_units(from_plane({ou / scale, ov / scale, 0.0}, m_plane));
+            const PlaneCoords centre = to_plane({w.x * scale, w.y * scale, w.z * scale}, m_plane);
+            c = {centre.u, centre.v, s.w};
+        }
         const double r0 = std::hypot(s.u - c.u, s.v - c.v);
         const double r1 = std::hypot(e.u - c.u, e.v - c.v);
         if (r0 < 1e-6)
@@ -276,16 +279,18 @@ void Machine::spline(Block& block)
     Motion m = base_motion(MotionKind::spline);
     m.end = target(block);
     if (block.has('I')) {
-        const double i = length(block.take('I'));
-        const double j = length(block.take('J'));
+        double i = length(block.take('I'));
+        double j = length(block.take('J'));
+        rotate(i, j, m_rotation); // offsets turn with the system
         m.control1 = {m.start.x + i, m.start.y + j, m.start.z};
     } else {
         if (!m_spline_chain)
             fail("G5 without I J must follow another G5");
         m.control1 = {m.start.x + m_spline_tangent.x, m.start.y + m_spline_tangent.y, m.start.z};
     }
-    const double p = length(block.take('P'));
-    const double q = length(block.take('Q'));
+    double p = length(block.take('P'));
+    double q = length(block.take('Q'));
+    rotate(p, q, m_rotation);
     m.control2 = {m.end.x + p, m.end.y + q, m.end.z};
     m.feed = motion_feed(m, block, "G5");
     push(m);

@@ -31,13 +31,6 @@ Vec3 operator-(const Vec3& a, const Vec3& b)
     return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 
-const char* system_name(int system)
-{
-    static const char* const names[] = {"G54", "G55",   "G56",   "G57",  "G58",
-                                        "G59", "G59.1", "G59.2", "G59.3"};
-    return names[system - 1];
-}
-
 } // namespace
 
 void Machine::attach(std::vector<double>& parameters, const InterpOptions& options)
@@ -73,25 +66,45 @@ void Machine::check_position(const Vec3& mm) const
             fail(std::string("position out of range on ") + axis_letters[i]);
 }
 
-Vec3 Machine::offsets() const
+// Degrees counter-clockwise, as LinuxCNC's Interp::rotate.
+void rotate(double& x, double& y, double degrees)
 {
-    return m_g5x + m_g92 + m_tlo;
+    if (degrees == 0.0)
+        return;
+    const double t = degrees * 3.14159265358979323846 / 180.0; // D2R's order of operations
+    const double c = std::cos(t), s = std::sin(t);
+    const double xx = x * c - y * s;
+    y = x * s + y * c;
+    x = xx;
 }
 
-// G54 .. G59.3: the position keeps its machine point and reads in the new system.
+Vec3 Machine::machine_units(const Vec3& u) const
+{
+    Vec3 w = u + m_g92;
+    rotate(w.x, w.y, m_rotation);
+    return w + m_g5x + m_tlo;
+}
+
+Vec3 Machine::program_units(const Vec3& w) const
+{
+    Vec3 u = w - m_g5x - m_tlo;
+    rotate(u.x, u.y, -m_rotation);
+    return u - m_g92;
+}
+
+// G54 .. G59.3: the position keeps its machine point and reads in the new
+// system (find_current_in_system: G92 applies in both).
 void Machine::select_system(int system)
 {
     if (!m_params)
         return;
     std::vector<double>& p = *m_params;
     const std::size_t base = 5201 + 20 * static_cast<std::size_t>(system);
-    if (p[base + 9] != 0.0)
-        fail(std::string(system_name(system)) + " is rotated (#" + std::to_string(base + 9) +
-             "): rotated coordinate systems are not supported");
     const double k = machine_unit();
-    const Vec3 g5x{p[base] * k, p[base + 1] * k, p[base + 2] * k};
-    m_units_pos = m_units_pos + m_g5x - g5x;
-    m_g5x = g5x;
+    const Vec3 machine = machine_units(m_units_pos);
+    m_g5x = {p[base] * k, p[base + 1] * k, p[base + 2] * k};
+    m_rotation = p[base + 9];
+    m_units_pos = program_units(machine);
     m_system = system;
     p[5220] = system;
 }
@@ -116,10 +129,6 @@ void Machine::set_g10(Block& block)
         fail("G10 P must be a whole number from 0 to 9 (" + block.text('P') + ")");
     if (block.has('I') || block.has('J'))
         fail("I J words not allowed with G10 L2");
-    if (block.has('R')) {
-        if (block.take('R') != 0.0)
-            fail("G10 R (a rotated coordinate system) is not supported");
-    }
     for (const char rotary : {'A', 'B', 'C'})
         if (block.has(rotary) && block.take(rotary) != 0.0)
             fail(std::string("G10 with ") + rotary + ": basso simulates three axes (X Y Z)");
@@ -129,20 +138,53 @@ void Machine::set_g10(Block& block)
     std::vector<double>& p = *m_params;
     const std::size_t base = 5201 + 20 * static_cast<std::size_t>(system);
     const double k = machine_unit();
-    // The current point in that system, G92 aside (rs274 2.9.0's
-    // find_current_in_system), so that after L20 the point reads the words.
-    const Vec3 current = m_units_pos + m_g5x - Vec3{p[base] * k, p[base + 1] * k, p[base + 2] * k};
-    for (int i = 0; i < 3; ++i) {
+    // The current point in that system, under its rotation before R changes
+    // it (find_current_in_system), so that after L20 the point reads the words.
+    Vec3 current =
+        machine_units(m_units_pos) - m_tlo - Vec3{p[base] * k, p[base + 1] * k, p[base + 2] * k};
+    rotate(current.x, current.y, -p[base + 9]);
+    current = current - m_g92;
+    if (block.has('R')) {
+        if (l == 20.0)
+            fail("R not allowed in G10 L20");
+        p[base + 9] = block.take('R'); // degrees, counter-clockwise about the system's origin
+    }
+    const double r = p[base + 9];
+    const auto word = [&](int i, double fallback) {
         if (!block.has(axis_letters[i]))
-            continue;
+            return fallback;
         const double v = block.take(axis_letters[i]);
         length(v); // range check
-        const double old = p[base + static_cast<std::size_t>(i)] * k;
-        const double offset = l == 20.0 ? axis(current, i) + old - v : v;
-        p[base + static_cast<std::size_t>(i)] = offset / k;
+        return v;
+    };
+    if (l == 20.0) {
+        // The offset that makes the current point read the words, in the
+        // system's unrotated frame (convert_setup).
+        double old_x = current.x, old_y = current.y;
+        double x = word(0, current.x), y = word(1, current.y);
+        rotate(old_x, old_y, r);
+        rotate(x, y, r);
+        p[base] = (old_x + p[base] * k - x) / k;
+        p[base + 1] = (old_y + p[base + 1] * k - y) / k;
+        if (block.has('Z'))
+            p[base + 2] = (current.z + p[base + 2] * k - word(2, 0.0)) / k;
+    } else {
+        for (int i = 0; i < 3; ++i)
+            if (block.has(axis_letters[i]))
+                p[base + static_cast<std::size_t>(i)] = word(i, 0.0) / k;
     }
-    if (system == m_system)
-        select_system(system);
+    if (system == m_system) {
+        // LinuxCNC turns the current point here without its G92 offset
+        // (unlike find_current_in_system); rs274's moves follow from that.
+        Vec3 c = m_units_pos;
+        rotate(c.x, c.y, m_rotation);
+        c = c + m_g5x;
+        m_g5x = {p[base] * k, p[base + 1] * k, p[base + 2] * k};
+        c = c - m_g5x;
+        rotate(c.x, c.y, -r);
+        m_rotation = r;
+        m_units_pos = c;
+    }
 }
 
 // G53: this block's X Y Z are machine coordinates.
@@ -155,19 +197,16 @@ void Machine::machine_move(Block& block)
     if (block.radius || block.theta)
         fail("polar coordinates (@ ^) cannot be used with G53");
     check_rotary(block);
-    Vec3 u = m_units_pos;
-    const Vec3 off = offsets();
+    Vec3 w = machine_units(m_units_pos);
     for (int i = 0; i < 3; ++i)
         if (block.has(axis_letters[i])) {
             const double v = block.take(axis_letters[i]);
             length(v);
-            axis(u, i) = v - axis(off, i);
+            axis(w, i) = v;
         }
-    const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 w = u + off;
+    const Vec3 u = program_units(w);
     Motion m = base_motion(m_motion == 0 ? MotionKind::rapid : MotionKind::feed);
-    m.end = {w.x * scale, w.y * scale, w.z * scale};
-    check_position(m.end);
+    m.end = to_machine(u);
     if (m_motion == 10)
         m.feed = motion_feed(m, block, "G53 G1");
     move_to(m, u);
@@ -189,16 +228,15 @@ void Machine::home(Block& block, bool g30)
     const std::vector<double>& p = *m_params;
     const std::size_t base = g30 ? 5181 : 5161;
     const double k = machine_unit();
-    const Vec3 off = offsets();
+    // The stored point in program coordinates (find_relative), taken axis
+    // by axis there, as LinuxCNC does in a rotated system too.
+    const Vec3 stored = program_units({p[base] * k, p[base + 1] * k, p[base + 2] * k});
     Vec3 u = m_units_pos;
     for (int i = 0; i < 3; ++i)
         if (!any || named[i])
-            axis(u, i) = p[base + static_cast<std::size_t>(i)] * k - axis(off, i);
-    const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 w = u + off;
+            axis(u, i) = axis(stored, i);
     Motion m = base_motion(MotionKind::rapid);
-    m.end = {w.x * scale, w.y * scale, w.z * scale};
-    check_position(m.end);
+    m.end = to_machine(u);
     move_to(m, u);
 }
 
@@ -208,7 +246,7 @@ void Machine::store_home(bool g30)
     std::vector<double>& p = *m_params;
     const std::size_t base = g30 ? 5181 : 5161;
     const double k = machine_unit();
-    const Vec3 w = m_units_pos + offsets();
+    const Vec3 w = machine_units(m_units_pos);
     for (int i = 0; i < 3; ++i)
         p[base + static_cast<std::size_t>(i)] = axis(w, i) / k;
 }
@@ -251,7 +289,10 @@ void Machine::tool_length(Block& block, int code)
                 }
         }
     }
-    m_units_pos = m_units_pos + m_tlo - tlo;
+    // The machine point stays: the change is turned into the system's frame.
+    Vec3 change = m_tlo - tlo;
+    rotate(change.x, change.y, -m_rotation);
+    m_units_pos = m_units_pos + change;
     m_tlo = tlo;
 }
 
