@@ -159,8 +159,6 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
     }
     double ci = m_cycle_i, cj = m_cycle_j, ck = m_cycle_k;
     if (motion == 870) {
-        if (m_plane != Plane::xy)
-            fail("G87 (back boring) outside G17 is not supported");
         if (!same)
             for (const char w : {'I', 'J', 'K'})
                 if (!block.has(w))
@@ -265,8 +263,12 @@ void Machine::canned_cycle(Block& block, int motion, int previous)
             cycle_move(false, point(a, b, clear), block, motion);
             break;
         case 870: {
-            const double top = m_incremental ? cc + ck : ck;
-            const double oa = a + ci, ob = b + cj;
+            // The offsets along the plane's two axes, then the back bore's
+            // height along its normal: G17 I J K, G18 K I J, G19 J K I.
+            const double words[3][3] = {{ci, cj, ck}, {ck, ci, cj}, {cj, ck, ci}};
+            const double* w = words[static_cast<int>(m_plane)];
+            const double top = m_incremental ? cc + w[2] : w[2];
+            const double oa = a + w[0], ob = b + w[1];
             cycle_move(false, point(oa, ob, r), block, motion);
             cycle_move(false, point(oa, ob, cc), block, motion);
             cycle_move(false, point(a, b, cc), block, motion);
