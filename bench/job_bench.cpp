@@ -1,7 +1,7 @@
 // Whole-job benchmark: `basso run` of the shipped plaque job (examples/plaque.toml)
 // at the resolutions carvers use, timed step by step as the job reports them.
 //
-//   job_bench [--busy N] [--threads default|1|both] [--repeat K] [CASE...]
+//   job_bench [--busy N] [--threads default|1|both] [--repeat K] [--surface S] [CASE...]
 //
 // CASE is a width in pixels: 400 (the job as shipped, 0.2 mm cells), 1600
 // (the 80 mm plaque at 0.05 mm cells, simulated at 0.05 mm) or 6000 (a
@@ -9,6 +9,8 @@
 // busy-looping processes beside the job (a machine doing other work); they
 // stop themselves when the benchmark ends or after 15 minutes. --threads both
 // runs every case with the default threads and with OMP_NUM_THREADS=1.
+// --surface points|triangles sets the job's `surface` key (the job's
+// default, triangles, without it); the case's name then ends in "-S".
 //
 // One JSON line per run on stdout:
 //   {"bench":"job","case":"plaque1600","width_px":1600,"cells":...,"busy":0,
@@ -45,15 +47,18 @@ struct JobCase {
     int width_px = 400;
     double width_mm = 80;    // relief width
     double sim_pixel_mm = 0; // 0: the relief's pixel (the job's default)
+    std::string surface;     // the job's surface key; "": its default
 };
 
-JobCase job_case(int width_px)
+JobCase job_case(int width_px, const std::string& surface)
 {
+    JobCase c{"plaque" + std::to_string(width_px), width_px, 80, 0, surface};
     if (width_px == 6000)
-        return {"panel6000", 6000, 300, 0.05};
-    JobCase c{"plaque" + std::to_string(width_px), width_px, 80, 0};
-    if (width_px != 400)
+        c = {"panel6000", 6000, 300, 0.05, surface};
+    else if (width_px != 400)
         c.sim_pixel_mm = 80.0 / width_px;
+    if (!surface.empty())
+        c.name += "-" + surface;
     return c;
 }
 
@@ -82,6 +87,8 @@ std::string job_text(const JobCase& c)
     replace(R"(\nwidth_mm = 80)", "\nwidth_mm = " + std::to_string(c.width_mm));
     replace(R"(width_mm = 84.*)", "width_mm = " + std::to_string(c.width_mm + 4));
     replace(R"(height_mm = 75)", "height_mm = " + std::to_string(75 * scale));
+    if (!c.surface.empty()) // a top-level key: before the first table
+        t = "surface = \"" + c.surface + "\"\n" + t;
     if (c.sim_pixel_mm > 0)
         t += "\n[output]\nsim_pixel_mm = " + std::to_string(c.sim_pixel_mm) + "\n";
     return t;
@@ -162,7 +169,7 @@ void run_case(const JobCase& c, int busy, bool one_thread)
 int main(int argc, char** argv)
 {
     int busy = 0, repeat = 1;
-    std::string threads = "default";
+    std::string threads = "default", surface;
     std::vector<int> widths;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -172,12 +179,14 @@ int main(int argc, char** argv)
             threads = argv[++i];
         else if (a == "--repeat" && i + 1 < argc)
             repeat = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--surface" && i + 1 < argc)
+            surface = argv[++i];
         else if (a == "400" || a == "1600" || a == "6000")
             widths.push_back(std::atoi(a.c_str()));
         else {
             std::fprintf(stderr,
                          "usage: job_bench [--busy N] [--threads default|1|both] [--repeat K] "
-                         "[400|1600|6000]...\n");
+                         "[--surface points|triangles] [400|1600|6000]...\n");
             return 2;
         }
     }
@@ -187,9 +196,9 @@ int main(int argc, char** argv)
     for (int w : widths)
         for (int k = 0; k < repeat; ++k) {
             if (threads != "1")
-                run_case(job_case(w), busy, false);
+                run_case(job_case(w, surface), busy, false);
             if (threads != "default")
-                run_case(job_case(w), busy, true);
+                run_case(job_case(w, surface), busy, true);
         }
     stop_busy(busy_pids);
     return 0;
