@@ -257,6 +257,29 @@ TEST_CASE("a system turned by G10 L2 R turns the moves, arcs and offsets in it")
               .find("G2 in G18/G19 in a rotated coordinate system") != std::string::npos);
 }
 
+// Found by the fuzzer: a number past INT_MAX where a whole number is read
+// must be refused before it is converted (UBSan flags the conversion).
+TEST_CASE("huge numbers where a tool, system or pocket number goes are errors")
+{
+    const std::string huge = "33333333333333333333333333333333";
+    CHECK(error_of("G21\nG10 L2 P" + huge + " X1\n")
+              .find("G10 P must be a whole number from 0 to 9") != std::string::npos);
+    CHECK(error_of("G21\nG10 L1 P" + huge + " Z1\n").find("P must be a tool number") !=
+          std::string::npos);
+    CHECK(error_of("G21 F100\nG41 D" + huge + "\n").find("D must be a whole number") !=
+          std::string::npos);
+    CHECK(error_of("G21\nG43 H" + huge + "\n").find("H must be a whole number") !=
+          std::string::npos);
+    InterpOptions o;
+    o.tools = read_tool_table("T1 P1 Z0 D3 ;\n", "t.tbl");
+    CHECK(error_of("G21\nG10 L1 P1 Q" + huge + "\n", o).find("invalid tool orientation") !=
+          std::string::npos);
+    CHECK_THROWS_AS(read_tool_table("T1 P" + huge + " D3\n", "t.tbl"), InputError);
+    InterpOptions far_system;
+    far_system.parameters = {{5220, 1e30}};
+    CHECK(error_of("G21\nG0 X1\n", far_system) == "no error"); // G54, as for any bad #5220
+}
+
 TEST_CASE("canned cycles basso does not run are refused naming them")
 {
     CHECK(error_of("G21 F100 M3 S1000\nG0 Z5\nG18 G84 X1 Y-2 Z1 R1\n")

@@ -123,6 +123,8 @@ std::vector<ToolTableEntry> read_tool_table(std::string_view text, const std::st
                 has_t = true;
                 break;
             case 'P':
+                if (!(std::abs(v) <= 1e6))
+                    fail("pocket number out of range (" + std::string(w) + ")");
                 t.pocket = static_cast<int>(v);
                 break;
             case 'Z':

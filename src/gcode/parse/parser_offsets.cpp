@@ -3,6 +3,7 @@
 // the units change), their parameters (#5161.., #5221..) in machine units.
 #include "parser_block.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace basso::gcode::detail {
@@ -41,8 +42,10 @@ void Machine::attach(std::vector<double>& parameters, const InterpOptions& optio
     std::vector<double>& p = parameters;
     for (const auto& [index, value] : options.parameters)
         p[static_cast<std::size_t>(index)] = value;
-    const int system = static_cast<int>(p[5220] + 0.0001);
-    m_system = system >= 1 && system <= 9 ? system : 1;
+    const double start_system = p[5220];
+    m_system = start_system >= 1.0 && start_system < 10.0
+                   ? std::min(9, static_cast<int>(start_system + 0.0001))
+                   : 1;
     p[5220] = m_system;
     select_system(m_system);
     if (p[5210] != 0.0) { // a G92 offset the controller keeps
@@ -124,6 +127,8 @@ void Machine::set_g10(Block& block)
     if (!block.has('P'))
         fail("G10 L" + std::to_string(static_cast<int>(l)) + " needs P (the system, 0-9)");
     const double pv = block.take('P');
+    if (!(pv > -0.5 && pv < 9.5)) // (before the cast: a huge P does not fit an int)
+        fail("G10 P must be a whole number from 0 to 9 (" + block.text('P') + ")");
     const int p_int = static_cast<int>(pv + (pv >= 0 ? 0.5 : -0.5));
     if (std::abs(pv - p_int) > 0.0002 || p_int < 0 || p_int > 9)
         fail("G10 P must be a whole number from 0 to 9 (" + block.text('P') + ")");
@@ -256,7 +261,7 @@ void Machine::store_home(bool g30)
 void Machine::tool_length(Block& block, int code)
 {
     const auto table_length = [&](double h) {
-        if (h < 0.0 || h != std::floor(h))
+        if (h < 0.0 || h != std::floor(h) || h > 1e9)
             fail("H must be a whole number >= 0 (" + block.text('H') + ")");
         const int tool = h == 0.0 ? m_tool : static_cast<int>(h);
         for (const ToolTableEntry& t : m_tools)

@@ -13,6 +13,8 @@ void Machine::set_tool_entry(Block& block, int l)
     if (!block.has('P'))
         fail(name + " needs P (the tool number)");
     const double pv = block.take('P');
+    if (!(pv > 0.5 && pv < 1e9)) // (before the cast: a huge P does not fit an int)
+        fail(name + " P must be a tool number, 1 or more (" + block.text('P') + ")");
     const int number = static_cast<int>(pv + 0.5);
     if (std::abs(number - pv) >= 0.0001 || number < 1)
         fail(name + " P must be a tool number, 1 or more (" + block.text('P') + ")");
@@ -57,6 +59,9 @@ void Machine::set_tool_entry(Block& block, int l)
     }
     if (block.has('Q')) {
         const double q = block.take('Q');
+        if (!(q > -1e9 && q < 9.5))
+            fail(q < 0 ? "Q number in G10 is not an integer (" + block.text('Q') + ")"
+                       : "invalid tool orientation (" + block.text('Q') + ")");
         const int orientation = static_cast<int>(q + 0.5);
         if (std::abs(orientation - q) >= 0.0001)
             fail("Q number in G10 is not an integer (" + block.text('Q') + ")");
