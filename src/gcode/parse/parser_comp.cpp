@@ -57,9 +57,9 @@ double Machine::comp_radius(Block& block, int code) const
     int tool = m_spindle_tool;
     if (block.has('D')) {
         const double d = block.take('D');
-        if (!(std::abs(d) < 1e9)) // (before the cast: a huge D does not fit an int)
-            fail(name + " D must be a whole number, a tool number (" + block.text('D') + ")");
-        const int number = static_cast<int>(d + 0.5);
+        // 0, which differs from such a D and is refused below, for a D an
+        // int cannot hold, before the conversion.
+        const int number = std::abs(d) < 1e9 ? static_cast<int>(d + 0.5) : 0;
         if (std::abs(number - d) >= 0.0001)
             fail(name + " D must be a whole number, a tool number (" + block.text('D') + ")");
         if (number < 0)

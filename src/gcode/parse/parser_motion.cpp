@@ -36,13 +36,7 @@ Vec3 Machine::target(Block& block) const
     check_rotary(block);
     m_target_units = u;
     m_target_pending = true;
-    const double scale = m_inches ? 25.4 : 1.0;
-    const Vec3 w = machine_units(u);
-    const Vec3 p{w.x * scale, w.y * scale, w.z * scale};
-    for (int i = 0; i < 3; ++i)
-        if (!(std::abs(i == 0 ? p.x : i == 1 ? p.y : p.z) <= max_coordinate_mm))
-            fail(std::string("position out of range on ") + letters[i]);
-    return p;
+    return to_machine(u);
 }
 
 // @ (radius) and ^ (angle, degrees) about the origin of the XY plane, as

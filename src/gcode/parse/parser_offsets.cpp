@@ -127,9 +127,8 @@ void Machine::set_g10(Block& block)
     if (!block.has('P'))
         fail("G10 L" + std::to_string(static_cast<int>(l)) + " needs P (the system, 0-9)");
     const double pv = block.take('P');
-    if (!(pv > -0.5 && pv < 9.5)) // (before the cast: a huge P does not fit an int)
-        fail("G10 P must be a whole number from 0 to 9 (" + block.text('P') + ")");
-    const int p_int = static_cast<int>(pv + (pv >= 0 ? 0.5 : -0.5));
+    // -1 (refused below) for a P an int cannot hold, before the conversion.
+    const int p_int = pv > -0.5 && pv < 9.5 ? static_cast<int>(pv + (pv >= 0 ? 0.5 : -0.5)) : -1;
     if (std::abs(pv - p_int) > 0.0002 || p_int < 0 || p_int > 9)
         fail("G10 P must be a whole number from 0 to 9 (" + block.text('P') + ")");
     if (block.has('I') || block.has('J'))
@@ -143,12 +142,6 @@ void Machine::set_g10(Block& block)
     std::vector<double>& p = *m_params;
     const std::size_t base = 5201 + 20 * static_cast<std::size_t>(system);
     const double k = machine_unit();
-    // The current point in that system, under its rotation before R changes
-    // it (find_current_in_system), so that after L20 the point reads the words.
-    Vec3 current =
-        machine_units(m_units_pos) - m_tlo - Vec3{p[base] * k, p[base + 1] * k, p[base + 2] * k};
-    rotate(current.x, current.y, -p[base + 9]);
-    current = current - m_g92;
     if (block.has('R')) {
         if (l == 20.0)
             fail("R not allowed in G10 L20");
@@ -163,8 +156,14 @@ void Machine::set_g10(Block& block)
         return v;
     };
     if (l == 20.0) {
-        // The offset that makes the current point read the words, in the
-        // system's unrotated frame (convert_setup).
+        // The current point in that system (find_current_in_system; L20
+        // takes no R, so the rotation is the one it had), and the offset
+        // that makes it read the words, in the system's unrotated frame
+        // (convert_setup).
+        Vec3 current = machine_units(m_units_pos) - m_tlo -
+                       Vec3{p[base] * k, p[base + 1] * k, p[base + 2] * k};
+        rotate(current.x, current.y, -r);
+        current = current - m_g92;
         double old_x = current.x, old_y = current.y;
         double x = word(0, current.x), y = word(1, current.y);
         rotate(old_x, old_y, r);

@@ -13,9 +13,8 @@ void Machine::set_tool_entry(Block& block, int l)
     if (!block.has('P'))
         fail(name + " needs P (the tool number)");
     const double pv = block.take('P');
-    if (!(pv > 0.5 && pv < 1e9)) // (before the cast: a huge P does not fit an int)
-        fail(name + " P must be a tool number, 1 or more (" + block.text('P') + ")");
-    const int number = static_cast<int>(pv + 0.5);
+    // 0 (refused below) for a P an int cannot hold, before the conversion.
+    const int number = pv > 0.5 && pv < 1e9 ? static_cast<int>(pv + 0.5) : 0;
     if (std::abs(number - pv) >= 0.0001 || number < 1)
         fail(name + " P must be a tool number, 1 or more (" + block.text('P') + ")");
     ToolTableEntry* tool = nullptr;
