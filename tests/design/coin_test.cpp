@@ -197,20 +197,10 @@ TEST_CASE("coin errors name their key")
 {
     CoinSpec spec;
     spec.rim.width_mm = -1;
-    try {
-        compose_coin(spec, {}, "job.toml");
-        FAIL("no error");
-    } catch (const InputError& e) {
-        CHECK(e.location() == "coin.rim.width_mm");
-    }
+    CHECK(test::error_location([&] { compose_coin(spec, {}, "job.toml"); }) == "coin.rim.width_mm");
     spec = {};
     spec.beads.diameter_mm = 0.5;
-    try {
-        compose_coin(spec, {}, "job.toml");
-        FAIL("no error");
-    } catch (const InputError& e) {
-        CHECK(e.location() == "coin.beads.count");
-    }
+    CHECK(test::error_location([&] { compose_coin(spec, {}, "job.toml"); }) == "coin.beads.count");
     spec = {};
     spec.portrait.diameter_mm = 20;
     CHECK(test::error_source([&] { compose_coin(spec, {}, "job.toml"); }) == "job.toml");

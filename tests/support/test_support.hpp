@@ -66,18 +66,30 @@ void write_file(const std::filesystem::path& path, const std::string& bytes);
 std::filesystem::path example_job(const TempDir& dir, const std::string& name,
                                   const std::vector<std::pair<std::string, std::string>>& changes);
 
-/// The source() of the InputError `f` throws ("stepover", "--stock", ...),
-/// "other" for any other exception, "" when it throws nothing.
-template <typename F> std::string error_source(F&& f)
+/// What `field` reads of the InputError `f` throws, "other" for any other
+/// exception, "" when it throws nothing.
+template <typename F, typename Field> std::string input_error_field(F&& f, Field field)
 {
     try {
         f();
     } catch (const InputError& e) {
-        return e.source();
+        return field(e);
     } catch (...) {
         return "other";
     }
     return "";
+}
+
+/// The source() of the InputError `f` throws ("stepover", "--stock", ...).
+template <typename F> std::string error_source(F&& f)
+{
+    return input_error_field(f, [](const InputError& e) { return std::string(e.source()); });
+}
+
+/// The location() of the InputError `f` throws ("coin.rim.width_mm", ...).
+template <typename F> std::string error_location(F&& f)
+{
+    return input_error_field(f, [](const InputError& e) { return std::string(e.location()); });
 }
 
 } // namespace basso::test
