@@ -34,15 +34,9 @@ using gallery::scaled;
 int main(int argc, char** argv)
 {
     const fs::path examples = BASSO_SOURCE_EXAMPLES_DIR;
-    fs::path out = examples.parent_path() / "docs" / "example-medal-die.png";
-    fs::path dir = "coin_gallery_out";
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--dir" && i + 1 < argc)
-            dir = argv[++i];
-        else
-            out = a;
-    }
+    const auto [out, dir] = gallery::parse_paths(
+        argc, argv,
+        {examples.parent_path() / "docs" / "example-medal-die.png", "coin_gallery_out"});
     fs::create_directories(dir);
     const int code = bench::run_basso({"-q", "run", (examples / "medal_die.toml").string(), "-o",
                                        (dir / "medal").string()})

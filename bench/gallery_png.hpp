@@ -1,6 +1,7 @@
 #pragma once
-// The galleries' PNG panels (bench/rest_gallery, bench/coin_gallery): read a
-// job's PNG back as RGB and box-filter it to a panel's width.
+// The galleries' shared parts (bench/rest_gallery, bench/coin_gallery): their
+// command line, and their PNG panels (a job's PNG read back as RGB and
+// box-filtered to a panel's width).
 #include "basso/io/preview.hpp"
 
 #include <png.h>
@@ -9,10 +10,28 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 namespace gallery {
 
 using basso::io::Image;
+
+/// `[OUT.png] [--dir DIR]`: where the picture goes and the runs' folder.
+struct Paths {
+    std::filesystem::path out, dir;
+};
+
+inline Paths parse_paths(int argc, char** argv, Paths defaults)
+{
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--dir" && i + 1 < argc)
+            defaults.dir = argv[++i];
+        else
+            defaults.out = a;
+    }
+    return defaults;
+}
 
 inline Image read_rgb(const std::filesystem::path& path)
 {

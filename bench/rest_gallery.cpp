@@ -42,15 +42,9 @@ std::string read_text(const fs::path& p)
 int main(int argc, char** argv)
 {
     const fs::path examples = BASSO_SOURCE_EXAMPLES_DIR;
-    fs::path out = examples.parent_path() / "docs" / "example-plaque-rest.png";
-    fs::path dir = "rest_gallery_out";
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--dir" && i + 1 < argc)
-            dir = argv[++i];
-        else
-            out = a;
-    }
+    const auto [out, dir] = gallery::parse_paths(
+        argc, argv,
+        {examples.parent_path() / "docs" / "example-plaque-rest.png", "rest_gallery_out"});
     fs::create_directories(dir);
     std::string after = read_text(examples / "plaque_rest.toml");
     for (const std::string key : {"mesh = \"", "tools = \""})
