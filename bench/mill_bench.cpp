@@ -13,6 +13,9 @@
 // pass over the whole relief, then as rest finishing after a ball 3.175
 // (rest region from the ball's opening; rest_s is its share of plan_s), on the
 // synthetic relief with fine ripples over one quarter.
+// `--surface points|triangles` (anywhere on the line) sets the surface the
+// finishing is exact for (MillJob::surface; default triangles, as basso
+// mill); every JSON line says which.
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/io/exr.hpp"
@@ -65,6 +68,14 @@ struct Case {
     bool detail = false;                 ///< synthetic(..., detail)
 };
 
+/// --surface: what every case plans on.
+toolpath::Surface g_surface = toolpath::Surface::triangles;
+
+const char* surface_name()
+{
+    return g_surface == toolpath::Surface::points ? "points" : "triangles";
+}
+
 /// The planning of examples/plaque.toml's three operations (roughing flat 3.175 at
 /// 40 %, stepdown 1, allowance 0.2; ball 3.175 finishing at stepover 0.4, 0
 /// and 90 deg) on a relief EXR (e.g. out/relief.exr of `basso run`), top at Z0.
@@ -81,6 +92,7 @@ void plaque(const std::string& exr)
     job.stepover_mm = 0.4;
     job.tolerance_mm = 0.01;
     job.stock_depth_mm = 8.0;
+    job.surface = g_surface;
     for (int op = 0; op < 2; ++op) { // as basso run: roughing is planned with the first finishing
         toolpath::MillJob j = job;
         j.angle_deg = op == 1 ? 90.0 : 0.0;
@@ -96,11 +108,12 @@ void plaque(const std::string& exr)
         const double wall = now() - t0;
         const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
         const toolpath::MillTimings& tm = plan.stats.timings;
-        std::printf("{\"bench\":\"mill\",\"case\":\"plaque-op%d\",\"rows\":%d,\"cols\":%d,"
+        std::printf("{\"bench\":\"mill\",\"case\":\"plaque-op%d\",\"surface\":\"%s\","
+                    "\"rows\":%d,\"cols\":%d,"
                     "\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"roughing_s\":%.4f,\"passes_s\":%.4f,"
                     "\"fit_s\":%.4f,\"links_s\":%.4f,\"moves\":%zu}\n",
-                    op + 1, f.rows(), f.cols(), wall, cpu, tm.roughing_s, tm.passes_s, tm.fit_s,
-                    tm.links_s, plan.stats.moves);
+                    op + 1, surface_name(), f.rows(), f.cols(), wall, cpu, tm.roughing_s,
+                    tm.passes_s, tm.fit_s, tm.links_s, plan.stats.moves);
     }
 }
 
@@ -125,6 +138,7 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
     job.finish_tool = what.cutter;
     job.stepover_mm = what.stepover_mm;
     job.tolerance_mm = 0.01;
+    job.surface = g_surface;
     job.rest.enabled = !what.rest_from.empty();
     job.rest.from = what.rest_from;
     int refine = 1;
@@ -146,14 +160,16 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
     const double t3 = now();
     const toolpath::MillTimings& tm = plan.stats.timings;
     std::printf(
-        "{\"bench\":\"mill\",\"case\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_mm\":%g,"
+        "{\"bench\":\"mill\",\"case\":\"%s\",\"surface\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_"
+        "mm\":%g,"
         "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
         "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
         "\"estimate_s\":%.4f,\"rest_s\":%.4f,\"rest_cells\":%zu,\"refine\":%d,"
         "\"line_spacing_mm\":%g,\"moves\":%zu,\"bytes\":%zu,\"lines\":%zu}\n",
-        name, rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0, tm.setup_s,
-        tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, tm.rest_s, plan.stats.rest_cells, refine,
-        plan.stats.line_spacing_mm, plan.stats.moves, files[0].text.size(), files[0].lines);
+        name, surface_name(), rows, cols, pixel, t1 - t0, t2 - t1, plan_cpu, t3 - t2, t3 - t0,
+        tm.setup_s, tm.passes_s, tm.fit_s, tm.links_s, tm.estimate_s, tm.rest_s,
+        plan.stats.rest_cells, refine, plan.stats.line_spacing_mm, plan.stats.moves,
+        files[0].text.size(), files[0].lines);
     std::filesystem::remove(exr);
 }
 
@@ -161,6 +177,23 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
 
 int main(int argc, char** argv)
 {
+    std::vector<char*> args{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--surface" && i + 1 < argc) {
+            const std::string s = argv[++i];
+            if (s != "points" && s != "triangles") {
+                std::fprintf(stderr, "mill_bench: --surface is points or triangles, not '%s'\n",
+                             s.c_str());
+                return 2;
+            }
+            g_surface = s == "points" ? toolpath::Surface::points : toolpath::Surface::triangles;
+        } else {
+            args.push_back(argv[i]);
+        }
+    }
+    argc = static_cast<int>(args.size());
+    argv = args.data();
     const std::string mode = argc > 1 ? argv[1] : "";
     Case taper;
     taper.cutter = tool::parse_cutter_spec("taper:0.5:10", "bench");
