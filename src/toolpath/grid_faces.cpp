@@ -196,8 +196,48 @@ bool GridLineScan::tabled(int b, double s0, double s1) const
     return s0 >= along(b - 1) - slack && s1 <= along(b) + slack && s0 <= s1;
 }
 
+namespace {
+
+/// An upper bound of max over u in [0, len] of c(u) - (z0 + slope u), where c
+/// is a vertex's contribution h - t(rho(u)) along the chord (concave: t of a
+/// distance is convex), from its values and one-sided slopes at the ends:
+/// under the tangent at 0 going right and the tangent at len going left.
+double vertex_over_chord(const morph::ContactProfile& prof, double h, double along_v, double dp,
+                         double s0, double len, double z0, double slope)
+{
+    const auto end = [&](double s, double dir, double& k) {
+        // Value and slope (d/du, u = s - s0) of c minus the chord at s; dir
+        // +1: the right derivative (an upper line for u >= s), -1: the left
+        // one (an upper line for u <= s). Rounded so the lines stay above.
+        const double ds = s - along_v, rho = std::sqrt(ds * ds + dp * dp);
+        const double value = h - prof.t(rho) * (1.0 - 1e-12) + 1e-12;
+        // t'(rho) is the right derivative, at least the left one (t convex):
+        // moving the tool away (rho grows) the line is exact, moving it
+        // closer the slope taken is steeper on the side that keeps it above.
+        const double tk = prof.slope(rho);
+        const double drho = rho > 0.0 ? ds / rho : dir; // d rho / du towards dir
+        k = -tk * drho - slope;
+        return value - (z0 + slope * (s - s0));
+    };
+    double k0 = 0.0, k1 = 0.0;
+    const double a = end(s0, 1.0, k0), b = end(s0 + len, -1.0, k1);
+    if (!(std::isfinite(k0) && std::isfinite(k1) && std::isfinite(a) && std::isfinite(b)))
+        return inf; // t' unbounded at a rim: no line (the caller keeps its other bound)
+    // min(a + k0 u, b + k1 (u - len)) over [0, len]: at an end or where they cross.
+    double top = std::max(std::min(a, b + k1 * -len), std::min(a + k0 * len, b));
+    if (k0 != k1) {
+        const double u = (b - a - k1 * len) / (k0 - k1);
+        if (u > 0.0 && u < len)
+            top = std::max(top, a + k0 * u);
+    }
+    // The slopes' rounding over a segment of at most a cell.
+    return top + 1e-9 * (1.0 + std::fabs(k0) + std::fabs(k1));
+}
+
+} // namespace
+
 void GridLineScan::blocks_above(int b, double s0, double s1, double level,
-                                std::vector<std::pair<int, double>>& out) const
+                                std::vector<std::pair<int, double>>& out, const Chord* chord) const
 {
     out.clear();
     if (!(m_FBtop[static_cast<std::size_t>(b)] > level))
@@ -264,10 +304,25 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                 // Over [s0, s1] only: the vertex at its own distance from it.
                 const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
                 const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
-                const double v =
-                    std::max(h - Kp[j], h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j]);
+                double slack = h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j];
+                double v = std::max(h - Kp[j], slack);
                 if (!(v > level))
                     continue;
+                if (chord && Es[j] > -std::numeric_limits<float>::infinity()) {
+                    // The slack blocks' part against the chord itself, not
+                    // its lower end: on a slope most vertices near the
+                    // contact stay under the chord all along (both bounds
+                    // hold: the lesser).
+                    const double lower = level - chord->prune;
+                    const double along_chord = vertex_over_chord(prof, h, along(c), dp, s0, s1 - s0,
+                                                                 chord->z0, chord->slope) +
+                                               Es[j] + lower;
+                    if (along_chord < slack)
+                        slack = along_chord;
+                    v = std::max(h - Kp[j], slack);
+                    if (!(v > level))
+                        continue;
+                }
                 for (int p0 : {p - 1, p}) {
                     if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
                         continue;
