@@ -72,6 +72,13 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+/// |(x, y)| without std::hypot's care for overflow (millimetres never
+/// overflow; hypot was 4 % of a 0.05 mm finishing plan, in these tables).
+inline double norm(double x, double y)
+{
+    return std::sqrt(x * x + y * y);
+}
+
 /// The gap between the intervals [a0, a1] and [b0, b1] (0 when they meet).
 double gap(double a0, double a1, double b0, double b1)
 {
@@ -127,7 +134,7 @@ void GridLineScan::face_tables()
         float* Es = m_Es.data() + static_cast<std::size_t>(jj) * width;
         for (int j = -J; j <= J; ++j) {
             const double vs = (j + 1) * px;
-            const double dv = std::hypot(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
+            const double dv = norm(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
             double kp = inf, es = -inf; // the plain blocks' least t, the slack blocks' largest E
             for (int p0 : {p - 1, p}) {
                 if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
@@ -137,7 +144,7 @@ void GridLineScan::face_tables()
                 for (int i : {j - 1, j}) {
                     const double u0 = (i + 1) * px, u1 = (i + 2) * px;
                     const double d_lo =
-                        std::hypot(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) * (1.0 - 1e-12);
+                        norm(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) * (1.0 - 1e-12);
                     if (d_lo > reach)
                         continue; // no point of the block within reach from S
                     double du = 0.0;
@@ -145,7 +152,7 @@ void GridLineScan::face_tables()
                         for (double y : {u0, u1})
                             du = std::max(du, std::fabs(x - y));
                     const double d_hi =
-                        std::hypot(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
+                        norm(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
                     // One form per block, from the block alone (a vertex may not
                     // mix them): the first where it is the tighter, roughly.
                     bool slack = false;
