@@ -160,8 +160,8 @@ void run(const char* name, int rows, int cols, double pixel, bool show_progress,
     const double t3 = now();
     const toolpath::MillTimings& tm = plan.stats.timings;
     std::printf(
-        "{\"bench\":\"mill\",\"case\":\"%s\",\"surface\":\"%s\",\"rows\":%d,\"cols\":%d,\"pixel_"
-        "mm\":%g,"
+        "{\"bench\":\"mill\",\"case\":\"%s\",\"surface\":\"%s\",\"rows\":%d,\"cols\":%d,"
+        "\"pixel_mm\":%g,"
         "\"read_s\":%.4f,\"plan_s\":%.4f,\"plan_cpu_s\":%.4f,\"write_s\":%.4f,\"total_s\":%.4f,"
         "\"setup_s\":%.4f,\"passes_s\":%.4f,\"fit_s\":%.4f,\"links_s\":%.4f,"
         "\"estimate_s\":%.4f,\"rest_s\":%.4f,\"rest_cells\":%zu,\"refine\":%d,"

@@ -3,6 +3,8 @@
 // (or by the profile's bisection), pruned by a per-block bound.
 #include "basso/morph/triangle_drop.hpp"
 
+#include "basso/core/geometry.hpp"
+
 #include "dilate.hpp"
 
 #include <algorithm>
@@ -22,20 +24,13 @@ struct P2 {
     double x = 0.0, y = 0.0;
 };
 
-/// |(x, y)| without std::hypot's care for overflow (millimetres never do):
-/// several times faster, and this is the inner loop.
-inline double norm(double x, double y)
-{
-    return std::sqrt(x * x + y * y);
-}
-
 /// Distance from point p to the segment a-b.
 double point_segment(P2 p, P2 a, P2 b)
 {
     const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
     const double u =
         l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
-    return norm(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+    return planar_length(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
 }
 
 /// Distance from the box [x0, x1] x [y0, y1] to the segment a-b: 0 when they
@@ -47,7 +42,7 @@ double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
         // Along an axis (every grid line): the gaps per axis are plain intervals.
         const double gx = std::max({0.0, x0 - std::max(a.x, b.x), std::min(a.x, b.x) - x1});
         const double gy = std::max({0.0, y0 - std::max(a.y, b.y), std::min(a.y, b.y) - y1});
-        return norm(gx, gy);
+        return planar_length(gx, gy);
     }
     double u0 = 0.0, u1 = 1.0;
     const double dx = b.x - a.x, dy = b.y - a.y;
@@ -68,7 +63,8 @@ double box_segment(double x0, double x1, double y0, double y1, P2 a, P2 b)
     if (meets && u0 <= u1)
         return 0.0;
     const auto to_box = [&](P2 p) {
-        return norm(std::max({0.0, x0 - p.x, p.x - x1}), std::max({0.0, y0 - p.y, p.y - y1}));
+        return planar_length(std::max({0.0, x0 - p.x, p.x - x1}),
+                             std::max({0.0, y0 - p.y, p.y - y1}));
     };
     return std::min({to_box(a), to_box(b), point_segment({x0, y0}, a, b),
                      point_segment({x0, y1}, a, b), point_segment({x1, y0}, a, b),
@@ -136,7 +132,7 @@ public:
         };
         double best = minus_inf;
         for (int i = 0; i < 3; ++i) {
-            const double d = norm(p[i].x, p[i].y);
+            const double d = planar_length(p[i].x, p[i].y);
             if (d <= m_r * (1.0 + 1e-12) && z[i] - m_p.t(d) > best) {
                 best = z[i] - m_p.t(d);
                 at = p[i];
@@ -163,7 +159,7 @@ private:
     /// the disk clamped into the segment (concave along the line).
     double edge(P2 a, double za, P2 b, double zb, P2& at) const
     {
-        const double dx = b.x - a.x, dy = b.y - a.y, len = norm(dx, dy);
+        const double dx = b.x - a.x, dy = b.y - a.y, len = planar_length(dx, dy);
         if (len == 0.0)
             return minus_inf;
         const double ex = dx / len, ey = dy / len;
@@ -177,7 +173,7 @@ private:
         const double m = (zb - za) / len;
         const double s = m_p.along_line(m, q, w, lo, hi);
         at = {a.x + (s - sa) * ex, a.y + (s - sa) * ey};
-        return za + (s - sa) * m - m_p.t(norm(s, q));
+        return za + (s - sa) * m - m_p.t(planar_length(s, q));
     }
 
     /// The facet's interior: the point d* uphill of the axis (the axis on a
@@ -193,7 +189,7 @@ private:
             return minus_inf;
         const double dz1 = z[1] - z[0], dz2 = z[2] - z[0];
         const double gx = (dz1 * vy - dz2 * uy) / det, gy = (dz2 * ux - dz1 * vx) / det;
-        const double g = norm(gx, gy);
+        const double g = planar_length(gx, gy);
         double x = 0.0, y = 0.0, d = 0.0;
         if (g > 0.0) {
             d = m_p.along_ray(g);
@@ -353,7 +349,7 @@ double TriangleDrop::solve_face(const Face& f, double x, double y, double& gx, d
         // strictly within reach) g is too, with the same gradient
         // t'(rho) (q* - p) / rho. Else NaN: no gradient.
         gx = gy = std::numeric_limits<double>::quiet_NaN();
-        const double rho = norm(at.x, at.y);
+        const double rho = planar_length(at.x, at.y);
         if (v > minus_inf && m_smooth && rho < m_profile.radius() * (1.0 - 1e-6)) {
             const double k = rho > 0.0 ? m_profile.slope(rho) : 0.0;
             if (rho == 0.0 || k == 0.0) {
@@ -434,7 +430,7 @@ double TriangleDrop::block_tangent(int r, int c, double px, double py, double ex
     const HeightField& fld = *m_field;
     const double x0 = fld.x_of(c), x1 = fld.x_of(c + 1), yn = fld.y_of(r), ys = fld.y_of(r + 1);
     const double cx = 0.5 * (x0 + x1), cy = 0.5 * (yn + ys);
-    const double wx = cx - px, wy = cy - py, d = norm(wx, wy);
+    const double wx = cx - px, wy = cy - py, d = planar_length(wx, wy);
     if (!(d < m_profile.radius() * (1.0 - 1e-9)))
         return std::numeric_limits<double>::infinity();
     // phi(q, s) = t(|q - p - s e|) >= t(d) + k u . ((q - c) - s e), u = (c - p) / d,
@@ -476,7 +472,7 @@ TriangleDrop::Segment TriangleDrop::segment(double ax, double ay, double bx, dou
     g.z0 = z0;
     g.z1 = z1;
     g.prune = prune;
-    g.len = norm(bx - ax, by - ay);
+    g.len = planar_length(bx - ax, by - ay);
     g.ex = g.len > 0.0 ? (bx - ax) / g.len : 1.0;
     g.ey = g.len > 0.0 ? (by - ay) / g.len : 0.0;
     g.mx = 0.5 * (ax + bx);
@@ -645,7 +641,7 @@ double TriangleDrop::segment_bound(double ax, double ay, double bx, double by, d
     const double reach = m_profile.radius();
     const Box b = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
                               std::max(ax, bx) + reach, std::max(ay, by) + reach);
-    const double len = norm(bx - ax, by - ay);
+    const double len = planar_length(bx - ax, by - ay);
     const double ux = len > 0.0 ? (bx - ax) / len : 0.0, uy = len > 0.0 ? (by - ay) / len : 0.0;
     // Secant length (mm) standing in for a tangent (as GridLineScan's).
     constexpr double e = 1e-6;

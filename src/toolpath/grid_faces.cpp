@@ -37,6 +37,8 @@
 // h - K(v) at one of them). Only those blocks are solved or bounded.
 #include "basso/toolpath/grid_line_scan.hpp"
 
+#include "basso/core/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -71,13 +73,6 @@ row_bounds(const float* row, int n, const float* K, int J, float* out)
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-/// |(x, y)| without std::hypot's care for overflow (millimetres never
-/// overflow; hypot was 4 % of a 0.05 mm finishing plan, in these tables).
-inline double norm(double x, double y)
-{
-    return std::sqrt(x * x + y * y);
-}
 
 /// The gap between the intervals [a0, a1] and [b0, b1] (0 when they meet).
 double gap(double a0, double a1, double b0, double b1)
@@ -134,7 +129,7 @@ void GridLineScan::face_tables()
         float* Es = m_Es.data() + static_cast<std::size_t>(jj) * width;
         for (int j = -J; j <= J; ++j) {
             const double vs = (j + 1) * px;
-            const double dv = norm(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
+            const double dv = planar_length(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
             double kp = inf, es = -inf; // the plain blocks' least t, the slack blocks' largest E
             for (int p0 : {p - 1, p}) {
                 if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
@@ -144,7 +139,8 @@ void GridLineScan::face_tables()
                 for (int i : {j - 1, j}) {
                     const double u0 = (i + 1) * px, u1 = (i + 2) * px;
                     const double d_lo =
-                        norm(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) * (1.0 - 1e-12);
+                        planar_length(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) *
+                        (1.0 - 1e-12);
                     if (d_lo > reach)
                         continue; // no point of the block within reach from S
                     double du = 0.0;
@@ -152,7 +148,7 @@ void GridLineScan::face_tables()
                         for (double y : {u0, u1})
                             du = std::max(du, std::fabs(x - y));
                     const double d_hi =
-                        norm(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
+                        planar_length(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
                     // One form per block, from the block alone (a vertex may not
                     // mix them): the first where it is the tighter, roughly.
                     bool slack = false;
@@ -216,7 +212,7 @@ double vertex_over_chord(const morph::ContactProfile& prof, double h, double alo
         // Value and slope (d/du, u = s - s0) of c minus the chord at s; dir
         // +1: the right derivative (an upper line for u >= s), -1: the left
         // one (an upper line for u <= s). Rounded so the lines stay above.
-        const double ds = s - along_v, rho = std::sqrt(ds * ds + dp * dp);
+        const double ds = s - along_v, rho = planar_length(ds, dp);
         const double value = h - prof.t(rho) * (1.0 - 1e-12) + 1e-12;
         // t'(rho) is the right derivative, at least the left one (t convex):
         // moving the tool away (rho grows) the line is exact, moving it
@@ -244,7 +240,8 @@ double vertex_over_chord(const morph::ContactProfile& prof, double h, double alo
 } // namespace
 
 void GridLineScan::blocks_above(int b, double s0, double s1, double level,
-                                std::vector<std::pair<int, double>>& out, const Chord* chord) const
+                                std::vector<std::pair<int, double>>& out,
+                                const morph::TriangleDrop::Segment* chord) const
 {
     out.clear();
     if (!(m_FBtop[static_cast<std::size_t>(b)] > level))
@@ -320,7 +317,7 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                     // its lower end: on a slope most vertices near the
                     // contact stay under the chord all along (both bounds
                     // hold: the lesser).
-                    const double lower = level - chord->prune;
+                    const double lower = std::min(chord->z0, chord->z1);
                     const double along_chord = vertex_over_chord(prof, h, along(c), dp, s0, s1 - s0,
                                                                  chord->z0, chord->slope) +
                                                Es[j] + lower;

@@ -98,8 +98,7 @@ double GridLineScan::face_dip(double s0, double z0, double s1, double z1, double
     // chord's lower end plus `prune` (the chord is above that end).
     const morph::TriangleDrop::Segment seg = m_tri->segment(a.x, a.y, b.x, b.y, z0, z1, prune);
     thread_local std::vector<std::pair<int, double>> blocks;
-    const Chord chord{z0, seg.slope, prune};
-    blocks_above(br, s0, s1, seg.low, blocks, &chord);
+    blocks_above(br, s0, s1, seg.low, blocks, &seg);
     double worst = minus_inf;
     for (const auto& kb : blocks) {
         int r = 0, c = 0;

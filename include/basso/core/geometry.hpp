@@ -4,6 +4,8 @@
 /// G-code parser (and through the parser the simulator). Millimetres, machine
 /// coordinates (X east, Y north, Z up). linearize.hpp turns the curves into
 /// lines and measures them.
+#include <cmath>
+
 namespace basso {
 
 /// A point or offset in mm.
@@ -16,6 +18,14 @@ struct Vec3 {
 
 /// Euclidean distance |b - a|.
 double distance(const Vec3& a, const Vec3& b) noexcept;
+
+/// |(x, y)| of millimetre values: a plain sqrt, without std::hypot's guard
+/// against overflow that such values never need (several times faster in the
+/// drop-cutters' inner loops on triangles).
+inline double planar_length(double x, double y) noexcept
+{
+    return std::sqrt(x * x + y * y);
+}
 
 /// The arc plane, as G17 / G18 / G19. Each plane has axes (u, v, w) with
 /// u x v = w (right-handed): xy = (X, Y, Z), zx = (Z, X, Y), yz = (Y, Z, X).

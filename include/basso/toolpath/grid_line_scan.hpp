@@ -100,18 +100,15 @@ private:
     // an upper bound of every face with a vertex in that row, anywhere in the
     // bracket, as max over the row's vertices of h - K[column - b].
     void face_tables();
-    /// A chord over [s0, s1]: z0 at s0, rising by `slope` per mm.
-    struct Chord {
-        double z0, slope, prune;
-    };
     /// The blocks (p0 * n + a0: lines p0, p0 + 1, along a0, a0 + 1) whose faces
     /// may beat `level` somewhere on [s0, s1] (inside bracket b), each once
     /// with an upper bound of its faces there, into `out`, highest bound first.
-    /// With `chord` (level = its lower end + prune): those whose faces may get
-    /// more than prune above the chord, each with a bound of how far, found
-    /// per vertex against the chord itself rather than its lower end.
+    /// With `chord`, the chord over [s0, s1] (level = its `low`): those whose
+    /// faces may get more than its prune above it, found per vertex against
+    /// the chord itself rather than its lower end.
     void blocks_above(int b, double s0, double s1, double level,
-                      std::vector<std::pair<int, double>>& out, const Chord* chord = nullptr) const;
+                      std::vector<std::pair<int, double>>& out,
+                      const morph::TriangleDrop::Segment* chord = nullptr) const;
     /// Whether [s0, s1] lies in bracket b (1..n-1) and the face tables cover it.
     bool tabled(int b, double s0, double s1) const;
     void field_block(int block, int& r, int& c) const;
