@@ -38,9 +38,10 @@ basso_module(gcode DEPS basso::core basso::toolpath basso::gcode_parse
 basso_module(sim DEPS basso::core basso::tool basso::gcode_parse PRIVATE_DEPS OpenMP::OpenMP_CXX)
 # The sweep's cell loop (Sweeper::lowest_tips_row) vectorizes without errno
 # (its square roots are of values clamped at 0) and FP traps (its selects);
-# neither changes a result.
+# neither changes a result. No FMA contraction: its AVX2 / AVX-512 clones
+# give the very results of the default build.
 set_source_files_properties(sim/sweep.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-math-errno;-fno-trapping-math")
+                            "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # The command-line tool: the only target that links CLI11.
 file(GLOB basso_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -48,6 +48,40 @@ void cap_y_range(double cy, double rho, double mx, double my, double d, double& 
         lo = cy - d * my - h;
 }
 
+// Sweeper::lowest_tips_row for a ball on a move of non-zero length: its
+// closed form, with selects instead of branches so that the loop vectorizes
+// (sweep.cpp is built without errno and traps), cloned per instruction set
+// because it is most of a finishing simulation (x86-64; elsewhere the
+// compiler's own target).
+#if defined(__x86_64__) && defined(__GNUC__)
+#define BASSO_SWEEP_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define BASSO_SWEEP_CLONES
+#endif
+BASSO_SWEEP_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, double y,
+                                      double x_first, double step, int n, double* out)
+{
+    // Locals, so that the stores to out cannot alias them.
+    auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
+    auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
+    const double r2 = radius * radius;
+    const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
+    const double dy = y - f.y0;
+    const double dx0 = x_first - f.x0;
+    const double sign = slope > 0.0 ? -f.ball_factor : f.ball_factor;
+    for (int i = 0; i < n; ++i) {
+        const double dx = dx0 + i * step;
+        const double along = dx * ux + dy * uy;
+        const double v = dy * ux - dx * uy;
+        const double v2 = v * v;
+        const double w = std::sqrt(max(0.0, r2 - v2));
+        const double lo = max(-along, -w), hi = min(length - along, w);
+        const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
+        const double z = z0 + slope * (along + a) + radius - std::sqrt(max(0.0, r2 - a * a - v2));
+        out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
+    }
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -281,26 +315,7 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
             out[i] = lowest_tip(f, x_first + i * step, y);
         return;
     }
-    // Locals, so that the stores to out cannot alias them, and selects without
-    // branches: the loop vectorizes (sweep.cpp is built without errno and traps).
-    auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
-    auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
-    const double radius = m_radius, r2 = radius * radius;
-    const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
-    const double dy = y - f.y0;
-    const double dx0 = x_first - f.x0;
-    const double sign = slope > 0.0 ? -f.ball_factor : f.ball_factor;
-    for (int i = 0; i < n; ++i) {
-        const double dx = dx0 + i * step;
-        const double along = dx * ux + dy * uy;
-        const double v = dy * ux - dx * uy;
-        const double v2 = v * v;
-        const double w = std::sqrt(max(0.0, r2 - v2));
-        const double lo = max(-along, -w), hi = min(length - along, w);
-        const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
-        const double z = z0 + slope * (along + a) + radius - std::sqrt(max(0.0, r2 - a * a - v2));
-        out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
-    }
+    ball_tips_row(m_radius, f, y, x_first, step, n, out);
 }
 
 double Sweeper::reach(double depth) const
