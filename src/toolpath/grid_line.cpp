@@ -277,7 +277,7 @@ void GridLineScan::row_range(int jj, int b, int& lo, int& hi) const
     hi = std::min(hi, n - 1);
 }
 
-GridLineScan::Hit GridLineScan::at(double s) const
+GridLineScan::Hit GridLineScan::at(double s, double lift) const
 {
     const int b = bracket_of(s);
     const int first = m_top[static_cast<std::size_t>(b)];
@@ -296,15 +296,30 @@ GridLineScan::Hit GridLineScan::at(double s) const
         if (tabled(b, s, s)) {
             thread_local std::vector<std::pair<int, double>> blocks;
             // Faces that cannot beat the vertices by more than the bounds'
-            // rounding are not solved (TriangleDrop::bound_tie).
-            constexpr double tie = morph::TriangleDrop::bound_tie;
-            blocks_above(b, s, s, best.z + tie, blocks);
+            // rounding (TriangleDrop::bound_tie), or by more than the lift
+            // allowed, are not solved.
+            const double skip = std::max(morph::TriangleDrop::bound_tie, lift);
+            blocks_above(b, s, s, best.z + skip, blocks);
             for (const auto& [k, top] : blocks) {
-                if (!(top > c.z + tie)) // highest bound first: no later block beats c
+                if (!(top > c.z + skip)) // highest bound first: no later block beats c
                     break;
                 int r = 0, col = 0;
                 field_block(k, r, col);
                 m_tri->above_block(r, col, q.x, q.y, c);
+            }
+            if (lift > morph::TriangleDrop::bound_tie) {
+                // Every face left is under c.z + lift and under the
+                // bracket's largest bound: z over them all.
+                const double top = std::min(c.z + lift, m_FBtop[static_cast<std::size_t>(b)]);
+                if (top > c.z) {
+                    if (c.face.r >= 0) {
+                        best.face = c.face;
+                        best.z = c.z;
+                    }
+                    best.lift = top - best.z;
+                    best.z = top;
+                    return best;
+                }
             }
         } else {
             c = m_tri->above(q.x, q.y, best.z);

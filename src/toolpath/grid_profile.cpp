@@ -186,18 +186,26 @@ double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h
 double GridLineScan::rise_bound(double s0, const Hit& h0, double s1, const Hit& h1) const
 {
     // drop >= each end's winning cell, which is concave: above the line
-    // through its values at s0 and s1. chord - that line is linear: 0 at its
-    // own end, alpha (beta) at the other; the lower of the two peaks where
-    // they cross, at alpha * beta / (alpha + beta).
+    // through its values at s0 and s1. chord - that line is linear: the
+    // end's lift at its own end, alpha (beta) at the other; the lower of the
+    // two lines is highest at an end or where they cross.
     const double f01 = winner(h0, s1); // what wins at s0, seen at s1
     const double f10 = winner(h1, s0);
     const double alpha = f01 > minus_inf ? std::max(0.0, h1.z - f01) : plus_inf;
     const double beta = f10 > minus_inf ? std::max(0.0, h0.z - f10) : plus_inf;
+    const double l0 = h0.lift, l1 = h1.lift;
     if (alpha == plus_inf)
-        return beta;
+        return beta == plus_inf ? plus_inf : std::max(beta, l1);
     if (beta == plus_inf)
-        return alpha;
-    return alpha + beta > 0.0 ? alpha * beta / (alpha + beta) : 0.0;
+        return std::max(l0, alpha);
+    // chord - line 0 runs l0 -> alpha, chord - line 1 beta -> l1.
+    const double d0 = l0 - beta, d1 = alpha - l1; // line 0 minus line 1 at either end
+    double worst = std::max(std::min(l0, beta), std::min(alpha, l1));
+    if ((d0 < 0.0 && d1 > 0.0) || (d0 > 0.0 && d1 < 0.0)) {
+        const double u = d0 / (d0 - d1);
+        worst = std::max(worst, l0 + (alpha - l0) * u);
+    }
+    return worst;
 }
 
 namespace {
@@ -246,7 +254,7 @@ struct GridRefiner {
             return;
         }
         const double sm = 0.5 * (s0 + s1);
-        const Hit hm = line.at(sm);
+        const Hit hm = line.at(sm, p.lift_mm);
         refine(s0, h0, sm, hm, depth + 1);
         refine(sm, hm, s1, h1, depth + 1);
     }
@@ -262,7 +270,7 @@ std::vector<Vec3> GridRaster::profile_at(double perp_mm, double s_from, double s
     const double s_lo = std::min(s_from, s_to), s_hi = std::max(s_from, s_to);
     std::vector<Vec3> out;
     GridRefiner refiner{line, params, out};
-    GridLineScan::Hit h0 = line.at(s_lo);
+    GridLineScan::Hit h0 = line.at(s_lo, params.lift_mm);
     out.push_back(line.point(s_lo, h0.z));
     if (s_hi > s_lo) {
         // Base samples: every cell centre strictly inside, then the far end,
@@ -273,12 +281,12 @@ std::vector<Vec3> GridRaster::profile_at(double perp_mm, double s_from, double s
             const double s1 = line.along(a);
             if (!(s1 > s0))
                 continue;
-            const GridLineScan::Hit h1 = line.at(s1);
+            const GridLineScan::Hit h1 = line.at(s1, params.lift_mm);
             refiner.refine(s0, h0, s1, h1, 0);
             s0 = s1;
             h0 = h1;
         }
-        refiner.refine(s0, h0, s_hi, line.at(s_hi), 0);
+        refiner.refine(s0, h0, s_hi, line.at(s_hi, params.lift_mm), 0);
     }
     if (reverse)
         std::reverse(out.begin(), out.end());

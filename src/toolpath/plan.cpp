@@ -66,6 +66,7 @@ ProfileParams profile_params(double tolerance_mm, double step_mm)
     p.step_mm = step_mm;
     p.below_mm = 0.03 * tolerance_mm;
     p.above_mm = 0.3 * tolerance_mm;
+    p.lift_mm = 0.1 * tolerance_mm; // a third of above_mm
     p.min_step_mm = std::min(0.002, step_mm / 4);
     return p;
 }

@@ -54,19 +54,20 @@ std::vector<Pass> grid_raster(const DropCutter& drop, double angle, double tol)
 namespace {
 
 /// Grid lines on and between rows of `relief` (triangles, margin `margin`):
-/// every height equals DropCutter::at, every chord that fits lies within
-/// its bound of 64 samples of the triangle drop, and some chords fit.
+/// every height equals DropCutter::at (with `lift`: at or at most `lift`
+/// above it), every chord that fits lies within its bound of 64 samples of
+/// the triangle drop, and some chords fit.
 void check_grid_lines(const HeightField& relief, const tool::Cutter& cutter, std::uint32_t seed,
-                      GridAxis axis, double margin)
+                      GridAxis axis, double margin, double lift)
 {
     const DropCutter drop(relief, cutter, margin, Surface::triangles);
     const GridRaster grid(drop, axis);
-    INFO(cutter.describe() << " seed " << seed << " pixel " << relief.pixel());
+    INFO(cutter.describe() << " seed " << seed << " pixel " << relief.pixel() << " lift " << lift);
     const double perp_len = axis == GridAxis::x ? relief.height_mm() : relief.width_mm();
     const int n = axis == GridAxis::x ? relief.cols() : relief.rows();
     std::mt19937 rng(seed + 20);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    int fitting = 0, checked = 0;
+    int fitting = 0, checked = 0, lifted = 0;
     for (int k = 0; k < 5; ++k) {
         // Lines on a row of centres and between rows.
         const double perp = k == 0 ? grid.line_coord(n / 3) : perp_len * u(rng);
@@ -83,9 +84,17 @@ void check_grid_lines(const HeightField& relief, const tool::Cutter& cutter, std
                 if (!(s1 > s0))
                     continue;
             }
-            const GridLineScan::Hit h0 = line.at(s0), h1 = line.at(s1);
+            const GridLineScan::Hit h0 = line.at(s0, lift), h1 = line.at(s1, lift);
             const auto [x0, y0] = xy(s0);
-            REQUIRE(h0.z == drop.at(x0, y0));
+            const double exact = drop.at(x0, y0);
+            if (lift == 0.0) {
+                REQUIRE(h0.z == exact);
+            } else {
+                REQUIRE(h0.z >= exact);
+                REQUIRE(h0.z <= exact + lift + 1e-12);
+                REQUIRE(h0.lift <= lift + 1e-12);
+                lifted += h0.z > exact;
+            }
             for (double prune : {0.0003, 0.003, 0.03}) {
                 const double bound = line.dip_bound(s0, h0, s1, h1, prune);
                 const double rise = line.rise_bound(s0, h0, s1, h1);
@@ -107,9 +116,11 @@ void check_grid_lines(const HeightField& relief, const tool::Cutter& cutter, std
             }
         }
     }
-    INFO(fitting << " of " << checked << " chords fit");
+    INFO(fitting << " of " << checked << " chords fit, " << lifted << " samples lifted");
     CHECK(fitting > checked / 10);
     CHECK(fitting < checked);
+    if (lift > 0.0)
+        CHECK(lifted > 0); // the bounded faces are exercised, not only solved ones
 }
 
 } // namespace
@@ -119,7 +130,10 @@ TEST_CASE("grid line on triangles: exact heights, chord bounds hold against dens
     const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
     const std::uint32_t seed = GENERATE(1u, 2u);
     const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
-    check_grid_lines(test::faceted_relief(seed, 30, 34, 0.13), cutter, seed, axis, 0.0);
+    // lift 0.001: faces within a micrometre of the vertices are bounded, not
+    // solved (ProfileParams::lift_mm, 0.1 of the 0.01 mm tolerance).
+    const double lift = GENERATE(0.0, 0.001);
+    check_grid_lines(test::faceted_relief(seed, 30, 34, 0.13), cutter, seed, axis, 0.0, lift);
 }
 
 TEST_CASE("grid line on triangles, fine cells and steep walls: the face tables miss no face")
@@ -129,7 +143,8 @@ TEST_CASE("grid line on triangles, fine cells and steep walls: the face tables m
     const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.7)));
     const std::uint32_t seed = GENERATE(3u, 4u);
     const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
-    check_grid_lines(test::faceted_relief(seed, 40, 36, 0.05), cutter, seed, axis, 0.001);
+    const double lift = GENERATE(0.0, 0.001);
+    check_grid_lines(test::faceted_relief(seed, 40, 36, 0.05), cutter, seed, axis, 0.001, lift);
 }
 
 TEST_CASE("grid rasters on triangles keep the rule and planned on points would not")

@@ -46,8 +46,9 @@ public:
     /// X for Axis::y; any value, on a row / column of cell centres or not)
     /// from along-coordinate s_from to s_to (mm; X for Axis::x, Y for
     /// Axis::y; either order): the points drop_profile would give (same
-    /// ProfileParams meaning), z exact at every point, in order from s_from
-    /// to s_to. Samples at both ends and at the along-coordinate of every
+    /// ProfileParams meaning), z exact at every point (on triangles with
+    /// params.lift_mm > 0: exact or at most lift_mm above, never below), in
+    /// order from s_from to s_to. Samples at both ends and at the along-coordinate of every
     /// cell centre in between, bisected where the chord might leave the
     /// bounds. Cost: the line's length times the cutter's footprint in cells.
     std::vector<Vec3> profile_at(double perp_mm, double s_from, double s_to,

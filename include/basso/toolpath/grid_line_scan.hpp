@@ -37,6 +37,9 @@ public:
         double z = minus_inf;
         int p = -1, a = -1;
         morph::TriangleDrop::Face face; ///< Surface::triangles: the face that wins, if one does
+        /// z stands this far above what wins (the cell or face): at(s, lift)
+        /// may place z up to `lift` above the drop-cutter, never below it.
+        double lift = 0.0;
     };
 
     /// The line at fixed coordinate perp_mm (GridRaster::profile_at).
@@ -48,7 +51,10 @@ public:
     /// b = n: beyond the first / last centre). No cell's column lies inside.
     int bracket_of(double s) const;
     /// The exact drop-cutter at s (equal to DropCutter::at at that point).
-    Hit at(double s) const;
+    /// With lift > 0 on triangles: z is the drop-cutter or at most `lift`
+    /// above it (faces that cannot beat the vertices by more are bounded,
+    /// not solved), and Hit::lift says how far above what wins it stands.
+    Hit at(double s, double lift = 0.0) const;
     /// A cell's contribution h - t at s; -inf out of reach (p = -1: the floor).
     double contribution(int p, int a, double s) const;
     /// The contribution at s of what wins in `h` (its face, else its cell):

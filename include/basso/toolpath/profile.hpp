@@ -14,6 +14,11 @@ struct ProfileParams {
     double below_mm = 0.0005;   ///< the chord may lie this far below the drop-cutter at a midpoint
     double above_mm = 0.003;    ///< ... and this far above it
     double min_step_mm = 0.002; ///< no bisection below this spacing
+    /// GridRaster::profile_at on triangles: a sample may stand this far above
+    /// the drop-cutter, so that faces that cannot beat the vertices by more
+    /// are not solved (at 0.05 mm cells, a ball's whole convexity gap). It is
+    /// part of above_mm: the chord checks count it. 0: every sample exact.
+    double lift_mm = 0.0;
 };
 
 /// CL points (x, y, z) from (ax, ay) to (bx, by): z = DropCutter::at(x, y)
