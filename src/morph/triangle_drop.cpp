@@ -299,11 +299,22 @@ struct SolveCache {
         std::uint64_t bx = 0, by = 0;
         std::memcpy(&bx, &x, sizeof bx);
         std::memcpy(&by, &y, sizeof by);
-        std::uint64_t h = static_cast<std::uint64_t>(r) * 0x9E3779B97F4A7C15ull ^
-                          static_cast<std::uint64_t>(c) * 0xC2B2AE3D27D4EB4Full ^
-                          static_cast<std::uint64_t>(k) ^ bx * 0x165667B19E3779F9ull ^
-                          (by + 0x27D4EB2F165667C5ull) * 0x85EBCA77C2B2AE63ull;
-        h ^= h >> 29;
+        // Whole-word mixes (murmur3's finalizer): the coordinates of cell
+        // centres are short binary fractions, their low bits all zero, so a
+        // product alone would send one face at every x to one slot.
+        const auto mix = [](std::uint64_t h) {
+            h ^= h >> 33;
+            h *= 0xFF51AFD7ED558CCDull;
+            h ^= h >> 33;
+            h *= 0xC4CEB9FE1A85EC53ull;
+            h ^= h >> 33;
+            return h;
+        };
+        const std::uint64_t face =
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(r)) << 32) ^
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c)) << 2) ^
+            static_cast<std::uint64_t>(k);
+        const std::uint64_t h = mix(mix(mix(face) ^ bx) ^ by);
         return static_cast<std::size_t>(h) & (size - 1);
     }
 };
