@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -180,8 +181,10 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     std::vector<float> w(n, 1.0f), w_coarse(static_cast<std::size_t>(cr) * cc, 1.0f);
     HeightField t = ordinary;
     const auto compose = [&] {
+        float* out = t.heights().data();
+#pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k)
-            t.heights()[k] = mask[k] ? base[k] + w[k] * (boosted[k] - base[k]) : 0.0f;
+            out[k] = mask[k] ? base[k] + w[k] * (boosted[k] - base[k]) : 0.0f;
     };
     compose();
     std::vector<float> share;
@@ -213,12 +216,19 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     for (std::size_t k = 0; k < n; ++k)
         if (mask[k] && (!any || base[k] < base_min))
             base_min = base[k], any = true;
+    // (Up to 14 rounds over every cell: on all threads, the range with them.)
     const auto stretched_range = [&](double stretch) {
+        float* out = t.heights().data();
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
         for (std::size_t k = 0; k < n; ++k)
-            if (mask[k])
-                t.heights()[k] = static_cast<float>(base_min + (base[k] - base_min) * stretch +
-                                                    w[k] * (boosted[k] - base[k]));
-        return static_cast<double>(t.foreground_range().span());
+            if (mask[k]) {
+                out[k] = static_cast<float>(base_min + (base[k] - base_min) * stretch +
+                                            w[k] * (boosted[k] - base[k]));
+                lo = std::min(lo, out[k]);
+                hi = std::max(hi, out[k]);
+            }
+        return lo > hi ? 0.0 : static_cast<double>(hi - lo); // Range::span
     };
     // The range grows about linearly with the stretch: secant steps.
     const double want = s.relief.output_range;
