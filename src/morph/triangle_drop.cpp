@@ -131,12 +131,16 @@ public:
             return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
         };
         double best = minus_inf;
+        // The vertices first: an edge whose best point is at an end, or
+        // whose bound cannot beat them, is then not solved (edge()).
         for (int i = 0; i < 3; ++i) {
             const double d = planar_length(p[i].x, p[i].y);
             if (d <= m_r * (1.0 + 1e-12) && z[i] - m_p.t(d) > best) {
                 best = z[i] - m_p.t(d);
                 at = p[i];
             }
+        }
+        for (int i = 0; i < 3; ++i) {
             const P2 a = p[i], b = p[(i + 1) % 3], o = p[(i + 2) % 3];
             if (has_free) {
                 const double side = cross(a, b, o), xs = cross(a, b, free);
@@ -144,7 +148,7 @@ public:
                     (side < 0.0 && xs < -1e-12 * std::fabs(side)))
                     continue; // x* strictly on the triangle's side of this edge
             }
-            const double v = edge(a, z[i], b, z[(i + 1) % 3], q);
+            const double v = edge(a, z[i], b, z[(i + 1) % 3], q, best);
             if (v > best) {
                 best = v;
                 at = q;
@@ -156,8 +160,10 @@ public:
 private:
     /// The segment a-b: its line at distance q from the axis, the foot of the
     /// perpendicular at s = 0, a at s = sa; the best point of the chord of
-    /// the disk clamped into the segment (concave along the line).
-    double edge(P2 a, double za, P2 b, double zb, P2& at) const
+    /// the disk clamped into the segment (concave along the line). -inf
+    /// where it cannot beat `best`, the ends' value (the vertices, within
+    /// reach: the caller has counted them).
+    double edge(P2 a, double za, P2 b, double zb, P2& at, double best) const
     {
         const double dx = b.x - a.x, dy = b.y - a.y, len = planar_length(dx, dy);
         if (len == 0.0)
@@ -171,9 +177,34 @@ private:
         if (lo > hi)
             return minus_inf;
         const double m = (zb - za) / len;
+        if (lo == sa && hi == sa + len && best > minus_inf &&
+            edge_below(sa, len, q, za, zb, m, best))
+            return minus_inf;
         const double s = m_p.along_line(m, q, w, lo, hi);
         at = {a.x + (s - sa) * ex, a.y + (s - sa) * ey};
         return za + (s - sa) * m - m_p.t(planar_length(s, q));
+    }
+
+    /// Whether f(s) = za + (s - sa) m - t(|(s, q)|) on [sa, sa + len], both
+    /// ends strictly within reach and off the axis, stays at or below
+    /// `best`: f is concave, so its slope at the ends says whether its
+    /// maximum is an end (then a vertex, already in best), and their
+    /// tangents bound it (they cross above its maximum). This spares most
+    /// edges' Newton solve (the rim margin's, a bull's, a tapered ball's).
+    bool edge_below(double sa, double len, double q, double za, double zb, double m,
+                    double best) const
+    {
+        const double sb = sa + len;
+        const double ra = planar_length(sa, q), rb = planar_length(sb, q);
+        const double inside = m_r * (1.0 - 1e-9);
+        if (!(ra > 0.0 && rb > 0.0 && ra < inside && rb < inside))
+            return false;
+        const double ka = m - m_p.slope(ra) * (sa / ra), kb = m - m_p.slope(rb) * (sb / rb);
+        if (!(ka > 0.0) || !(kb < 0.0))
+            return true; // monotone along the edge: its best is an end
+        const double fa = za - m_p.t(ra), fb = zb - m_p.t(rb);
+        const double cross = (fb - fa + ka * sa - kb * sb) / (ka - kb);
+        return fa + ka * (cross - sa) + 1e-12 <= best;
     }
 
     /// The facet's interior: the point d* uphill of the axis (the axis on a
