@@ -1,5 +1,7 @@
 #include "basso/toolpath/grid_line.hpp"
 
+#include "basso/core/simd_clones.hpp"
+
 #include "basso/toolpath/grid_line_scan.hpp"
 
 #include <algorithm>
@@ -17,8 +19,8 @@ namespace detail {
 /// A by two cells for ties the float scan decided by rounding
 /// (GridLineScan::row_range). Built for every vector width the processor
 /// has: this scan is most of the work of a grid line.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void
-row_maxima(const float* row, int n, int a0, int a1, const float* lift, int w, float* F, float* A)
+BASSO_SIMD_CLONES void row_maxima(const float* row, int n, int a0, int a1, const float* lift, int w,
+                                  float* F, float* A)
 {
     for (int a = a0; a < a1; ++a) {
         F[a] = -std::numeric_limits<float>::infinity();
@@ -293,6 +295,7 @@ GridLineScan::Hit GridLineScan::at(double s, double lift) const
         // bracket the row tables cover, only the blocks they let through.
         const Vec3 q = point(s, 0.0);
         morph::TriangleDrop::Contact c{best.z, {}};
+        double unsolved = minus_inf; // a bound of the faces left unsolved for the lift
         if (tabled(b, s, s)) {
             thread_local std::vector<std::pair<int, double>> blocks;
             // Faces that cannot beat the vertices by more than the bounds'
@@ -307,26 +310,20 @@ GridLineScan::Hit GridLineScan::at(double s, double lift) const
                 field_block(k, r, col);
                 m_tri->above_block(r, col, q.x, q.y, c);
             }
-            if (lift > morph::TriangleDrop::bound_tie) {
-                // Every face left is under c.z + lift and under the
-                // bracket's largest bound: z over them all.
-                const double top = std::min(c.z + lift, m_FBtop[static_cast<std::size_t>(b)]);
-                if (top > c.z) {
-                    if (c.face.r >= 0) {
-                        best.face = c.face;
-                        best.z = c.z;
-                    }
-                    best.lift = top - best.z;
-                    best.z = top;
-                    return best;
-                }
-            }
+            // Every face left is under c.z + lift and under the bracket's
+            // largest bound: with a lift, z over them all.
+            if (lift > morph::TriangleDrop::bound_tie)
+                unsolved = std::min(c.z + lift, m_FBtop[static_cast<std::size_t>(b)]);
         } else {
             c = m_tri->above(q.x, q.y, best.z);
         }
         if (c.face.r >= 0) {
             best.z = c.z;
             best.face = c.face;
+        }
+        if (unsolved > best.z) {
+            best.lift = unsolved - best.z;
+            best.z = unsolved;
         }
     }
     if (!std::isfinite(best.z))
