@@ -3,6 +3,7 @@
 #include "envelope.hpp"
 
 #include "basso/core/error.hpp"
+#include "basso/core/simd_clones.hpp"
 
 #include <omp.h>
 
@@ -113,9 +114,9 @@ void chunk_minima(const Plan& plan, int y0, int y_begin, int y_end, int pad, int
 /// would be compared by, so a skipped source could not have won. live[c]
 /// (c from -reach_chunks, as bounds; zero on entry) = 1 where some block
 /// fails the test.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void
-skip_blocks(const float* maxima, int blocks, const float* bounds, const float* lift,
-            int reach_chunks, std::uint8_t* skip, std::uint8_t* live)
+BASSO_SIMD_CLONES void skip_blocks(const float* maxima, int blocks, const float* bounds,
+                                   const float* lift, int reach_chunks, std::uint8_t* skip,
+                                   std::uint8_t* live)
 {
     for (int b = 0; b < blocks; ++b)
         skip[b] = 1;

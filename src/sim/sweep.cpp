@@ -1,5 +1,7 @@
 #include "basso/sim/sweep.hpp"
 
+#include "basso/core/simd_clones.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,15 +53,9 @@ void cap_y_range(double cy, double rho, double mx, double my, double d, double& 
 // Sweeper::lowest_tips_row for a ball on a move of non-zero length: its
 // closed form, with selects instead of branches so that the loop vectorizes
 // (sweep.cpp is built without errno and traps), cloned per instruction set
-// because it is most of a finishing simulation (x86-64; elsewhere the
-// compiler's own target).
-#if defined(__x86_64__) && defined(__GNUC__)
-#define BASSO_SWEEP_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define BASSO_SWEEP_CLONES
-#endif
-BASSO_SWEEP_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, double y,
-                                      double x_first, double step, int n, double* out)
+// because it is most of a finishing simulation.
+BASSO_SIMD_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, double y,
+                                     double x_first, double step, int n, double* out)
 {
     // Locals, so that the stores to out cannot alias them.
     auto max = [](double a, double b) { return a < b ? b : a; }; // std::max

@@ -38,6 +38,7 @@
 #include "basso/toolpath/grid_line_scan.hpp"
 
 #include "basso/core/geometry.hpp"
+#include "basso/core/simd_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,8 +51,7 @@ namespace detail {
 
 /// out[b] = max over j in [-J, J] with 0 <= b + j < n of row[b + j] - K[j + J],
 /// for b in [1, n) (NaN never wins).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void
-row_bounds(const float* row, int n, const float* K, int J, float* out)
+BASSO_SIMD_CLONES void row_bounds(const float* row, int n, const float* K, int J, float* out)
 {
     for (int b = 0; b <= n; ++b)
         out[b] = -std::numeric_limits<float>::infinity();
