@@ -269,6 +269,8 @@ void validate(const ReliefParams& params)
             params.a_frac);
     require(std::isfinite(params.sigma_reference_px) && params.sigma_reference_px >= 0.0,
             "sigma_reference_px", "must be >= 0", params.sigma_reference_px);
+    require(params.solver_tolerance > 0.0 && params.solver_tolerance < 1.0, "solver_tolerance",
+            "must be in (0, 1)", params.solver_tolerance);
 }
 
 HeightField compress(const HeightField& input, const ReliefParams& params, const Progress& progress,
@@ -301,8 +303,10 @@ HeightField compress(const HeightField& input, const ReliefParams& params, const
     if (params.method == Method::linear) {
         u = std::move(rhs);
     } else {
+        SolverOptions options;
+        options.tolerance = params.solver_tolerance;
         const PoissonSolver solver(std::vector<std::uint8_t>(p.fg.begin(), p.fg.end()), p.rows,
-                                   p.cols);
+                                   p.cols, options);
         u.assign(rhs.size(), 0.0f);
         stats.seconds_setup = clock.lap();
         const SolveReport report =

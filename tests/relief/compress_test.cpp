@@ -116,7 +116,7 @@ TEST_CASE("neutral parameters reproduce a model zero on its silhouette", "[relie
     p.tau = inf, p.b = 1.0, p.alpha = 1.0, p.sigma2 = 0.0;
     relief::ReliefStats stats;
     const HeightField out = relief::compress(in, p, {}, &stats);
-    CHECK(stats.solver_residual <= 1e-6);
+    CHECK(stats.solver_residual <= 1.1 * p.solver_tolerance); // the true residual, recomputed
     double worst = 0;
     for (int r = 0; r < in.rows(); ++r)
         for (int c = 0; c < in.cols(); ++c)
@@ -124,6 +124,27 @@ TEST_CASE("neutral parameters reproduce a model zero on its silhouette", "[relie
                 worst = std::max(worst, std::fabs(out.at(r, c) / stats.output_range -
                                                   in.at(r, c) / stats.input_range));
     CHECK(worst < 0.01);
+}
+
+TEST_CASE("the default solve tolerance changes the relief by a negligible depth", "[relief]")
+{
+    // The relief is made for cutting: what the solve leaves must stay far
+    // below a cutting tolerance (0.01 mm) per mm of depth.
+    const HeightField in = model_field(400);
+    for (Method m : {Method::gradient, Method::laplacian}) {
+        INFO(relief::method_name(m));
+        ReliefParams p;
+        p.method = m, p.depth_mm = 1.0;
+        relief::ReliefStats loose, tight;
+        const HeightField a = relief::compress(in, p, {}, &loose);
+        p.solver_tolerance = 1e-8;
+        const HeightField b = relief::compress(in, p, {}, &tight);
+        CHECK(tight.solver_iterations > loose.solver_iterations);
+        double worst = 0;
+        for (std::size_t k = 0; k < a.size(); ++k)
+            worst = std::max(worst, double(std::fabs(a.heights()[k] - b.heights()[k])));
+        CHECK(worst < 1e-4); // mm per mm of depth
+    }
 }
 
 TEST_CASE("the result has the requested range, minimum 0 and background 0", "[relief]")
@@ -306,6 +327,7 @@ TEST_CASE("bad parameters are InputErrors naming the parameter", "[relief]")
     CHECK(source_of(in, with([](auto& p) { p.b = 1.2; })) == "b");
     CHECK(source_of(in, with([](auto& p) { p.tau = 0.0; })) == "tau");
     CHECK(source_of(in, with([](auto& p) { p.a_frac = 0.0; })) == "a frac");
+    CHECK(source_of(in, with([](auto& p) { p.solver_tolerance = 0.0; })) == "solver_tolerance");
     HeightField empty(10, 10, 1.0, 1.0f);
     empty.mask().assign(100, 0);
     CHECK(source_of(empty, {}) == "input");
