@@ -1,9 +1,11 @@
 // The basso executable: main() only hands over to the command-line layer,
-// after making OpenMP's idle threads sleep instead of spin.
+// after making OpenMP's idle threads sleep instead of spin and telling the
+// allocator to keep the memory it is given.
 #include "app.hpp"
 
 #include <cstdlib>
 
+#include <malloc.h>
 #include <unistd.h>
 
 namespace {
@@ -25,10 +27,27 @@ void sleep_when_idle(char** argv)
     execv("/proc/self/exe", argv);
 }
 
+// A job allocates and frees per-cell arrays of tens of MB at every step.
+// glibc returns each to the kernel when it is freed (blocks from 128 kB up are
+// mmapped) and the next one is faulted in again, 4 kB at a time. Blocks up to
+// 32 MB (glibc's ceiling for this setting) therefore come from the heap, which
+// is never trimmed: freed memory serves the next array without a fault. (On a
+// virtual machine, faults are dear: measured here, 1.9 GB/s for 4 kB pages and
+// 0.43 GB/s for transparent huge pages the first time the process touches
+// them, which is why no buffer asks for huge pages any more.)
+void keep_freed_memory()
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, -1); // -1: never trim
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     sleep_when_idle(argv);
+    keep_freed_memory();
     return basso::cli::run(argc, argv);
 }

@@ -1,6 +1,5 @@
 #include "basso/relief/filters.hpp"
 
-#include "big_buffer.hpp"
 #include "row_kernels.hpp"
 #include <algorithm>
 #include <cmath>
@@ -11,14 +10,12 @@
 
 namespace basso::relief {
 
-using detail::BigVector;
-
 namespace {
 
-BigVector<float> gaussian_kernel(double sigma)
+std::vector<float> gaussian_kernel(double sigma)
 {
     const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
-    BigVector<float> w(2 * static_cast<std::size_t>(radius) + 1);
+    std::vector<float> w(2 * static_cast<std::size_t>(radius) + 1);
     for (int i = -radius; i <= radius; ++i)
         w[static_cast<std::size_t>(i + radius)] =
             static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
@@ -95,7 +92,7 @@ void weighted_sum(const float* const* src, const float* w, int taps, int n, floa
 
 // Vertical pass: out(r, :) = sum_k w_k * in(r+k, :) (rows outside are 0); `in`
 // must already be 0 where the mask is.
-void vertical(const float* in, int rows, int cols, const BigVector<float>& w, float* out)
+void vertical(const float* in, int rows, int cols, const std::vector<float>& w, float* out)
 {
     const int radius = static_cast<int>(w.size() / 2);
 #pragma omp parallel
@@ -113,7 +110,7 @@ void vertical(const float* in, int rows, int cols, const BigVector<float>& w, fl
 }
 
 // Horizontal pass, in place per row through a zero-padded row buffer.
-void horizontal(float* data, int rows, int cols, const BigVector<float>& w)
+void horizontal(float* data, int rows, int cols, const std::vector<float>& w)
 {
     const int radius = static_cast<int>(w.size() / 2);
 #pragma omp parallel
@@ -132,21 +129,22 @@ void horizontal(float* data, int rows, int cols, const BigVector<float>& w)
 }
 
 // weights = G * mask, the normalisation of the masked blur (`tmp`: scratch).
-BigVector<float> blur_weights(std::span<const std::uint8_t> mask, int rows, int cols,
-                              const BigVector<float>& w, BigVector<float>& tmp)
+std::vector<float> blur_weights(std::span<const std::uint8_t> mask, int rows, int cols,
+                                const std::vector<float>& w, std::vector<float>& tmp)
 {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
 #pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k)
         tmp[k] = static_cast<float>(mask[k]);
-    BigVector<float> weight(mask.size());
+    std::vector<float> weight(mask.size());
     vertical(tmp.data(), rows, cols, w, weight.data());
     horizontal(weight.data(), rows, cols, w);
     return weight;
 }
 
 void blur_one(std::span<float> x, std::span<const std::uint8_t> mask, int rows, int cols,
-              const BigVector<float>& w, const BigVector<float>& weight, BigVector<float>& tmp)
+              const std::vector<float>& w, const std::vector<float>& weight,
+              std::vector<float>& tmp)
 {
     vertical(x.data(), rows, cols, w, tmp.data());
     horizontal(tmp.data(), rows, cols, w);
@@ -169,9 +167,9 @@ void zero_masked(std::span<float> x, std::span<const std::uint8_t> mask)
 void masked_blur(std::span<const std::span<float>> fields, std::span<const std::uint8_t> mask,
                  int rows, int cols, double sigma)
 {
-    const BigVector<float> w = gaussian_kernel(sigma);
-    BigVector<float> tmp(mask.size());
-    const BigVector<float> weight = blur_weights(mask, rows, cols, w, tmp);
+    const std::vector<float> w = gaussian_kernel(sigma);
+    std::vector<float> tmp(mask.size());
+    const std::vector<float> weight = blur_weights(mask, rows, cols, w, tmp);
     for (std::span<float> x : fields) {
         zero_masked(x, mask);
         blur_one(x, mask, rows, cols, w, weight, tmp);
@@ -181,12 +179,12 @@ void masked_blur(std::span<const std::span<float>> fields, std::span<const std::
 void unsharp_mask(std::span<const std::span<float>> fields, std::span<const std::uint8_t> mask,
                   int rows, int cols, double sigma1, double sigma2, double alpha)
 {
-    const BigVector<float> w1 = gaussian_kernel(sigma1);
-    BigVector<float> tmp(mask.size()), low(mask.size());
-    BigVector<float> weight = blur_weights(mask, rows, cols, w1, tmp);
+    const std::vector<float> w1 = gaussian_kernel(sigma1);
+    std::vector<float> tmp(mask.size()), low(mask.size());
+    std::vector<float> weight = blur_weights(mask, rows, cols, w1, tmp);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
-    BigVector<float> w2;
-    BigVector<float> weight2;
+    std::vector<float> w2;
+    std::vector<float> weight2;
     if (sigma2 > 0.0) {
         w2 = gaussian_kernel(sigma2);
         weight2 = blur_weights(mask, rows, cols, w2, tmp);

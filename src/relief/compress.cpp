@@ -4,7 +4,6 @@
 #include "basso/relief/field_ops.hpp"
 #include "basso/relief/filters.hpp"
 #include "basso/relief/poisson_solver.hpp"
-#include "big_buffer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,10 +11,9 @@
 #include <cstddef>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace basso::relief {
-
-using detail::BigVector;
 
 namespace {
 
@@ -36,13 +34,13 @@ void require(bool ok, const char* option, const std::string& problem, double val
 /// mask (input mask and finite), and what the finish needs.
 struct Prepared {
     int rows = 0, cols = 0;
-    BigVector<std::uint8_t> fg;
+    std::vector<std::uint8_t> fg;
     std::size_t fg_count = 0;
     double lo = 0.0, hi = 0.0; // input foreground range
     double extent_px = 0.0;    // longer side of the foreground bounding box
 };
 
-Prepared prepare(const HeightField& input, BigVector<float>& heights)
+Prepared prepare(const HeightField& input, std::vector<float>& heights)
 {
     Prepared p{input.rows(), input.cols(), {}, 0, 0.0, 0.0, 0.0};
     const std::size_t n = input.size();
@@ -89,10 +87,10 @@ Resolved resolve(const ReliefParams& params, const Prepared& p)
 }
 
 /// C = valid & (|x| <= tau) & (|y| <= tau); values outside C are zeroed.
-BigVector<std::uint8_t> threshold(std::span<float> x, std::span<float> y,
-                                  std::span<const std::uint8_t> valid, double tau)
+std::vector<std::uint8_t> threshold(std::span<float> x, std::span<float> y,
+                                    std::span<const std::uint8_t> valid, double tau)
 {
-    BigVector<std::uint8_t> c(valid.size());
+    std::vector<std::uint8_t> c(valid.size());
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(valid.size());
 #pragma omp parallel for schedule(dynamic, 1 << 15)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -123,21 +121,21 @@ private:
     std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
 };
 
-std::size_t count(const BigVector<std::uint8_t>& m)
+std::size_t count(const std::vector<std::uint8_t>& m)
 {
     return static_cast<std::size_t>(std::count(m.begin(), m.end(), std::uint8_t(1)));
 }
 
 /// Gradient method, steps 1-6: returns div J.
-BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
-                              const ReliefParams& params, const Resolved& res, ReliefStats& stats,
-                              const Progress& progress)
+std::vector<float> gradient_rhs(const std::vector<float>& h, const Prepared& p,
+                                const ReliefParams& params, const Resolved& res, ReliefStats& stats,
+                                const Progress& progress)
 {
     const std::size_t n = h.size();
-    BigVector<float> gx(n), gy(n);
+    std::vector<float> gx(n), gy(n);
     forward_gradient(h, p.fg, p.rows, p.cols, gx, gy);
     // Pixels whose both faces lie inside the foreground: silhouette jumps excluded.
-    BigVector<std::uint8_t> valid(n);
+    std::vector<std::uint8_t> valid(n);
 #pragma omp parallel for schedule(dynamic, 8)
     for (int r = 0; r < p.rows; ++r)
         for (int c = 0; c < p.cols; ++c) {
@@ -147,7 +145,7 @@ BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
         }
     const std::span<const float> both[2] = {gx, gy};
     stats.tau = params.tau ? *params.tau : auto_tau(both, valid);
-    const BigVector<std::uint8_t> c = threshold(gx, gy, valid, stats.tau);
+    const std::vector<std::uint8_t> c = threshold(gx, gy, valid, stats.tau);
     stats.masked_fraction = 1.0 - double(count(c)) / double(p.fg_count);
     progress.update("relief: filter", 0.2);
     attenuate(gx, c, params.b, params.a_frac);
@@ -156,20 +154,20 @@ BigVector<float> gradient_rhs(const BigVector<float>& h, const Prepared& p,
     const std::span<float> fields[2] = {gx, gy};
     unsharp_mask(fields, c, p.rows, p.cols, res.sigma1, res.sigma2, res.alpha);
     progress.update("relief: filter", 0.9);
-    BigVector<float> div(n);
+    std::vector<float> div(n);
     backward_divergence(gx, gy, p.rows, p.cols, div);
     return div;
 }
 
 /// Laplacian method: returns the filtered Laplacian ΔJ.
-BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
-                               const ReliefParams& params, const Resolved& res, ReliefStats& stats,
-                               const Progress& progress)
+std::vector<float> laplacian_rhs(const std::vector<float>& h, const Prepared& p,
+                                 const ReliefParams& params, const Resolved& res,
+                                 ReliefStats& stats, const Progress& progress)
 {
     const std::size_t n = h.size();
-    BigVector<float> lap(n);
+    std::vector<float> lap(n);
     laplacian_5pt(h, p.fg, p.rows, p.cols, lap);
-    BigVector<std::uint8_t> valid(n);
+    std::vector<std::uint8_t> valid(n);
 #pragma omp parallel for schedule(dynamic, 8)
     for (int r = 1; r < p.rows - 1; ++r)
         for (int c = 1; c < p.cols - 1; ++c) {
@@ -179,7 +177,7 @@ BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
         }
     const std::span<const float> one[1] = {lap};
     stats.tau = params.tau ? *params.tau : auto_tau(one, valid);
-    const BigVector<std::uint8_t> c = threshold(lap, {}, valid, stats.tau);
+    const std::vector<std::uint8_t> c = threshold(lap, {}, valid, stats.tau);
     stats.masked_fraction = 1.0 - double(count(c)) / double(p.fg_count);
     attenuate(lap, c, params.b, params.a_frac);
     progress.update("relief: filter", 0.3);
@@ -189,7 +187,7 @@ BigVector<float> laplacian_rhs(const BigVector<float>& h, const Prepared& p,
 }
 
 /// Step 8: foreground minimum 0, range `target`, background exactly 0.
-HeightField finish(const HeightField& input, const BigVector<float>& u, const Prepared& p,
+HeightField finish(const HeightField& input, const std::vector<float>& u, const Prepared& p,
                    double target, ReliefStats& stats)
 {
     HeightField out(p.rows, p.cols, input.pixel(), 0.0f);
@@ -279,10 +277,10 @@ HeightField compress(const HeightField& input, const ReliefParams& params, const
     validate(params);
     ReliefStats stats;
     StageClock clock;
-    BigVector<float> rhs;
+    std::vector<float> rhs;
     Prepared p;
     {
-        BigVector<float> h;
+        std::vector<float> h;
         p = prepare(input, h);
         stats.seconds_prepare = clock.lap();
         stats.input_range = p.hi - p.lo;
@@ -299,7 +297,7 @@ HeightField compress(const HeightField& input, const ReliefParams& params, const
         }
     }
     stats.seconds_filter = clock.lap();
-    BigVector<float> u;
+    std::vector<float> u;
     if (params.method == Method::linear) {
         u = std::move(rhs);
     } else {

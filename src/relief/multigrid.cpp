@@ -41,10 +41,10 @@ std::uint8_t neighbours_in_image(const Grid& g, int r, int c)
 // the Galerkin one and the coarse correction never overshoots, which the
 // W-cycle needs (with "any child" it diverges on thin, holey masks). Thin parts
 // vanish from the coarse grids; Gauss-Seidel alone handles them well.
-BigVector<std::uint8_t> coarse_diagonal(const Grid& fine, const BigVector<std::uint8_t>& fd,
-                                        const Grid& coarse, bool neumann)
+std::vector<std::uint8_t> coarse_diagonal(const Grid& fine, const std::vector<std::uint8_t>& fd,
+                                          const Grid& coarse, bool neumann)
 {
-    BigVector<std::uint8_t> cd(coarse.size(), 0);
+    std::vector<std::uint8_t> cd(coarse.size(), 0);
 #pragma omp parallel for schedule(dynamic, 8) if (big(coarse))
     for (int r = 0; r < coarse.rows; ++r)
         for (int c = 0; c < coarse.cols; ++c) {
@@ -58,7 +58,7 @@ BigVector<std::uint8_t> coarse_diagonal(const Grid& fine, const BigVector<std::u
 
 // One half-sweep of red-black Gauss-Seidel on the cells with (r + c) % 2 == colour,
 // over the unknown spans only (row_kernels.cpp has the row loop).
-void relax(const Level& l, BigVector<float>& u, int colour)
+void relax(const Level& l, std::vector<float>& u, int colour)
 {
     const std::ptrdiff_t s = l.grid.stride;
     float* uu = u.data();
@@ -76,7 +76,7 @@ void relax(const Level& l, BigVector<float>& u, int colour)
 // The first half-sweep from u = 0: red cells get f / diag (their neighbours
 // are 0), black cells 0. Saves clearing u before every cycle (outside the
 // spans u is never anything but 0).
-void relax_from_zero(const Level& l, BigVector<float>& u)
+void relax_from_zero(const Level& l, std::vector<float>& u)
 {
     row_blocks(l.spans, [&](int r0, int r1) {
         for (int r = r0; r < r1; ++r) {
@@ -92,7 +92,7 @@ void relax_from_zero(const Level& l, BigVector<float>& u)
 }
 
 // res = f - A u on unknowns, 0 elsewhere.
-void residual(const Level& l, BigVector<float>& res)
+void residual(const Level& l, std::vector<float>& res)
 {
     const std::ptrdiff_t s = l.grid.stride;
     row_blocks(l.spans, [&](int r0, int r1) {
@@ -189,7 +189,7 @@ void prolong_add(const Level& coarse, Level& fine, bool neumann)
 // Neumann: mirror the residual into the ghost cells the restriction reads, so
 // that restriction stays the exact transpose of the clamped prolongation.
 // A ghost beyond an odd-sized edge belongs to no fine child and stays 0.
-void mirror_ghosts(const Grid& g, BigVector<float>& res)
+void mirror_ghosts(const Grid& g, std::vector<float>& res)
 {
     const auto copy_row = [&](int to, int from) {
         std::copy_n(res.begin() + static_cast<std::ptrdiff_t>(g.at(from, -1)), g.cols + 2,
@@ -206,7 +206,7 @@ void mirror_ghosts(const Grid& g, BigVector<float>& res)
 }
 
 // Subtracts the mean over the unknowns.
-void remove_mean(const Level& l, BigVector<float>& v)
+void remove_mean(const Level& l, std::vector<float>& v)
 {
     const auto rows = [&](int r0, int r1, auto&& op) {
         for (int r = r0; r < r1; ++r) {
@@ -235,10 +235,10 @@ void remove_mean(const Level& l, BigVector<float>& v)
 
 } // namespace
 
-BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
-                                      bool neumann)
+std::vector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
+                                        bool neumann)
 {
-    BigVector<std::uint8_t> d(grid.size(), 0);
+    std::vector<std::uint8_t> d(grid.size(), 0);
 #pragma omp parallel for schedule(dynamic, 8) if (big(grid))
     for (int r = 0; r < grid.rows; ++r)
         for (int c = 0; c < grid.cols; ++c)
@@ -247,7 +247,7 @@ BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uin
     return d;
 }
 
-Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool neumann,
+Multigrid::Multigrid(const Grid& fine, std::vector<std::uint8_t> fine_diag, bool neumann,
                      int smoothing_sweeps)
     : m_neumann(neumann), m_sweeps(std::max(1, smoothing_sweeps))
 {
@@ -255,7 +255,7 @@ Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool n
     while (std::max(m_levels.back().grid.rows, m_levels.back().grid.cols) > coarsest_side) {
         const Level& f = m_levels.back();
         const Grid g = make_grid((f.grid.rows + 1) / 2, (f.grid.cols + 1) / 2);
-        BigVector<std::uint8_t> d = coarse_diagonal(f.grid, f.diag, g, neumann);
+        std::vector<std::uint8_t> d = coarse_diagonal(f.grid, f.diag, g, neumann);
         m_levels.push_back(Level{g, std::move(d), {}, {}, {}, {}});
     }
     for (Level& l : m_levels) {
@@ -268,7 +268,7 @@ Multigrid::Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool n
     }
 }
 
-const BigVector<float>& Multigrid::apply()
+const std::vector<float>& Multigrid::apply()
 {
     Level& top = m_levels.front();
     cycle(0, true);

@@ -6,12 +6,12 @@
 // stencil never need bounds checks). `diag` is the stencil diagonal of the
 // operator A = -Δ: 4 for a Dirichlet unknown, the in-image neighbour count for
 // the Neumann problem, 0 for "not an unknown" (background, border).
-#include "big_buffer.hpp"
 #include "row_spans.hpp"
 #include <cstddef>
 #include <cstdint>
 
 #include <span>
+#include <vector>
 
 namespace basso::relief::detail {
 
@@ -29,30 +29,30 @@ struct Grid {
 /// unknowns, and work arrays (solution, right-hand side, residual).
 struct Level {
     Grid grid;
-    BigVector<std::uint8_t> diag;
+    std::vector<std::uint8_t> diag;
     RowSpans spans;
-    BigVector<float> u, f, r;
+    std::vector<float> u, f, r;
 };
 
 /// Builds the padded diagonal of level 0 from a row-major unpadded mask.
-BigVector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
-                                      bool neumann);
+std::vector<std::uint8_t> fine_diagonal(const Grid& grid, std::span<const std::uint8_t> mask,
+                                        bool neumann);
 
 class Multigrid {
 public:
-    Multigrid(const Grid& fine, BigVector<std::uint8_t> fine_diag, bool neumann,
+    Multigrid(const Grid& fine, std::vector<std::uint8_t> fine_diag, bool neumann,
               int smoothing_sweeps);
 
     /// The fine right-hand side r of apply(), padded like the fine grid; the
     /// caller fills it on the unknown spans (0 elsewhere, never written).
-    BigVector<float>& rhs() { return m_levels.front().f; }
+    std::vector<float>& rhs() { return m_levels.front().f; }
     /// One W-cycle from zero: returns z ~ A^-1 r (padded like the fine grid,
     /// valid until the next call). Symmetric positive definite as a linear map
     /// (Neumann: on the mean-free subspace; z has mean 0).
-    const BigVector<float>& apply();
+    const std::vector<float>& apply();
 
     int levels() const { return static_cast<int>(m_levels.size()); }
-    const BigVector<std::uint8_t>& fine_diag() const { return m_levels.front().diag; }
+    const std::vector<std::uint8_t>& fine_diag() const { return m_levels.front().diag; }
 
     const RowSpans& fine_spans() const { return m_levels.front().spans; }
 

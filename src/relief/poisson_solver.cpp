@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace basso::relief {
 
-using detail::BigVector;
 using detail::Grid;
 
 namespace {
@@ -36,8 +36,8 @@ template <class Op> double span_sum(const Grid& g, const RowSpans& spans, Op&& o
 }
 
 // q = A p with A = -Δ (the stencil diagonal d, 0 off the unknowns); returns p.q.
-double apply_operator(const Grid& g, const RowSpans& spans, const BigVector<std::uint8_t>& d,
-                      const BigVector<double>& p, BigVector<double>& q)
+double apply_operator(const Grid& g, const RowSpans& spans, const std::vector<std::uint8_t>& d,
+                      const std::vector<double>& p, std::vector<double>& q)
 {
     const std::size_t s = static_cast<std::size_t>(g.stride);
     return span_sum(g, spans, [&](std::size_t k) {
@@ -48,7 +48,7 @@ double apply_operator(const Grid& g, const RowSpans& spans, const BigVector<std:
 }
 
 // Removes the mean over the unknowns: the Neumann problem's null space.
-double remove_mean(const BigVector<std::uint8_t>& d, BigVector<double>& v, std::size_t unknowns)
+double remove_mean(const std::vector<std::uint8_t>& d, std::vector<double>& v, std::size_t unknowns)
 {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(v.size());
     double sum = 0.0;
@@ -78,26 +78,26 @@ struct PoissonSolver::Impl {
           multigrid(g, detail::fine_diagonal(g, mask, neu), neu, opt.smoothing_sweeps)
     {
     }
-    const BigVector<std::uint8_t>& diag() const { return multigrid.fine_diag(); }
+    const std::vector<std::uint8_t>& diag() const { return multigrid.fine_diag(); }
 
-    template <class T> BigVector<double> padded_rhs(std::span<const T> f, double& shift) const;
+    template <class T> std::vector<double> padded_rhs(std::span<const T> f, double& shift) const;
     template <class T>
     SolveReport solve(std::span<const T> f, std::span<T> u, const Progress& progress);
     template <class B>
-    SolveReport conjugate_gradients(BigVector<double>& r, BigVector<double>& x,
+    SolveReport conjugate_gradients(std::vector<double>& r, std::vector<double>& x,
                                     const Progress& progress, B&& b_at);
 };
 
 // b = -f on the unknowns (A = -Δ), checked finite; Neumann: made compatible
 // (b = -f - shift, shift = the mean of -f).
 template <class T>
-BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f, double& shift) const
+std::vector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f, double& shift) const
 {
     const std::size_t n = static_cast<std::size_t>(grid.rows) * grid.cols;
     if (f.size() != n)
         throw InputError("poisson solver", "right-hand side has " + std::to_string(f.size()) +
                                                " values, the mask " + std::to_string(n));
-    BigVector<double> b(grid.size(), 0.0);
+    std::vector<double> b(grid.size(), 0.0);
     const auto& d = diag();
     bool finite = true;
 #pragma omp parallel for schedule(dynamic, 8) reduction(&& : finite)
@@ -120,12 +120,12 @@ BigVector<double> PoissonSolver::Impl::padded_rhs(std::span<const T> f, double& 
 // again for the true residual at the end (b itself is not kept: 8 bytes/pixel).
 // The multigrid right-hand side (float r) is written by the r update itself.
 template <class B>
-SolveReport PoissonSolver::Impl::conjugate_gradients(BigVector<double>& r, BigVector<double>& x,
+SolveReport PoissonSolver::Impl::conjugate_gradients(std::vector<double>& r, std::vector<double>& x,
                                                      const Progress& progress, B&& b_at)
 {
     SolveReport report{0, 0.0, multigrid.levels(), neumann};
     const RowSpans& spans = multigrid.fine_spans();
-    BigVector<float>& mg_rhs = multigrid.rhs();
+    std::vector<float>& mg_rhs = multigrid.rhs();
     const double b_norm = std::sqrt(span_sum(grid, spans, [&](std::size_t k) {
         mg_rhs[k] = static_cast<float>(r[k]);
         return r[k] * r[k];
@@ -133,10 +133,10 @@ SolveReport PoissonSolver::Impl::conjugate_gradients(BigVector<double>& r, BigVe
     x.assign(grid.size(), 0.0);
     if (b_norm == 0.0)
         return report;
-    BigVector<double> p(grid.size(), 0.0), q(grid.size(), 0.0);
+    std::vector<double> p(grid.size(), 0.0), q(grid.size(), 0.0);
     double rz = 0.0;
     {
-        const BigVector<float>& z = multigrid.apply();
+        const std::vector<float>& z = multigrid.apply();
         rz = span_sum(grid, spans, [&](std::size_t k) {
             p[k] = z[k];
             return r[k] * z[k];
@@ -163,7 +163,7 @@ SolveReport PoissonSolver::Impl::conjugate_gradients(BigVector<double>& r, BigVe
         if (it >= options.max_iterations || !std::isfinite(rel))
             throw NumericalError("poisson solver: no convergence after " + std::to_string(it) +
                                  " iterations (relative residual " + std::to_string(rel) + ")");
-        const BigVector<float>& z = multigrid.apply();
+        const std::vector<float>& z = multigrid.apply();
         const double rz_new = span_sum(grid, spans, [&](std::size_t k) { return r[k] * z[k]; });
         const double beta = rz_new / rz;
         rz = rz_new;
@@ -198,11 +198,11 @@ SolveReport PoissonSolver::Impl::solve(std::span<const T> f, std::span<T> u,
         throw InputError("poisson solver", "solution has " + std::to_string(u.size()) +
                                                " values, the right-hand side " +
                                                std::to_string(f.size()));
-    BigVector<double> x;
+    std::vector<double> x;
     SolveReport report;
     {
         double shift = 0.0;
-        BigVector<double> r = padded_rhs(f, shift);
+        std::vector<double> r = padded_rhs(f, shift);
         report = conjugate_gradients(r, x, progress, [&](int row, int c) {
             return -static_cast<double>(f[static_cast<std::size_t>(row) * grid.cols + c]) - shift;
         });
