@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <string_view>
 
 namespace basso::cli {
 
@@ -136,24 +138,42 @@ std::string previews_html(const PageInput& in)
     return out;
 }
 
-void replace_once(std::string& text, std::string_view mark, std::string_view with)
+/// A mark of the page template and the pieces that replace it, in order.
+struct Fill {
+    std::string_view mark;
+    std::initializer_list<std::string_view> pieces;
+};
+
+/// `page` with each mark (in the order they appear in it) replaced by its
+/// pieces: the page is built once, without copying its big pieces twice.
+std::string fill_template(std::string_view page, std::initializer_list<Fill> fills)
 {
-    const std::size_t at = text.find(mark);
-    if (at == std::string::npos)
-        throw InputError("report.html", "the page template lacks " + std::string(mark));
-    text.replace(at, mark.size(), with);
+    std::size_t total = page.size();
+    for (const Fill& f : fills)
+        for (std::string_view piece : f.pieces)
+            total += piece.size();
+    std::string out;
+    out.reserve(total);
+    std::size_t from = 0;
+    for (const Fill& f : fills) {
+        const std::size_t at = page.find(f.mark, from);
+        if (at == std::string_view::npos)
+            throw InputError("report.html", "the page template lacks " + std::string(f.mark));
+        out.append(page.substr(from, at - from));
+        for (std::string_view piece : f.pieces)
+            out.append(piece);
+        from = at + f.mark.size();
+    }
+    return out.append(page.substr(from));
 }
 
 } // namespace
 
-std::string html_page(const PageInput& in)
+PageData page_data(const PageInput& in)
 {
     Blobs blobs;
     std::ostringstream data;
-    data << "{\"title\":" << json_string(in.title) << ",\"kind\":" << json_string(in.kind)
-         << ",\"tolerance_mm\":" << num(in.tolerance_mm)
-         << ",\"report\":" << (in.report_json.empty() ? "null" : in.report_json)
-         << ",\"surfaces\":[";
+    data << "\"surfaces\":[";
     std::vector<std::string> keys;
     for (std::size_t i = 0; i < in.surfaces.size(); ++i) {
         PageSurface s = in.surfaces[i];
@@ -164,18 +184,39 @@ std::string html_page(const PageInput& in)
         keys.push_back(s.key);
         data << (i ? "," : "") << surface_json(s, in.max_vertices, blobs);
     }
-    data << "],\"paths\":" << paths_json(in, blobs) << "}";
-    std::string page(assets::report_page_html());
-    replace_once(page, "<!--BASSO_TITLE-->", html_escape(in.title));
-    replace_once(page, "<!--BASSO_PREVIEWS-->", previews_html(in));
-    const std::string scripts =
-        "<script type=\"application/json\" id=\"basso-data\">" + script_safe(data.str()) +
-        "</script>\n" + blobs.html() + "<script>\n" + std::string(assets::three_js()) +
-        "\n</script>\n<script>\n" + std::string(assets::orbit_controls_js()) +
-        "\n</script>\n<script>\n" + std::string(assets::report_summary_js()) +
-        "\n</script>\n<script>\n" + std::string(assets::report_page_js()) + "\n</script>\n";
-    replace_once(page, "<!--BASSO_SCRIPTS-->", scripts);
-    return page;
+    data << "],\"paths\":" << paths_json(in, blobs);
+    return {data.str(), blobs.html()};
+}
+
+std::string html_page(const PageInput& in, const PageData& page_data)
+{
+    std::ostringstream data;
+    data << "{\"title\":" << json_string(in.title) << ",\"kind\":" << json_string(in.kind)
+         << ",\"tolerance_mm\":" << num(in.tolerance_mm)
+         << ",\"report\":" << (in.report_json.empty() ? "null" : in.report_json) << ","
+         << page_data.json << "}";
+    const std::string json = script_safe(data.str());
+    const std::string title = html_escape(in.title), previews = previews_html(in);
+    const std::string_view open = "<script>\n", next = "\n</script>\n<script>\n",
+                           close = "\n</script>\n";
+    return fill_template(
+        assets::report_page_html(),
+        {{"<!--BASSO_TITLE-->", {title}},
+         {"<!--BASSO_PREVIEWS-->", {previews}},
+         {"<!--BASSO_SCRIPTS-->",
+          {"<script type=\"application/json\" id=\"basso-data\">", json, "</script>\n",
+           page_data.blobs, open, assets::three_js(), next, assets::orbit_controls_js(), next,
+           assets::report_summary_js(), next, assets::report_page_js(), close}}});
+}
+
+std::string html_page(const PageInput& in)
+{
+    return html_page(in, page_data(in));
+}
+
+void write_html_page(const fs::path& path, const PageInput& input, const PageData& data)
+{
+    write_text_file(path, html_page(input, data));
 }
 
 void write_html_page(const fs::path& path, const PageInput& input)

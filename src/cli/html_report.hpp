@@ -54,12 +54,26 @@ struct PageInput {
     std::vector<std::shared_ptr<const void>> keep;
 };
 
+/// The part of a page that takes time: its surfaces and paths, sampled and
+/// encoded. It needs only input.surfaces, paths, max_vertices and
+/// max_path_points, so a job computes it while it writes its other files.
+struct PageData {
+    std::string json;  ///< "\"surfaces\":[...],\"paths\":{...}"
+    std::string blobs; ///< the <script> elements that json refers to
+};
+/// Throws InputError for a surface without heights.
+PageData page_data(const PageInput& input);
+
+/// The page as one HTML text: the rest of `input` with `data`.
+std::string html_page(const PageInput& input, const PageData& data);
 /// The page as one HTML text. Throws InputError for a surface without heights.
 std::string html_page(const PageInput& input);
 
 /// html_page written through a temporary file (no partial page on failure).
 /// Throws InputError.
 void write_html_page(const std::filesystem::path& path, const PageInput& input);
+void write_html_page(const std::filesystem::path& path, const PageInput& input,
+                     const PageData& data);
 
 /// Reads previews into page.previews: each existing file of `names` in
 /// `folder` ending in .png, while they add up to at most max_bytes (a large

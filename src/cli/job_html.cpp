@@ -1,6 +1,5 @@
 #include "job_html.hpp"
 
-#include "html_report.hpp"
 #include "job_coin.hpp"
 
 #include <algorithm>
@@ -24,14 +23,9 @@ void cut_on_relief_grid(const JobResult& r, HeightField& cut, HeightField& devia
 
 } // namespace
 
-void write_job_html(const std::filesystem::path& folder, const JobSpec& job, const JobResult& r,
-                    const std::string& report_json, const std::vector<std::string>& outputs)
+PageData job_page_data(const JobSpec& job, const JobResult& r)
 {
     PageInput page;
-    page.title = job.name;
-    page.kind = "job";
-    page.report_json = report_json;
-    page.tolerance_mm = job.tolerance_mm;
     const double base = -r.stock.thickness;
     HeightField cut, deviation;
     cut_on_relief_grid(r, cut, deviation);
@@ -52,8 +46,20 @@ void write_job_html(const std::filesystem::path& folder, const JobSpec& job, con
     for (std::size_t k = 0; k < r.planned.operation_programs.size() && k < job.operations.size();
          ++k)
         page.paths.push_back({job.operations[k].label(), &r.planned.operation_programs[k], -1});
+    return page_data(page);
+}
+
+void write_job_html(const std::filesystem::path& folder, const JobSpec& job,
+                    const std::string& report_json, const std::vector<std::string>& outputs,
+                    const PageData& data)
+{
+    PageInput page;
+    page.title = job.name;
+    page.kind = "job";
+    page.report_json = report_json;
+    page.tolerance_mm = job.tolerance_mm;
     read_previews(page, folder, outputs);
-    write_html_page(folder / "report.html", page);
+    write_html_page(folder / "report.html", page, data);
 }
 
 } // namespace basso::cli

@@ -59,6 +59,8 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     });
     add("toolpath.png",
         [&](const fs::path& p) { write_toolpath_png(p.string(), r.relief_z, r.planned.program); });
+    PageData page; // report.html's surfaces and paths: beside the files
+    writes.insert(writes.begin() + 2, [&] { page = job_page_data(job, r); });
     run_in_parallel(writes, [&](std::size_t done) {
         progress.update("run: writing outputs", double(done) / double(writes.size()));
     });
@@ -69,7 +71,7 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const std::string report = job_report_json(job, r, names);
     write_text_file(folder / "report.json", report);
-    write_job_html(folder, job, r, report, names);
+    write_job_html(folder, job, report, names, page);
     progress.done("run: writing outputs");
     return names;
 }
