@@ -14,6 +14,7 @@
 #include "basso/io/preview.hpp"
 #include "basso/sim/report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,40 +30,49 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
 {
     const auto start = std::chrono::steady_clock::now();
     // Every file is independent of the others: write them on all threads,
-    // the slowest (the shaded PNGs) first. Each writes through its own
-    // temporary file (OutputFile), so a failure leaves nothing half-written.
+    // the costliest first so that the threads finish together (each write's
+    // cost: CPU ms measured for the 1600-px plaque job). Each writes through
+    // its own temporary file (OutputFile), so a failure leaves nothing
+    // half-written.
     std::vector<std::string> names;
-    std::vector<std::function<void()>> writes;
-    auto add = [&](const std::string& name, std::function<void(const fs::path&)> write) {
+    std::vector<std::pair<int, std::function<void()>>> writes;
+    auto add = [&](const std::string& name, int cost, std::function<void(const fs::path&)> write) {
         names.push_back(name);
-        writes.push_back([path = folder / name, write = std::move(write)] { write(path); });
+        writes.emplace_back(cost,
+                            [path = folder / name, write = std::move(write)] { write(path); });
     };
-    add("relief.exr", [&](const fs::path& p) { io::write_height_field(p, r.relief); });
-    add("relief.png", [&](const fs::path& p) {
+    add("relief.exr", 60, [&](const fs::path& p) { io::write_height_field(p, r.relief); });
+    add("relief.png", 170, [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.relief, relief_preview_options(r.relief)));
     });
     if (job.write_stl)
-        add("relief.stl", [&](const fs::path& p) {
+        add("relief.stl", 80, [&](const fs::path& p) {
             write_relief_stl(p, r.relief, job.stl_base_mm, job.stl_max_cells);
         });
     for (std::size_t i = 0; i < r.gcode.size(); ++i)
-        add(r.gcode_names[i], [&r, i](const fs::path& p) { write_text_file(p, r.gcode[i].text); });
-    add("cut.exr", [&](const fs::path& p) { io::write_exr(p, r.cut); });
-    add("cut.png", [&](const fs::path& p) {
+        add(r.gcode_names[i], 1,
+            [&r, i](const fs::path& p) { write_text_file(p, r.gcode[i].text); });
+    add("cut.exr", 65, [&](const fs::path& p) { io::write_exr(p, r.cut); });
+    add("cut.png", 240, [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
     });
     if (r.coin && job.die) // the coin the die strikes (job_coin.hpp)
-        add("coin.png", [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
-    add("deviation.png", [&](const fs::path& p) {
+        add("coin.png", 240, [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
+    add("deviation.png", 50, [&](const fs::path& p) {
         io::write_rgb_png(p, r.deviation.gouge.cols(), r.deviation.gouge.rows(),
                           sim::heat_map_rgb(r.deviation));
     });
-    add("toolpath.png",
+    add("toolpath.png", 210,
         [&](const fs::path& p) { write_toolpath_png(p.string(), r.relief_z, r.planned.program); });
-    PageData page; // report.html's surfaces and paths: beside the files
-    writes.insert(writes.begin() + 2, [&] { page = job_page_data(job, r); });
-    run_in_parallel(writes, [&](std::size_t done) {
-        progress.update("run: writing outputs", double(done) / double(writes.size()));
+    PageData page; // report.html's surfaces and paths (written last) meanwhile
+    writes.emplace_back(100, [&] { page = job_page_data(job, r); });
+    std::stable_sort(writes.begin(), writes.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<std::function<void()>> tasks;
+    for (auto& write : writes)
+        tasks.push_back(std::move(write.second));
+    run_in_parallel(tasks, [&](std::size_t done) {
+        progress.update("run: writing outputs", double(done) / double(tasks.size()));
     });
     names.push_back("report.json");
     names.push_back("report.html");

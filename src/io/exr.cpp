@@ -152,10 +152,12 @@ void write_exr_file(const fs::path& temp, const HeightField& field,
     const int rows = field.rows();
     const int cols = field.cols();
     Imf::Header header(cols, rows);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    // Float heights barely compress (about 2:1 at any level): level 1 writes
-    // a 1600 x 1403 relief in 0.28 s instead of 0.34 s, 0.5 % larger.
-    header.zipCompressionLevel() = 1;
+    // Float heights barely compress, so the cheap run-length coding, which
+    // still packs a background of zeros: measured on the 1600-px plaque job's
+    // files, relief.exr writes in 0.057 s instead of ZIP level 1's 0.237 s and
+    // is 6 % larger (6.5 MB), cut.exr in 0.064 s instead of 0.306 s, 36 %
+    // larger (10.2 MB); both read faster. (PIZ: 0.47 s, 4 % smaller.)
+    header.compression() = Imf::RLE_COMPRESSION;
     header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
     header.channels().insert("A", Imf::Channel(Imf::HALF));
     if (field.pixel_known())
