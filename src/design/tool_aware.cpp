@@ -50,14 +50,17 @@ std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, 
     const int cr = (rows + f - 1) / f, cc = (cols + f - 1) / f;
     const auto at = [cc](int r, int c) { return static_cast<std::size_t>(r) * cc + c; };
     std::vector<float> num(static_cast<std::size_t>(cr) * cc, 0.0f), den(num.size(), 0.0f);
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) {
-            const std::size_t k = static_cast<std::size_t>(r) * cols + c;
-            if (mask[k]) {
-                num[at(r / f, c / f)] += v[k];
-                den[at(r / f, c / f)] += 1.0f;
+    // A block row per thread: each sum is taken in the same order as serially.
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int br = 0; br < cr; ++br)
+        for (int r = br * f; r < std::min(rows, br * f + f); ++r)
+            for (int c = 0; c < cols; ++c) {
+                const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+                if (mask[k]) {
+                    num[at(br, c / f)] += v[k];
+                    den[at(br, c / f)] += 1.0f;
+                }
             }
-        }
     const Mask everywhere(num.size(), 1);
     std::span<float> fields[] = {num, den};
     relief::masked_blur(fields, everywhere, cr, cc, sigma / f);
@@ -84,18 +87,21 @@ HeightField block_average(const HeightField& t, int f)
     const int cr = (t.rows() + f - 1) / f, cc = (t.cols() + f - 1) / f;
     HeightField out(cr, cc, t.pixel() * f, 0.0f);
     std::vector<int> count(static_cast<std::size_t>(cr) * cc, 0);
-    for (int r = 0; r < t.rows(); ++r)
-        for (int c = 0; c < t.cols(); ++c)
-            if (t.foreground(r, c)) {
-                out.at(r / f, c / f) += t.at(r, c);
-                ++count[static_cast<std::size_t>(r / f) * cc + c / f];
-            }
-    for (int r = 0; r < cr; ++r)
+    // A block row per thread: each sum is taken in the same order as serially.
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int br = 0; br < cr; ++br) {
+        for (int r = br * f; r < std::min(t.rows(), br * f + f); ++r)
+            for (int c = 0; c < t.cols(); ++c)
+                if (t.foreground(r, c)) {
+                    out.at(br, c / f) += t.at(r, c);
+                    ++count[static_cast<std::size_t>(br) * cc + c / f];
+                }
         for (int c = 0; c < cc; ++c) {
-            const int k = count[static_cast<std::size_t>(r) * cc + c];
-            out.set_foreground(r, c, k > 0);
-            out.at(r, c) = k > 0 ? out.at(r, c) / static_cast<float>(k) : 0.0f;
+            const int k = count[static_cast<std::size_t>(br) * cc + c];
+            out.set_foreground(br, c, k > 0);
+            out.at(br, c) = k > 0 ? out.at(br, c) / static_cast<float>(k) : 0.0f;
         }
+    }
     return out;
 }
 
@@ -108,7 +114,9 @@ double unfollowed(const HeightField& t, const HeightField& opened, double tol,
     long long fg = 0, off = 0;
     if (share)
         share->assign(t.size(), 0.0f);
-    for (std::size_t k = 0; k < t.size(); ++k) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(t.size());
+#pragma omp parallel for schedule(static) reduction(+ : fg, off)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
         if (!t.mask()[k])
             continue;
         const double gap = opened.heights()[k] - t.heights()[k];
@@ -169,6 +177,7 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
         std::vector<float> fine_low(r.begin(), r.end());
         std::span<float> fields[] = {fine_low};
         relief::masked_blur(fields, mask, rows, cols, std::max(0.5, s.relief.sigma1_px));
+#pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k)
             if (mask[k])
                 boosted[k] += static_cast<float>((s.boost - 1.0) * (r[k] - fine_low[k]));
@@ -211,11 +220,13 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     // the base alone is stretched back (about its lowest point), because it
     // is smooth at the tool's scale and stretching it adds no curvature the
     // tool cannot follow (stretching all of T did: the cut then filled more).
-    float base_min = 0.0f;
-    bool any = false;
+    float lowest_base = std::numeric_limits<float>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : lowest_base)
     for (std::size_t k = 0; k < n; ++k)
-        if (mask[k] && (!any || base[k] < base_min))
-            base_min = base[k], any = true;
+        if (mask[k])
+            lowest_base = std::min(lowest_base, base[k]);
+    const bool any = lowest_base < std::numeric_limits<float>::infinity();
+    const float base_min = any ? lowest_base : 0.0f;
     // (Up to 14 rounds over every cell: on all threads, the range with them.)
     const auto stretched_range = [&](double stretch) {
         float* out = t.heights().data();
@@ -242,11 +253,13 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     // What is left (nothing, unless the base is flat) by a plain scale.
     const HeightField::Range range = t.foreground_range();
     if (range.span() > 0)
+#pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k)
             if (mask[k])
                 t.heights()[k] = static_cast<float>(range.min + (t.heights()[k] - range.min) *
                                                                     want / range.span());
     const float lowest = t.foreground_range().min;
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k)
         if (mask[k])
             t.heights()[k] -= lowest;
