@@ -78,6 +78,32 @@ BASSO_SIMD_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, dou
     }
 }
 
+// The same for a flat end mill, whose bottom is flat at height `bottom`: the
+// lowest tip over a cell is where its chord of the disc leaves the move on
+// the descending side (lowest_tip's best_offset for the one flat piece), in
+// lowest_tip's operations and order.
+BASSO_SIMD_CLONES void flat_tips_row(double radius, double bottom, const Sweeper::Frame& f,
+                                     double y, double x_first, double step, int n, double* out)
+{
+    auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
+    auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
+    const double r2 = radius * radius;
+    const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
+    const double x0 = f.x0, dy = y - f.y0;
+    const double sign = slope > 0.0 ? -1.0 : slope < 0.0 ? 1.0 : 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double dx = (x_first + i * step) - x0;
+        const double along = dx * ux + dy * uy;
+        const double v = dy * ux - dx * uy;
+        const double v2 = v * v;
+        const double w = std::sqrt(max(0.0, r2 - v2));
+        const double lo = max(-along, -w), hi = min(length - along, w);
+        const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
+        const double z = z0 + slope * (along + a) + bottom;
+        out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
+    }
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -114,6 +140,7 @@ Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
     for (Piece& p : m_pieces)
         p.h_lo = cutter.height_at(p.r_lo);
     m_ball = cutter.shape() == tool::Shape::ball;
+    m_flat = m_pieces.size() == 1 && m_pieces.front().kind == Kind::flat;
     m_cone = !m_pieces.empty() && m_pieces.back().kind == Kind::cone &&
              (m_pieces.size() == 1 || (m_pieces.size() == 2 && (m_pieces[0].kind == Kind::sphere ||
                                                                 m_pieces[0].kind == Kind::flat)));
@@ -304,6 +331,10 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
                 t = p0.h_lo;
             out[i] = f.z0 + f.slope * (along + a) + t;
         }
+        return;
+    }
+    if (m_flat && f.length > 0.0) {
+        flat_tips_row(m_radius, m_pieces.front().h_lo, f, y, x_first, step, n, out);
         return;
     }
     if (!m_ball || f.length == 0.0) {

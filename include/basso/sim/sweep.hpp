@@ -149,6 +149,7 @@ private:
     double m_radius = 0;
     bool m_ball = false; // one sphere piece: the hot path of most finishing programs
     bool m_cone = false; // a cone, after a sphere or flat tip or none: tapered ball, V-bit
+    bool m_flat = false; // one flat piece: a flat end mill (roughing, pockets, flat finishing)
     std::vector<Piece> m_pieces;
 };
 
