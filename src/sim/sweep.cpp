@@ -203,19 +203,45 @@ double Sweeper::piece_root(const Piece& p, double v, double m, double lo, double
     case Kind::cone: // t' = a
         return p.a <= m ? infinity : m * v / std::sqrt(p.a * p.a - m * m);
     case Kind::torus: {
-        auto phi = [&](double alpha) {
-            const double rho = std::sqrt(alpha * alpha + v * v);
-            const double d = std::min(rho - p.b, p.a);
-            const double root = std::sqrt(std::max(0.0, p.a * p.a - d * d));
-            return root <= 0.0 ? infinity : d / root * alpha / rho;
+        // With u = (rho - b) / a (the sine of the angle on the tube),
+        // t'(rho) = u / sqrt(1 - u^2) and alpha / rho = sqrt(1 - v^2 / rho^2),
+        // so phi = m is, squared, the quartic
+        //   G(u) = u^2 ((1 + m^2) rho^2 - v^2) - m^2 rho^2 = 0,  rho = b + a u,
+        // with G <= 0 at the piece's inner end (rho = max(b, v)) and
+        // G = R^2 - v^2 >= 0 at its outer one: one root in between, where phi
+        // = m. (The bisection of phi this replaces took 34 square-root steps
+        // per cell: a bull nose simulated 350 times slower than a ball.)
+        // Newton's steps from the root for v = 0, u = m / sqrt(1 + m^2), are
+        // kept inside the bracket by halving it; the lowest tip depends on
+        // the root only to second order (it is a minimum).
+        const double a = p.a, b = p.b, v2 = v * v, m2 = m * m;
+        const auto u_of = [&](double alpha) {
+            return std::clamp((std::sqrt(alpha * alpha + v2) - b) / a, 0.0, 1.0);
         };
-        if (phi(hi) < m)
+        double u_lo = u_of(lo), u_hi = u_of(hi);
+        const auto G = [&](double u, double& dG) {
+            const double rho = b + a * u, q = (1.0 + m2) * rho * rho - v2;
+            dG = 2.0 * u * q + 2.0 * a * rho * ((1.0 + m2) * u * u - m2);
+            return u * u * q - m2 * rho * rho;
+        };
+        double dG = 0.0;
+        if (G(u_hi, dG) < 0.0)
             return infinity;
-        for (int i = 0; i < 60 && hi - lo > 1e-10; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            (phi(mid) < m ? lo : hi) = mid;
+        double u = std::clamp(m / std::sqrt(1.0 + m2), u_lo, u_hi);
+        for (int i = 0; i < 60 && u_hi - u_lo > 1e-15; ++i) {
+            const double g = G(u, dG);
+            if (g == 0.0)
+                break;
+            (g < 0.0 ? u_lo : u_hi) = u;
+            const double next = u - g / dG;
+            const double step = next > u_lo && next < u_hi ? next : 0.5 * (u_lo + u_hi);
+            const bool done = std::abs(step - u) <= 1e-13;
+            u = step;
+            if (done)
+                break;
         }
-        return 0.5 * (lo + hi);
+        const double rho = b + a * u;
+        return std::sqrt(std::max(0.0, rho * rho - v2));
     }
     }
     return infinity;
