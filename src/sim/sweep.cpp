@@ -104,6 +104,62 @@ BASSO_SIMD_CLONES void flat_tips_row(double radius, double bottom, const Sweeper
     }
 }
 
+// Sweeper::piece_root for a torus piece (tube radius a, centre circle b):
+// the root alpha in [lo, hi] of phi(alpha) = m, or +inf. With u = (rho - b) /
+// a (the sine of the angle on the tube), t'(rho) = u / sqrt(1 - u^2) and
+// alpha / rho = sqrt(1 - v^2 / rho^2), so phi = m is, squared, the quartic
+//   G(u) = u^2 ((1 + m^2) rho^2 - v^2) - m^2 rho^2 = 0,  rho = b + a u,
+// with G <= 0 at the piece's inner end (rho = max(b, v)) and G = R^2 - v^2 >= 0
+// at its outer one: one root in between, where phi = m. (The bisection of phi
+// this replaces took 34 square-root steps per cell: a bull nose simulated 350
+// times slower than a ball.) Newton's steps start from `u_start` (< 0: from
+// the root for v = 0, u = m / sqrt(1 + m^2)) and are kept inside the bracket
+// by halving it; the lowest tip depends on the root only to second order (it
+// is a minimum). *u_root (if given) receives the root's u, a row's next start.
+double torus_root(double a, double b, double v, double m, double lo, double hi, double u_start,
+                  double* u_root = nullptr)
+{
+    const double v2 = v * v, m2 = m * m;
+    const auto u_of = [&](double alpha) {
+        return std::clamp((std::sqrt(alpha * alpha + v2) - b) / a, 0.0, 1.0);
+    };
+    double u_lo = u_of(lo), u_hi = u_of(hi);
+    const auto G = [&](double u, double& dG) {
+        const double rho = b + a * u, q = (1.0 + m2) * rho * rho - v2;
+        dG = 2.0 * u * q + 2.0 * a * rho * ((1.0 + m2) * u * u - m2);
+        return u * u * q - m2 * rho * rho;
+    };
+    double dG = 0.0;
+    double g_hi = G(u_hi, dG), g_lo = G(u_lo, dG);
+    if (g_hi < 0.0)
+        return infinity;
+    double u = std::clamp(u_start >= 0.0 ? u_start : m / std::sqrt(1.0 + m2), u_lo, u_hi);
+    for (int i = 0; i < 60 && u_hi - u_lo > 1e-15; ++i) {
+        const double g = G(u, dG);
+        if (g == 0.0)
+            break;
+        if (g < 0.0)
+            u_lo = u, g_lo = g;
+        else
+            u_hi = u, g_hi = g;
+        // Newton's step, else the secant through the bracket's ends (G's
+        // curvature sends Newton's steps out of it near the piece's ends).
+        double next = u - g / dG;
+        if (!(next > u_lo && next < u_hi))
+            next = u_lo - g_lo * (u_hi - u_lo) / (g_hi - g_lo);
+        if (!(next > u_lo && next < u_hi))
+            next = 0.5 * (u_lo + u_hi);
+        const bool done = std::abs(next - u) <= 1e-13;
+        u = next;
+        if (done)
+            break;
+    }
+    if (u_root)
+        *u_root = u;
+    const double rho = b + a * u;
+    return std::sqrt(std::max(0.0, rho * rho - v2));
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -141,6 +197,8 @@ Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
         p.h_lo = cutter.height_at(p.r_lo);
     m_ball = cutter.shape() == tool::Shape::ball;
     m_flat = m_pieces.size() == 1 && m_pieces.front().kind == Kind::flat;
+    m_bull = m_pieces.size() == 2 && m_pieces.front().kind == Kind::flat &&
+             m_pieces.back().kind == Kind::torus;
     m_cone = !m_pieces.empty() && m_pieces.back().kind == Kind::cone &&
              (m_pieces.size() == 1 || (m_pieces.size() == 2 && (m_pieces[0].kind == Kind::sphere ||
                                                                 m_pieces[0].kind == Kind::flat)));
@@ -202,47 +260,8 @@ double Sweeper::piece_root(const Piece& p, double v, double m, double lo, double
         return m * std::sqrt(std::max(0.0, p.a * p.a - v * v) / (1.0 + m * m));
     case Kind::cone: // t' = a
         return p.a <= m ? infinity : m * v / std::sqrt(p.a * p.a - m * m);
-    case Kind::torus: {
-        // With u = (rho - b) / a (the sine of the angle on the tube),
-        // t'(rho) = u / sqrt(1 - u^2) and alpha / rho = sqrt(1 - v^2 / rho^2),
-        // so phi = m is, squared, the quartic
-        //   G(u) = u^2 ((1 + m^2) rho^2 - v^2) - m^2 rho^2 = 0,  rho = b + a u,
-        // with G <= 0 at the piece's inner end (rho = max(b, v)) and
-        // G = R^2 - v^2 >= 0 at its outer one: one root in between, where phi
-        // = m. (The bisection of phi this replaces took 34 square-root steps
-        // per cell: a bull nose simulated 350 times slower than a ball.)
-        // Newton's steps from the root for v = 0, u = m / sqrt(1 + m^2), are
-        // kept inside the bracket by halving it; the lowest tip depends on
-        // the root only to second order (it is a minimum).
-        const double a = p.a, b = p.b, v2 = v * v, m2 = m * m;
-        const auto u_of = [&](double alpha) {
-            return std::clamp((std::sqrt(alpha * alpha + v2) - b) / a, 0.0, 1.0);
-        };
-        double u_lo = u_of(lo), u_hi = u_of(hi);
-        const auto G = [&](double u, double& dG) {
-            const double rho = b + a * u, q = (1.0 + m2) * rho * rho - v2;
-            dG = 2.0 * u * q + 2.0 * a * rho * ((1.0 + m2) * u * u - m2);
-            return u * u * q - m2 * rho * rho;
-        };
-        double dG = 0.0;
-        if (G(u_hi, dG) < 0.0)
-            return infinity;
-        double u = std::clamp(m / std::sqrt(1.0 + m2), u_lo, u_hi);
-        for (int i = 0; i < 60 && u_hi - u_lo > 1e-15; ++i) {
-            const double g = G(u, dG);
-            if (g == 0.0)
-                break;
-            (g < 0.0 ? u_lo : u_hi) = u;
-            const double next = u - g / dG;
-            const double step = next > u_lo && next < u_hi ? next : 0.5 * (u_lo + u_hi);
-            const bool done = std::abs(step - u) <= 1e-13;
-            u = step;
-            if (done)
-                break;
-        }
-        const double rho = b + a * u;
-        return std::sqrt(std::max(0.0, rho * rho - v2));
-    }
+    case Kind::torus:
+        return torus_root(p.a, p.b, v, m, lo, hi, -1.0);
     }
     return infinity;
 }
@@ -359,6 +378,10 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
         }
         return;
     }
+    if (m_bull && f.length > 0.0) {
+        bull_tips_row(f, y, x_first, step, n, out);
+        return;
+    }
     if (m_flat && f.length > 0.0) {
         flat_tips_row(m_radius, m_pieces.front().h_lo, f, y, x_first, step, n, out);
         return;
@@ -369,6 +392,58 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
         return;
     }
     ball_tips_row(m_radius, f, y, x_first, step, n, out);
+}
+
+// lowest_tips_row for a bull nose (a flat piece, then a torus): lowest_tip's
+// operations for these two pieces, the torus roots started from the row's
+// previous root (the root moves little from one cell to the next: about two
+// Newton steps instead of seven).
+void Sweeper::bull_tips_row(const Frame& f, double y, double x_first, double step, int n,
+                            double* out) const
+{
+    const Piece &flat = m_pieces.front(), &torus = m_pieces.back();
+    const double radius = m_radius, r2 = radius * radius, b = torus.b;
+    const double m = std::abs(f.slope);
+    const double dy = y - f.y0;
+    double u_prev = -1.0;
+    for (int i = 0; i < n; ++i) {
+        const double dx = (x_first + i * step) - f.x0;
+        const double along = dx * f.ux + dy * f.uy;
+        const double v = dy * f.ux - dx * f.uy;
+        const double v2 = v * v;
+        if (v2 > r2) {
+            out[i] = infinity;
+            continue;
+        }
+        const double w = std::sqrt(r2 - v2);
+        const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
+        if (lo > hi) {
+            out[i] = infinity;
+            continue;
+        }
+        double a = 0.0;
+        if (f.slope != 0.0) {
+            const double av = std::abs(v);
+            double alpha = std::sqrt(std::max(0.0, r2 - av * av)); // no piece has a root
+            if (torus.r_hi > av) {                                 // (the flat piece has no root)
+                const double r_lo = std::max(torus.r_lo, av);
+                const double t_lo = std::sqrt(r_lo * r_lo - av * av);
+                const double t_hi = std::sqrt(torus.r_hi * torus.r_hi - av * av);
+                const double root = torus_root(torus.a, b, av, m, t_lo, t_hi, u_prev, &u_prev);
+                if (root <= t_hi)
+                    alpha = std::max(root, t_lo);
+            }
+            a = f.slope > 0.0 ? -alpha : alpha;
+        }
+        a = std::clamp(a, lo, hi);
+        const double rho = std::min(std::sqrt(a * a + v2), radius);
+        double t = flat.h_lo;
+        if (rho > flat.r_hi) {
+            const double d = rho - b;
+            t = torus.h_lo + torus.a - std::sqrt(std::max(0.0, torus.a * torus.a - d * d));
+        }
+        out[i] = f.z0 + f.slope * (along + a) + t;
+    }
 }
 
 double Sweeper::reach(double depth) const

@@ -142,6 +142,8 @@ private:
     // least, for a cell at perpendicular distance v and |slope| m (> 0).
     double best_offset(double v, double m) const;
     double piece_root(const Piece& piece, double v, double m, double lo, double hi) const;
+    void bull_tips_row(const Frame& f, double y, double x_first, double step, int n,
+                       double* out) const;
     // Bounds [lo, hi] of the signed offset a (tool centre minus the cell's
     // foot, along the segment) over cells with |v| in [v_min, v_max].
     void offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const;
@@ -150,6 +152,7 @@ private:
     bool m_ball = false; // one sphere piece: the hot path of most finishing programs
     bool m_cone = false; // a cone, after a sphere or flat tip or none: tapered ball, V-bit
     bool m_flat = false; // one flat piece: a flat end mill (roughing, pockets, flat finishing)
+    bool m_bull = false; // a flat piece, then a torus: a bull nose
     std::vector<Piece> m_pieces;
 };
 
