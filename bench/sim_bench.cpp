@@ -1,7 +1,8 @@
 // Simulator benchmark: raster finishing programs swept with a ball nose, and
 // fine-grid finishing rasters (a move every 0.05 mm cell, along X and along Y,
-// a ball nose and a tapered ball) as a relief job at 0.05 mm writes them, and
-// a tapered-ball detail pass at stepover 0.12 mm on 0.125 mm cells (detail_taper).
+// a ball nose, a tapered ball, a flat and a bull nose) as a relief job at
+// 0.05 mm writes them, and a tapered-ball detail pass at stepover 0.12 mm on
+// 0.125 mm cells (detail_taper).
 // Prints one JSON line per measurement on stdout:
 //   {"bench":"sim","case":...,"moves":...,"cells":...,"parse_s":...,"sim_s":...,"whole_s":...}
 // "whole_s" runs the `basso simulate` process (read program, parse, simulate,
@@ -186,8 +187,12 @@ int main(int argc, char** argv)
     // 40 x 35 mm at 0.05 mm, stepover 0.4 mm, a move every cell.
     run_case("fine_x", 0.05, 800, 700, 87, 800, false, "ball:3.175");
     run_case("fine_y", 0.05, 800, 700, 100, 700, false, "ball:3.175", true);
-    if (big)
+    if (big) {
         run_case("fine_x_taper", 0.05, 800, 700, 87, 800, false, "taper:0.5:5:3.175");
+        // The same raster with the flat-bottomed shapes (each its own row kernel).
+        run_case("fine_x_flat", 0.05, 800, 700, 87, 800, false, "flat:3.175");
+        run_case("fine_x_bull", 0.05, 800, 700, 87, 800, false, "bull:3.175:0.5");
+    }
     // Issue 13's detail pass: 80 x 70.25 mm at 0.125 mm, stepover 0.12 mm, a
     // move every cell, a tapered ball on a 6.35 mm shank (the cone reaches the
     // 0..-3 mm relief with a fraction of the shank's disc).
