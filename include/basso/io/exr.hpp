@@ -29,7 +29,7 @@ HeightField read_exr(const std::filesystem::path& path,
                      std::optional<float> background = std::nullopt,
                      BackgroundHeights background_heights = BackgroundHeights::zeroed);
 
-/// Writes `field` as a ZIP-compressed scan-line EXR: channel "Y" (FLOAT,
+/// Writes `field` as a run-length-coded scan-line EXR: channel "Y" (FLOAT,
 /// heights in mm, background written as 0 or, with BackgroundHeights::kept,
 /// as stored, a non-finite one as 0), channel "A" (HALF, 1 = foreground,
 /// 0 = background) and, when field.pixel_known(), the double attribute
