@@ -113,9 +113,10 @@ BASSO_SIMD_CLONES void flat_tips_row(double radius, double bottom, const Sweeper
 // at its outer one: one root in between, where phi = m. (The bisection of phi
 // this replaces took 34 square-root steps per cell: a bull nose simulated 350
 // times slower than a ball.) Newton's steps start from `u_start` (< 0: from
-// the root for v = 0, u = m / sqrt(1 + m^2)) and are kept inside the bracket
-// by halving it; the lowest tip depends on the root only to second order (it
-// is a minimum). *u_root (if given) receives the root's u, a row's next start.
+// the root for v = 0, u = m / sqrt(1 + m^2)); one that would leave the
+// bracket is replaced by the secant through its ends (or by halving it). The
+// lowest tip depends on the root only to second order (it is a minimum).
+// *u_root (if given) receives the root's u, a row's next start.
 double torus_root(double a, double b, double v, double m, double lo, double hi, double u_start,
                   double* u_root = nullptr)
 {
@@ -395,9 +396,9 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
 }
 
 // lowest_tips_row for a bull nose (a flat piece, then a torus): lowest_tip's
-// operations for these two pieces, the torus roots started from the row's
-// previous root (the root moves little from one cell to the next: about two
-// Newton steps instead of seven).
+// operations for these two pieces, each torus root started from the row's
+// previous one (it moves little from one cell to the next: with the secant
+// steps, 2.7 steps per root on the plaque's finishing instead of 5.3).
 void Sweeper::bull_tips_row(const Frame& f, double y, double x_first, double step, int n,
                             double* out) const
 {
