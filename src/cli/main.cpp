@@ -28,8 +28,9 @@ void sleep_when_idle(char** argv)
 }
 
 // A job allocates and frees per-cell arrays of tens of MB at every step.
-// glibc returns each to the kernel when it is freed (blocks from 128 kB up are
-// mmapped) and the next one is faulted in again, 4 kB at a time. Blocks up to
+// glibc maps large blocks of their own (from 128 kB; the threshold rises
+// only as such blocks are freed), returns each to the kernel when it is
+// freed, and the next one is faulted in again, 4 kB at a time. Blocks up to
 // 32 MB (glibc's ceiling for this setting) therefore come from the heap, which
 // is never trimmed: freed memory serves the next array without a fault. (On a
 // virtual machine, faults are dear: measured here, 1.9 GB/s for 4 kB pages and
