@@ -21,8 +21,14 @@
 // its threads get at most C / (N + threads) of the cores each, so cpu_s
 // bounds how fast a loaded run can be whatever the threading;
 // peak_rss_mb is the job process's maximum resident set (getrusage).
+// Before and after the runs (busy processes included) one line
+//   {"bench":"job","case":"calibration","when":"before","spin_s":...}
+// times a fixed scalar loop on one core (spin_s) and a 64 MB copy (copy_gbs):
+// a virtual machine's speed drifts by up to 1.5x within minutes, and figures
+// compare only at about equal calibrations.
 #include "basso_process.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -166,6 +172,43 @@ void run_case(const JobCase& c, int busy, bool one_thread)
 
 } // namespace
 
+/// Seconds of a fixed chain of 400 M dependent additions (one core).
+double spin_seconds()
+{
+    const auto start = std::chrono::steady_clock::now();
+    volatile double sink = 0.0;
+    double x = 0.0;
+    for (long i = 0; i < 400'000'000; ++i)
+        x += 1e-9 * static_cast<double>(i);
+    sink = x;
+    (void)sink;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// GB/s of copying a 64 MB buffer into another, 16 times (memory-bound, as
+/// most of a job's steps are).
+double copy_gbs()
+{
+    std::vector<char> a(64 << 20, 1), b(a.size(), 0);
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < 16; ++k) {
+        std::copy(a.begin(), a.end(), b.begin());
+        a[static_cast<std::size_t>(k)] = b[a.size() - 1 - static_cast<std::size_t>(k)];
+    }
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return 16.0 * static_cast<double>(a.size()) / s / 1e9;
+}
+
+void print_calibration(const char* when)
+{
+    const double spin = spin_seconds();
+    std::printf("{\"bench\":\"job\",\"case\":\"calibration\",\"when\":\"%s\","
+                "\"spin_s\":%.3f,\"copy_gbs\":%.2f}\n",
+                when, spin, copy_gbs());
+    std::fflush(stdout);
+}
+
 int main(int argc, char** argv)
 {
     int busy = 0, repeat = 1;
@@ -193,6 +236,7 @@ int main(int argc, char** argv)
     if (widths.empty())
         widths = {400, 1600};
     const std::vector<pid_t> busy_pids = start_busy(busy);
+    print_calibration("before");
     for (int w : widths)
         for (int k = 0; k < repeat; ++k) {
             if (threads != "1")
@@ -200,6 +244,7 @@ int main(int argc, char** argv)
             if (threads != "default")
                 run_case(job_case(w, surface), busy, true);
         }
+    print_calibration("after");
     stop_busy(busy_pids);
     return 0;
 }
