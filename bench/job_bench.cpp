@@ -200,13 +200,23 @@ double copy_gbs()
     return 16.0 * static_cast<double>(a.size()) / s / 1e9;
 }
 
+/// In a process of its own: the jobs' peak memory (their maximum resident
+/// set counts what a forked child starts with) must not hold the copy's
+/// buffers.
 void print_calibration(const char* when)
 {
-    const double spin = spin_seconds();
-    std::printf("{\"bench\":\"job\",\"case\":\"calibration\",\"when\":\"%s\","
-                "\"spin_s\":%.3f,\"copy_gbs\":%.2f}\n",
-                when, spin, copy_gbs());
     std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const double spin = spin_seconds();
+        std::printf("{\"bench\":\"job\",\"case\":\"calibration\",\"when\":\"%s\","
+                    "\"spin_s\":%.3f,\"copy_gbs\":%.2f}\n",
+                    when, spin, copy_gbs());
+        std::fflush(stdout);
+        _exit(0);
+    }
+    if (pid > 0)
+        waitpid(pid, nullptr, 0);
 }
 
 int main(int argc, char** argv)
