@@ -161,6 +161,27 @@ double torus_root(double a, double b, double v, double m, double lo, double hi, 
     return std::sqrt(std::max(0.0, rho * rho - v2));
 }
 
+/// A cell against a move of non-zero length (dx, dy: the cell minus the
+/// move's start): its coordinate along the move and across it (v), the
+/// half chord w of the tool's disc at v, and the offsets [lo, hi] the tool
+/// centre can take on the move with the cell inside the disc; false when the
+/// cell is out of reach. (lowest_tip's first steps, for the row loops.)
+struct Reach {
+    double along, v, v2, w, lo, hi;
+};
+inline bool reach_on(const Sweeper::Frame& f, double r2, double dx, double dy, Reach& c)
+{
+    c.along = dx * f.ux + dy * f.uy;
+    c.v = dy * f.ux - dx * f.uy;
+    c.v2 = c.v * c.v;
+    if (c.v2 > r2)
+        return false;
+    c.w = std::sqrt(r2 - c.v2);
+    c.lo = std::max(-c.along, -c.w);
+    c.hi = std::min(f.length - c.along, c.w);
+    return c.lo <= c.hi;
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -330,20 +351,12 @@ void Sweeper::lowest_tips_row(const Frame& f, double y, double x_first, double s
         const double cone_root = p1.a <= m ? 0.0 : std::sqrt(p1.a * p1.a - m * m);
         const double dy = y - f.y0;
         for (int i = 0; i < n; ++i) {
-            const double dx = (x_first + i * step) - f.x0;
-            const double along = dx * f.ux + dy * f.uy;
-            const double v = dy * f.ux - dx * f.uy;
-            const double v2 = v * v;
-            if (v2 > r2) {
+            Reach c;
+            if (!reach_on(f, r2, (x_first + i * step) - f.x0, dy, c)) {
                 out[i] = infinity;
                 continue;
             }
-            const double w = std::sqrt(r2 - v2);
-            const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
-            if (lo > hi) {
-                out[i] = infinity;
-                continue;
-            }
+            const double along = c.along, v = c.v, v2 = c.v2, w = c.w, lo = c.lo, hi = c.hi;
             double a = 0.0;
             if (f.slope != 0.0) {
                 const double av = std::abs(v);
@@ -408,20 +421,12 @@ void Sweeper::bull_tips_row(const Frame& f, double y, double x_first, double ste
     const double dy = y - f.y0;
     double u_prev = -1.0;
     for (int i = 0; i < n; ++i) {
-        const double dx = (x_first + i * step) - f.x0;
-        const double along = dx * f.ux + dy * f.uy;
-        const double v = dy * f.ux - dx * f.uy;
-        const double v2 = v * v;
-        if (v2 > r2) {
+        Reach c;
+        if (!reach_on(f, r2, (x_first + i * step) - f.x0, dy, c)) {
             out[i] = infinity;
             continue;
         }
-        const double w = std::sqrt(r2 - v2);
-        const double lo = std::max(-along, -w), hi = std::min(f.length - along, w);
-        if (lo > hi) {
-            out[i] = infinity;
-            continue;
-        }
+        const double along = c.along, v = c.v, v2 = c.v2, lo = c.lo, hi = c.hi;
         double a = 0.0;
         if (f.slope != 0.0) {
             const double av = std::abs(v);
