@@ -50,58 +50,55 @@ void cap_y_range(double cy, double rho, double mx, double my, double d, double& 
         lo = cy - d * my - h;
 }
 
-// Sweeper::lowest_tips_row for a ball on a move of non-zero length: its
+// Sweeper::lowest_tips_row for a ball (or, with `ball` false, a flat end
+// mill whose bottom is at height `bottom`) on a move of non-zero length: its
 // closed form, with selects instead of branches so that the loop vectorizes
-// (sweep.cpp is built without errno and traps), cloned per instruction set
-// because it is most of a finishing simulation.
-BASSO_SIMD_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, double y,
-                                     double x_first, double step, int n, double* out)
+// (sweep.cpp is built without errno and traps). The lowest tip over a cell is
+// at the offset a along the move where the ball's contact meets the slope, or
+// where a flat's chord of the disc leaves the move on the descending side
+// (lowest_tip's best_offset for the one flat piece, in lowest_tip's
+// operations), clamped to the move.
+template <bool ball>
+__attribute__((always_inline)) inline void
+closed_form_row(double radius, double bottom, const Sweeper::Frame& f, double y, double x_first,
+                double step, int n, double* out)
 {
     // Locals, so that the stores to out cannot alias them.
     auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
     auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
     const double r2 = radius * radius;
     const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
-    const double dy = y - f.y0;
-    const double dx0 = x_first - f.x0;
-    const double sign = slope > 0.0 ? -f.ball_factor : f.ball_factor;
+    const double x0 = f.x0, dy = y - f.y0;
+    const double dx0 = x_first - x0;
+    const double sign = ball ? (slope > 0.0 ? -f.ball_factor : f.ball_factor)
+                             : (slope > 0.0   ? -1.0
+                                : slope < 0.0 ? 1.0
+                                              : 0.0);
     for (int i = 0; i < n; ++i) {
-        const double dx = dx0 + i * step;
+        const double dx = ball ? dx0 + i * step : (x_first + i * step) - x0;
         const double along = dx * ux + dy * uy;
         const double v = dy * ux - dx * uy;
         const double v2 = v * v;
         const double w = std::sqrt(max(0.0, r2 - v2));
         const double lo = max(-along, -w), hi = min(length - along, w);
         const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
-        const double z = z0 + slope * (along + a) + radius - std::sqrt(max(0.0, r2 - a * a - v2));
+        const double t = ball ? radius - std::sqrt(max(0.0, r2 - a * a - v2)) : bottom;
+        const double z = z0 + slope * (along + a) + t;
         out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
     }
 }
 
-// The same for a flat end mill, whose bottom is flat at height `bottom`: the
-// lowest tip over a cell is where its chord of the disc leaves the move on
-// the descending side (lowest_tip's best_offset for the one flat piece), in
-// lowest_tip's operations and order.
+// Cloned per instruction set: most of a finishing simulation.
+BASSO_SIMD_CLONES void ball_tips_row(double radius, const Sweeper::Frame& f, double y,
+                                     double x_first, double step, int n, double* out)
+{
+    closed_form_row<true>(radius, 0.0, f, y, x_first, step, n, out);
+}
+
 BASSO_SIMD_CLONES void flat_tips_row(double radius, double bottom, const Sweeper::Frame& f,
                                      double y, double x_first, double step, int n, double* out)
 {
-    auto max = [](double a, double b) { return a < b ? b : a; }; // std::max
-    auto min = [](double a, double b) { return b < a ? b : a; }; // std::min
-    const double r2 = radius * radius;
-    const double ux = f.ux, uy = f.uy, length = f.length, z0 = f.z0, slope = f.slope;
-    const double x0 = f.x0, dy = y - f.y0;
-    const double sign = slope > 0.0 ? -1.0 : slope < 0.0 ? 1.0 : 0.0;
-    for (int i = 0; i < n; ++i) {
-        const double dx = (x_first + i * step) - x0;
-        const double along = dx * ux + dy * uy;
-        const double v = dy * ux - dx * uy;
-        const double v2 = v * v;
-        const double w = std::sqrt(max(0.0, r2 - v2));
-        const double lo = max(-along, -w), hi = min(length - along, w);
-        const double a = min(max(sign * w, lo), hi); // std::clamp where lo <= hi
-        const double z = z0 + slope * (along + a) + bottom;
-        out[i] = (v2 > r2) | (lo > hi) ? infinity : z;
-    }
+    closed_form_row<false>(radius, bottom, f, y, x_first, step, n, out);
 }
 
 // Sweeper::piece_root for a torus piece (tube radius a, centre circle b):
