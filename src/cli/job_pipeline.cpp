@@ -183,6 +183,7 @@ HeightField machine_relief(const JobSpec& job, const HeightField& relief)
     HeightField out(rows, cols, pixel, floor);
     out.set_pixel_known(true);
     const int r0 = (rows - placed.rows()) / 2, c0 = (cols - placed.cols()) / 2;
+#pragma omp parallel for schedule(static)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int pr = r - r0, pc = c - c0;
@@ -276,6 +277,7 @@ public:
         const HeightField& cut = m_r.cut;
         if (m_done == 0) // the untouched stock top
             return out;
+#pragma omp parallel for schedule(static)
         for (int r = 0; r < grid.rows(); ++r)
             for (int c = 0; c < grid.cols(); ++c) {
                 const int sc =

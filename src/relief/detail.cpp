@@ -149,6 +149,7 @@ Mask eroded(const Mask& m, int rows, int cols, double radius)
 int model_width(const HeightField& source)
 {
     int c_lo = source.cols(), c_hi = -1;
+#pragma omp parallel for schedule(static) reduction(min : c_lo) reduction(max : c_hi)
     for (int r = 0; r < source.rows(); ++r)
         for (int c = 0; c < source.cols(); ++c)
             if (source.foreground(r, c)) {
@@ -168,18 +169,32 @@ HeightField downsampled(const HeightField& field, const Mask& silhouette, double
     const int cols = static_cast<int>(std::ceil(field.cols() / factor));
     std::vector<double> sum(static_cast<std::size_t>(rows) * cols, 0.0);
     std::vector<int> inside(sum.size(), 0), all(sum.size(), 0);
-    for (int r = 0; r < field.rows(); ++r) {
-        const int R = std::min(rows - 1, static_cast<int>(r / factor));
-        for (int c = 0; c < field.cols(); ++c) {
-            const std::size_t o = static_cast<std::size_t>(R) * cols +
-                                  std::min(cols - 1, static_cast<int>(c / factor));
-            ++all[o];
-            if (silhouette[field.index(r, c)]) {
-                sum[o] += field.at(r, c);
-                ++inside[o];
+    std::vector<int> block_col(static_cast<std::size_t>(field.cols()));
+    for (int c = 0; c < field.cols(); ++c)
+        block_col[static_cast<std::size_t>(c)] = std::min(cols - 1, static_cast<int>(c / factor));
+    // The rows of block row R, [first[R], first[R + 1]): consecutive, since
+    // the block row grows with r. A block row per thread, each sum taken in
+    // the serial order.
+    std::vector<int> first(static_cast<std::size_t>(rows) + 1, field.rows());
+    for (int r = field.rows() - 1; r >= 0; --r)
+        first[static_cast<std::size_t>(std::min(rows - 1, static_cast<int>(r / factor)))] = r;
+    for (int R = rows - 1; R >= 0; --R)
+        first[static_cast<std::size_t>(R)] =
+            std::min(first[static_cast<std::size_t>(R)], first[static_cast<std::size_t>(R) + 1]);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int R = 0; R < rows; ++R)
+        for (int r = first[static_cast<std::size_t>(R)]; r < first[static_cast<std::size_t>(R) + 1];
+             ++r)
+            for (int c = 0; c < field.cols(); ++c) {
+                const std::size_t o =
+                    static_cast<std::size_t>(R) * cols +
+                    static_cast<std::size_t>(block_col[static_cast<std::size_t>(c)]);
+                ++all[o];
+                if (silhouette[field.index(r, c)]) {
+                    sum[o] += field.at(r, c);
+                    ++inside[o];
+                }
             }
-        }
-    }
     HeightField out(rows, cols, field.pixel() * factor, 0.0f);
     for (std::size_t o = 0; o < sum.size(); ++o) {
         const bool in = inside[o] > 0 && 2 * inside[o] >= all[o];
