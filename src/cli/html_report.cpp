@@ -188,14 +188,14 @@ PageData page_data(const PageInput& in)
     return {data.str(), blobs.html()};
 }
 
-std::string html_page(const PageInput& in, const PageData& page_data)
+std::string html_page(const PageInput& in, const PageData& data)
 {
-    std::ostringstream data;
-    data << "{\"title\":" << json_string(in.title) << ",\"kind\":" << json_string(in.kind)
-         << ",\"tolerance_mm\":" << num(in.tolerance_mm)
-         << ",\"report\":" << (in.report_json.empty() ? "null" : in.report_json) << ","
-         << page_data.json << "}";
-    const std::string json = script_safe(data.str());
+    std::ostringstream all;
+    all << "{\"title\":" << json_string(in.title) << ",\"kind\":" << json_string(in.kind)
+        << ",\"tolerance_mm\":" << num(in.tolerance_mm)
+        << ",\"report\":" << (in.report_json.empty() ? "null" : in.report_json) << "," << data.json
+        << "}";
+    const std::string json = script_safe(all.str());
     const std::string title = html_escape(in.title), previews = previews_html(in);
     const std::string_view open = "<script>\n", next = "\n</script>\n<script>\n",
                            close = "\n</script>\n";
@@ -204,8 +204,8 @@ std::string html_page(const PageInput& in, const PageData& page_data)
         {{"<!--BASSO_TITLE-->", {title}},
          {"<!--BASSO_PREVIEWS-->", {previews}},
          {"<!--BASSO_SCRIPTS-->",
-          {"<script type=\"application/json\" id=\"basso-data\">", json, "</script>\n",
-           page_data.blobs, open, assets::three_js(), next, assets::orbit_controls_js(), next,
+          {"<script type=\"application/json\" id=\"basso-data\">", json, "</script>\n", data.blobs,
+           open, assets::three_js(), next, assets::orbit_controls_js(), next,
            assets::report_summary_js(), next, assets::report_page_js(), close}}});
 }
 
