@@ -25,24 +25,24 @@ void check_options(const HeightField& field, const PreviewOptions& options)
         throw InputError("preview", "light elevation must be a finite angle");
 }
 
-/// Slope (height change per mm) along one axis at cell (r, c): central where
-/// both neighbours are foreground, one-sided where only one is, else flat.
-/// (dr, dc) is the step towards increasing coordinate on that axis.
-double slope(const HeightField& f, int r, int c, int dr, int dc)
+/// Slope (height change per mm) across three cells of one axis (behind,
+/// here, ahead, towards increasing coordinate): central where both
+/// neighbours are foreground, one-sided where only one is, else flat.
+double slope(bool behind, float z_behind, double here, bool ahead, float z_ahead, double pixel)
 {
-    const auto usable = [&](int rr, int cc) {
-        return rr >= 0 && cc >= 0 && rr < f.rows() && cc < f.cols() && f.foreground(rr, cc);
-    };
-    const bool ahead = usable(r + dr, c + dc);
-    const bool behind = usable(r - dr, c - dc);
-    const double here = f.at(r, c);
     if (ahead && behind)
-        return (f.at(r + dr, c + dc) - f.at(r - dr, c - dc)) / (2.0 * f.pixel());
+        return (z_ahead - z_behind) / (2.0 * pixel);
     if (ahead)
-        return (f.at(r + dr, c + dc) - here) / f.pixel();
+        return (z_ahead - here) / pixel;
     if (behind)
-        return (here - f.at(r - dr, c - dc)) / f.pixel();
+        return (here - z_behind) / pixel;
     return 0.0;
+}
+
+/// round(x) for x >= 0 (std::lround's result, without its library call).
+int round_non_negative(double x)
+{
+    return x < 0.5 ? 0 : static_cast<int>(x + 0.5);
 }
 
 } // namespace
@@ -59,16 +59,29 @@ Image render_shaded(const HeightField& field, const PreviewOptions& options)
 
     Image image{field.cols(), field.rows(), {}};
     image.rgb.resize(field.size() * 3);
-    for (int r = 0; r < field.rows(); ++r) {
-        for (int c = 0; c < field.cols(); ++c) {
-            std::uint8_t* px = image.rgb.data() + field.index(r, c) * 3;
-            if (!field.foreground(r, c)) {
+    const int rows = field.rows(), cols = field.cols();
+    const double pixel = field.pixel();
+    const float* z = field.heights().data();
+    const std::uint8_t* fg = field.mask().data();
+    // A row at a time through raw pointers: the 1600-px job shades 6 M cells.
+    for (int r = 0; r < rows; ++r) {
+        const std::size_t at = static_cast<std::size_t>(r) * cols;
+        // Y grows with decreasing row (north is up): "ahead" on Y is the row above.
+        const std::size_t north = r > 0 ? at - cols : at, south = r + 1 < rows ? at + cols : at;
+        const bool has_north = r > 0, has_south = r + 1 < rows;
+        std::uint8_t* px = image.rgb.data() + at * 3;
+        for (int c = 0; c < cols; ++c, px += 3) {
+            const std::size_t i = at + c;
+            if (!fg[i]) {
                 std::copy(options.background.begin(), options.background.end(), px);
                 continue;
             }
-            // X grows with the column, Y with decreasing row (north is up).
-            const double dzdx = k * slope(field, r, c, 0, 1);
-            const double dzdy = k * slope(field, r, c, -1, 0);
+            const bool east = c + 1 < cols && fg[i + 1], west = c > 0 && fg[i - 1];
+            const bool up = has_north && fg[north + c], down = has_south && fg[south + c];
+            const double dzdx =
+                k * slope(west, west ? z[i - 1] : 0.0f, z[i], east, east ? z[i + 1] : 0.0f, pixel);
+            const double dzdy = k * slope(down, down ? z[south + c] : 0.0f, z[i], up,
+                                          up ? z[north + c] : 0.0f, pixel);
             const double norm = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1.0);
             double lambert = (-dzdx * light[0] - dzdy * light[1] + light[2]) / norm;
             if (!std::isfinite(lambert))
@@ -76,7 +89,7 @@ Image render_shaded(const HeightField& field, const PreviewOptions& options)
             const double shade = options.ambient + (1.0 - options.ambient) * std::max(0.0, lambert);
             for (int ch = 0; ch < 3; ++ch)
                 px[ch] = static_cast<std::uint8_t>(
-                    std::clamp(std::lround(options.material[ch] * shade), 0L, 255L));
+                    std::min(255, round_non_negative(options.material[ch] * shade)));
         }
     }
     return image;

@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace basso;
 
@@ -18,6 +20,43 @@ HeightField plane(int rows, int cols, double pixel, double sx, double sy)
         for (int c = 0; c < cols; ++c)
             f.at(r, c) = float(sx * f.x_of(c) + sy * f.y_of(r));
     return f;
+}
+
+/// The shading rule of render_shaded cell by cell, as plainly as it reads:
+/// the reference its row-wise loop must match byte for byte.
+std::array<std::uint8_t, 3> shaded_cell(const HeightField& f, int r, int c,
+                                        const io::PreviewOptions& o)
+{
+    if (!f.foreground(r, c))
+        return o.background;
+    const auto usable = [&](int rr, int cc) {
+        return rr >= 0 && cc >= 0 && rr < f.rows() && cc < f.cols() && f.foreground(rr, cc);
+    };
+    const auto slope = [&](int dr, int dc) { // towards increasing coordinate
+        const bool ahead = usable(r + dr, c + dc), behind = usable(r - dr, c - dc);
+        const double here = f.at(r, c);
+        if (ahead && behind)
+            return (f.at(r + dr, c + dc) - f.at(r - dr, c - dc)) / (2.0 * f.pixel());
+        if (ahead)
+            return (f.at(r + dr, c + dc) - here) / f.pixel();
+        if (behind)
+            return (here - f.at(r - dr, c - dc)) / f.pixel();
+        return 0.0;
+    };
+    const double e = o.light_elevation_deg * std::acos(-1.0) / 180.0;
+    const double flat = std::cos(e) / std::sqrt(2.0);
+    const double dzdx = o.vertical_exaggeration * slope(0, 1);
+    const double dzdy = o.vertical_exaggeration * slope(-1, 0);
+    double lambert =
+        (dzdx * flat - dzdy * flat + std::sin(e)) / std::sqrt(dzdx * dzdx + dzdy * dzdy + 1.0);
+    if (!std::isfinite(lambert))
+        lambert = 0.0;
+    const double shade = o.ambient + (1.0 - o.ambient) * std::max(0.0, lambert);
+    std::array<std::uint8_t, 3> out{};
+    for (int ch = 0; ch < 3; ++ch)
+        out[ch] =
+            static_cast<std::uint8_t>(std::clamp(std::lround(o.material[ch] * shade), 0L, 255L));
+    return out;
 }
 
 int brightness(const io::Image& image, int r, int c)
@@ -61,6 +100,37 @@ TEST_CASE("a slope facing north-west is lit, one facing south-east is dark", "[i
     CHECK(brightness(io::render_shaded(se, steep), 4, 4) < dark);
     // Edges use one-sided differences: the corner is as bright as the middle.
     CHECK(brightness(io::render_shaded(nw), 0, 0) == lit);
+}
+
+TEST_CASE("the shading equals the cell-by-cell rule on random fields with holes", "[io][preview]")
+{
+    std::mt19937 rng(20261225);
+    std::uniform_real_distribution<double> height(-3.0, 0.0), unit(0.0, 1.0);
+    for (int trial = 0; trial < 40; ++trial) {
+        const int rows = 1 + static_cast<int>(rng() % 23), cols = 1 + static_cast<int>(rng() % 29);
+        HeightField f(rows, cols, 0.05 + 0.5 * unit(rng));
+        const double holes = unit(rng) * 0.5;
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                f.at(r, c) = static_cast<float>(height(rng));
+                f.set_foreground(r, c, unit(rng) >= holes);
+            }
+        io::PreviewOptions o;
+        o.vertical_exaggeration = 0.5 + 8.0 * unit(rng);
+        o.ambient = unit(rng);
+        o.light_elevation_deg = 10.0 + 70.0 * unit(rng);
+        o.material = {static_cast<std::uint8_t>(rng() % 256), 255, 0};
+        const io::Image image = io::render_shaded(f, o);
+        int differing = 0;
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                const auto want = shaded_cell(f, r, c, o);
+                const std::size_t i = (static_cast<std::size_t>(r) * cols + c) * 3;
+                differing += !std::equal(want.begin(), want.end(), image.rgb.begin() + i);
+            }
+        INFO("trial " << trial << ": " << rows << " x " << cols);
+        CHECK(differing == 0);
+    }
 }
 
 TEST_CASE("side_by_side places images next to each other", "[io][preview]")
