@@ -1,11 +1,13 @@
 #include "job_plan.hpp"
 
+#include "common.hpp"
 #include "mill_support.hpp"
 
 #include "basso/core/error.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/sim/time_estimate.hpp"
 
+#include <functional>
 #include <map>
 
 namespace basso::cli {
@@ -56,15 +58,31 @@ void append(PlannedJob& planned, const JobSpec& spec, std::size_t k, toolpath::O
         }
     op.name = job_op.label();
     toolpath::MillStats stats;
-    toolpath::measure_toolpath(op.path, stats); // seconds: plan_job, from the G-code
+    toolpath::measure_toolpath(op.path, stats); // seconds: complete_programs, from the G-code
     planned.stats.push_back(stats);
     planned.tool_numbers.push_back(number);
     program.operations.push_back(std::move(op));
-    // It alone, written and parsed back: what the estimate and the simulator read.
-    const std::size_t n = program.operations.size() - 1;
-    const auto files = gcode::write_gcode(single_operation(planned, n), spec.post);
-    planned.operation_programs.push_back(gcode::parse_program(
-        files.front().text, spec.name + " operation " + std::to_string(n + 1)));
+}
+
+/// Each operation appended since the last call alone, written and parsed
+/// back (what the estimate and the simulator read), with its time estimate:
+/// the operations side by side, one per thread (each is a serial writer and
+/// parser; the 1600-px plaque job's two finishings took 0.05 s each).
+void complete_programs(PlannedJob& planned, const JobSpec& spec)
+{
+    const std::size_t first = planned.operation_programs.size();
+    const std::size_t count = planned.program.operations.size();
+    planned.operation_programs.resize(count);
+    std::vector<std::function<void()>> tasks;
+    for (std::size_t n = first; n < count; ++n)
+        tasks.push_back([&planned, &spec, n] {
+            const auto files = gcode::write_gcode(single_operation(planned, n), spec.post);
+            planned.operation_programs[n] = gcode::parse_program(
+                files.front().text, spec.name + " operation " + std::to_string(n + 1));
+            planned.stats[n].seconds =
+                sim::estimate_time(planned.operation_programs[n], spec.post.machine).accelerated_s;
+        });
+    run_in_parallel(tasks, [](std::size_t) {});
 }
 
 } // namespace
@@ -172,8 +190,10 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
         toolpath::MillPlan plan;
         try {
             toolpath::MillJob job = mill_job(spec, k, thickness);
-            if (op.rest && stock_before) // roughing and earlier finishing as they really cut
+            if (op.rest && stock_before) { // roughing and earlier finishing as they really cut
+                complete_programs(planned, spec);
                 job.rest.left = stock_before(planned, k);
+            }
             if (!op.coin_elements.empty() && region_for)
                 job.region = region_for(k);
             plan = toolpath::plan_mill(relief_z, job, progress);
@@ -195,21 +215,24 @@ PlannedJob plan_job(const JobSpec& spec, const HeightField& relief_z, double thi
     // The one estimate, per operation on the very program the simulation
     // reads (each operation alone, written and parsed back), so the job
     // report and the header agree with it.
+    complete_programs(planned, spec);
     double seconds = 0.0;
-    for (std::size_t k = 0; k < planned.stats.size(); ++k)
-        seconds += planned.stats[k].seconds =
-            sim::estimate_time(planned.operation_programs[k], spec.post.machine).accelerated_s;
+    for (const toolpath::MillStats& stats : planned.stats)
+        seconds += stats.seconds;
     planned.program.estimated_seconds = seconds;
     return planned;
 }
 
 toolpath::Program single_operation(const PlannedJob& planned, std::size_t k)
 {
-    toolpath::Program one = planned.program;
-    one.operations = {planned.program.operations[k]};
+    const toolpath::Program& all = planned.program;
+    toolpath::Program one; // without a copy of every other operation's moves
+    one.name = all.name;
+    one.stock = all.stock;
+    one.safe_z_mm = all.safe_z_mm;
+    one.operations = {all.operations[k]};
     const int number = planned.tool_numbers[k];
-    one.tools.clear();
-    for (const toolpath::Tool& t : planned.program.tools)
+    for (const toolpath::Tool& t : all.tools)
         if (t.number == number)
             one.tools.push_back(t);
     one.estimated_seconds = -1.0;
