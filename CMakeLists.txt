@@ -21,6 +21,10 @@ find_package(CGAL REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+# libdeflate writes the PNGs' zlib streams (twice zlib's speed at level 1);
+# Debian's package has a pkg-config file, no CMake one.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(hwy 1.0 REQUIRED) # Google Highway: SIMD with run-time dispatch (morph)

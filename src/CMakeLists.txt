@@ -15,7 +15,8 @@ else()
 endif()
 
 basso_module(io DEPS basso::core
-             PRIVATE_DEPS basso_io_mesh OpenEXR::OpenEXR PNG::PNG OpenMP::OpenMP_CXX)
+             PRIVATE_DEPS basso_io_mesh OpenEXR::OpenEXR PNG::PNG PkgConfig::LIBDEFLATE
+                          OpenMP::OpenMP_CXX)
 basso_module(relief DEPS basso::core PRIVATE_DEPS OpenMP::OpenMP_CXX)
 basso_module(tool DEPS basso::core PRIVATE_DEPS tomlplusplus::tomlplusplus)
 basso_module(morph DEPS basso::core basso::tool PRIVATE_DEPS OpenMP::OpenMP_CXX hwy::hwy)

@@ -42,7 +42,7 @@ function(basso_module_tests module)
 endfunction()
 
 basso_module_tests(core basso::core)
-basso_module_tests(io basso::io)
+basso_module_tests(io basso::io PNG::PNG) # png_test decodes what basso writes with libpng itself
 basso_module_tests(relief basso::relief basso::io Eigen3::Eigen)
 basso_module_tests(tool basso::tool)
 basso_module_tests(morph basso::morph basso::tool)

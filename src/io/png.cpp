@@ -1,8 +1,8 @@
 #include "basso/io/png.hpp"
 
 #include "basso/core/error.hpp"
-#include "basso/core/output_file.hpp"
 #include "io_util.hpp"
+#include "png_write.hpp"
 
 #include <png.h>
 
@@ -175,78 +175,6 @@ HeightField read_png(const fs::path& path, std::optional<float> background)
 
 // ---------------------------------------------------------------- writing
 
-namespace {
-
-bool write_png_rows(PngState& state, png_uint_32 width, png_uint_32 height, int bit_depth,
-                    int colour_type, png_bytepp rows)
-{
-    if (setjmp(png_jmpbuf(state.png)))
-        return false;
-    png_init_io(state.png, state.file);
-    // Speed over the last few percent of size: on the 1680 x 1500 shaded
-    // renders of a job, zlib level 1 with the Up filter writes in 0.14 s
-    // what the defaults (level 6, adaptive filters) write in 0.96 s, for a
-    // file 6 % larger (2.57 against 2.43 MB).
-    png_set_compression_level(state.png, 1);
-    png_set_filter(state.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-    png_set_IHDR(state.png, state.info, width, height, bit_depth, colour_type, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(state.png, state.info);
-    png_write_image(state.png, rows);
-    png_write_end(state.png, nullptr);
-    return true;
-}
-
-class WriteGuard {
-public:
-    explicit WriteGuard(PngState& state) : m_state(state) {}
-    ~WriteGuard()
-    {
-        png_destroy_write_struct(m_state.png ? &m_state.png : nullptr,
-                                 m_state.info ? &m_state.info : nullptr);
-        if (m_state.file)
-            std::fclose(m_state.file);
-    }
-    WriteGuard(const WriteGuard&) = delete;
-    WriteGuard& operator=(const WriteGuard&) = delete;
-
-private:
-    PngState& m_state;
-};
-
-/// Writes `pixels` (rows of `row_bytes`, top row first) through an OutputFile.
-void write_png_file(const fs::path& path, int width, int height, int bit_depth, int colour_type,
-                    std::vector<png_byte>& pixels, std::size_t row_bytes)
-{
-    check_grid_size(height, width, path.string());
-    basso::OutputFile out(path);
-    std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-    for (int r = 0; r < height; ++r)
-        rows[r] = pixels.data() + static_cast<std::size_t>(r) * row_bytes;
-    PngState state;
-    {
-        WriteGuard guard(state);
-        state.file = std::fopen(out.temp_path().c_str(), "wb");
-        if (!state.file)
-            throw InputError(path.string(), std::string("cannot write: ") + std::strerror(errno));
-        state.png =
-            png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
-        if (state.png)
-            state.info = png_create_info_struct(state.png);
-        if (!state.png || !state.info)
-            throw InputError(path.string(), "out of memory starting libpng");
-        if (!write_png_rows(state, width, height, bit_depth, colour_type, rows.data()))
-            throw InputError(path.string(), std::string("cannot write PNG: ") + state.message);
-        const bool closed = std::fclose(state.file) == 0;
-        state.file = nullptr;
-        if (!closed)
-            throw InputError(path.string(), "cannot write (disk full?)");
-    }
-    out.commit();
-}
-
-} // namespace
-
 void write_png(const fs::path& path, const HeightField& field, int bits, double lo, double hi)
 {
     detail::require_nonempty(field, path);
@@ -274,7 +202,8 @@ void write_png(const fs::path& path, const HeightField& field, int bits, double 
             pixels[i] = png_byte(value);
         }
     }
-    write_png_file(path, field.cols(), field.rows(), bits, PNG_COLOR_TYPE_GRAY, pixels, row_bytes);
+    detail::write_png_image(path, field.cols(), field.rows(), bits, detail::PngColour::grey, pixels,
+                            row_bytes);
 }
 
 void write_png16(const fs::path& path, const HeightField& field, double lo, double hi)
@@ -291,8 +220,7 @@ void write_rgb_png(const fs::path& path, int width, int height,
         throw InputError(path.string(), "RGB buffer holds " + std::to_string(rgb.size()) +
                                             " bytes, not " + std::to_string(width) + "x" +
                                             std::to_string(height) + "x3");
-    std::vector<png_byte> pixels(rgb.begin(), rgb.end());
-    write_png_file(path, width, height, 8, PNG_COLOR_TYPE_RGB, pixels, row_bytes);
+    detail::write_png_image(path, width, height, 8, detail::PngColour::rgb, rgb, row_bytes);
 }
 
 } // namespace basso::io

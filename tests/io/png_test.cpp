@@ -5,8 +5,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <png.h>
+
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 
 using namespace basso;
 using basso::test::make_png;
@@ -97,6 +101,107 @@ TEST_CASE("RGB PNG writes rows top first", "[io][png]")
     io::write_rgb_png(dir / "p.png", 2, 2, rgb);
     const HeightField f = io::read_png(dir / "p.png");
     CHECK(f.heights() == std::vector<float>{30, 30, 90, 90});
+}
+
+namespace {
+
+/// The file's samples as libpng itself decodes them (no transforms: 16-bit
+/// samples stay big-endian byte pairs), and its header.
+struct Decoded {
+    png_uint_32 width = 0, height = 0;
+    int bit_depth = 0, colour_type = -1;
+    std::vector<std::uint8_t> bytes;
+};
+
+Decoded decode_with_libpng(const std::filesystem::path& path)
+{
+    Decoded d;
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    REQUIRE(file);
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    if (setjmp(png_jmpbuf(png))) { // a damaged file: nothing decoded
+        png_destroy_read_struct(&png, &info, nullptr);
+        std::fclose(file);
+        d.bytes.clear();
+        d.colour_type = -1;
+        return d;
+    }
+    png_init_io(png, file);
+    png_read_info(png, info);
+    d.width = png_get_image_width(png, info);
+    d.height = png_get_image_height(png, info);
+    d.bit_depth = png_get_bit_depth(png, info);
+    d.colour_type = png_get_color_type(png, info);
+    const std::size_t row = png_get_rowbytes(png, info);
+    d.bytes.resize(row * d.height);
+    std::vector<png_bytep> rows(d.height);
+    for (png_uint_32 r = 0; r < d.height; ++r)
+        rows[r] = d.bytes.data() + r * row;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::fclose(file);
+    return d;
+}
+
+} // namespace
+
+TEST_CASE("libpng decodes every written sample exactly (RGB, 8- and 16-bit grey)", "[io][png]")
+{
+    test::TempDir dir;
+    std::mt19937 rng(1225);
+    for (int trial = 0; trial < 12; ++trial) {
+        const int width = 1 + static_cast<int>(rng() % 300),
+                  height = 1 + static_cast<int>(rng() % 40);
+        INFO("trial " << trial << ": " << width << " x " << height);
+        // Smooth rows and noisy ones: runs the compressor matches, and bytes it cannot.
+        std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3);
+        for (std::size_t i = 0; i < rgb.size(); ++i)
+            rgb[i] =
+                trial % 2 ? static_cast<std::uint8_t>(rng()) : static_cast<std::uint8_t>(i / 7);
+        io::write_rgb_png(dir / "c.png", width, height, rgb);
+        const Decoded c = decode_with_libpng(dir / "c.png");
+        CHECK(c.width == static_cast<png_uint_32>(width));
+        CHECK(c.height == static_cast<png_uint_32>(height));
+        CHECK(c.bit_depth == 8);
+        CHECK(c.colour_type == PNG_COLOR_TYPE_RGB);
+        CHECK(c.bytes == rgb);
+
+        HeightField f(height, width, 0.1);
+        for (float& h : f.heights())
+            h = static_cast<float>(rng() % 65536);
+        io::write_png16(dir / "g16.png", f, 0.0, 65535.0);
+        const Decoded g = decode_with_libpng(dir / "g16.png");
+        CHECK(g.bit_depth == 16);
+        CHECK(g.colour_type == PNG_COLOR_TYPE_GRAY);
+        REQUIRE(g.bytes.size() == f.size() * 2);
+        int wrong = 0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+            wrong += (g.bytes[2 * i] << 8 | g.bytes[2 * i + 1]) != static_cast<int>(f.heights()[i]);
+        CHECK(wrong == 0);
+    }
+}
+
+TEST_CASE("a written PNG cut short or with a flipped byte is refused by libpng's checks",
+          "[io][png]")
+{
+    test::TempDir dir;
+    std::vector<std::uint8_t> rgb(64 * 16 * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i)
+        rgb[i] = static_cast<std::uint8_t>(i * 31);
+    io::write_rgb_png(dir / "p.png", 64, 16, rgb);
+    REQUIRE(decode_with_libpng(dir / "p.png").bytes == rgb);
+    std::string bytes = test::read_file(dir / "p.png");
+    // A flipped byte in the compressed data: the chunk's CRC no longer holds.
+    std::string flipped = bytes;
+    flipped[60] = static_cast<char>(flipped[60] ^ 0x10);
+    test::write_file(dir / "flipped.png", flipped);
+    CHECK(decode_with_libpng(dir / "flipped.png").colour_type == -1);
+    CHECK_THROWS_AS(io::read_png(dir / "flipped.png"), InputError);
+    bytes.resize(bytes.size() / 2);
+    test::write_file(dir / "short.png", bytes);
+    CHECK_THROWS_AS(io::read_png(dir / "short.png"), InputError);
 }
 
 TEST_CASE("PNG reader: absurd and broken headers are input errors", "[io][png]")
