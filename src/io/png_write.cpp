@@ -18,22 +18,39 @@ namespace basso::io::detail {
 
 namespace {
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v)
-{
-    for (int shift = 24; shift >= 0; shift -= 8)
-        out.push_back(static_cast<std::uint8_t>(v >> shift));
-}
+/// Writes PNG chunks to a file, each as length, type, data and the CRC-32
+/// of type and data (PNG spec, 5.3); remembers a failed write.
+class ChunkWriter {
+public:
+    explicit ChunkWriter(std::FILE* file) : m_file(file) {}
+    void bytes(const std::uint8_t* data, std::size_t size)
+    {
+        if (size > 0)
+            m_ok = m_ok && std::fwrite(data, 1, size, m_file) == size;
+    }
+    void u32(std::uint32_t v)
+    {
+        const std::uint8_t b[4] = {static_cast<std::uint8_t>(v >> 24),
+                                   static_cast<std::uint8_t>(v >> 16),
+                                   static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+        bytes(b, 4);
+    }
+    void chunk(const char (&type)[5], const std::uint8_t* data, std::size_t size)
+    {
+        u32(static_cast<std::uint32_t>(size));
+        const auto* name = reinterpret_cast<const std::uint8_t*>(type);
+        bytes(name, 4);
+        bytes(data, size);
+        const std::uint32_t crc = libdeflate_crc32(0, name, 4);
+        // (libdeflate_crc32 of a null buffer is the initial value, not crc.)
+        u32(size > 0 ? libdeflate_crc32(crc, data, size) : crc);
+    }
+    bool ok() const { return m_ok; }
 
-/// One chunk: length, type, data, CRC-32 of type and data (PNG spec, 5.3).
-void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const std::uint8_t* data,
-               std::size_t size)
-{
-    put_u32(out, static_cast<std::uint32_t>(size));
-    const std::size_t type_at = out.size();
-    out.insert(out.end(), type, type + 4);
-    out.insert(out.end(), data, data + size);
-    put_u32(out, libdeflate_crc32(0, out.data() + type_at, size + 4));
-}
+private:
+    std::FILE* m_file;
+    bool m_ok = true;
+};
 
 /// Every row behind its filter byte, Up filtered (each byte less the one
 /// above it; the top row as it is): fast, and as small as the adaptive
@@ -81,26 +98,29 @@ void write_png_image(const std::filesystem::path& path, int width, int height, i
     if (stream.empty())
         throw InputError(path.string(), "cannot compress the PNG image");
 
-    std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    file.reserve(stream.size() + 1024);
-    std::vector<std::uint8_t> header;
-    put_u32(header, static_cast<std::uint32_t>(width));
-    put_u32(header, static_cast<std::uint32_t>(height));
-    header.insert(header.end(), {static_cast<std::uint8_t>(bit_depth),
-                                 static_cast<std::uint8_t>(colour), 0, 0, 0});
-    put_chunk(file, "IHDR", header.data(), header.size());
-    constexpr std::size_t max_chunk = std::size_t{1} << 30; // a chunk holds < 2^31 bytes
-    for (std::size_t at = 0; at < stream.size(); at += max_chunk)
-        put_chunk(file, "IDAT", stream.data() + at, std::min(max_chunk, stream.size() - at));
-    put_chunk(file, "IEND", nullptr, 0);
+    std::array<std::uint8_t, 13> header{};
+    for (int i = 0; i < 4; ++i) { // width and height, big-endian
+        header[i] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(width) >> (24 - 8 * i));
+        header[4 + i] =
+            static_cast<std::uint8_t>(static_cast<std::uint32_t>(height) >> (24 - 8 * i));
+    }
+    header[8] = static_cast<std::uint8_t>(bit_depth);
+    header[9] = static_cast<std::uint8_t>(colour); // then compression, filter, interlace: 0
 
     OutputFile out(path);
     std::FILE* f = std::fopen(out.temp_path().c_str(), "wb");
     if (!f)
         throw InputError(path.string(), std::string("cannot write: ") + std::strerror(errno));
-    const bool written = std::fwrite(file.data(), 1, file.size(), f) == file.size();
+    ChunkWriter w(f);
+    static constexpr std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    w.bytes(signature, sizeof signature);
+    w.chunk("IHDR", header.data(), header.size());
+    constexpr std::size_t max_chunk = std::size_t{1} << 30; // a chunk holds < 2^31 bytes
+    for (std::size_t at = 0; at < stream.size(); at += max_chunk)
+        w.chunk("IDAT", stream.data() + at, std::min(max_chunk, stream.size() - at));
+    w.chunk("IEND", nullptr, 0);
     const bool closed = std::fclose(f) == 0;
-    if (!written || !closed)
+    if (!w.ok() || !closed)
         throw InputError(path.string(), "cannot write (disk full?)");
     out.commit();
 }
