@@ -36,11 +36,11 @@ basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
 basso_module(gcode DEPS basso::core basso::toolpath basso::gcode_parse
              PRIVATE_DEPS tomlplusplus::tomlplusplus)
 basso_module(sim DEPS basso::core basso::tool basso::gcode_parse PRIVATE_DEPS OpenMP::OpenMP_CXX)
-# The sweep's cell loop (Sweeper::lowest_tips_row) vectorizes without errno
-# (its square roots are of values clamped at 0) and FP traps (its selects);
-# neither changes a result. No FMA contraction: its AVX2 / AVX-512 clones
+# The sweep's cell loops (Sweeper::lowest_tips_row, and lower_cells merging a
+# row into the map) vectorize without errno (their square roots are of values
+# clamped at 0) and FP traps (their selects); neither changes a result. No FMA contraction: its AVX2 / AVX-512 clones
 # give the very results of the default build.
-set_source_files_properties(sim/sweep.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(sim/sweep.cpp sim/lower_cells.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # The command-line tool: the only target that links CLI11.

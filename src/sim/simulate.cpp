@@ -64,7 +64,10 @@ struct BandState {
     double top;    // the highest cell of the band's rows before the sweep (they only get lower)
     bool limit_reach;
     MotionMarks& marks;
-    std::vector<double> scratch;
+    std::vector<double> scratch; // a row of the sweep's heights (map.cols())
+    // Per row of the band: its centre's Y, and needed_row's x range and result.
+    std::vector<double> y, x_lo, x_hi;
+    std::vector<unsigned char> found;
 };
 
 // A cell index from a coordinate that may be far outside the grid (clamped
@@ -113,12 +116,6 @@ std::vector<SegmentLinks> link_segments(const std::vector<Segment>& segments,
     }
     return links;
 }
-
-// mm: a cell lowered by less does not mark its motion (MotionMarks). The map
-// holds floats: where two motions reach the same depth (a chain's shared
-// point), the later one may lower the cell by a rounding error, and which one
-// does must not decide whose line a warning names.
-constexpr double mark_tolerance = 1e-5;
 
 // mm added to the depth a segment can reach (Sweeper::reach): the sweep of
 // every cell left out is then above the highest cell by more than a rounding
@@ -170,33 +167,30 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
     row_first = std::max(row_first, clamped_index(std::ceil(rows - 0.5 - y_hi / pixel), r0, r1));
     row_last =
         std::min(row_last, clamped_index(std::floor(rows - 0.5 - y_lo / pixel), r0 - 1, r1 - 1));
+    // Only the cells within reach, on every row at once.
+    const int lines = std::max(0, row_last - row_first + 1);
+    for (int k = 0; k < lines; ++k)
+        band.y[static_cast<std::size_t>(k)] = band.map.y_of(row_first + k);
+    sweeper.needed_row_ranges(f, link, band.y.data(), lines, reach, band.x_lo.data(),
+                              band.x_hi.data(), band.found.data());
     float removed = 0.0f;
     float lowest = 0.0f;
-    for (int row = row_first; row <= row_last; ++row) {
-        const double y = band.map.y_of(row);
-        double x_lo, x_hi;
-        if (!sweeper.needed_row(f, link, y, x_lo, x_hi, reach)) // only the cells within reach
+    for (int k = 0; k < lines; ++k) {
+        if (!band.found[static_cast<std::size_t>(k)])
             continue;
+        const int row = row_first + k;
+        const double y = band.y[static_cast<std::size_t>(k)];
+        const double x_lo = band.x_lo[static_cast<std::size_t>(k)];
+        const double x_hi = band.x_hi[static_cast<std::size_t>(k)];
         const int c0 = clamped_index(std::ceil(x_lo / pixel - 0.5), 0, cols);
         const int c1 = clamped_index(std::floor(x_hi / pixel - 0.5), -1, cols - 1);
         if (c1 < c0)
             continue;
-        band.scratch.resize(static_cast<std::size_t>(c1 - c0 + 1));
-        sweeper.lowest_tips_row(f, y, (c0 + 0.5) * pixel, pixel, c1 - c0 + 1, band.scratch.data());
-        float* heights = &band.map.at(row, 0);
-        std::int32_t* owners = &band.owner[band.map.index(row, 0)];
-        for (int c = c0; c <= c1; ++c) {
-            const double z = band.scratch[static_cast<std::size_t>(c - c0)];
-            if (!(z < heights[c]))
-                continue;
-            if (heights[c] - z > mark_tolerance) {
-                const double floor_z = std::max(z, band.bottom);
-                removed = std::max(removed, static_cast<float>(heights[c] - floor_z));
-                lowest = std::min(lowest, static_cast<float>(z - band.bottom));
-            }
-            heights[c] = static_cast<float>(z);
-            owners[c] = s.motion;
-        }
+        const int n = c1 - c0 + 1;
+        sweeper.lowest_tips_row(f, y, (c0 + 0.5) * pixel, pixel, n, band.scratch.data());
+        const std::size_t first = band.map.index(row, c0);
+        lower_cells(band.scratch.data(), n, s.motion, band.bottom, &band.map.heights()[first],
+                    &band.owner[first], removed, lowest);
     }
     band.marks.note(s.motion, removed, -lowest);
 }
@@ -286,8 +280,18 @@ void sweep_all(const std::vector<Segment>& segments, const std::vector<SegmentLi
 #pragma omp for schedule(dynamic, 1)
         for (int b = 0; b < bands; ++b) {
             const int r0 = band_row(b), r1 = band_row(b + 1);
-            BandState state{map,         owner, bottom, band_top[static_cast<std::size_t>(b)],
-                            limit_reach, mine,  {}};
+            const auto band_rows = static_cast<std::size_t>(r1 - r0);
+            BandState state{map,
+                            owner,
+                            bottom,
+                            band_top[static_cast<std::size_t>(b)],
+                            limit_reach,
+                            mine,
+                            std::vector<double>(static_cast<std::size_t>(map.cols())),
+                            std::vector<double>(band_rows),
+                            std::vector<double>(band_rows),
+                            std::vector<double>(band_rows),
+                            std::vector<unsigned char>(band_rows)};
             for (const Run& run : runs[static_cast<std::size_t>(b)])
                 for (std::size_t i = run.first; i < run.last; ++i)
                     sweep_rows(sweeper, segments, links, i, r0, r1, state);

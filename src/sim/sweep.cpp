@@ -179,6 +179,150 @@ inline bool reach_on(const Sweeper::Frame& f, double r2, double dx, double dy, R
     return c.lo <= c.hi;
 }
 
+// Sweeper::needed_row's operations in the same order for a segment of non-zero
+// length with a shared end, with selects instead of branches (but on the
+// segment's own `ball` and `chained`): most rows of a finishing program's
+// short segments have a few cells, and needed_row's mispredicted branches
+// cost about as much as sweeping them. (GCC 12 does not vectorize the loop
+// over the lines: it does not select on a condition that is the same for
+// every line, such as the slope's sign.)
+struct NeededLines {
+    const Sweeper::Frame* f;
+    const Sweeper::Frame* next; // links.next when the end is shared, else nullptr
+    bool start_shared, end_shared;
+    double radius;      // the stadium's (needed_row's `radius`)
+    double full_radius; // the tool's
+    double offset;      // known_offset(*f)
+    double a_end, a_next;
+};
+
+inline double min_of(double a, double b) // std::min
+{
+    return b < a ? b : a;
+}
+inline double max_of(double a, double b) // std::max
+{
+    return a < b ? b : a;
+}
+
+// linear_range: the same values where it is true.
+__attribute__((always_inline)) inline bool linear_range_selected(double k, double c, double b0,
+                                                                 double b1, double& lo, double& hi)
+{
+    const bool level = std::abs(k) < 1e-12;
+    const double a = (b0 - c) / k, b = (b1 - c) / k;
+    lo = level ? -infinity : min_of(a, b);
+    hi = level ? infinity : max_of(a, b);
+    return level ? (c >= b0) & (c <= b1) : true;
+}
+
+// offset_range(f, v_min, v_max, a_lo, a_hi).
+template <bool ball>
+__attribute__((always_inline)) inline void
+offsets_selected(const NeededLines& p, double v_min, double v_max, double& a_lo, double& a_hi)
+{
+    const Sweeper::Frame& f = *p.f;
+    const double r2 = p.full_radius * p.full_radius;
+    double alpha_lo = 0.0;
+    double alpha_hi = std::sqrt(max_of(0.0, r2 - v_min * v_min));
+    if (ball) {
+        alpha_lo = f.ball_factor * std::sqrt(max_of(0.0, r2 - v_max * v_max));
+        alpha_hi *= f.ball_factor;
+    } else {
+        alpha_hi = min_of(alpha_hi, p.offset);
+    }
+    const bool level = f.slope == 0.0;
+    a_lo = level ? 0.0 : f.slope > 0.0 ? -alpha_hi : alpha_lo;
+    a_hi = level ? 0.0 : f.slope > 0.0 ? -alpha_lo : alpha_hi;
+}
+
+template <bool ball, bool chained>
+__attribute__((always_inline)) inline bool needed_line(const NeededLines& p, double y, double& lo,
+                                                       double& hi)
+{
+    const Sweeper::Frame& f = *p.f;
+    // footprint_row(f, y, p.radius)
+    const double r = p.radius;
+    lo = infinity;
+    hi = -infinity;
+    const auto end_disc = [&](double ex, double ey) {
+        const double dy = y - ey;
+        const bool in = std::abs(dy) <= r;
+        const double half = std::sqrt(max_of(0.0, r * r - dy * dy));
+        lo = in ? min_of(lo, ex - half) : lo;
+        hi = in ? max_of(hi, ex + half) : hi;
+    };
+    end_disc(f.x0, f.y0);
+    end_disc(f.x1, f.y1);
+    const double dy = y - f.y0;
+    const double c1 = dy * f.uy - f.x0 * f.ux;
+    const double c2 = dy * f.ux + f.x0 * f.uy;
+    double a0, a1, b0, b1;
+    const bool along = linear_range_selected(f.ux, c1, 0.0, f.length, a0, a1);
+    const bool across = linear_range_selected(-f.uy, c2, -r, r, b0, b1);
+    const double l0 = max_of(a0, b0), h0 = min_of(a1, b1);
+    const bool take = along & across & (l0 <= h0);
+    lo = take ? min_of(lo, l0) : lo;
+    hi = take ? max_of(hi, h0) : hi;
+    const bool found = lo <= hi;
+    // needed_row from here on
+    const double v_lo = -f.uy * lo + c2, v_hi = -f.uy * hi + c2;
+    const double v_min =
+        (v_lo < 0.0) != (v_hi < 0.0) ? 0.0 : min_of(std::abs(v_lo), std::abs(v_hi));
+    const double v_max = max_of(std::abs(v_lo), std::abs(v_hi));
+    double a_lo, a_hi;
+    offsets_selected<ball>(p, v_min, v_max, a_lo, a_hi);
+    const double along_lo = p.start_shared ? -a_hi - slack : -infinity;
+    const double along_hi = p.end_shared ? f.length - a_lo + slack : infinity;
+    const bool inside = linear_range_selected(f.ux, c1, along_lo, along_hi, b0, b1);
+    double l = inside ? max_of(lo, b0) : infinity;
+    double h = inside ? min_of(hi, b1) : -infinity;
+    if (chained) {
+        const Sweeper::Frame& n = *p.next;
+        const double ey = y - f.y1;
+        const double rt = p.full_radius;
+        const bool near = std::abs(ey) <= rt + slack;
+        const double half = std::sqrt(max_of(0.0, rt * rt - ey * ey)) + slack;
+        double w0 = f.x1 - half, w1 = f.x1 + half;
+        const double n1 = (y - n.y0) * n.uy - n.x0 * n.ux;
+        const bool past_end =
+            linear_range_selected(f.ux, c1, f.length - p.a_end - slack, infinity, b0, b1);
+        w0 = past_end ? max_of(w0, b0) : w0;
+        w1 = past_end ? min_of(w1, b1) : -infinity;
+        const bool before_next =
+            linear_range_selected(n.ux, n1, -infinity, p.a_next + slack, b0, b1);
+        w0 = before_next ? max_of(w0, b0) : w0;
+        w1 = before_next ? min_of(w1, b1) : -infinity;
+        const bool both = near & (w0 <= w1);
+        l = both ? min_of(l, w0) : l;
+        h = both ? max_of(h, w1) : h;
+    }
+    lo = max_of(lo, l);
+    hi = min_of(hi, h);
+    return found & (lo <= hi);
+}
+
+template <bool ball, bool chained>
+__attribute__((always_inline)) inline void needed_each(const NeededLines& p, const double* y, int n,
+                                                       double* lo, double* hi, unsigned char* found)
+{
+    for (int k = 0; k < n; ++k)
+        found[k] = needed_line<ball, chained>(p, y[k], lo[k], hi[k]);
+}
+
+BASSO_SIMD_CLONES void needed_lines(const NeededLines& p, bool ball, const double* y, int n,
+                                    double* lo, double* hi, unsigned char* found)
+{
+    if (ball && p.next)
+        needed_each<true, true>(p, y, n, lo, hi, found);
+    else if (ball)
+        needed_each<true, false>(p, y, n, lo, hi, found);
+    else if (p.next)
+        needed_each<false, true>(p, y, n, lo, hi, found);
+    else
+        needed_each<false, false>(p, y, n, lo, hi, found);
+}
+
 } // namespace
 
 Sweeper::Sweeper(const tool::Cutter& cutter) : m_radius(cutter.radius())
@@ -620,6 +764,28 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
     lo = std::max(lo, l);
     hi = std::min(hi, h);
     return lo <= hi;
+}
+
+void Sweeper::needed_row_ranges(const Frame& f, const Links& links, const double* y, int n,
+                                double radius, double* lo, double* hi, unsigned char* found) const
+{
+    if (f.length == 0.0 || !(links.start_shared || links.end_shared)) {
+        for (int k = 0; k < n; ++k)
+            found[k] = needed_row(f, links, y[k], lo[k], hi[k], radius);
+        return;
+    }
+    const bool chained = links.end_shared && links.next;
+    const double a_next = chained && links.next->slope > 0.0 ? known_offset(*links.next) : 0.0;
+    const NeededLines p{&f,
+                        chained ? links.next : nullptr,
+                        links.start_shared,
+                        links.end_shared,
+                        radius,
+                        m_radius,
+                        known_offset(f),
+                        f.slope >= 0.0 ? 0.0 : known_offset(f),
+                        a_next};
+    needed_lines(p, m_ball, y, n, lo, hi, found);
 }
 
 bool Sweeper::needed_rows(const Frame& f, const Links& links, double& y_lo, double& y_hi) const

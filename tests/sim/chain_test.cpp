@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 using namespace basso;
 using namespace basso::sim;
@@ -229,6 +230,71 @@ TEST_CASE("needed_rows holds every line on which needed_row finds cells", "[chai
                 CHECK(any);
                 CHECK(y >= y_lo);
                 CHECK(y <= y_hi);
+            }
+        }
+    }
+}
+
+TEST_CASE("needed_row_ranges gives needed_row's very ranges", "[chain]")
+{
+    // Its branch-free form against needed_row on random chained pairs (level,
+    // sloped, along the axes and not, the next a plunge or not, each end
+    // shared or not, the whole radius and a reach within it): the same lines
+    // found, and on them the same lo and hi to the bit (the cells swept, so
+    // the simulated surface, depend on them).
+    std::mt19937 rng(777);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
+    auto random_step = [&](double x, double y, double z, double heading) {
+        const double length = unit(rng) < 0.5 ? 0.01 + 0.5 * unit(rng) : 0.5 + 3.0 * unit(rng);
+        const double slope = unit(rng) < 0.3 ? 0.0 : 2.0 * signed_unit(rng) * unit(rng);
+        return Segment{x,
+                       y,
+                       z,
+                       x + length * std::cos(heading),
+                       y + length * std::sin(heading),
+                       z + slope * length,
+                       0};
+    };
+    for (const tool::Cutter& cutter : all_cutters()) {
+        INFO(cutter.describe());
+        const Sweeper sweeper(cutter);
+        const double r = cutter.radius();
+        for (int trial = 0; trial < 300; ++trial) {
+            double heading = 6.283185307179586 * unit(rng);
+            if (unit(rng) < 0.5)
+                heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
+            const Segment s = random_step(unit(rng), unit(rng), 0.0, heading);
+            const double turn = unit(rng) < 0.4 ? 0.0 : signed_unit(rng) * 3.0;
+            Segment t = random_step(s.x1, s.y1, s.z1, heading + turn);
+            if (unit(rng) < 0.1) { // a plunge next
+                t.x1 = t.x0;
+                t.y1 = t.y0;
+            }
+            const Sweeper::Frame f = sweeper.prepare(s), n = sweeper.prepare(t);
+            Sweeper::Links links;
+            links.start_shared = unit(rng) < 0.7;
+            links.end_shared = unit(rng) < 0.7;
+            if (links.end_shared && n.length > 0.0)
+                links.next = &n;
+            const double radius = unit(rng) < 0.5 ? r : r * unit(rng);
+            const double from = std::min(s.y0, s.y1) - r - 0.01,
+                         to = std::max(s.y0, s.y1) + r + 0.01;
+            const int lines = 1 + static_cast<int>(unit(rng) * 80.0);
+            std::vector<double> y(static_cast<std::size_t>(lines)), lo(y.size()), hi(y.size());
+            std::vector<unsigned char> found(y.size());
+            for (int k = 0; k < lines; ++k)
+                y[static_cast<std::size_t>(k)] = from + (to - from) * k / lines;
+            sweeper.needed_row_ranges(f, links, y.data(), lines, radius, lo.data(), hi.data(),
+                                      found.data());
+            for (std::size_t k = 0; k < y.size(); ++k) {
+                double l = 0, h = 0;
+                const bool any = sweeper.needed_row(f, links, y[k], l, h, radius);
+                INFO("trial " << trial << ", y " << y[k]);
+                REQUIRE(static_cast<bool>(found[k]) == any);
+                if (any) {
+                    CHECK(lo[k] == l);
+                    CHECK(hi[k] == h);
+                }
             }
         }
     }

@@ -111,6 +111,12 @@ public:
     bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi,
                     double radius) const;
 
+    /// needed_row on the n lines Y = y[k] at once: found[k] (0 or 1) and, where
+    /// found, lo[k] and hi[k] as needed_row gives them (a segment's rows in
+    /// one call: the lines are computed side by side).
+    void needed_row_ranges(const Frame& f, const Links& links, const double* y, int n,
+                           double radius, double* lo, double* hi, unsigned char* found) const;
+
     /// A Y range [y_lo, y_hi] (mm) that holds every line Y = y on which
     /// needed_row finds cells: the rows of the needed region, computed once
     /// per segment (a short segment of a chain needs a few of the rows its
