@@ -195,9 +195,17 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
     band.marks.note(s.motion, removed, -lowest);
 }
 
+// Rows a band holds, about: a segment is prepared once per band it reaches
+// (its frame, needed rows and row range), so thin bands repeat that work (a
+// 3.175 mm ball's 63 rows at 0.05 mm cross 8 bands of 8 rows). The plaque
+// job's programs on its 1500-row stock, one thread, alternated: 8 rows
+// 0.98-1.07 CPU-s, 32 rows 0.86-0.95, cut byte-identical (bands only
+// split the rows). At least 16 bands a thread keep the threads even.
+constexpr int band_rows = 32;
+
 int band_count(int rows, int threads)
 {
-    return std::clamp(rows / 8, std::min(rows, 2 * threads), 512);
+    return std::clamp(rows / band_rows, std::min(rows, 16 * threads), 512);
 }
 
 // Consecutive segments [first, last) that reach one band.
