@@ -200,20 +200,46 @@ DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& bo
     DeviationSummary s;
     s.max_gouge = d.max_gouge;
     s.gouged_cells = d.gouged_cells;
-    double sum = 0.0;
-    std::vector<float> inside;
-    inside.reserve(d.leftover.size());
-    for (int r = 0; r < d.leftover.rows(); ++r)
-        for (int c = 0; c < d.leftover.cols(); ++c) {
-            if (!boundary.inside(d.leftover.x_of(c), d.leftover.y_of(r)))
+    // Rows on every thread, each row's cells inside the boundary gathered at
+    // the row's start, then packed; the sums per row added in row order.
+    const HeightField& left = d.leftover;
+    const int rows = left.rows(), cols = left.cols();
+    std::vector<float> inside(left.size());
+    std::vector<std::size_t> row_cells(static_cast<std::size_t>(rows));
+    std::vector<double> row_sum(static_cast<std::size_t>(rows));
+    double max_leftover = 0.0;
+    std::size_t leftover_cells = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_leftover) reduction(+ : leftover_cells)
+    for (int r = 0; r < rows; ++r) {
+        float* out = inside.data() + left.index(r, 0);
+        std::size_t n = 0;
+        double sum = 0.0;
+        for (int c = 0; c < cols; ++c) {
+            if (!boundary.inside(left.x_of(c), left.y_of(r)))
                 continue;
-            const double left = d.leftover.at(r, c);
-            inside.push_back(d.leftover.at(r, c));
-            ++s.cells;
-            sum += left;
-            s.max_leftover = std::max(s.max_leftover, left);
-            s.leftover_cells += left > d.tolerance ? 1 : 0;
+            const float value = left.at(r, c);
+            out[n++] = value;
+            sum += value;
+            max_leftover = std::max(max_leftover, static_cast<double>(value));
+            leftover_cells += value > d.tolerance ? 1 : 0;
         }
+        row_cells[static_cast<std::size_t>(r)] = n;
+        row_sum[static_cast<std::size_t>(r)] = sum;
+    }
+    double sum = 0.0;
+    std::size_t packed = 0;
+    for (int r = 0; r < rows; ++r) {
+        const auto first = inside.begin() + static_cast<std::ptrdiff_t>(left.index(r, 0));
+        const std::size_t n = row_cells[static_cast<std::size_t>(r)];
+        std::copy(first, first + static_cast<std::ptrdiff_t>(n),
+                  inside.begin() + static_cast<std::ptrdiff_t>(packed));
+        packed += n;
+        sum += row_sum[static_cast<std::size_t>(r)];
+    }
+    inside.resize(packed);
+    s.cells = packed;
+    s.max_leftover = max_leftover;
+    s.leftover_cells = leftover_cells;
     s.mean_leftover = s.cells ? sum / static_cast<double>(s.cells) : 0.0;
     if (!inside.empty()) {
         const auto at = inside.begin() +

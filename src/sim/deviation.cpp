@@ -52,35 +52,68 @@ Deviation compare_with_target(const SimResult& result, const gcode::Program& pro
     d.gouge.set_pixel_known(target.pixel_known());
     d.leftover = d.gouge;
     d.cells = target.size();
+    // Rows on every thread (a job compares after each operation, 2 M cells
+    // at 0.05 mm); the sums per row, added in row order, so that the figures
+    // do not depend on the threads.
+    const int rows = target.rows();
+    std::vector<double> row_left(static_cast<std::size_t>(rows)),
+        row_sq(static_cast<std::size_t>(rows));
+    double max_left = 0.0, max_gouge = 0.0;
+    std::size_t leftover_cells = 0, gouged_cells = 0;
     std::map<int, GougeLine> by_line;
-    double sum_left = 0.0, sum_sq = 0.0;
-    for (int r = 0; r < target.rows(); ++r)
-        for (int c = 0; c < target.cols(); ++c) {
-            const long long i = nearest_cell(result.cut, target, r, c);
-            const double cut = i < 0 ? 0.0 : result.cut.heights()[static_cast<std::size_t>(i)];
-            const double diff = cut - target.at(r, c);
-            sum_sq += diff * diff;
-            if (diff > 0) {
-                d.leftover.at(r, c) = static_cast<float>(diff);
-                sum_left += diff;
-                d.max_leftover = std::max(d.max_leftover, diff);
-                d.leftover_cells += diff > d.tolerance;
-                continue;
+#pragma omp parallel reduction(max : max_left, max_gouge) reduction(+ : leftover_cells, gouged_cells)
+    {
+        std::map<int, GougeLine> mine;
+#pragma omp for schedule(static)
+        for (int r = 0; r < rows; ++r) {
+            double sum_left = 0.0, sum_sq = 0.0;
+            for (int c = 0; c < target.cols(); ++c) {
+                const long long i = nearest_cell(result.cut, target, r, c);
+                const double cut = i < 0 ? 0.0 : result.cut.heights()[static_cast<std::size_t>(i)];
+                const double diff = cut - target.at(r, c);
+                sum_sq += diff * diff;
+                if (diff > 0) {
+                    d.leftover.at(r, c) = static_cast<float>(diff);
+                    sum_left += diff;
+                    max_left = std::max(max_left, diff);
+                    leftover_cells += diff > d.tolerance;
+                    continue;
+                }
+                d.gouge.at(r, c) = static_cast<float>(-diff);
+                max_gouge = std::max(max_gouge, -diff);
+                if (-diff <= d.tolerance)
+                    continue;
+                ++gouged_cells;
+                const int motion = i < 0 ? -1 : result.owner[static_cast<std::size_t>(i)];
+                if (motion < 0)
+                    continue;
+                const int line = program.motions[static_cast<std::size_t>(motion)].line;
+                GougeLine& g = mine[line];
+                g.line = line;
+                g.depth = std::max(g.depth, -diff);
+                ++g.cells;
             }
-            d.gouge.at(r, c) = static_cast<float>(-diff);
-            d.max_gouge = std::max(d.max_gouge, -diff);
-            if (-diff <= d.tolerance)
-                continue;
-            ++d.gouged_cells;
-            const int motion = i < 0 ? -1 : result.owner[static_cast<std::size_t>(i)];
-            if (motion < 0)
-                continue;
-            GougeLine& g = by_line[program.motions[static_cast<std::size_t>(motion)].line];
-            g.line = program.motions[static_cast<std::size_t>(motion)].line;
-            g.depth = std::max(g.depth, -diff);
-            ++g.cells;
+            row_left[static_cast<std::size_t>(r)] = sum_left;
+            row_sq[static_cast<std::size_t>(r)] = sum_sq;
         }
+#pragma omp critical(basso_gouge_lines)
+        for (const auto& [line, g] : mine) { // the deepest and the count: any order
+            GougeLine& all = by_line[line];
+            all.line = line;
+            all.depth = std::max(all.depth, g.depth);
+            all.cells += g.cells;
+        }
+    }
+    d.max_leftover = max_left;
+    d.max_gouge = max_gouge;
+    d.leftover_cells = leftover_cells;
+    d.gouged_cells = gouged_cells;
     if (d.cells > 0) {
+        double sum_left = 0.0, sum_sq = 0.0;
+        for (int r = 0; r < rows; ++r) {
+            sum_left += row_left[static_cast<std::size_t>(r)];
+            sum_sq += row_sq[static_cast<std::size_t>(r)];
+        }
         d.mean_leftover = sum_left / static_cast<double>(d.cells);
         d.rms = std::sqrt(sum_sq / static_cast<double>(d.cells));
     }
