@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 using namespace basso;
 using namespace basso::gcode;
@@ -90,7 +91,79 @@ Candidate judge(const RandomArc& a, std::int64_t qa, std::int64_t qb, int decima
     return c;
 }
 
+/// fit_arc_centre's search judged in full: every one of the 2 x 25 centres
+/// around the projected and the true centre, each sweep by its arctangents
+/// (what fit_arc_centre's bounds and skipped repeats must reproduce exactly).
+CentreFit exhaustive_fit(const RandomArc& a, int decimals, double tolerance)
+{
+    CentreFit best;
+    if (a.start.u == a.end.u && a.start.v == a.end.v)
+        return best;
+    const double ma = 0.5 * (a.start.u + a.end.u), mb = 0.5 * (a.start.v + a.end.v);
+    const double da = a.end.u - a.start.u, db = a.end.v - a.start.v;
+    const double t = ((a.centre.u - ma) * da + (a.centre.v - mb) * db) / (da * da + db * db);
+    const double ca = a.centre.u - t * da, cb = a.centre.v - t * db;
+    double best_score = INFINITY;
+    for (const auto& [base_a, base_b] : {std::pair{ca, cb}, std::pair{a.centre.u, a.centre.v}}) {
+        const std::int64_t qa0 = quantize(base_a - a.start.u, decimals);
+        const std::int64_t qb0 = quantize(base_b - a.start.v, decimals);
+        for (int i = -2; i <= 2; ++i)
+            for (int j = -2; j <= 2; ++j) {
+                const std::int64_t qa = qa0 + i, qb = qb0 + j;
+                const double oa = dequantize(qa, decimals), ob = dequantize(qb, decimals);
+                const double pa = a.start.u + oa, pb = a.start.v + ob;
+                const double r1 = std::hypot(oa, ob);
+                const double error = std::fabs(r1 - std::hypot(a.end.u - pa, a.end.v - pb));
+                double sweep = std::atan2(a.end.v - pb, a.end.u - pa) -
+                               std::atan2(a.start.v - pb, a.start.u - pa);
+                while (a.sweep > 0 && sweep <= 0.0)
+                    sweep += 2 * pi;
+                while (!(a.sweep > 0) && sweep >= 0.0)
+                    sweep -= 2 * pi;
+                if (std::fabs(sweep - a.sweep) > 0.01)
+                    continue;
+                const bool ok = error <= tolerance;
+                const double score = ok ? std::hypot(pa - a.centre.u, pb - a.centre.v) : error;
+                if (best.ok > ok || (best.ok == ok && score >= best_score))
+                    continue;
+                best_score = score;
+                best = {ok, qa, qb, r1, error};
+            }
+    }
+    return best;
+}
+
 } // namespace
+
+TEST_CASE("fit_arc_centre gives what judging every centre in full gives", "[arc_fit]")
+{
+    std::mt19937 rng(1225);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int differing = 0, trials = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const int decimals = trial % 3 == 0 ? 4 : 3;
+        RandomArc a = random_arc(rng, decimals);
+        if (trial % 2 == 1) { // tiny arcs (a few quanta) and sweeps next to 0 and a full turn
+            const double r = quantum(decimals) * (1.0 + 60.0 * unit(rng));
+            const double a0 = 2 * pi * unit(rng);
+            const double near = 0.02 * unit(rng);
+            a.sweep = (trial % 4 == 1 ? near : 2 * pi - near) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+            a.start = {grid(a.centre.u + r * std::cos(a0), decimals),
+                       grid(a.centre.v + r * std::sin(a0), decimals), 0.0};
+            a.end = {grid(a.centre.u + r * std::cos(a0 + a.sweep), decimals),
+                     grid(a.centre.v + r * std::sin(a0 + a.sweep), decimals), 0.0};
+        }
+        const double tolerance = quantum(decimals) * (0.5 + trial % 4);
+        const CentreFit fast =
+            fit_arc_centre(a.start, a.end, a.centre, a.sweep, decimals, decimals, tolerance);
+        const CentreFit full = exhaustive_fit(a, decimals, tolerance);
+        ++trials;
+        differing += fast.ok != full.ok || fast.qa != full.qa || fast.qb != full.qb ||
+                     fast.radius != full.radius || fast.radius_error != full.radius_error;
+    }
+    INFO(differing << " of " << trials << " arcs differ");
+    CHECK(differing == 0);
+}
 
 TEST_CASE("fit_arc_centre picks the accepted grid centre nearest the true one", "[arc_fit]")
 {
