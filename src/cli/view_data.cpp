@@ -92,22 +92,26 @@ Vec3 tip(const Vec3& p, const gcode::Motion& m)
 
 std::string base64(const std::string& bytes)
 {
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
+    // Into a buffer of the final size (a job's page encodes 20 MB: its
+    // previews and surfaces), four characters per three bytes.
+    std::string out((bytes.size() + 2) / 3 * 4, '=');
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    char* o = out.data();
     std::size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
+    for (; i + 2 < bytes.size(); i += 3, o += 4) {
         const unsigned v = unsigned(b[i]) << 16 | unsigned(b[i + 1]) << 8 | b[i + 2];
-        for (int s = 18; s >= 0; s -= 6)
-            out.push_back(alphabet[(v >> s) & 63]);
+        o[0] = alphabet[(v >> 18) & 63];
+        o[1] = alphabet[(v >> 12) & 63];
+        o[2] = alphabet[(v >> 6) & 63];
+        o[3] = alphabet[v & 63];
     }
-    if (i < bytes.size()) {
+    if (i < bytes.size()) { // one or two bytes left: '=' pads the rest
         const unsigned v =
             unsigned(b[i]) << 16 | (i + 1 < bytes.size() ? unsigned(b[i + 1]) << 8 : 0u);
-        out.push_back(alphabet[(v >> 18) & 63]);
-        out.push_back(alphabet[(v >> 12) & 63]);
-        out.push_back(i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=');
-        out.push_back('=');
+        o[0] = alphabet[(v >> 18) & 63];
+        o[1] = alphabet[(v >> 12) & 63];
+        if (i + 1 < bytes.size())
+            o[2] = alphabet[(v >> 6) & 63];
     }
     return out;
 }
@@ -157,9 +161,13 @@ Quantised quantise(const std::vector<float>& values)
         lo = hi = 0.0;
     q.lo = lo;
     q.step = (hi - lo) / 65534.0;
-    q.bytes.reserve(values.size() * 2);
-    for (const float v : values)
-        put_u16(q.bytes, std::isfinite(v) ? level(v, lo, hi) : no_height);
+    q.bytes.resize(values.size() * 2);
+    for (std::size_t i = 0; i < values.size(); ++i) { // little-endian, as put_u16
+        const float v = values[i];
+        const std::uint16_t u = std::isfinite(v) ? level(v, lo, hi) : no_height;
+        q.bytes[2 * i] = static_cast<char>(u & 0xff);
+        q.bytes[2 * i + 1] = static_cast<char>(u >> 8);
+    }
     return q;
 }
 

@@ -249,6 +249,8 @@ TEST_CASE("base64 round trip and decimation bound")
     }
     CHECK(cli::base64("Man") == "TWFu");
     CHECK(cli::base64("Ma") == "TWE=");
+    CHECK(cli::base64("M") == "TQ==");
+    CHECK(cli::base64("") == "");
     for (const auto& [rows, cols] :
          {std::pair{4000, 6000}, std::pair{1, 1}, std::pair{999, 1001}}) {
         const cli::Decimation d = cli::decimate(rows, cols, 1'000'000);
