@@ -112,15 +112,17 @@ CentreFit fit_arc_centre(const PlaneCoords& start, const PlaneCoords& end,
                     continue;
                 const double oa = dequantize(qa, decimals_a), ob = dequantize(qb, decimals_b);
                 const double pa = start.u + oa, pb = start.v + ob;
+                const double distance = std::hypot(pa - centre.u, pb - centre.v);
+                if (best.ok && distance >= best_score)
+                    continue; // cannot win, within tolerance or not
                 const double r1 = std::hypot(oa, ob);
                 const double r2 = std::hypot(end.u - pa, end.v - pb);
                 const double error = std::fabs(r1 - r2);
-                const double distance = std::hypot(pa - centre.u, pb - centre.v);
-                if (!sweep_check.keeps(pa, pb, distance))
-                    continue;
                 const bool ok = error <= tolerance;
                 const double score = ok ? distance : error;
                 if (best.ok > ok || (best.ok == ok && score >= best_score))
+                    continue;
+                if (!sweep_check.keeps(pa, pb, distance)) // only a centre that would win
                     continue;
                 best_score = score;
                 best = {ok, qa, qb, r1, error};
