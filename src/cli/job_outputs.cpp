@@ -41,31 +41,31 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
         writes.emplace_back(cost,
                             [path = folder / name, write = std::move(write)] { write(path); });
     };
-    add("relief.exr", 60, [&](const fs::path& p) { io::write_height_field(p, r.relief); });
-    add("relief.png", 170, [&](const fs::path& p) {
+    add("relief.exr", 36, [&](const fs::path& p) { io::write_height_field(p, r.relief); });
+    add("relief.png", 50, [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.relief, relief_preview_options(r.relief)));
     });
     if (job.write_stl)
-        add("relief.stl", 80, [&](const fs::path& p) {
+        add("relief.stl", 16, [&](const fs::path& p) {
             write_relief_stl(p, r.relief, job.stl_base_mm, job.stl_max_cells);
         });
     for (std::size_t i = 0; i < r.gcode.size(); ++i)
         add(r.gcode_names[i], 1,
             [&r, i](const fs::path& p) { write_text_file(p, r.gcode[i].text); });
-    add("cut.exr", 65, [&](const fs::path& p) { io::write_exr(p, r.cut); });
-    add("cut.png", 240, [&](const fs::path& p) {
+    add("cut.exr", 43, [&](const fs::path& p) { io::write_exr(p, r.cut); });
+    add("cut.png", 72, [&](const fs::path& p) {
         io::write_image_png(p, io::render_shaded(r.cut, relief_preview_options(r.relief_z)));
     });
     if (r.coin && job.die) // the coin the die strikes (job_coin.hpp)
-        add("coin.png", 240, [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
-    add("deviation.png", 50, [&](const fs::path& p) {
+        add("coin.png", 72, [&](const fs::path& p) { write_coin_png(p, r.cut, r.relief); });
+    add("deviation.png", 29, [&](const fs::path& p) {
         io::write_rgb_png(p, r.deviation.gouge.cols(), r.deviation.gouge.rows(),
                           sim::heat_map_rgb(r.deviation));
     });
-    add("toolpath.png", 210,
+    add("toolpath.png", 68,
         [&](const fs::path& p) { write_toolpath_png(p.string(), r.relief_z, r.planned.program); });
     PageData page; // report.html's surfaces and paths (written last) meanwhile
-    writes.emplace_back(100, [&] { page = job_page_data(job, r); });
+    writes.emplace_back(65, [&] { page = job_page_data(job, r); });
     std::stable_sort(writes.begin(), writes.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     std::vector<std::function<void()>> tasks;
