@@ -80,37 +80,35 @@ double gap(double a0, double a1, double b0, double b1)
     return std::max({0.0, b0 - a1, a0 - b1});
 }
 
+/// Every line with a vertex of a face within reach of the line lies within
+/// this (mm) of it: TriangleDrop's reach plus a pixel.
+double face_reach(const morph::ContactProfile& prof, double px)
+{
+    return prof.radius() * (1.0 + 1e-12) + px * (1.0 + 1e-9);
+}
+
 } // namespace
 
-void GridLineScan::face_tables()
+int GridLineScan::face_offsets(const GridRaster& g)
 {
-    const int n = m_g.m_along_n;
-    const double px = m_g.m_px;
-    const morph::ContactProfile& prof = m_tri->profile();
+    const double px = g.m_px;
+    return static_cast<int>(std::ceil(face_reach(g.m_drop.triangles()->profile(), px) / px)) + 1;
+}
+
+void GridLineScan::add_face_row(const GridRaster& g, const double w[3], bool has_before,
+                                bool has_after, detail::GridRowTables& tables)
+{
+    const double px = g.m_px;
+    const morph::ContactProfile& prof = g.m_drop.triangles()->profile();
     const double radius = prof.radius();
     const double reach = radius * (1.0 + 1e-12); // TriangleDrop's
-    // Every line with a vertex of a face within reach: within reach + a pixel.
-    const double wide = reach + px * (1.0 + 1e-9);
-    int p_lo = m_g.m_perp_n, p_hi = -1;
-    for (int p = 0; p < m_g.m_perp_n; ++p) {
-        if (std::fabs(m_g.perp_of(p) - m_perp) <= wide) {
-            p_lo = std::min(p_lo, p);
-            p_hi = std::max(p_hi, p);
-        }
-    }
-    m_fp0 = p_lo;
-    m_frows = std::max(0, p_hi - p_lo + 1);
-    m_J = static_cast<int>(std::ceil(wide / px)) + 1;
-    const int J = m_J, width = 2 * J + 1;
-    m_K.assign(static_cast<std::size_t>(m_frows) * width, std::numeric_limits<float>::infinity());
-    m_Kp = m_K;
-    m_Es.assign(m_K.size(), -std::numeric_limits<float>::infinity());
-    m_Krun = m_K;
-    m_FB.assign(static_cast<std::size_t>(n + 1) * m_frows, -std::numeric_limits<float>::infinity());
-    m_FBtop.assign(static_cast<std::size_t>(n + 1), -inf);
-    if (m_frows == 0 || n < 2 || !m_g.m_finite)
-        return;
-    m_tables = true;
+    const int J = tables.J, width = 2 * J + 1;
+    const std::size_t at = tables.faces.size();
+    tables.faces.resize(at + 4 * static_cast<std::size_t>(width));
+    float* K = tables.faces.data() + at;
+    float* Kp = K + width;
+    float* Es = K + 2 * width;
+    float* Kr = K + 3 * width;
     const auto t_lo = [&](double d) { return prof.t(d) * (1.0 - 1e-12) - 1e-12; };
     const auto down = [](double k) { // to float, rounded down: h - K stays an upper bound
         float f = static_cast<float>(k);
@@ -119,69 +117,109 @@ void GridLineScan::face_tables()
         return f;
     };
     const double rho2_half = 0.25 * px * px; // circumradius^2 / 2 of a face
+    const double dp = w[1];
     // The bracket's segment S: along [0, px] (from along(b - 1)); vertex
     // column b + j at along (j + 1) px; block a0 = b + i spans [(i + 1) px, (i + 2) px].
+    for (int j = -J; j <= J; ++j) {
+        const double vs = (j + 1) * px;
+        const double dv = planar_length(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
+        double kp = inf, es = -inf; // the plain blocks' least t, the slack blocks' largest E
+        for (int side = 0; side < 2; ++side) { // the blocks before and after the line across
+            if (!(side == 0 ? has_before : has_after))
+                continue;
+            const double w0 = w[side], w1 = w[side + 1];
+            const double wlo = std::min(w0, w1), whi = std::max(w0, w1);
+            for (int i : {j - 1, j}) {
+                const double u0 = (i + 1) * px, u1 = (i + 2) * px;
+                const double d_lo =
+                    planar_length(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) * (1.0 - 1e-12);
+                if (d_lo > reach)
+                    continue; // no point of the block within reach from S
+                double du = 0.0;
+                for (double x : {0.0, px})
+                    for (double y : {u0, u1})
+                        du = std::max(du, std::fabs(x - y));
+                const double d_hi =
+                    planar_length(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
+                // One form per block, from the block alone (a vertex may not
+                // mix them): the first where it is the tighter, roughly.
+                bool slack = false;
+                double e = 0.0;
+                if (d_hi <= radius) {
+                    e = prof.hessian_bound(d_lo, d_hi) * rho2_half * (1.0 + 1e-9) + 1e-12;
+                    slack = e <= prof.t(d_hi) - prof.t(d_lo);
+                }
+                if (slack)
+                    es = std::max(es, e);
+                else
+                    kp = std::min(kp, t_lo(d_lo));
+            }
+        }
+        // K(v) = min over v's blocks: min(plain ones' t, t(dist) - the slack ones' largest E).
+        const double k = std::min(kp, es > -inf ? t_lo(dv) - es : inf);
+        K[j + J] = down(k);
+        Kp[j + J] = down(kp);
+        float ef = static_cast<float>(es);
+        if (static_cast<double>(ef) < es)
+            ef = std::nextafter(ef, std::numeric_limits<float>::infinity());
+        Es[j + J] = ef;
+    }
+    for (int j = 0; j < width; ++j) {
+        float m = K[j];
+        for (int i = j + 1; i < std::min(width, j + GridRaster::chunk); ++i)
+            m = std::min(m, K[i]);
+        Kr[j] = m;
+    }
+}
+
+void GridLineScan::face_tables()
+{
+    const int n = m_g.m_along_n, N = m_g.m_perp_n;
+    const double px = m_g.m_px;
+    // Every line with a vertex of a face within reach: within reach + a pixel.
+    const double wide = face_reach(m_tri->profile(), px);
+    int p_lo = N, p_hi = -1;
+    for (int p = 0; p < N; ++p) {
+        if (std::fabs(m_g.perp_of(p) - m_perp) <= wide) {
+            p_lo = std::min(p_lo, p);
+            p_hi = std::max(p_hi, p);
+        }
+    }
+    m_fp0 = p_lo;
+    m_frows = std::max(0, p_hi - p_lo + 1);
+    m_J = face_offsets(m_g);
+    m_face_rows.assign(static_cast<std::size_t>(m_frows), nullptr);
+    m_FB.assign(static_cast<std::size_t>(n + 1) * m_frows, -std::numeric_limits<float>::infinity());
+    m_FBtop.assign(static_cast<std::size_t>(n + 1), -inf);
+    if (m_frows == 0 || n < 2 || !m_g.m_finite)
+        return;
+    m_tables = true;
+    // A line on the grid looks its inner rows up in the raster's tables
+    // (the edge lines of vertices have blocks on one side only).
+    const detail::GridRowTables& grid = m_g.m_grid_rows;
+    std::vector<std::size_t> own(static_cast<std::size_t>(m_frows), 0);
+    m_own.J = m_J;
     for (int jj = 0; jj < m_frows; ++jj) {
         const int p = m_fp0 + jj;
-        const double dp = m_g.perp_of(p) - m_perp;
-        float* K = m_K.data() + static_cast<std::size_t>(jj) * width;
-        float* Kp = m_Kp.data() + static_cast<std::size_t>(jj) * width;
-        float* Es = m_Es.data() + static_cast<std::size_t>(jj) * width;
-        for (int j = -J; j <= J; ++j) {
-            const double vs = (j + 1) * px;
-            const double dv = planar_length(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-12);
-            double kp = inf, es = -inf; // the plain blocks' least t, the slack blocks' largest E
-            for (int p0 : {p - 1, p}) {
-                if (p0 < 0 || p0 + 1 >= m_g.m_perp_n)
-                    continue;
-                const double w0 = m_g.perp_of(p0) - m_perp, w1 = m_g.perp_of(p0 + 1) - m_perp;
-                const double wlo = std::min(w0, w1), whi = std::max(w0, w1);
-                for (int i : {j - 1, j}) {
-                    const double u0 = (i + 1) * px, u1 = (i + 2) * px;
-                    const double d_lo =
-                        planar_length(gap(0.0, px, u0, u1), gap(0.0, 0.0, wlo, whi)) *
-                        (1.0 - 1e-12);
-                    if (d_lo > reach)
-                        continue; // no point of the block within reach from S
-                    double du = 0.0;
-                    for (double x : {0.0, px})
-                        for (double y : {u0, u1})
-                            du = std::max(du, std::fabs(x - y));
-                    const double d_hi =
-                        planar_length(du, std::max(std::fabs(wlo), std::fabs(whi))) * (1.0 + 1e-12);
-                    // One form per block, from the block alone (a vertex may not
-                    // mix them): the first where it is the tighter, roughly.
-                    bool slack = false;
-                    double e = 0.0;
-                    if (d_hi <= radius) {
-                        e = prof.hessian_bound(d_lo, d_hi) * rho2_half * (1.0 + 1e-9) + 1e-12;
-                        slack = e <= prof.t(d_hi) - prof.t(d_lo);
-                    }
-                    if (slack)
-                        es = std::max(es, e);
-                    else
-                        kp = std::min(kp, t_lo(d_lo));
-                }
-            }
-            // K(v) = min over v's blocks: min(plain ones' t, t(dist) - the slack ones' largest E).
-            const double k = std::min(kp, es > -inf ? t_lo(dv) - es : inf);
-            K[j + J] = down(k);
-            Kp[j + J] = down(kp);
-            float ef = static_cast<float>(es);
-            if (static_cast<double>(ef) < es)
-                ef = std::nextafter(ef, std::numeric_limits<float>::infinity());
-            Es[j + J] = ef;
+        const int k = m_line >= 0 ? p - m_line : 0;
+        const bool inner = p >= 1 && p + 1 < N;
+        if (m_shared && m_line >= 0 && inner && std::abs(k) <= m_g.m_grid_k && grid.J == m_J) {
+            m_face_rows[static_cast<std::size_t>(jj)] =
+                grid.face_row(static_cast<std::size_t>(k + m_g.m_grid_k));
+            continue;
         }
-        float* Kr = m_Krun.data() + static_cast<std::size_t>(jj) * width;
-        for (int j = 0; j < width; ++j) {
-            float m = K[j];
-            for (int i = j + 1; i < std::min(width, j + GridRaster::chunk); ++i)
-                m = std::min(m, K[i]);
-            Kr[j] = m;
-        }
-        std::vector<float> out(static_cast<std::size_t>(n + 1));
+        own[static_cast<std::size_t>(jj)] = m_own.faces.size();
+        const double w[3] = {table_offset(p - 1), table_offset(p), table_offset(p + 1)};
+        add_face_row(m_g, w, p >= 1, p + 1 < N, m_own);
+    }
+    std::vector<float> out(static_cast<std::size_t>(n + 1));
+    for (int jj = 0; jj < m_frows; ++jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        if (!m_face_rows[j])
+            m_face_rows[j] = m_own.faces.data() + own[j];
+        const int p = m_fp0 + jj;
         const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
-        detail::row_bounds(row, n, K, J, out.data());
+        detail::row_bounds(row, n, m_face_rows[j], m_J, out.data());
         for (int b = 1; b < n; ++b) {
             const float v = out[static_cast<std::size_t>(b)];
             m_FB[static_cast<std::size_t>(b) * m_frows + jj] = v;
@@ -286,11 +324,10 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
         const int p = m_fp0 + jj;
         const double dp = m_g.perp_of(p) - m_perp;
         const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
-        const std::size_t at = static_cast<std::size_t>(jj) * width;
-        const float* K = m_K.data() + at;
-        const float* Kp = m_Kp.data() + at;
-        const float* Es = m_Es.data() + at;
-        const float* Kr = m_Krun.data() + at;
+        const float* K = m_face_rows[static_cast<std::size_t>(jj)];
+        const float* Kp = K + width;
+        const float* Es = K + 2 * width;
+        const float* Kr = K + 3 * width;
         const float* run_max = m_g.m_chunk_max.data() + static_cast<std::size_t>(p) * m_g.m_chunks;
         const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
         constexpr int chunk = GridRaster::chunk;

@@ -86,6 +86,35 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
         for (int a = 0; a < m_along_n; ++a)
             out[a / chunk] = std::max(out[a / chunk], line[a]);
     }
+    grid_tables();
+}
+
+void GridRaster::grid_tables()
+{
+    // Every row a line on the grid can tabulate lies within its reach plus a
+    // pixel and a half (GridLineScan's rows and face_tables' lines).
+    const double px = m_px, reach = std::sqrt(m_drop.reach2());
+    const morph::TriangleDrop* tri = m_drop.triangles();
+    const double wide = std::max(reach, tri ? tri->profile().radius() : 0.0) + 2.0 * px;
+    m_grid_k = static_cast<int>(std::ceil(wide / px)) + 1;
+    for (int k = -m_grid_k; k <= m_grid_k; ++k)
+        GridLineScan::add_lift_row(*this, grid_offset(k), m_grid_rows);
+    if (!tri)
+        return;
+    m_grid_rows.J = GridLineScan::face_offsets(*this);
+    for (int k = -m_grid_k; k <= m_grid_k; ++k) {
+        const double w[3] = {grid_offset(k - 1), grid_offset(k), grid_offset(k + 1)};
+        GridLineScan::add_face_row(*this, w, true, true, m_grid_rows);
+    }
+}
+
+int GridRaster::line_at(double perp_mm) const noexcept
+{
+    const double u = std::round(perp_mm / m_px - 0.5);
+    if (!(u >= 0.0 && u < m_perp_n))
+        return -1;
+    const int i = m_axis == GridAxis::x ? m_perp_n - 1 - static_cast<int>(u) : static_cast<int>(u);
+    return perp_of(i) == perp_mm ? i : -1;
 }
 
 double GridRaster::perp_of(int i) const noexcept
@@ -103,8 +132,9 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, double perp_mm)
-    : m_g(g), m_perp(perp_mm), m_tri(g.m_drop.triangles())
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm, bool shared_tables)
+    : m_g(g), m_perp(perp_mm), m_line(g.line_at(perp_mm)), m_shared(shared_tables),
+      m_tri(g.m_drop.triangles())
 {
     m_faces_cover = m_tri && g.m_drop.relief().rows() > 1 && g.m_drop.relief().cols() > 1;
     // The rows (lines of cells) whose centres can lie within reach: index u
@@ -181,7 +211,7 @@ void GridLineScan::row_scans()
         const std::size_t j = static_cast<std::size_t>(jj);
         const int w = m_half[j];
         const float* row = m_g.m_data + static_cast<std::size_t>(m_p0 + jj) * n;
-        const float* lift = m_lift.data() + m_lift_at[j];
+        const float* lift = m_lift[j];
         int run_start = 0;
         auto flush = [&](int end) {
             if (end > run_start)
@@ -211,31 +241,57 @@ void GridLineScan::row_scans()
     }
 }
 
-void GridLineScan::lift_tables()
+double GridLineScan::table_offset(int p) const
 {
-    // The offset tables may be off by a rounding step from at()'s arithmetic:
+    return m_line >= 0 ? m_g.grid_offset(p - m_line) : m_g.perp_of(p) - m_perp;
+}
+
+void GridLineScan::add_lift_row(const GridRaster& g, double dp, detail::GridRowTables& tables)
+{
+    // The offset tables may be off by a rounding step from at()'s arithmetic
+    // (and a line on the grid takes its rows' offsets from whole cells):
     // taking t a little low and the rim a little wide keeps the row maxima
     // upper bounds, which is all the pruning needs.
-    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
-    m_half.assign(static_cast<std::size_t>(m_rows), 0);
-    m_lift_at.assign(static_cast<std::size_t>(m_rows), 0);
-    m_lift.clear();
-    for (int jj = 0; jj < m_rows; ++jj) {
-        const double dp = m_dperp[static_cast<std::size_t>(jj)];
-        auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
-        int w = 0;
-        while (d2_of(w + 1) <= r2)
-            ++w;
-        m_half[static_cast<std::size_t>(jj)] = w;
-        m_lift_at[static_cast<std::size_t>(jj)] = m_lift.size();
-        for (int k = -w; k <= w; ++k) {
-            const double t = m_g.m_drop.lift_at(std::min(d2_of(k), r2));
-            float tf = static_cast<float>(t);
-            if (tf > t)
-                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
-            m_lift.push_back(tf);
-        }
+    const double px = g.m_px, r2 = g.m_drop.reach2();
+    auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
+    int w = 0;
+    while (d2_of(w + 1) <= r2)
+        ++w;
+    tables.half.push_back(w);
+    tables.lift_at.push_back(tables.lift.size());
+    for (int k = -w; k <= w; ++k) {
+        const double t = g.m_drop.lift_at(std::min(d2_of(k), r2));
+        float tf = static_cast<float>(t);
+        if (tf > t)
+            tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
+        tables.lift.push_back(tf);
     }
+}
+
+void GridLineScan::lift_tables()
+{
+    // A line on the grid looks its rows up in the raster's tables; the rest
+    // are built here, then pointed at (m_own no longer grows).
+    m_half.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift.assign(static_cast<std::size_t>(m_rows), nullptr);
+    std::vector<std::size_t> own(static_cast<std::size_t>(m_rows), 0);
+    const detail::GridRowTables& grid = m_g.m_grid_rows;
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        const int k = m_line >= 0 ? m_p0 + jj - m_line : 0;
+        if (m_shared && m_line >= 0 && std::abs(k) <= m_g.m_grid_k) {
+            const std::size_t i = static_cast<std::size_t>(k + m_g.m_grid_k);
+            m_half[j] = grid.half[i];
+            m_lift[j] = grid.lift_row(i);
+            continue;
+        }
+        own[j] = m_own.half.size();
+        add_lift_row(m_g, table_offset(m_p0 + jj), m_own);
+        m_half[j] = m_own.half.back();
+    }
+    for (std::size_t j = 0; j < own.size(); ++j)
+        if (!m_lift[j])
+            m_lift[j] = m_own.lift_row(own[j]);
 }
 
 void GridLineScan::bracket_bounds()

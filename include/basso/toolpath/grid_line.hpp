@@ -23,11 +23,35 @@
 #include "basso/toolpath/drop_cutter.hpp"
 #include "basso/toolpath/profile.hpp"
 
+#include <cstddef>
 #include <vector>
 
 namespace basso::toolpath {
 
 enum class GridAxis { x, y };
+
+namespace detail {
+
+/// The tables of a grid line's rows that depend only on each row's
+/// perpendicular offset from the line, the pixel and the cutter (see
+/// GridLineScan): per row of cells t at each along offset in reach, and per
+/// line of vertices the faces' kernels K, Kp, Es and Krun. Rows are appended
+/// by GridLineScan::add_lift_row / add_face_row and looked up by index.
+struct GridRowTables {
+    std::vector<int> half;            ///< per lift row: the largest |k| (cells) within reach
+    std::vector<std::size_t> lift_at; ///< per lift row: where its t(k = -half..half) start
+    std::vector<float> lift;
+    int J = 0;                ///< face rows: offsets -J..J
+    std::vector<float> faces; ///< per face row: K, Kp, Es, Krun (4 (2J + 1) floats)
+
+    const float* lift_row(std::size_t i) const { return lift.data() + lift_at[i]; }
+    const float* face_row(std::size_t i) const
+    {
+        return faces.data() + i * 4 * static_cast<std::size_t>(2 * J + 1);
+    }
+};
+
+} // namespace detail
 
 class GridRaster {
 public:
@@ -79,6 +103,19 @@ private:
     std::vector<float> m_chunk_max;
     bool m_finite = true; // every height finite (the faces' row tables need it)
     double perp_of(int i) const noexcept;
+    /// The line index i whose coordinate is exactly perp_mm, else -1.
+    int line_at(double perp_mm) const noexcept;
+    /// Row p's perpendicular offset (mm) from line i, as the tables of a
+    /// line on the grid take it: from k = p - i alone, the same for every
+    /// line. perp_of(p) - perp_of(i) differs from it by rounding only, ~1e-14
+    /// mm, far inside the tables' widening (1e-12 of each distance or more).
+    double grid_offset(int k) const noexcept { return (m_axis == GridAxis::x ? -k : k) * m_px; }
+    /// Lines on the grid share their rows' tables: lift row and face row
+    /// k + m_grid_k of m_grid_rows serve every row k = p - i cells across
+    /// (|k| <= m_grid_k) of every line i; built once by the constructor.
+    int m_grid_k = -1; // -1: none (points)
+    detail::GridRowTables m_grid_rows;
+    void grid_tables();
 };
 
 } // namespace basso::toolpath

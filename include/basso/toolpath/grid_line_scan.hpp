@@ -42,8 +42,28 @@ public:
         double lift = 0.0;
     };
 
-    /// The line at fixed coordinate perp_mm (GridRaster::profile_at).
-    GridLineScan(const GridRaster& g, double perp_mm);
+    /// The line at fixed coordinate perp_mm (GridRaster::profile_at). A line
+    /// on a row / column of cell centres takes its rows' offset tables from
+    /// the raster's shared ones; with shared_tables = false it builds the
+    /// same tables itself (the tests compare the two).
+    GridLineScan(const GridRaster& g, double perp_mm, bool shared_tables = true);
+    // The row tables may point into the scan's own storage: moving keeps it, copying would not.
+    GridLineScan(const GridLineScan&) = delete;
+    GridLineScan& operator=(const GridLineScan&) = delete;
+    GridLineScan(GridLineScan&&) = default;
+
+    /// Appends to `tables` the lift row of a row of cells dp (mm) off the
+    /// line: t at every along offset k (cells) within reach, rounded down,
+    /// with squared distances widened a little (row_scans' bounds need no more).
+    static void add_lift_row(const GridRaster& g, double dp, detail::GridRowTables& tables);
+    /// The face rows' offsets -J..J (cells) for the raster's cutter on triangles.
+    static int face_offsets(const GridRaster& g);
+    /// Appends to `tables` (J set) the face row of a line of vertices at
+    /// offset w[1] (mm) off the line, w[0] / w[2] the offsets of the lines of
+    /// vertices before / after it across (has_before / has_after: whether
+    /// they exist, i.e. whether the blocks between exist). See face_tables.
+    static void add_face_row(const GridRaster& g, const double w[3], bool has_before,
+                             bool has_after, detail::GridRowTables& tables);
 
     /// Along-coordinate (mm) of along index a.
     double along(int a) const { return (a + 0.5) * m_g.m_px; }
@@ -79,8 +99,12 @@ private:
     std::vector<float> m_F, m_A; // per row and centre: max (float) and winner offset
     std::vector<double> m_dperp; // per row: its cell centres' perpendicular offset from the line
     std::vector<int> m_half;     // per row: largest |k| (cells) within reach
-    std::vector<float> m_lift;   // per row: t at k = -half..half, rounded down (m_lift_at[jj] on)
-    std::vector<std::size_t> m_lift_at;
+    std::vector<const float*> m_lift; // per row: t at k = -half..half, rounded down
+    detail::GridRowTables m_own;      // rows not taken from the raster's shared tables
+    int m_line = -1;                  // the line's index when it lies on the grid, else -1
+    bool m_shared = true;             // take the raster's shared row tables where they serve
+    /// The perpendicular offset (mm) from the line that row p's tables take.
+    double table_offset(int p) const;
     std::vector<double> m_B; // per bracket (n + 1) and row: upper bound of the row there (padded)
     std::vector<int> m_top;  // per bracket: the row with the highest bound
 
@@ -118,14 +142,14 @@ private:
     /// Whether [s0, s1] lies in bracket b (1..n-1) and the face tables cover it.
     bool tabled(int b, double s0, double s1) const;
     void field_block(int block, int& r, int& c) const;
-    bool m_tables = false;       // the face tables are built (finite heights, faces near)
-    int m_fp0 = 0;               // first line of the face tables
-    int m_frows = 0;             // lines in them
-    int m_J = 0;                 // kernel offsets -J..J
-    std::vector<float> m_K;      // per face-table line: K at offset j (m_frows x (2J + 1))
-    std::vector<float> m_Kp;     // ... the plain blocks' part of K (+inf: none)
-    std::vector<float> m_Es;     // ... the slack blocks' largest E (-inf: none)
-    std::vector<float> m_Krun;   // ... min of K over offsets j..j + chunk - 1
+    bool m_tables = false; // the face tables are built (finite heights, faces near)
+    int m_fp0 = 0;         // first line of the face tables
+    int m_frows = 0;       // lines in them
+    int m_J = 0;           // kernel offsets -J..J
+    // Per face-table line, at offset j = -J..J: K, then the plain blocks'
+    // part of K (Kp, +inf: none), the slack blocks' largest E (Es, -inf:
+    // none) and min of K over offsets j..j + chunk - 1 (Krun), 2J + 1 each.
+    std::vector<const float*> m_face_rows;
     std::vector<float> m_FB;     // per bracket (n + 1) and face-table line: the bound
     std::vector<double> m_FBtop; // per bracket: the largest bound, padded
 };
