@@ -87,6 +87,51 @@ double face_reach(const morph::ContactProfile& prof, double px)
     return prof.radius() * (1.0 + 1e-12) + px * (1.0 + 1e-9);
 }
 
+float down(double v) // to float, rounded down
+{
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) > v)
+        f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+
+float up(double v) // to float, rounded up
+{
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) < v)
+        f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    return f;
+}
+
+/// T0, T1 and Q of a face row dp (mm) off the line (grid_line_scan.hpp),
+/// three arrays of 2J + 1 at `out`. Why Q bounds vertex_over_chord: along
+/// a whole bracket (u in [0, len], len = px) a vertex's contribution minus
+/// the chord, g(u), is concave with g'' >= -M, M the Hessian bound of
+/// t(|q|) over the vertex's distances from the bracket. Its tangents at
+/// the ends then lie under the chord from g(0) to g(len) plus M len u / 2
+/// and M len (len - u) / 2: their lower envelope, which vertex_over_chord
+/// takes, is at most max(g(0), g(len)) + M len^2 / 4; its rounding term adds
+/// 1e-9 (1 + |k0| + |k1|), |k| <= t' at the farthest distance + |slope|.
+void chord_tables(const morph::ContactProfile& prof, double px, double dp, int J, float* out)
+{
+    const int width = 2 * J + 1;
+    float* T0 = out;
+    float* T1 = out + width;
+    float* Q = out + 2 * width;
+    const auto t_low = [&](double d) { return prof.t(d * (1.0 - 1e-9)) * (1.0 - 1e-12) - 1e-13; };
+    for (int j = -J; j <= J; ++j) {
+        const double vs = (j + 1) * px; // the vertex's along, the bracket being [0, px]
+        const double d0 = planar_length(vs, dp), d1 = planar_length(vs - px, dp);
+        T0[j + J] = down(t_low(d0));
+        T1[j + J] = down(t_low(d1));
+        const double lo = planar_length(gap(0.0, px, vs, vs), dp) * (1.0 - 1e-9);
+        const double hi = std::max(d0, d1) * (1.0 + 1e-9);
+        const double m = prof.hessian_bound(lo, hi), k = prof.slope(hi);
+        const double q = m * px * px * (1.0 + 1e-9) / 4.0 + 1e-9 * (1.0 + 2.0 * k) + 1e-11;
+        Q[j + J] = std::isfinite(q) ? up(q) : std::numeric_limits<float>::infinity();
+    }
+}
+
 } // namespace
 
 int GridLineScan::face_offsets(const GridRaster& g)
@@ -104,18 +149,12 @@ void GridLineScan::add_face_row(const GridRaster& g, const double w[3], bool has
     const double reach = radius * (1.0 + 1e-12); // TriangleDrop's
     const int J = tables.J, width = 2 * J + 1;
     const std::size_t at = tables.faces.size();
-    tables.faces.resize(at + 4 * static_cast<std::size_t>(width));
+    tables.faces.resize(at + detail::GridRowTables::face_arrays * static_cast<std::size_t>(width));
     float* K = tables.faces.data() + at;
     float* Kp = K + width;
     float* Es = K + 2 * width;
     float* Kr = K + 3 * width;
     const auto t_lo = [&](double d) { return prof.t(d) * (1.0 - 1e-12) - 1e-12; };
-    const auto down = [](double k) { // to float, rounded down: h - K stays an upper bound
-        float f = static_cast<float>(k);
-        if (static_cast<double>(f) > k)
-            f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-        return f;
-    };
     const double rho2_half = 0.25 * px * px; // circumradius^2 / 2 of a face
     const double dp = w[1];
     // The bracket's segment S: along [0, px] (from along(b - 1)); vertex
@@ -159,10 +198,7 @@ void GridLineScan::add_face_row(const GridRaster& g, const double w[3], bool has
         const double k = std::min(kp, es > -inf ? t_lo(dv) - es : inf);
         K[j + J] = down(k);
         Kp[j + J] = down(kp);
-        float ef = static_cast<float>(es);
-        if (static_cast<double>(ef) < es)
-            ef = std::nextafter(ef, std::numeric_limits<float>::infinity());
-        Es[j + J] = ef;
+        Es[j + J] = up(es);
     }
     for (int j = 0; j < width; ++j) {
         float m = K[j];
@@ -170,6 +206,7 @@ void GridLineScan::add_face_row(const GridRaster& g, const double w[3], bool has
             m = std::min(m, K[i]);
         Kr[j] = m;
     }
+    chord_tables(prof, px, dp, J, K + 4 * width);
 }
 
 void GridLineScan::face_tables()
@@ -203,7 +240,7 @@ void GridLineScan::face_tables()
         const int p = m_fp0 + jj;
         const int k = m_line >= 0 ? p - m_line : 0;
         const bool inner = p >= 1 && p + 1 < N;
-        if (m_shared && m_line >= 0 && inner && std::abs(k) <= m_g.m_grid_k && grid.J == m_J) {
+        if (m_fast && m_line >= 0 && inner && std::abs(k) <= m_g.m_grid_k && grid.J == m_J) {
             m_face_rows[static_cast<std::size_t>(jj)] =
                 grid.face_row(static_cast<std::size_t>(k + m_g.m_grid_k));
             continue;
@@ -288,6 +325,8 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
     const morph::ContactProfile& prof = m_tri->profile();
     const float* bound = m_FB.data() + static_cast<std::size_t>(b) * m_frows;
     const double pad = m_g.m_pad;
+    // A chord over the whole bracket: the rows' T0, T1 and Q hold for it.
+    const bool whole = m_fast && chord && s0 == along(b - 1) && s1 == along(b);
     // Each block once, with its largest vertex bound (a vertex left out is at
     // most `level`): a stamp per block of the window this bracket can reach.
     const int first_p0 = m_fp0 - 1, first_a0 = b - J - 1, span = 2 * J + 2;
@@ -328,6 +367,9 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
         const float* Kp = K + width;
         const float* Es = K + 2 * width;
         const float* Kr = K + 3 * width;
+        const float* T0 = K + 4 * width;
+        const float* T1 = K + 5 * width;
+        const float* Q = K + 6 * width;
         const float* run_max = m_g.m_chunk_max.data() + static_cast<std::size_t>(p) * m_g.m_chunks;
         const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
         constexpr int chunk = GridRaster::chunk;
@@ -342,9 +384,13 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                 const double h = row[c];
                 if (!(h - K[j] > level)) // over the whole bracket
                     continue;
-                // Over [s0, s1] only: the vertex at its own distance from it.
+                // Over [s0, s1] only: the vertex at its own distance from it
+                // (first against the table's floor of t there: most fail).
                 const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
-                const double d = std::sqrt(da * da + dp * dp) * (1.0 - 1e-12);
+                const double d2 = da * da + dp * dp;
+                if (m_fast && !(std::max(h - Kp[j], h - m_g.face_t_floor(d2) + Es[j]) > level))
+                    continue;
+                const double d = std::sqrt(d2) * (1.0 - 1e-12);
                 double slack = h - (prof.t(d) * (1.0 - 1e-12) - 1e-12) + Es[j];
                 double v = std::max(h - Kp[j], slack);
                 if (!(v > level))
@@ -355,6 +401,14 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                     // contact stay under the chord all along (both bounds
                     // hold: the lesser).
                     const double lower = std::min(chord->z0, chord->z1);
+                    // Over a whole bracket, first the row tables' bound of
+                    // vertex_over_chord: most vertices it rules out.
+                    if (whole && !(h - Kp[j] > level)) {
+                        const double over = std::max(h - T0[j] - chord->z0, h - T1[j] - chord->z1) +
+                                            Q[j] + 2e-9 * std::fabs(chord->slope) + 1e-11;
+                        if (over + Es[j] + lower + 1e-12 <= level)
+                            continue;
+                    }
                     const double along_chord = vertex_over_chord(prof, h, along(c), dp, s0, s1 - s0,
                                                                  chord->z0, chord->slope) +
                                                Es[j] + lower;

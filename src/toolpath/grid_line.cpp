@@ -101,6 +101,18 @@ void GridRaster::grid_tables()
         GridLineScan::add_lift_row(*this, grid_offset(k), m_grid_rows);
     if (!tri)
         return;
+    // Entry i bounds t over d2 in [i, i + 1) steps: t at the step's start,
+    // a little nearer (t is non-decreasing; the margins absorb the rounding
+    // of the caller's sqrt and of t itself).
+    const morph::ContactProfile& prof = tri->profile();
+    constexpr int steps = 1 << 14;
+    const double r2 = prof.radius() * prof.radius();
+    m_t_floor_scale = steps / r2;
+    m_t_floor.resize(steps + 1);
+    for (int i = 0; i <= steps; ++i) {
+        const double d = std::sqrt(i / m_t_floor_scale) * (1.0 - 1e-9);
+        m_t_floor[static_cast<std::size_t>(i)] = prof.t(d) * (1.0 - 1e-12) - 1e-12 - 1e-14;
+    }
     m_grid_rows.J = GridLineScan::face_offsets(*this);
     for (int k = -m_grid_k; k <= m_grid_k; ++k) {
         const double w[3] = {grid_offset(k - 1), grid_offset(k), grid_offset(k + 1)};
@@ -132,9 +144,8 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, double perp_mm, bool shared_tables)
-    : m_g(g), m_perp(perp_mm), m_line(g.line_at(perp_mm)), m_shared(shared_tables),
-      m_tri(g.m_drop.triangles())
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm, bool fast)
+    : m_g(g), m_perp(perp_mm), m_line(g.line_at(perp_mm)), m_fast(fast), m_tri(g.m_drop.triangles())
 {
     m_faces_cover = m_tri && g.m_drop.relief().rows() > 1 && g.m_drop.relief().cols() > 1;
     // The rows (lines of cells) whose centres can lie within reach: index u
@@ -279,7 +290,7 @@ void GridLineScan::lift_tables()
     for (int jj = 0; jj < m_rows; ++jj) {
         const std::size_t j = static_cast<std::size_t>(jj);
         const int k = m_line >= 0 ? m_p0 + jj - m_line : 0;
-        if (m_shared && m_line >= 0 && std::abs(k) <= m_g.m_grid_k) {
+        if (m_fast && m_line >= 0 && std::abs(k) <= m_g.m_grid_k) {
             const std::size_t i = static_cast<std::size_t>(k + m_g.m_grid_k);
             m_half[j] = grid.half[i];
             m_lift[j] = grid.lift_row(i);

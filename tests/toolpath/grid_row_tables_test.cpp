@@ -1,7 +1,9 @@
 // GridRaster's shared row tables (lines on the grid look their rows' lift
-// and face kernels up instead of building them): a scan that takes them
-// answers exactly as one that builds its own, on and off the grid, at the
-// edge rows, on triangles and on points.
+// and face kernels up instead of building them) and the table bounds that
+// rule vertices out before the exact ones (GridLineScan::blocks_above): a
+// fast scan answers exactly as one that builds its own tables and uses the
+// exact bounds alone, on and off the grid, at the edge rows, on triangles
+// and on points.
 #include "triangle_fixtures.hpp"
 
 #include "basso/toolpath/grid_line_scan.hpp"
@@ -27,40 +29,40 @@ void require_same_hit(const GridLineScan::Hit& a, const GridLineScan::Hit& b)
     REQUIRE(a.lift == b.lift);
 }
 
-/// The line at `perp` with shared and with its own tables: the same heights,
+/// The line at `perp`, fast and not: the same heights,
 /// winners and chord bounds at every centre and at random points.
 void check_same_line(const GridRaster& grid, double perp, double pixel, int n, std::mt19937& rng)
 {
-    const GridLineScan shared(grid, perp, true), own(grid, perp, false);
+    const GridLineScan fast(grid, perp, true), own(grid, perp, false);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int b = 0; b <= n; ++b) {
         // Both ends inside bracket b (beyond the end centres at b = 0 and n).
         const double base = (b - 0.5) * pixel;
         const double t0 = u(rng), t1 = u(rng);
         const double s0 =
-            b % 2 == 0 ? base + std::min(t0, t1) * pixel : shared.along(std::max(0, b - 1));
+            b % 2 == 0 ? base + std::min(t0, t1) * pixel : fast.along(std::max(0, b - 1));
         const double s1 =
-            b % 2 == 0 ? base + std::max(t0, t1) * pixel : shared.along(std::min(n - 1, b));
+            b % 2 == 0 ? base + std::max(t0, t1) * pixel : fast.along(std::min(n - 1, b));
         for (double lift : {0.0, 0.001}) {
-            const GridLineScan::Hit h0 = shared.at(s0, lift), h1 = shared.at(s1, lift);
+            const GridLineScan::Hit h0 = fast.at(s0, lift), h1 = fast.at(s1, lift);
             require_same_hit(h0, own.at(s0, lift));
             require_same_hit(h1, own.at(s1, lift));
             if (!(s1 > s0))
                 continue;
             for (double prune : {0.0003, 0.003, 0.03}) {
-                REQUIRE(shared.dip_bound(s0, h0, s1, h1, prune) ==
+                REQUIRE(fast.dip_bound(s0, h0, s1, h1, prune) ==
                         own.dip_bound(s0, h0, s1, h1, prune));
-                REQUIRE(shared.face_dip(s0, h0.z, s1, h1.z, prune) ==
+                REQUIRE(fast.face_dip(s0, h0.z, s1, h1.z, prune) ==
                         own.face_dip(s0, h0.z, s1, h1.z, prune));
             }
-            REQUIRE(shared.rise_bound(s0, h0, s1, h1) == own.rise_bound(s0, h0, s1, h1));
+            REQUIRE(fast.rise_bound(s0, h0, s1, h1) == own.rise_bound(s0, h0, s1, h1));
         }
     }
 }
 
 } // namespace
 
-TEST_CASE("grid lines with the raster's shared row tables answer as with their own")
+TEST_CASE("fast grid lines (shared row tables and table bounds first) answer as exact ones")
 {
     const tool::Cutter cutter = GENERATE(from_range(test::cutters_of_radius(0.5)));
     const Surface surface = GENERATE(Surface::triangles, Surface::points);

@@ -35,19 +35,22 @@ namespace detail {
 /// The tables of a grid line's rows that depend only on each row's
 /// perpendicular offset from the line, the pixel and the cutter (see
 /// GridLineScan): per row of cells t at each along offset in reach, and per
-/// line of vertices the faces' kernels K, Kp, Es and Krun. Rows are appended
+/// line of vertices the faces' kernels K, Kp, Es, Krun and the chord bounds'
+/// T0, T1, Q. Rows are appended
 /// by GridLineScan::add_lift_row / add_face_row and looked up by index.
 struct GridRowTables {
     std::vector<int> half;            ///< per lift row: the largest |k| (cells) within reach
     std::vector<std::size_t> lift_at; ///< per lift row: where its t(k = -half..half) start
     std::vector<float> lift;
-    int J = 0;                ///< face rows: offsets -J..J
-    std::vector<float> faces; ///< per face row: K, Kp, Es, Krun (4 (2J + 1) floats)
+    int J = 0; ///< face rows: offsets -J..J
+    /// Arrays per face row, 2J + 1 floats each: K, Kp, Es, Krun, T0, T1, Q.
+    static constexpr int face_arrays = 7;
+    std::vector<float> faces;
 
     const float* lift_row(std::size_t i) const { return lift.data() + lift_at[i]; }
     const float* face_row(std::size_t i) const
     {
-        return faces.data() + i * 4 * static_cast<std::size_t>(2 * J + 1);
+        return faces.data() + i * face_arrays * static_cast<std::size_t>(2 * J + 1);
     }
 };
 
@@ -113,9 +116,20 @@ private:
     /// Lines on the grid share their rows' tables: lift row and face row
     /// k + m_grid_k of m_grid_rows serve every row k = p - i cells across
     /// (|k| <= m_grid_k) of every line i; built once by the constructor.
-    int m_grid_k = -1; // -1: none (points)
+    int m_grid_k = 0;
     detail::GridRowTables m_grid_rows;
     void grid_tables();
+    /// Triangles: a lower bound of the faces' rounded-down t at a vertex
+    /// d2 (mm^2, squared) from the axis, t(d) (1 - 1e-12) - 1e-12 with d =
+    /// sqrt(d2) (1 - 1e-12) as GridLineScan::blocks_above takes it, from a
+    /// table at even steps of d2: rules out most vertices without a sqrt.
+    double face_t_floor(double d2) const
+    {
+        const double i = std::min(d2 * m_t_floor_scale, static_cast<double>(m_t_floor.size() - 1));
+        return m_t_floor[static_cast<std::size_t>(std::max(0.0, i))];
+    }
+    std::vector<double> m_t_floor;
+    double m_t_floor_scale = 0.0;
 };
 
 } // namespace basso::toolpath

@@ -44,9 +44,11 @@ public:
 
     /// The line at fixed coordinate perp_mm (GridRaster::profile_at). A line
     /// on a row / column of cell centres takes its rows' offset tables from
-    /// the raster's shared ones; with shared_tables = false it builds the
-    /// same tables itself (the tests compare the two).
-    GridLineScan(const GridRaster& g, double perp_mm, bool shared_tables = true);
+    /// the raster's shared ones, and the faces' vertices are ruled out by
+    /// table bounds first (blocks_above). fast = false: it builds the same
+    /// tables itself and uses the exact bounds alone; every answer is the
+    /// same (the tests compare the two).
+    GridLineScan(const GridRaster& g, double perp_mm, bool fast = true);
     // The row tables may point into the scan's own storage: moving keeps it, copying would not.
     GridLineScan(const GridLineScan&) = delete;
     GridLineScan& operator=(const GridLineScan&) = delete;
@@ -102,7 +104,7 @@ private:
     std::vector<const float*> m_lift; // per row: t at k = -half..half, rounded down
     detail::GridRowTables m_own;      // rows not taken from the raster's shared tables
     int m_line = -1;                  // the line's index when it lies on the grid, else -1
-    bool m_shared = true;             // take the raster's shared row tables where they serve
+    bool m_fast = true;               // shared row tables; vertices ruled out by table bounds first
     /// The perpendicular offset (mm) from the line that row p's tables take.
     double table_offset(int p) const;
     std::vector<double> m_B; // per bracket (n + 1) and row: upper bound of the row there (padded)
@@ -148,7 +150,12 @@ private:
     int m_J = 0;           // kernel offsets -J..J
     // Per face-table line, at offset j = -J..J: K, then the plain blocks'
     // part of K (Kp, +inf: none), the slack blocks' largest E (Es, -inf:
-    // none) and min of K over offsets j..j + chunk - 1 (Krun), 2J + 1 each.
+    // none) and min of K over offsets j..j + chunk - 1 (Krun), 2J + 1 each;
+    // then for the chords over a whole bracket (blocks_above): a lower
+    // bound of t (1 - 1e-12) at the vertex's distance from the bracket's
+    // first and last centre (T0, T1), and Q, the most a vertex can get above
+    // such a chord beyond its ends' values, for the chord's slope 0 (+inf:
+    // no bound, the rim or a kink of t within the bracket's distances).
     std::vector<const float*> m_face_rows;
     std::vector<float> m_FB;     // per bracket (n + 1) and face-table line: the bound
     std::vector<double> m_FBtop; // per bracket: the largest bound, padded
