@@ -384,6 +384,16 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                 const double h = row[c];
                 if (!(h - K[j] > level)) // over the whole bracket
                     continue;
+                // A chord over the whole bracket: first the row tables' bound
+                // of vertex_over_chord, which rules most vertices out (the
+                // exact test below would: the chord's bound caps the slack part).
+                if (whole && Es[j] > -std::numeric_limits<float>::infinity() &&
+                    !(h - Kp[j] > level)) {
+                    const double over = std::max(h - T0[j] - chord->z0, h - T1[j] - chord->z1) +
+                                        Q[j] + 2e-9 * std::fabs(chord->slope) + 1e-11;
+                    if (over + Es[j] + std::min(chord->z0, chord->z1) + 1e-12 <= level)
+                        continue;
+                }
                 // Over [s0, s1] only: the vertex at its own distance from it
                 // (first against the table's floor of t there: most fail).
                 const double da = std::max({0.0, along(c) - s1, s0 - along(c)});
@@ -401,14 +411,6 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
                     // contact stay under the chord all along (both bounds
                     // hold: the lesser).
                     const double lower = std::min(chord->z0, chord->z1);
-                    // Over a whole bracket, first the row tables' bound of
-                    // vertex_over_chord: most vertices it rules out.
-                    if (whole && !(h - Kp[j] > level)) {
-                        const double over = std::max(h - T0[j] - chord->z0, h - T1[j] - chord->z1) +
-                                            Q[j] + 2e-9 * std::fabs(chord->slope) + 1e-11;
-                        if (over + Es[j] + lower + 1e-12 <= level)
-                            continue;
-                    }
                     const double along_chord = vertex_over_chord(prof, h, along(c), dp, s0, s1 - s0,
                                                                  chord->z0, chord->slope) +
                                                Es[j] + lower;

@@ -223,6 +223,8 @@ void GridLineScan::row_scans()
         const int w = m_half[j];
         const float* row = m_g.m_data + static_cast<std::size_t>(m_p0 + jj) * n;
         const float* lift = m_lift[j];
+        const float* runs =
+            m_g.m_chunk_max.data() + static_cast<std::size_t>(m_p0 + jj) * m_g.m_chunks;
         int run_start = 0;
         auto flush = [&](int end) {
             if (end > run_start)
@@ -235,8 +237,19 @@ void GridLineScan::row_scans()
             if (low[static_cast<std::size_t>(c)] > minus_inf) {
                 // A cell g cells beyond the chunk's brackets is >= g cells
                 // from every point of them: lift[g + w] (rounded down) at least.
+                // First the cheap bound: the highest cell of the runs around,
+                // less lift[w] (the least of them), decides most chunks.
+                const int lo = std::max(0, a0 - w - 1), hi = std::min(n - 1, a1 + w);
+                float highest = -std::numeric_limits<float>::infinity();
+                for (int r = lo / GridRaster::chunk; r <= hi / GridRaster::chunk; ++r)
+                    highest = std::max(highest, runs[r]);
+                if (m_fast && highest - lift[w] + m_g.m_pad < low[static_cast<std::size_t>(c)]) {
+                    flush(a0);
+                    run_start = a1;
+                    continue;
+                }
                 double top = minus_inf;
-                for (int a = std::max(0, a0 - w - 1); a <= std::min(n - 1, a1 + w); ++a) {
+                for (int a = lo; a <= hi; ++a) {
                     const int gap = a < a0 - 1 ? a0 - 1 - a : a > a1 ? a - a1 : 0;
                     if (gap <= w && row[a] - lift[gap + w] > top) // NaN never counts
                         top = row[a] - lift[gap + w];
@@ -308,22 +321,19 @@ void GridLineScan::lift_tables()
 void GridLineScan::bracket_bounds()
 {
     // Every contribution is monotone inside a bracket, so a row's best there
-    // is at one of its ends (beyond the first / last centre: at that centre).
+    // is at one of its ends (beyond the first / last centre: at that centre):
+    // bound(jj, b). Row by row, so that the scan runs along memory.
     const int n = m_g.m_along_n;
-    m_B.assign(static_cast<std::size_t>(n + 1) * m_rows, minus_inf);
     m_top.assign(static_cast<std::size_t>(n + 1), -1);
-    for (int b = 0; b <= n; ++b) {
-        double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
-        double top = minus_inf;
-        for (int jj = 0; jj < m_rows; ++jj) {
-            bound[jj] = std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) +
-                        m_g.m_pad;
-            if (bound[jj] > top) {
-                top = bound[jj];
+    std::vector<double> top(static_cast<std::size_t>(n + 1), minus_inf);
+    for (int jj = 0; jj < m_rows; ++jj)
+        for (int b = 0; b <= n; ++b) {
+            const double v = bound(jj, b);
+            if (v > top[static_cast<std::size_t>(b)]) { // the first of equal rows, as at() scans
+                top[static_cast<std::size_t>(b)] = v;
                 m_top[static_cast<std::size_t>(b)] = jj;
             }
         }
-    }
 }
 
 int GridLineScan::bracket_of(double s) const
@@ -353,9 +363,8 @@ GridLineScan::Hit GridLineScan::at(double s, double lift) const
     Hit best;
     if (first >= 0)
         scan_row(first, b, s, best);
-    const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
     for (int jj = 0; jj < m_rows; ++jj)
-        if (bound[jj] > best.z && jj != first)
+        if (bound(jj, b) > best.z && jj != first)
             scan_row(jj, b, s, best);
     if (m_tri) {
         // The faces only where they beat the vertices (DropCutter::at); in a

@@ -130,7 +130,6 @@ double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h
                 return d;
         }
     const double floor_level = std::min(h0.z, h1.z) + prune;
-    const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
     const int n = m_g.m_along_n;
     // A cell falls from its own column on: one behind the chord's low
     // end (a column at or beyond it) stays under that end, hence under
@@ -143,7 +142,7 @@ double GridLineScan::point_dip(double s0, const Hit& h0, double s1, const Hit& h
     const double len = s1 - s0;
     double worst = 0.0;
     for (int jj = 0; jj < m_rows; ++jj) {
-        if (!(bound[jj] > floor_level))
+        if (!(bound(jj, b) > floor_level))
             continue;
         if (a_side >= 0 && a_side < n && !(F(jj, a_side) + m_g.m_pad > floor_level))
             continue;

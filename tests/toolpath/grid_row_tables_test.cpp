@@ -69,8 +69,11 @@ TEST_CASE("fast grid lines (shared row tables and table bounds first) answer as 
     const GridAxis axis = GENERATE(GridAxis::x, GridAxis::y);
     const double margin = GENERATE(0.0, 0.001);
     const std::uint32_t seed = 31;
-    const double pixel = 0.07;
-    const HeightField relief = test::faceted_relief(seed, 26, 23, pixel);
+    // Square, and long lines (several of row_scans' 32-cell chunks to skip).
+    const bool long_lines = GENERATE(false, true);
+    const double pixel = long_lines ? 0.03 : 0.07;
+    const HeightField relief = long_lines ? test::faceted_relief(seed, 14, 170, pixel)
+                                          : test::faceted_relief(seed, 26, 23, pixel);
     const DropCutter drop(relief, cutter, margin, surface);
     const GridRaster grid(drop, axis);
     INFO(cutter.describe() << " margin " << margin << " axis " << (axis == GridAxis::x ? "x" : "y")

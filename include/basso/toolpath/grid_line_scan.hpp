@@ -20,6 +20,7 @@
 // chord bound visits the (R / pixel)^2 blocks within reach.
 #include "basso/toolpath/grid_line.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -44,10 +45,10 @@ public:
 
     /// The line at fixed coordinate perp_mm (GridRaster::profile_at). A line
     /// on a row / column of cell centres takes its rows' offset tables from
-    /// the raster's shared ones, and the faces' vertices are ruled out by
-    /// table bounds first (blocks_above). fast = false: it builds the same
-    /// tables itself and uses the exact bounds alone; every answer is the
-    /// same (the tests compare the two).
+    /// the raster's shared ones, and cheap bounds decide first what they
+    /// can (the rows' chunks to scan, the faces' vertices in blocks_above).
+    /// fast = false: it builds the same tables itself and decides by the
+    /// exact bounds alone; every answer is the same (the tests compare the two).
     GridLineScan(const GridRaster& g, double perp_mm, bool fast = true);
     // The row tables may point into the scan's own storage: moving keeps it, copying would not.
     GridLineScan(const GridLineScan&) = delete;
@@ -107,8 +108,7 @@ private:
     bool m_fast = true;               // shared row tables; vertices ruled out by table bounds first
     /// The perpendicular offset (mm) from the line that row p's tables take.
     double table_offset(int p) const;
-    std::vector<double> m_B; // per bracket (n + 1) and row: upper bound of the row there (padded)
-    std::vector<int> m_top;  // per bracket: the row with the highest bound
+    std::vector<int> m_top; // per bracket: the row with the highest bound
 
     void lift_tables();
     void row_scans();
@@ -119,6 +119,12 @@ private:
         return static_cast<int>(m_A[static_cast<std::size_t>(jj) * m_g.m_along_n + a]);
     }
     void bracket_bounds();
+    /// An upper bound of row jj's contributions in bracket b (0..n; padded).
+    double bound(int jj, int b) const
+    {
+        const int n = m_g.m_along_n;
+        return std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) + m_g.m_pad;
+    }
     void row_range(int jj, int b, int& lo, int& hi) const;
     void scan_row(int jj, int b, double s, Hit& best) const;
     double cell_dip(int p, int a, double s0, double s1, double z0, double slope) const;
