@@ -40,6 +40,22 @@ BASSO_SIMD_CLONES void row_maxima(const float* row, int n, int a0, int a1, const
     }
 }
 
+/// For b in [1, n): v = max(F[b - 1], F[b]) + pad (double); where v > top[b],
+/// second[b] = top[b], top[b] = v and row[b] = jj (the row's index, exact in
+/// a double: so that the loop runs in one vector width), else second[b] =
+/// max(second[b], v).
+BASSO_SIMD_CLONES void raise_tops(const float* F, int n, double pad, double jj, double* top,
+                                  double* second, double* row)
+{
+    for (int b = 1; b < n; ++b) {
+        const double v = static_cast<double>(std::max(F[b - 1], F[b])) + pad;
+        const bool win = v > top[b];
+        second[b] = win ? top[b] : std::max(second[b], v);
+        top[b] = win ? v : top[b];
+        row[b] = win ? jj : row[b];
+    }
+}
+
 } // namespace detail
 
 namespace {
@@ -323,17 +339,27 @@ void GridLineScan::bracket_bounds()
     // Every contribution is monotone inside a bracket, so a row's best there
     // is at one of its ends (beyond the first / last centre: at that centre):
     // bound(jj, b). Row by row, so that the scan runs along memory.
+    // The first of equal rows wins, as at() scans them; the highest bound
+    // of the others lets at() skip them all at once.
     const int n = m_g.m_along_n;
-    m_top.assign(static_cast<std::size_t>(n + 1), -1);
     std::vector<double> top(static_cast<std::size_t>(n + 1), minus_inf);
-    for (int jj = 0; jj < m_rows; ++jj)
-        for (int b = 0; b <= n; ++b) {
+    std::vector<double> row(static_cast<std::size_t>(n + 1), -1.0);
+    m_second.assign(static_cast<std::size_t>(n + 1), minus_inf);
+    for (int jj = 0; jj < m_rows; ++jj) {
+        detail::raise_tops(m_F.data() + static_cast<std::size_t>(jj) * n, n, m_g.m_pad, jj,
+                           top.data(), m_second.data(), row.data());
+        for (int b : {0, n}) { // beyond the end centres: the one centre
+            if (b == n && n == 0)
+                continue;
+            const std::size_t i = static_cast<std::size_t>(b);
             const double v = bound(jj, b);
-            if (v > top[static_cast<std::size_t>(b)]) { // the first of equal rows, as at() scans
-                top[static_cast<std::size_t>(b)] = v;
-                m_top[static_cast<std::size_t>(b)] = jj;
-            }
+            const bool win = v > top[i];
+            m_second[i] = win ? top[i] : std::max(m_second[i], v);
+            top[i] = win ? v : top[i];
+            row[i] = win ? jj : row[i];
         }
+    }
+    m_top.assign(row.begin(), row.end());
 }
 
 int GridLineScan::bracket_of(double s) const
@@ -363,9 +389,10 @@ GridLineScan::Hit GridLineScan::at(double s, double lift) const
     Hit best;
     if (first >= 0)
         scan_row(first, b, s, best);
-    for (int jj = 0; jj < m_rows; ++jj)
-        if (bound(jj, b) > best.z && jj != first)
-            scan_row(jj, b, s, best);
+    if (m_second[static_cast<std::size_t>(b)] > best.z) // else no other row can beat it
+        for (int jj = 0; jj < m_rows; ++jj)
+            if (bound(jj, b) > best.z && jj != first)
+                scan_row(jj, b, s, best);
     if (m_tri) {
         // The faces only where they beat the vertices (DropCutter::at); in a
         // bracket the row tables cover, only the blocks they let through.

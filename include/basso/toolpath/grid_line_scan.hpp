@@ -108,7 +108,8 @@ private:
     bool m_fast = true;               // shared row tables; vertices ruled out by table bounds first
     /// The perpendicular offset (mm) from the line that row p's tables take.
     double table_offset(int p) const;
-    std::vector<int> m_top; // per bracket: the row with the highest bound
+    std::vector<int> m_top;       // per bracket: the row with the highest bound
+    std::vector<double> m_second; // per bracket: the highest bound of the other rows
 
     void lift_tables();
     void row_scans();
