@@ -132,6 +132,29 @@ void chord_tables(const morph::ContactProfile& prof, double px, double dp, int J
     }
 }
 
+/// Kc and Kcr (min of Kc over `run` offsets) of a face row (two arrays of
+/// 2J + 1 at `out`), from its Kp,
+/// Es and T0: for a point at the bracket's first centre, K with t at the
+/// vertex's own distance from that point instead of the bracket's:
+/// h - Kc bounds blocks_above's exact vertex bound there (its t, less
+/// 1e-12, is at least T0 - 1e-12; a further 1e-12 covers the rounding).
+void centre_tables(int J, int run, const float* Kp, const float* Es, const float* T0, float* out)
+{
+    const int width = 2 * J + 1;
+    float* Kc = out;
+    float* Kcr = out + width;
+    for (int j = 0; j < width; ++j) {
+        const double slack = static_cast<double>(T0[j]) - 1e-12 - static_cast<double>(Es[j]);
+        Kc[j] = down(std::min(static_cast<double>(Kp[j]), slack) - 1e-12);
+    }
+    for (int j = 0; j < width; ++j) {
+        float m = Kc[j];
+        for (int i = j + 1; i < std::min(width, j + run); ++i)
+            m = std::min(m, Kc[i]);
+        Kcr[j] = m;
+    }
+}
+
 } // namespace
 
 int GridLineScan::face_offsets(const GridRaster& g)
@@ -207,6 +230,7 @@ void GridLineScan::add_face_row(const GridRaster& g, const double w[3], bool has
         Kr[j] = m;
     }
     chord_tables(prof, px, dp, J, K + 4 * width);
+    centre_tables(J, GridRaster::chunk, Kp, Es, K + 4 * width, K + 7 * width);
 }
 
 void GridLineScan::face_tables()
@@ -325,6 +349,9 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
     const morph::ContactProfile& prof = m_tri->profile();
     const float* bound = m_FB.data() + static_cast<std::size_t>(b) * m_frows;
     const double pad = m_g.m_pad;
+    // A point at the bracket's first centre (the profile's samples): the
+    // rows' Kc and Kcr bound its vertices instead of K and Krun.
+    const bool centre = m_fast && !chord && s0 == s1 && s0 == along(b - 1);
     // A chord over the whole bracket: the rows' T0, T1 and Q hold for it.
     const bool whole = m_fast && chord && s0 == along(b - 1) && s1 == along(b);
     // Each block once, with its largest vertex bound (a vertex left out is at
@@ -363,13 +390,14 @@ void GridLineScan::blocks_above(int b, double s0, double s1, double level,
         const int p = m_fp0 + jj;
         const double dp = m_g.perp_of(p) - m_perp;
         const float* row = m_g.m_data + static_cast<std::size_t>(p) * n;
-        const float* K = m_face_rows[static_cast<std::size_t>(jj)];
-        const float* Kp = K + width;
-        const float* Es = K + 2 * width;
-        const float* Kr = K + 3 * width;
-        const float* T0 = K + 4 * width;
-        const float* T1 = K + 5 * width;
-        const float* Q = K + 6 * width;
+        const float* tables = m_face_rows[static_cast<std::size_t>(jj)];
+        const float* K = centre ? tables + 7 * width : tables;
+        const float* Kp = tables + width;
+        const float* Es = tables + 2 * width;
+        const float* Kr = centre ? tables + 8 * width : tables + 3 * width;
+        const float* T0 = tables + 4 * width;
+        const float* T1 = tables + 5 * width;
+        const float* Q = tables + 6 * width;
         const float* run_max = m_g.m_chunk_max.data() + static_cast<std::size_t>(p) * m_g.m_chunks;
         const int lo = std::max(0, b - J), hi = std::min(n - 1, b + J);
         constexpr int chunk = GridRaster::chunk;

@@ -35,16 +35,16 @@ namespace detail {
 /// The tables of a grid line's rows that depend only on each row's
 /// perpendicular offset from the line, the pixel and the cutter (see
 /// GridLineScan): per row of cells t at each along offset in reach, and per
-/// line of vertices the faces' kernels K, Kp, Es, Krun and the chord bounds'
-/// T0, T1, Q. Rows are appended
+/// line of vertices the faces' kernels K, Kp, Es, Krun, the chord bounds'
+/// T0, T1, Q and the centre kernels Kc, Kcr. Rows are appended
 /// by GridLineScan::add_lift_row / add_face_row and looked up by index.
 struct GridRowTables {
     std::vector<int> half;            ///< per lift row: the largest |k| (cells) within reach
     std::vector<std::size_t> lift_at; ///< per lift row: where its t(k = -half..half) start
     std::vector<float> lift;
     int J = 0; ///< face rows: offsets -J..J
-    /// Arrays per face row, 2J + 1 floats each: K, Kp, Es, Krun, T0, T1, Q.
-    static constexpr int face_arrays = 7;
+    /// Arrays per face row, 2J + 1 floats each: K, Kp, Es, Krun, T0, T1, Q, Kc, Kcr.
+    static constexpr int face_arrays = 9;
     std::vector<float> faces;
 
     const float* lift_row(std::size_t i) const { return lift.data() + lift_at[i]; }

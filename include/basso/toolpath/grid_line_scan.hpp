@@ -162,7 +162,8 @@ private:
     // bound of t (1 - 1e-12) at the vertex's distance from the bracket's
     // first and last centre (T0, T1), and Q, the most a vertex can get above
     // such a chord beyond its ends' values, for the chord's slope 0 (+inf:
-    // no bound, the rim or a kink of t within the bracket's distances).
+    // no bound, the rim or a kink of t within the bracket's distances);
+    // then K and Krun for a point at the bracket's first centre (Kc, Kcr).
     std::vector<const float*> m_face_rows;
     std::vector<float> m_FB;     // per bracket (n + 1) and face-table line: the bound
     std::vector<double> m_FBtop; // per bracket: the largest bound, padded
