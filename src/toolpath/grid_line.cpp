@@ -40,6 +40,22 @@ BASSO_SIMD_CLONES void row_maxima(const float* row, int n, int a0, int a1, const
     }
 }
 
+/// For b in [1, n): v = max(F[b - 1], F[b]) + pad (double); where v > top[b],
+/// second[b] = top[b], top[b] = v and row[b] = jj (the row's index, exact in
+/// a double: so that the loop runs in one vector width), else second[b] =
+/// max(second[b], v).
+BASSO_SIMD_CLONES void raise_tops(const float* F, int n, double pad, double jj, double* top,
+                                  double* second, double* row)
+{
+    for (int b = 1; b < n; ++b) {
+        const double v = static_cast<double>(std::max(F[b - 1], F[b])) + pad;
+        const bool win = v > top[b];
+        second[b] = win ? top[b] : std::max(second[b], v);
+        top[b] = win ? v : top[b];
+        row[b] = win ? jj : row[b];
+    }
+}
+
 } // namespace detail
 
 namespace {
@@ -86,6 +102,47 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
         for (int a = 0; a < m_along_n; ++a)
             out[a / chunk] = std::max(out[a / chunk], line[a]);
     }
+    grid_tables();
+}
+
+void GridRaster::grid_tables()
+{
+    // Every row a line on the grid can tabulate lies within its reach plus a
+    // pixel and a half (GridLineScan's rows and face_tables' lines).
+    const double px = m_px, reach = std::sqrt(m_drop.reach2());
+    const morph::TriangleDrop* tri = m_drop.triangles();
+    const double wide = std::max(reach, tri ? tri->profile().radius() : 0.0) + 2.0 * px;
+    m_grid_k = static_cast<int>(std::ceil(wide / px)) + 1;
+    for (int k = -m_grid_k; k <= m_grid_k; ++k)
+        GridLineScan::add_lift_row(*this, grid_offset(k), m_grid_rows);
+    if (!tri)
+        return;
+    // Entry i bounds t over d2 in [i, i + 1) steps: t at the step's start,
+    // a little nearer (t is non-decreasing; the margins absorb the rounding
+    // of the caller's sqrt and of t itself).
+    const morph::ContactProfile& prof = tri->profile();
+    constexpr int steps = 1 << 14;
+    const double r2 = prof.radius() * prof.radius();
+    m_t_floor_scale = steps / r2;
+    m_t_floor.resize(steps + 1);
+    for (int i = 0; i <= steps; ++i) {
+        const double d = std::sqrt(i / m_t_floor_scale) * (1.0 - 1e-9);
+        m_t_floor[static_cast<std::size_t>(i)] = prof.t(d) * (1.0 - 1e-12) - 1e-12 - 1e-14;
+    }
+    m_grid_rows.J = GridLineScan::face_offsets(*this);
+    for (int k = -m_grid_k; k <= m_grid_k; ++k) {
+        const double w[3] = {grid_offset(k - 1), grid_offset(k), grid_offset(k + 1)};
+        GridLineScan::add_face_row(*this, w, true, true, m_grid_rows);
+    }
+}
+
+int GridRaster::line_at(double perp_mm) const noexcept
+{
+    const double u = std::round(perp_mm / m_px - 0.5);
+    if (!(u >= 0.0 && u < m_perp_n))
+        return -1;
+    const int i = m_axis == GridAxis::x ? m_perp_n - 1 - static_cast<int>(u) : static_cast<int>(u);
+    return perp_of(i) == perp_mm ? i : -1;
 }
 
 double GridRaster::perp_of(int i) const noexcept
@@ -103,8 +160,8 @@ double GridRaster::line_coord(int i) const noexcept
 
 namespace basso::toolpath {
 
-GridLineScan::GridLineScan(const GridRaster& g, double perp_mm)
-    : m_g(g), m_perp(perp_mm), m_tri(g.m_drop.triangles())
+GridLineScan::GridLineScan(const GridRaster& g, double perp_mm, bool fast)
+    : m_g(g), m_perp(perp_mm), m_line(g.line_at(perp_mm)), m_fast(fast), m_tri(g.m_drop.triangles())
 {
     m_faces_cover = m_tri && g.m_drop.relief().rows() > 1 && g.m_drop.relief().cols() > 1;
     // The rows (lines of cells) whose centres can lie within reach: index u
@@ -181,7 +238,9 @@ void GridLineScan::row_scans()
         const std::size_t j = static_cast<std::size_t>(jj);
         const int w = m_half[j];
         const float* row = m_g.m_data + static_cast<std::size_t>(m_p0 + jj) * n;
-        const float* lift = m_lift.data() + m_lift_at[j];
+        const float* lift = m_lift[j];
+        const float* runs =
+            m_g.m_chunk_max.data() + static_cast<std::size_t>(m_p0 + jj) * m_g.m_chunks;
         int run_start = 0;
         auto flush = [&](int end) {
             if (end > run_start)
@@ -194,8 +253,19 @@ void GridLineScan::row_scans()
             if (low[static_cast<std::size_t>(c)] > minus_inf) {
                 // A cell g cells beyond the chunk's brackets is >= g cells
                 // from every point of them: lift[g + w] (rounded down) at least.
+                // First the cheap bound: the highest cell of the runs around,
+                // less lift[w] (the least of them), decides most chunks.
+                const int lo = std::max(0, a0 - w - 1), hi = std::min(n - 1, a1 + w);
+                float highest = -std::numeric_limits<float>::infinity();
+                for (int r = lo / GridRaster::chunk; r <= hi / GridRaster::chunk; ++r)
+                    highest = std::max(highest, runs[r]);
+                if (m_fast && highest - lift[w] + m_g.m_pad < low[static_cast<std::size_t>(c)]) {
+                    flush(a0);
+                    run_start = a1;
+                    continue;
+                }
                 double top = minus_inf;
-                for (int a = std::max(0, a0 - w - 1); a <= std::min(n - 1, a1 + w); ++a) {
+                for (int a = lo; a <= hi; ++a) {
                     const int gap = a < a0 - 1 ? a0 - 1 - a : a > a1 ? a - a1 : 0;
                     if (gap <= w && row[a] - lift[gap + w] > top) // NaN never counts
                         top = row[a] - lift[gap + w];
@@ -211,52 +281,85 @@ void GridLineScan::row_scans()
     }
 }
 
-void GridLineScan::lift_tables()
+double GridLineScan::table_offset(int p) const
 {
-    // The offset tables may be off by a rounding step from at()'s arithmetic:
+    return m_line >= 0 ? m_g.grid_offset(p - m_line) : m_g.perp_of(p) - m_perp;
+}
+
+void GridLineScan::add_lift_row(const GridRaster& g, double dp, detail::GridRowTables& tables)
+{
+    // The offset tables may be off by a rounding step from at()'s arithmetic
+    // (and a line on the grid takes its rows' offsets from whole cells):
     // taking t a little low and the rim a little wide keeps the row maxima
     // upper bounds, which is all the pruning needs.
-    const double px = m_g.m_px, r2 = m_g.m_drop.reach2();
-    m_half.assign(static_cast<std::size_t>(m_rows), 0);
-    m_lift_at.assign(static_cast<std::size_t>(m_rows), 0);
-    m_lift.clear();
-    for (int jj = 0; jj < m_rows; ++jj) {
-        const double dp = m_dperp[static_cast<std::size_t>(jj)];
-        auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
-        int w = 0;
-        while (d2_of(w + 1) <= r2)
-            ++w;
-        m_half[static_cast<std::size_t>(jj)] = w;
-        m_lift_at[static_cast<std::size_t>(jj)] = m_lift.size();
-        for (int k = -w; k <= w; ++k) {
-            const double t = m_g.m_drop.lift_at(std::min(d2_of(k), r2));
-            float tf = static_cast<float>(t);
-            if (tf > t)
-                tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
-            m_lift.push_back(tf);
-        }
+    const double px = g.m_px, r2 = g.m_drop.reach2();
+    auto d2_of = [&](int k) { return ((k * px) * (k * px) + dp * dp) * (1.0 - table_slack); };
+    int w = 0;
+    while (d2_of(w + 1) <= r2)
+        ++w;
+    tables.half.push_back(w);
+    tables.lift_at.push_back(tables.lift.size());
+    for (int k = -w; k <= w; ++k) {
+        const double t = g.m_drop.lift_at(std::min(d2_of(k), r2));
+        float tf = static_cast<float>(t);
+        if (tf > t)
+            tf = std::nextafter(tf, -std::numeric_limits<float>::infinity());
+        tables.lift.push_back(tf);
     }
+}
+
+void GridLineScan::lift_tables()
+{
+    // A line on the grid looks its rows up in the raster's tables; the rest
+    // are built here, then pointed at (m_own no longer grows).
+    m_half.assign(static_cast<std::size_t>(m_rows), 0);
+    m_lift.assign(static_cast<std::size_t>(m_rows), nullptr);
+    std::vector<std::size_t> own(static_cast<std::size_t>(m_rows), 0);
+    const detail::GridRowTables& grid = m_g.m_grid_rows;
+    for (int jj = 0; jj < m_rows; ++jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        const int k = m_line >= 0 ? m_p0 + jj - m_line : 0;
+        if (m_fast && m_line >= 0 && std::abs(k) <= m_g.m_grid_k) {
+            const std::size_t i = static_cast<std::size_t>(k + m_g.m_grid_k);
+            m_half[j] = grid.half[i];
+            m_lift[j] = grid.lift_row(i);
+            continue;
+        }
+        own[j] = m_own.half.size();
+        add_lift_row(m_g, table_offset(m_p0 + jj), m_own);
+        m_half[j] = m_own.half.back();
+    }
+    for (std::size_t j = 0; j < own.size(); ++j)
+        if (!m_lift[j])
+            m_lift[j] = m_own.lift_row(own[j]);
 }
 
 void GridLineScan::bracket_bounds()
 {
     // Every contribution is monotone inside a bracket, so a row's best there
-    // is at one of its ends (beyond the first / last centre: at that centre).
+    // is at one of its ends (beyond the first / last centre: at that centre):
+    // bound(jj, b). Row by row, so that the scan runs along memory.
+    // The first of equal rows wins, as at() scans them; the highest bound
+    // of the others lets at() skip them all at once.
     const int n = m_g.m_along_n;
-    m_B.assign(static_cast<std::size_t>(n + 1) * m_rows, minus_inf);
-    m_top.assign(static_cast<std::size_t>(n + 1), -1);
-    for (int b = 0; b <= n; ++b) {
-        double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
-        double top = minus_inf;
-        for (int jj = 0; jj < m_rows; ++jj) {
-            bound[jj] = std::max(b > 0 ? F(jj, b - 1) : minus_inf, b < n ? F(jj, b) : minus_inf) +
-                        m_g.m_pad;
-            if (bound[jj] > top) {
-                top = bound[jj];
-                m_top[static_cast<std::size_t>(b)] = jj;
-            }
+    std::vector<double> top(static_cast<std::size_t>(n + 1), minus_inf);
+    std::vector<double> row(static_cast<std::size_t>(n + 1), -1.0);
+    m_second.assign(static_cast<std::size_t>(n + 1), minus_inf);
+    for (int jj = 0; jj < m_rows; ++jj) {
+        detail::raise_tops(m_F.data() + static_cast<std::size_t>(jj) * n, n, m_g.m_pad, jj,
+                           top.data(), m_second.data(), row.data());
+        for (int b : {0, n}) { // beyond the end centres: the one centre
+            if (b == n && n == 0)
+                continue;
+            const std::size_t i = static_cast<std::size_t>(b);
+            const double v = bound(jj, b);
+            const bool win = v > top[i];
+            m_second[i] = win ? top[i] : std::max(m_second[i], v);
+            top[i] = win ? v : top[i];
+            row[i] = win ? jj : row[i];
         }
     }
+    m_top.assign(row.begin(), row.end());
 }
 
 int GridLineScan::bracket_of(double s) const
@@ -286,10 +389,10 @@ GridLineScan::Hit GridLineScan::at(double s, double lift) const
     Hit best;
     if (first >= 0)
         scan_row(first, b, s, best);
-    const double* bound = m_B.data() + static_cast<std::size_t>(b) * m_rows;
-    for (int jj = 0; jj < m_rows; ++jj)
-        if (bound[jj] > best.z && jj != first)
-            scan_row(jj, b, s, best);
+    if (m_second[static_cast<std::size_t>(b)] > best.z) // else no other row can beat it
+        for (int jj = 0; jj < m_rows; ++jj)
+            if (bound(jj, b) > best.z && jj != first)
+                scan_row(jj, b, s, best);
     if (m_tri) {
         // The faces only where they beat the vertices (DropCutter::at); in a
         // bracket the row tables cover, only the blocks they let through.
