@@ -22,21 +22,56 @@ Mask mask_of(const HeightField& f)
     return Mask(f.mask().begin(), f.mask().end());
 }
 
-// The value at fine cell (r, c) of a field given per f x f block (cr x cc
-// blocks, row-major), interpolated bilinearly between block centres (block
-// i's centre is at fine coordinate (i + 0.5) f - 0.5). With f = 1 it is the
-// field itself.
-double at_fine(const std::vector<float>& g, int cr, int cc, int f, int r, int c)
-{
-    const double y = std::clamp((r + 0.5) / f - 0.5, 0.0, cr - 1.0);
-    const double x = std::clamp((c + 0.5) / f - 0.5, 0.0, cc - 1.0);
-    const int r0 = std::min(static_cast<int>(y), cr - 1), r1 = std::min(r0 + 1, cr - 1);
-    const int c0 = std::min(static_cast<int>(x), cc - 1), c1 = std::min(c0 + 1, cc - 1);
-    const double fy = y - r0, fx = x - c0;
-    const auto v = [&](int i, int j) { return g[static_cast<std::size_t>(i) * cc + j]; };
-    return (1 - fy) * ((1 - fx) * v(r0, c0) + fx * v(r0, c1)) +
-           fy * ((1 - fx) * v(r1, c0) + fx * v(r1, c1));
-}
+// A field given per f x f block (cr x cc blocks, row-major) at the fine
+// cells, interpolated bilinearly between block centres (block i's centre is
+// at fine coordinate (i + 0.5) f - 0.5; clamped at the edges; with f = 1 the
+// field itself). The columns' corners and weights are taken once per
+// sampler, a row's once per row: the loops over millions of fine cells do
+// only the interpolation.
+class FineSampler {
+public:
+    FineSampler(int cr, int cc, int f, int cols) : m_cr(cr), m_cc(cc), m_f(f)
+    {
+        m_c0.resize(static_cast<std::size_t>(cols));
+        m_c1.resize(m_c0.size());
+        m_fx.resize(m_c0.size());
+        for (int c = 0; c < cols; ++c) {
+            const double x = std::clamp((c + 0.5) / f - 0.5, 0.0, cc - 1.0);
+            const int c0 = std::min(static_cast<int>(x), cc - 1);
+            m_c0[static_cast<std::size_t>(c)] = c0;
+            m_c1[static_cast<std::size_t>(c)] = std::min(c0 + 1, cc - 1);
+            m_fx[static_cast<std::size_t>(c)] = x - c0;
+        }
+    }
+
+    /// Fine row r's coarse rows and weight.
+    struct Row {
+        int r0, r1;
+        double fy;
+    };
+    Row row(int r) const
+    {
+        const double y = std::clamp((r + 0.5) / m_f - 0.5, 0.0, m_cr - 1.0);
+        const int r0 = std::min(static_cast<int>(y), m_cr - 1);
+        return {r0, std::min(r0 + 1, m_cr - 1), y - r0};
+    }
+
+    /// g (cr x cc) at fine cell (row, c).
+    double at(const std::vector<float>& g, const Row& row, int c) const
+    {
+        const std::size_t k = static_cast<std::size_t>(c);
+        const int c0 = m_c0[k], c1 = m_c1[k];
+        const double fx = m_fx[k], fy = row.fy;
+        const auto v = [&](int i, int j) { return g[static_cast<std::size_t>(i) * m_cc + j]; };
+        return (1 - fy) * ((1 - fx) * v(row.r0, c0) + fx * v(row.r0, c1)) +
+               fy * ((1 - fx) * v(row.r1, c0) + fx * v(row.r1, c1));
+    }
+
+private:
+    int m_cr, m_cc, m_f;
+    std::vector<int> m_c0, m_c1;
+    std::vector<double> m_fx;
+};
 
 // Normalised Gaussian smoothing of `v` over `mask` at a large sigma (px):
 // the block sums of v and of the mask on a grid coarser by f = sigma / 4 are
@@ -66,15 +101,18 @@ std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, 
     relief::masked_blur(fields, everywhere, cr, cc, sigma / f);
 
     std::vector<float> out(v.size(), 0.0f);
+    const FineSampler fine(cr, cc, f, cols);
 #pragma omp parallel for schedule(dynamic, 8)
-    for (int r = 0; r < rows; ++r)
+    for (int r = 0; r < rows; ++r) {
+        const FineSampler::Row row = fine.row(r);
         for (int c = 0; c < cols; ++c) {
             const std::size_t k = static_cast<std::size_t>(r) * cols + c;
             if (!mask[k])
                 continue;
-            const double d = at_fine(den, cr, cc, f, r, c);
-            out[k] = d > 1e-9 ? static_cast<float>(at_fine(num, cr, cc, f, r, c) / d) : v[k];
+            const double d = fine.at(den, row, c);
+            out[k] = d > 1e-9 ? static_cast<float>(fine.at(num, row, c) / d) : v[k];
         }
+    }
     return out;
 }
 
@@ -197,6 +235,7 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
     };
     compose();
     std::vector<float> share;
+    const FineSampler fine(cr, cc, f, cols);
     for (int pass = 0; pass < options.passes; ++pass) {
         const HeightField coarse = block_average(t, f);
         if (unfollowed(coarse, morph::opening(coarse, cutter), tol, &share) == 0.0)
@@ -208,10 +247,12 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
                 w_coarse[k] *=
                     static_cast<float>(1.0 - options.damping * std::min(1.0f, spread[k]));
 #pragma omp parallel for schedule(dynamic, 8)
-        for (int row = 0; row < rows; ++row)
+        for (int row = 0; row < rows; ++row) {
+            const FineSampler::Row at = fine.row(row);
             for (int c = 0; c < cols; ++c)
                 w[static_cast<std::size_t>(row) * cols + c] =
-                    static_cast<float>(at_fine(w_coarse, cr, cc, f, row, c));
+                    static_cast<float>(fine.at(w_coarse, at, c));
+        }
         compose();
         progress.update("relief: tool-aware", 0.45 + 0.45 * (pass + 1) / options.passes);
     }
@@ -227,42 +268,48 @@ HeightField tool_aware_relief(const HeightField& source, const relief::ReliefPar
             lowest_base = std::min(lowest_base, base[k]);
     const bool any = lowest_base < std::numeric_limits<float>::infinity();
     const float base_min = any ? lowest_base : 0.0f;
-    // (Up to 14 rounds over every cell: on all threads, the range with them.)
-    const auto stretched_range = [&](double stretch) {
+    // Up to 14 rounds over every cell (on all threads): each finds the range
+    // only; the heights are written once, for the stretch found.
+    const auto stretched = [&](double stretch, std::size_t k) {
+        return static_cast<float>(base_min + (base[k] - base_min) * stretch +
+                                  w[k] * (boosted[k] - base[k]));
+    };
+    const auto stretched_range = [&](double stretch, bool write) {
         float* out = t.heights().data();
         float lo = std::numeric_limits<float>::infinity(), hi = -lo;
 #pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
         for (std::size_t k = 0; k < n; ++k)
             if (mask[k]) {
-                out[k] = static_cast<float>(base_min + (base[k] - base_min) * stretch +
-                                            w[k] * (boosted[k] - base[k]));
-                lo = std::min(lo, out[k]);
-                hi = std::max(hi, out[k]);
+                const float z = stretched(stretch, k);
+                if (write)
+                    out[k] = z;
+                lo = std::min(lo, z);
+                hi = std::max(hi, z);
             }
-        return lo > hi ? 0.0 : static_cast<double>(hi - lo); // Range::span
+        return lo > hi ? HeightField::Range{} : HeightField::Range{lo, hi}; // foreground_range
     };
     // The range grows about linearly with the stretch: secant steps.
     const double want = s.relief.output_range;
-    double s0 = 1.0, f0 = stretched_range(s0) - want;
-    double s1 = 1.1, f1 = stretched_range(s1) - want;
+    double s0 = 1.0, f0 = stretched_range(s0, false).span() - want;
+    double s1 = 1.1, f1 = stretched_range(s1, false).span() - want;
     for (int step = 0; step < 12 && any && std::fabs(f1) > 1e-5 * want && f1 != f0; ++step) {
         const double next = std::max(0.0, s1 - f1 * (s1 - s0) / (f1 - f0));
         s0 = s1, f0 = f1;
-        s1 = next, f1 = stretched_range(s1) - want;
+        s1 = next, f1 = stretched_range(s1, false).span() - want;
     }
-    // What is left (nothing, unless the base is flat) by a plain scale.
-    const HeightField::Range range = t.foreground_range();
-    if (range.span() > 0)
-#pragma omp parallel for schedule(static)
-        for (std::size_t k = 0; k < n; ++k)
-            if (mask[k])
-                t.heights()[k] = static_cast<float>(range.min + (t.heights()[k] - range.min) *
-                                                                    want / range.span());
-    const float lowest = t.foreground_range().min;
+    // What is left (nothing, unless the base is flat) by a plain scale; then
+    // the lowest cell at 0 (the scale keeps range.min the lowest: every other
+    // cell maps to at least it).
+    const HeightField::Range range = stretched_range(s1, true);
+    const bool scale = range.span() > 0;
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k)
-        if (mask[k])
-            t.heights()[k] -= lowest;
+        if (mask[k]) {
+            float& z = t.heights()[k];
+            if (scale)
+                z = static_cast<float>(range.min + (z - range.min) * want / range.span());
+            z -= range.min;
+        }
     HeightField out = morph::opening(t, cutter);
     s.unfollowed_after = unfollowed(t, out, tol, nullptr);
     out.clear_background(0.0f);
