@@ -89,12 +89,17 @@ std::vector<float> smooth(std::span<const float> v, const Mask& mask, int rows, 
 #pragma omp parallel for schedule(dynamic, 4)
     for (int br = 0; br < cr; ++br)
         for (int r = br * f; r < std::min(rows, br * f + f); ++r)
-            for (int c = 0; c < cols; ++c) {
-                const std::size_t k = static_cast<std::size_t>(r) * cols + c;
-                if (mask[k]) {
-                    num[at(br, c / f)] += v[k];
-                    den[at(br, c / f)] += 1.0f;
+            for (int bc = 0; bc < cc; ++bc) { // block by block: no division per cell
+                float sum = num[at(br, bc)], n = den[at(br, bc)];
+                for (int c = bc * f; c < std::min(cols, bc * f + f); ++c) {
+                    const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+                    if (mask[k]) {
+                        sum += v[k];
+                        n += 1.0f;
+                    }
                 }
+                num[at(br, bc)] = sum;
+                den[at(br, bc)] = n;
             }
     const Mask everywhere(num.size(), 1);
     std::span<float> fields[] = {num, den};
@@ -129,11 +134,16 @@ HeightField block_average(const HeightField& t, int f)
 #pragma omp parallel for schedule(dynamic, 4)
     for (int br = 0; br < cr; ++br) {
         for (int r = br * f; r < std::min(t.rows(), br * f + f); ++r)
-            for (int c = 0; c < t.cols(); ++c)
-                if (t.foreground(r, c)) {
-                    out.at(br, c / f) += t.at(r, c);
-                    ++count[static_cast<std::size_t>(br) * cc + c / f];
-                }
+            for (int bc = 0; bc < cc; ++bc) { // block by block: no division per cell
+                float sum = out.at(br, bc);
+                int& n = count[static_cast<std::size_t>(br) * cc + bc];
+                for (int c = bc * f; c < std::min(t.cols(), bc * f + f); ++c)
+                    if (t.foreground(r, c)) {
+                        sum += t.at(r, c);
+                        ++n;
+                    }
+                out.at(br, bc) = sum;
+            }
         for (int c = 0; c < cc; ++c) {
             const int k = count[static_cast<std::size_t>(br) * cc + c];
             out.set_foreground(br, c, k > 0);
