@@ -105,7 +105,12 @@ HeightField cl_surface(const HeightField& field, const tool::Cutter& cutter, int
 
 HeightField opening(const HeightField& field, const tool::Cutter& cutter)
 {
-    return machinable(field, cutter).opened;
+    std::vector<float> storage;
+    const float* heights = detail::material_heights(field, "cl surface", storage);
+    const Footprint footprint(cutter, field.pixel());
+    std::vector<int> touching;
+    HeightField extended = cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
+    return open_from_extended(field, heights, extended, touching, footprint); // no CL copy
 }
 
 Machinable machinable(const HeightField& field, const tool::Cutter& cutter)
