@@ -115,6 +115,50 @@ std::string random_program(std::mt19937& rng)
     return text;
 }
 
+/// A random chained pair of segments (short and long, level, sloped and
+/// steep, along the axes and not, corners and straight on, the second a
+/// plunge now and then), each end shared or not: the chains the simulator
+/// links. `short_max` and `long_min` (mm) set the two kinds of length.
+struct ChainedPair {
+    Segment s, t;
+    Sweeper::Frame f, n;
+    Sweeper::Links links;
+};
+
+ChainedPair random_pair(std::mt19937& rng, const Sweeper& sweeper, double short_max,
+                        double long_min)
+{
+    std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
+    auto random_step = [&](double x, double y, double z, double heading) {
+        const double length =
+            unit(rng) < 0.5 ? 0.01 + short_max * unit(rng) : long_min + 3.0 * unit(rng);
+        const double slope = unit(rng) < 0.3 ? 0.0 : 2.0 * signed_unit(rng) * unit(rng);
+        return Segment{x,
+                       y,
+                       z,
+                       x + length * std::cos(heading),
+                       y + length * std::sin(heading),
+                       z + slope * length,
+                       0};
+    };
+    ChainedPair p;
+    double heading = 6.283185307179586 * unit(rng);
+    if (unit(rng) < 0.5)
+        heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
+    p.s = random_step(unit(rng), unit(rng), 0.0, heading);
+    const double turn = unit(rng) < 0.4 ? 0.0 : signed_unit(rng) * 3.0;
+    p.t = random_step(p.s.x1, p.s.y1, p.s.z1, heading + turn);
+    if (unit(rng) < 0.1) { // a plunge next
+        p.t.x1 = p.t.x0;
+        p.t.y1 = p.t.y0;
+    }
+    p.f = sweeper.prepare(p.s);
+    p.n = sweeper.prepare(p.t);
+    p.links.start_shared = unit(rng) < 0.7;
+    p.links.end_shared = unit(rng) < 0.7;
+    return p;
+}
+
 } // namespace
 
 TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", "[chain]")
@@ -183,39 +227,17 @@ TEST_CASE("needed_rows holds every line on which needed_row finds cells", "[chai
     // axes and not, corners and straight on): needed_row is false on every
     // line outside needed_rows, scanned finely across the footprint.
     std::mt19937 rng(4242);
-    std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
-    auto random_step = [&](double x, double y, double z, double heading) {
-        const double length = unit(rng) < 0.5 ? 0.01 + 0.1 * unit(rng) : 0.2 + 3.0 * unit(rng);
-        const double slope = unit(rng) < 0.3 ? 0.0 : 2.0 * signed_unit(rng) * unit(rng);
-        return Segment{x,
-                       y,
-                       z,
-                       x + length * std::cos(heading),
-                       y + length * std::sin(heading),
-                       z + slope * length,
-                       0};
-    };
     for (const tool::Cutter& cutter : all_cutters()) {
         INFO(cutter.describe());
         const Sweeper sweeper(cutter);
         const double r = cutter.radius();
         for (int trial = 0; trial < 300; ++trial) {
-            double heading = 6.283185307179586 * unit(rng);
-            if (unit(rng) < 0.5)
-                heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
-            const Segment s = random_step(unit(rng), unit(rng), 0.0, heading);
-            const double turn = unit(rng) < 0.4 ? 0.0 : signed_unit(rng) * 3.0;
-            Segment t = random_step(s.x1, s.y1, s.z1, heading + turn);
-            if (unit(rng) < 0.1) { // a plunge next
-                t.x1 = t.x0;
-                t.y1 = t.y0;
-            }
-            const Sweeper::Frame f = sweeper.prepare(s), n = sweeper.prepare(t);
-            Sweeper::Links links;
-            links.start_shared = unit(rng) < 0.7;
-            links.end_shared = unit(rng) < 0.7;
-            if (links.end_shared && n.length > 0.0)
-                links.next = &n;
+            ChainedPair p = random_pair(rng, sweeper, 0.1, 0.2);
+            if (p.links.end_shared && p.n.length > 0.0)
+                p.links.next = &p.n;
+            const Segment& s = p.s;
+            const Sweeper::Frame& f = p.f;
+            const Sweeper::Links& links = p.links;
             double y_lo = 0, y_hi = 0;
             const bool any = sweeper.needed_rows(f, links, y_lo, y_hi);
             const double from = std::min(s.y0, s.y1) - r - 0.01,
@@ -243,39 +265,18 @@ TEST_CASE("needed_row_ranges gives needed_row's very ranges", "[chain]")
     // found, and on them the same lo and hi to the bit (the cells swept, so
     // the simulated surface, depend on them).
     std::mt19937 rng(777);
-    std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
-    auto random_step = [&](double x, double y, double z, double heading) {
-        const double length = unit(rng) < 0.5 ? 0.01 + 0.5 * unit(rng) : 0.5 + 3.0 * unit(rng);
-        const double slope = unit(rng) < 0.3 ? 0.0 : 2.0 * signed_unit(rng) * unit(rng);
-        return Segment{x,
-                       y,
-                       z,
-                       x + length * std::cos(heading),
-                       y + length * std::sin(heading),
-                       z + slope * length,
-                       0};
-    };
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (const tool::Cutter& cutter : all_cutters()) {
         INFO(cutter.describe());
         const Sweeper sweeper(cutter);
         const double r = cutter.radius();
         for (int trial = 0; trial < 300; ++trial) {
-            double heading = 6.283185307179586 * unit(rng);
-            if (unit(rng) < 0.5)
-                heading = std::round(heading / 1.5707963267948966) * 1.5707963267948966;
-            const Segment s = random_step(unit(rng), unit(rng), 0.0, heading);
-            const double turn = unit(rng) < 0.4 ? 0.0 : signed_unit(rng) * 3.0;
-            Segment t = random_step(s.x1, s.y1, s.z1, heading + turn);
-            if (unit(rng) < 0.1) { // a plunge next
-                t.x1 = t.x0;
-                t.y1 = t.y0;
-            }
-            const Sweeper::Frame f = sweeper.prepare(s), n = sweeper.prepare(t);
-            Sweeper::Links links;
-            links.start_shared = unit(rng) < 0.7;
-            links.end_shared = unit(rng) < 0.7;
-            if (links.end_shared && n.length > 0.0)
-                links.next = &n;
+            ChainedPair p = random_pair(rng, sweeper, 0.5, 0.5);
+            if (p.links.end_shared && p.n.length > 0.0)
+                p.links.next = &p.n;
+            const Segment& s = p.s;
+            const Sweeper::Frame& f = p.f;
+            const Sweeper::Links& links = p.links;
             const double radius = unit(rng) < 0.5 ? r : r * unit(rng);
             const double from = std::min(s.y0, s.y1) - r - 0.01,
                          to = std::max(s.y0, s.y1) + r + 0.01;
