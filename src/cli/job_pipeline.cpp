@@ -1,5 +1,6 @@
 #include "job_pipeline.hpp"
 
+#include "common.hpp"
 #include "job_coin.hpp"
 #include "mill_support.hpp"
 
@@ -388,8 +389,13 @@ JobResult compute_job(const JobSpec& job, const Progress& progress)
     // The source placed as the relief is (mirrored for a die), its heights
     // rescaled by the measure itself.
     const HeightField source_z = machine_relief(job, r.source);
-    r.relief_detail = relief::measure_detail(r.relief_z, source_z);
-    r.cut_detail = relief::measure_detail(*simulation.stock_on_relief_grid(), source_z);
+    const std::shared_ptr<const HeightField> cut_z = simulation.stock_on_relief_grid();
+    // The two measures side by side, one a thread (each on a grid of about
+    // 640 px, whose many short parallel loops gain little): without their
+    // barriers, a thread a busy machine takes away holds up only its own.
+    run_in_parallel({[&] { r.relief_detail = relief::measure_detail(r.relief_z, source_z); },
+                     [&] { r.cut_detail = relief::measure_detail(*cut_z, source_z); }},
+                    [](std::size_t) {});
     clock.lap("detail measure");
     if (!job.compare_tools.empty()) {
         progress.update("run: tool advice", 0.0);
