@@ -201,11 +201,11 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
 // job's programs on its 1500-row stock, one thread, alternated: 8 rows
 // 0.98-1.07 CPU-s, 32 rows 0.86-0.95, cut byte-identical (bands only
 // split the rows). At least 16 bands a thread keep the threads even.
-constexpr int band_rows = 32;
+constexpr int rows_per_band = 32;
 
 int band_count(int rows, int threads)
 {
-    return std::clamp(rows / band_rows, std::min(rows, 16 * threads), 512);
+    return std::clamp(rows / rows_per_band, std::min(rows, 16 * threads), 512);
 }
 
 // Consecutive segments [first, last) that reach one band.
