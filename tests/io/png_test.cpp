@@ -113,19 +113,16 @@ struct Decoded {
     std::vector<std::uint8_t> bytes;
 };
 
-Decoded decode_with_libpng(const std::filesystem::path& path)
+/// libpng's part of decode_with_libpng. libpng reports errors by longjmp:
+/// this frame holds plain data only, the buffers are the caller's (a vector
+/// made here would leak when a damaged file jumps out of it).
+bool read_raw_png(std::FILE* file, Decoded& d, std::vector<png_bytep>& rows)
 {
-    Decoded d;
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    REQUIRE(file);
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png_create_info_struct(png);
-    if (setjmp(png_jmpbuf(png))) { // a damaged file: nothing decoded
+    if (setjmp(png_jmpbuf(png))) { // a damaged file
         png_destroy_read_struct(&png, &info, nullptr);
-        std::fclose(file);
-        d.bytes.clear();
-        d.colour_type = -1;
-        return d;
+        return false;
     }
     png_init_io(png, file);
     png_read_info(png, info);
@@ -135,13 +132,27 @@ Decoded decode_with_libpng(const std::filesystem::path& path)
     d.colour_type = png_get_color_type(png, info);
     const std::size_t row = png_get_rowbytes(png, info);
     d.bytes.resize(row * d.height);
-    std::vector<png_bytep> rows(d.height);
+    rows.resize(d.height);
     for (png_uint_32 r = 0; r < d.height; ++r)
         rows[r] = d.bytes.data() + r * row;
     png_read_image(png, rows.data());
     png_read_end(png, nullptr);
     png_destroy_read_struct(&png, &info, nullptr);
+    return true;
+}
+
+Decoded decode_with_libpng(const std::filesystem::path& path)
+{
+    Decoded d;
+    std::vector<png_bytep> rows;
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    REQUIRE(file);
+    const bool read = read_raw_png(file, d, rows);
     std::fclose(file);
+    if (!read) { // nothing decoded
+        d.bytes.clear();
+        d.colour_type = -1;
+    }
     return d;
 }
 
