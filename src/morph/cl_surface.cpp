@@ -103,26 +103,35 @@ HeightField cl_surface(const HeightField& field, const tool::Cutter& cutter, int
     return cl_with_margin(field, heights, Footprint(cutter, field.pixel()), margin_px, nullptr);
 }
 
-HeightField opening(const HeightField& field, const tool::Cutter& cutter)
+namespace {
+
+/// The opening, and into `cl` (when given) the CL surface on the input grid:
+/// the extended CL surface is computed once for both (cropped before the
+/// opening negates it in place).
+HeightField open_field(const HeightField& field, const tool::Cutter& cutter, HeightField* cl)
 {
     std::vector<float> storage;
     const float* heights = detail::material_heights(field, "cl surface", storage);
     const Footprint footprint(cutter, field.pixel());
     std::vector<int> touching;
     HeightField extended = cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
-    return open_from_extended(field, heights, extended, touching, footprint); // no CL copy
+    if (cl)
+        *cl = crop(extended, field, footprint.reach());
+    return open_from_extended(field, heights, extended, touching, footprint);
+}
+
+} // namespace
+
+HeightField opening(const HeightField& field, const tool::Cutter& cutter)
+{
+    return open_field(field, cutter, nullptr); // no copy of the CL surface
 }
 
 Machinable machinable(const HeightField& field, const tool::Cutter& cutter)
 {
-    std::vector<float> storage;
-    const float* heights = detail::material_heights(field, "cl surface", storage);
-    const Footprint footprint(cutter, field.pixel());
-    std::vector<int> touching;
-    HeightField extended = cl_with_margin(field, heights, footprint, footprint.reach(), &touching);
-    HeightField cl = crop(extended, field, footprint.reach());
-    return Machinable{std::move(cl),
-                      open_from_extended(field, heights, extended, touching, footprint)};
+    Machinable m;
+    m.opened = open_field(field, cutter, &m.cl);
+    return m;
 }
 
 double estimated_machinable_bytes(double rows, double cols, double reach_cells)
