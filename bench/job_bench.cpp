@@ -1,14 +1,18 @@
 // Whole-job benchmark: `basso run` of the shipped plaque job (examples/plaque.toml)
 // at the resolutions carvers use, timed step by step as the job reports them.
 //
-//   job_bench [--busy N] [--threads default|1|both] [--repeat K] [--surface S] [CASE...]
+//   job_bench [--busy N] [--threads LIST] [--repeat K] [--surface S] [CASE...]
 //
 // CASE is a width in pixels: 400 (the job as shipped, 0.2 mm cells), 1600
 // (the 80 mm plaque at 0.05 mm cells, simulated at 0.05 mm) or 6000 (a
 // 300 mm panel at 0.05 mm cells); default 400 1600. --busy N starts N
 // busy-looping processes beside the job (a machine doing other work); they
-// stop themselves when the benchmark ends or after 15 minutes. --threads both
-// runs every case with the default threads and with OMP_NUM_THREADS=1.
+// stop themselves when the benchmark ends or after 15 minutes. --threads
+// takes a comma-separated list of modes, each run in turn: default (basso's
+// own choice: the cores, plus one for each other task ready to run when a
+// step starts, up to twice the cores), cores (OMP_NUM_THREADS = the cores,
+// the choice before 2026-12-25's fourth session) and 1 (OMP_NUM_THREADS=1);
+// "both" is default,1. Without it: default.
 // --surface points|triangles sets the job's `surface` key (the job's
 // default, triangles, without it); the case's name then ends in "-S".
 //
@@ -145,7 +149,17 @@ std::string steps_json(const std::string& report)
     return out + "}";
 }
 
-void run_case(const JobCase& c, int busy, bool one_thread)
+/// OMP_NUM_THREADS for a --threads mode ("default": none).
+std::vector<std::string> thread_env(const std::string& mode)
+{
+    if (mode == "1")
+        return {"OMP_NUM_THREADS=1"};
+    if (mode == "cores")
+        return {"OMP_NUM_THREADS=" + std::to_string(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)))};
+    return {};
+}
+
+void run_case(const JobCase& c, int busy, const std::string& threads)
 {
     const fs::path dir = fs::temp_directory_path() / "basso_job_bench" / c.name;
     fs::create_directories(dir);
@@ -153,9 +167,8 @@ void run_case(const JobCase& c, int busy, bool one_thread)
     std::ofstream(job) << job_text(c);
     const fs::path out = dir / "out";
     fs::remove_all(out);
-    const bench::ProcessResult r = bench::run_basso(
-        {"run", job.string(), "-o", out.string()},
-        one_thread ? std::vector<std::string>{"OMP_NUM_THREADS=1"} : std::vector<std::string>{});
+    const bench::ProcessResult r =
+        bench::run_basso({"run", job.string(), "-o", out.string()}, thread_env(threads));
     const std::string report = read_text(out / "report.json");
     std::smatch m;
     long cells = 0;
@@ -165,9 +178,32 @@ void run_case(const JobCase& c, int busy, bool one_thread)
         "{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
         "\"threads\":\"%s\",\"wall_s\":%.3f,\"cpu_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
         "\"exit\":%d}\n",
-        c.name.c_str(), c.width_px, cells, busy, one_thread ? "1" : "default", r.wall_s, r.cpu_s,
-        r.peak_rss_mb, steps_json(report).c_str(), r.exit);
+        c.name.c_str(), c.width_px, cells, busy, threads.c_str(), r.wall_s, r.cpu_s, r.peak_rss_mb,
+        steps_json(report).c_str(), r.exit);
     std::fflush(stdout);
+}
+
+/// "default,1" -> {"default", "1"}.
+std::vector<std::string> split_modes(const std::string& list)
+{
+    std::vector<std::string> out;
+    std::size_t at = 0;
+    while (at <= list.size()) {
+        const std::size_t end = std::min(list.find(',', at), list.size());
+        out.push_back(list.substr(at, end - at));
+        at = end + 1;
+    }
+    return out;
+}
+
+bool valid_modes(const std::string& list)
+{
+    if (list == "both")
+        return true;
+    for (const std::string& mode : split_modes(list))
+        if (mode != "default" && mode != "cores" && mode != "1")
+            return false;
+    return true;
 }
 
 } // namespace
@@ -222,14 +258,16 @@ void print_calibration(const char* when)
 int main(int argc, char** argv)
 {
     int busy = 0, repeat = 1;
-    std::string threads = "default", surface;
+    std::string surface;
+    std::vector<std::string> modes = {"default"};
     std::vector<int> widths;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--busy" && i + 1 < argc)
             busy = std::atoi(argv[++i]);
-        else if (a == "--threads" && i + 1 < argc)
-            threads = argv[++i];
+        else if (a == "--threads" && i + 1 < argc && valid_modes(argv[i + 1]))
+            modes = std::string(argv[++i]) == "both" ? std::vector<std::string>{"default", "1"}
+                                                     : split_modes(argv[i]);
         else if (a == "--repeat" && i + 1 < argc)
             repeat = std::max(1, std::atoi(argv[++i]));
         else if (a == "--surface" && i + 1 < argc)
@@ -237,9 +275,9 @@ int main(int argc, char** argv)
         else if (a == "400" || a == "1600" || a == "6000")
             widths.push_back(std::atoi(a.c_str()));
         else {
-            std::fprintf(stderr,
-                         "usage: job_bench [--busy N] [--threads default|1|both] [--repeat K] "
-                         "[--surface points|triangles] [400|1600|6000]...\n");
+            std::fprintf(
+                stderr, "usage: job_bench [--busy N] [--threads default,cores,1|both] [--repeat K] "
+                        "[--surface points|triangles] [400|1600|6000]...\n");
             return 2;
         }
     }
@@ -249,10 +287,8 @@ int main(int argc, char** argv)
     print_calibration("before");
     for (int w : widths)
         for (int k = 0; k < repeat; ++k) {
-            if (threads != "1")
-                run_case(job_case(w, surface), busy, false);
-            if (threads != "default")
-                run_case(job_case(w, surface), busy, true);
+            for (const std::string& mode : modes)
+                run_case(job_case(w, surface), busy, mode);
         }
     print_calibration("after");
     stop_busy(busy_pids);

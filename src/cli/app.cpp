@@ -1,4 +1,5 @@
 #include "app.hpp"
+#include "common.hpp"
 
 #include "basso/core/error.hpp"
 
@@ -55,6 +56,7 @@ int run(int argc, char** argv)
     }
 
     try {
+        share_cores_with_load();
         for (Command& command : commands)
             if (command.app->parsed())
                 return command.action();

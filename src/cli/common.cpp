@@ -8,10 +8,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <unistd.h>
 
 #include <sys/resource.h>
+
+#include <omp.h>
 
 namespace basso::cli {
 
@@ -133,6 +136,14 @@ void run_in_parallel(const std::vector<std::function<void()>>& tasks,
     for (const std::exception_ptr& e : errors)
         if (e)
             std::rethrow_exception(e);
+}
+
+void share_cores_with_load()
+{
+    if (std::getenv("OMP_NUM_THREADS") != nullptr)
+        return;
+    const int cores = std::max(1, omp_get_num_procs());
+    omp_set_num_threads(cores + std::min(other_runnable_tasks(), cores));
 }
 
 void require_memory(const MemoryBudget& budget, double bytes, const std::string& setting,

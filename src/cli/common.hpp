@@ -79,6 +79,14 @@ std::string format_seconds(double seconds);
 void run_in_parallel(const std::vector<std::function<void()>>& tasks,
                      const std::function<void(std::size_t done)>& on_done);
 
+/// Sets the OpenMP threads of the steps that follow to the cores this
+/// process may use plus one for each other task ready to run, up to twice the
+/// cores; a user's OMP_NUM_THREADS is kept. Called before each step: a fair
+/// scheduler shares the cores by thread, so on a machine busy with other
+/// work two threads get one core of two where four get 1.33, while on an
+/// idle one the count stays at the cores.
+void share_cores_with_load();
+
 /// The memory a command may use: a limit the user set (GB; --max-memory,
 /// a job's max_memory_gb), else the machine's or its cgroup's.
 struct MemoryBudget {

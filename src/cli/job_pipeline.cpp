@@ -19,15 +19,17 @@ namespace basso::cli {
 
 namespace {
 
-/// Times the steps of a run for the summary ("where time goes").
+/// Times the steps of a run for the summary ("where time goes"), and
+/// sizes each step's threads to the machine's load as the step begins.
 class StepClock {
 public:
-    explicit StepClock(std::vector<StepTime>& steps) : m_steps(steps) {}
+    explicit StepClock(std::vector<StepTime>& steps) : m_steps(steps) { share_cores_with_load(); }
     void lap(const std::string& name)
     {
         const auto now = std::chrono::steady_clock::now();
         m_steps.push_back({name, std::chrono::duration<double>(now - m_start).count()});
         m_start = now;
+        share_cores_with_load(); // about 1 ms, counted in the next step
     }
 
 private:

@@ -1,10 +1,13 @@
 #include "basso/core/resources.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -50,6 +53,27 @@ double resident_bytes()
     if (!(in >> total >> resident))
         return 0.0;
     return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+int other_runnable_tasks()
+{
+    int least = -1;
+    for (int look = 0; look < 3; ++look) {
+        if (look > 0)
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+        std::ifstream in("/proc/stat");
+        std::string line;
+        int running = -1;
+        while (std::getline(in, line))
+            if (line.rfind("procs_running ", 0) == 0) {
+                running = std::atoi(line.c_str() + 14);
+                break;
+            }
+        if (running < 1)
+            return 0;
+        least = least < 0 ? running - 1 : std::min(least, running - 1);
+    }
+    return std::max(least, 0);
 }
 
 std::string format_bytes(double bytes)

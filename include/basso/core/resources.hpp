@@ -12,6 +12,12 @@ double memory_limit_bytes();
 /// The process's resident memory now (bytes, /proc/self/statm; 0 if unknown).
 double resident_bytes();
 
+/// Tasks on the machine that are ready to run besides the calling thread:
+/// /proc/stat's procs_running less one, the least of three looks 0.5 ms
+/// apart (so that a task that has only just woken is not counted); 0 where
+/// it cannot be read.
+int other_runnable_tasks();
+
 /// "31 GB", "850 MB", "12 kB": two significant figures, decimal units.
 std::string format_bytes(double bytes);
 
