@@ -29,7 +29,7 @@ public:
         const auto now = std::chrono::steady_clock::now();
         m_steps.push_back({name, std::chrono::duration<double>(now - m_start).count()});
         m_start = now;
-        share_cores_with_load(); // about 1 ms, counted in the next step
+        share_cores_with_load(); // about 0.1 ms, counted in the next step
     }
 
 private:

@@ -1,13 +1,11 @@
 #include "basso/core/resources.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
-#include <thread>
 
 #include <unistd.h>
 
@@ -59,8 +57,6 @@ int other_runnable_tasks()
 {
     int least = -1;
     for (int look = 0; look < 3; ++look) {
-        if (look > 0)
-            std::this_thread::sleep_for(std::chrono::microseconds(500));
         std::ifstream in("/proc/stat");
         std::string line;
         int running = -1;

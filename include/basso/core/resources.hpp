@@ -13,9 +13,10 @@ double memory_limit_bytes();
 double resident_bytes();
 
 /// Tasks on the machine that are ready to run besides the calling thread:
-/// /proc/stat's procs_running less one, the least of three looks 0.5 ms
-/// apart (so that a task that has only just woken is not counted); 0 where
-/// it cannot be read.
+/// /proc/stat's procs_running less one, the least of three looks one after
+/// another (a thread that is just going to sleep is not counted), about
+/// 20 us each on 2 cores (no look waits: on a busy machine a thread that
+/// sleeps may wait for a core to run again). 0 where it cannot be read.
 int other_runnable_tasks();
 
 /// "31 GB", "850 MB", "12 kB": two significant figures, decimal units.
