@@ -117,12 +117,14 @@ std::string format_seconds(double seconds)
 }
 
 void run_in_parallel(const std::vector<std::function<void()>>& tasks,
-                     const std::function<void(std::size_t done)>& on_done)
+                     const std::function<void(std::size_t done)>& on_done, int most_threads)
 {
     std::vector<std::exception_ptr> errors(tasks.size());
     std::size_t done = 0;
     const auto n = static_cast<std::ptrdiff_t>(tasks.size());
-#pragma omp parallel for schedule(dynamic, 1)
+    const int threads =
+        most_threads > 0 ? std::min(most_threads, omp_get_max_threads()) : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         try {
@@ -138,11 +140,16 @@ void run_in_parallel(const std::vector<std::function<void()>>& tasks,
             std::rethrow_exception(e);
 }
 
+int core_count()
+{
+    return std::max(1, omp_get_num_procs());
+}
+
 void share_cores_with_load()
 {
     if (std::getenv("OMP_NUM_THREADS") != nullptr)
         return;
-    const int cores = std::max(1, omp_get_num_procs());
+    const int cores = core_count();
     omp_set_num_threads(cores + std::min(other_runnable_tasks(), cores));
 }
 

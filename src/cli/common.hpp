@@ -72,12 +72,16 @@ std::string number_text(double value);
 /// A "12.3 ms"/"1.23 s" style duration for humans.
 std::string format_seconds(double seconds);
 
-/// Runs every task once, on all OpenMP threads (one task at a time each,
-/// in order of the list), calling `on_done(count)` (serialised) after each
-/// one finishes. When tasks throw, the others still run and the first
-/// exception (in list order) is rethrown after all have finished.
+/// Runs every task once, on all OpenMP threads or at most `most_threads`
+/// of them (one task at a time each, in order of the list), calling
+/// `on_done(count)` (serialised) after each one finishes. When tasks throw,
+/// the others still run and the first exception (in list order) is rethrown
+/// after all have finished.
 void run_in_parallel(const std::vector<std::function<void()>>& tasks,
-                     const std::function<void(std::size_t done)>& on_done);
+                     const std::function<void(std::size_t done)>& on_done, int most_threads = 0);
+
+/// The cores this process may use (at least 1).
+int core_count();
 
 /// Sets the OpenMP threads of the steps that follow to the cores this
 /// process may use plus one for each other task ready to run, up to twice the

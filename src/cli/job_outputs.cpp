@@ -71,9 +71,15 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     std::vector<std::function<void()>> tasks;
     for (auto& write : writes)
         tasks.push_back(std::move(write.second));
-    run_in_parallel(tasks, [&](std::size_t done) {
-        progress.update("run: writing outputs", double(done) / double(tasks.size()));
-    });
+    // On the cores alone, even on a busy machine (share_cores_with_load):
+    // each write holds a whole image or file besides the job's grids, and
+    // two more at once raised the 1600-px job's peak from 185 to 266 MB.
+    run_in_parallel(
+        tasks,
+        [&](std::size_t done) {
+            progress.update("run: writing outputs", double(done) / double(tasks.size()));
+        },
+        core_count());
     names.push_back("report.json");
     names.push_back("report.html");
     r.steps.push_back(

@@ -1,6 +1,6 @@
 // run_in_parallel, which writes a job's outputs side by side: every task runs
-// exactly once, progress counts up to the number of tasks, and a task that
-// throws neither stops the others nor gets lost.
+// exactly once, progress counts up to the number of tasks, a task that
+// throws neither stops the others nor gets lost, and a cap on the threads holds.
 #include "common.hpp"
 
 #include "basso/core/error.hpp"
@@ -8,9 +8,13 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <omp.h>
 
 using basso::cli::run_in_parallel;
 
@@ -54,4 +58,34 @@ TEST_CASE("run_in_parallel rethrows the first failure after the others ran", "[c
         CHECK(std::string(e.what()).find("first") != std::string::npos);
     }
     CHECK(ran == 5);
+}
+
+namespace {
+
+/// The most tasks that ran at once among 12 that sleep 5 ms each.
+int most_at_once(int most_threads)
+{
+    std::atomic<int> running{0}, highest{0};
+    std::vector<std::function<void()>> tasks(12, [&] {
+        const int now = ++running;
+        int seen = highest.load();
+        while (now > seen && !highest.compare_exchange_weak(seen, now)) {
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        --running;
+    });
+    run_in_parallel(
+        tasks, [](std::size_t) {}, most_threads);
+    return highest.load();
+}
+
+} // namespace
+
+TEST_CASE("run_in_parallel keeps to most_threads tasks at a time", "[cli]")
+{
+    omp_set_num_threads(4); // more threads than the caps, even on one core
+    CHECK(most_at_once(1) == 1);
+    const int two = most_at_once(2);
+    CHECK((two >= 1 && two <= 2));
+    CHECK(most_at_once(0) > 2); // no cap: the four threads overlap
 }
