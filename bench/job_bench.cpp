@@ -19,7 +19,7 @@
 // One JSON line per run on stdout:
 //   {"bench":"job","case":"plaque1600","width_px":1600,"cells":...,"busy":0,
 //    "threads":"default","wall_s":...,"cpu_s":...,"peak_rss_mb":...,"steps":{"relief":...},
-//    "exit":0}
+//    "step_threads":{"relief":2,...},"exit":0}
 // wall_s is the whole process (reading the mesh to writing report.json);
 // cpu_s its user + system CPU seconds: beside N busy processes on C cores
 // its threads get at most C / (N + threads) of the cores each, so cpu_s
@@ -134,18 +134,23 @@ void stop_busy(const std::vector<pid_t>& pids)
         waitpid(pid, nullptr, 0);
 }
 
-// {"relief":0.5,...} from the report's "steps":[{"name":"relief","seconds":0.5},...].
-std::string steps_json(const std::string& report)
+// {"relief":0.5,...} from the report's
+// "steps":[{"name":"relief","seconds":0.5,"threads":2},...], or with
+// `threads` {"relief":2,...}.
+std::string steps_json(const std::string& report, bool threads = false)
 {
     const std::size_t at = report.find("\"steps\":[");
     if (at == std::string::npos)
         return "{}";
     const std::string tail = report.substr(at, report.find(']', at) - at);
-    const std::regex step(R"re(\{"name":"([^"]*)","seconds":([-0-9.eE+]+)\})re");
+    const std::regex step(
+        R"re(\{"name":"([^"]*)","seconds":([-0-9.eE+]+)(?:,"threads":([0-9]+))?\})re");
     std::string out = "{";
     for (auto it = std::sregex_iterator(tail.begin(), tail.end(), step);
          it != std::sregex_iterator(); ++it)
-        out += (out.size() > 1 ? ",\"" : "\"") + (*it)[1].str() + "\":" + (*it)[2].str();
+        if (!threads || (*it)[3].matched)
+            out += (out.size() > 1 ? ",\"" : "\"") + (*it)[1].str() +
+                   "\":" + (*it)[threads ? 3 : 2].str();
     return out + "}";
 }
 
@@ -177,9 +182,9 @@ void run_case(const JobCase& c, int busy, const std::string& threads)
     std::printf(
         "{\"bench\":\"job\",\"case\":\"%s\",\"width_px\":%d,\"cells\":%ld,\"busy\":%d,"
         "\"threads\":\"%s\",\"wall_s\":%.3f,\"cpu_s\":%.3f,\"peak_rss_mb\":%.0f,\"steps\":%s,"
-        "\"exit\":%d}\n",
+        "\"step_threads\":%s,\"exit\":%d}\n",
         c.name.c_str(), c.width_px, cells, busy, threads.c_str(), r.wall_s, r.cpu_s, r.peak_rss_mb,
-        steps_json(report).c_str(), r.exit);
+        steps_json(report).c_str(), steps_json(report, true).c_str(), r.exit);
     std::fflush(stdout);
 }
 

@@ -145,6 +145,11 @@ int core_count()
     return std::max(1, omp_get_num_procs());
 }
 
+int thread_count()
+{
+    return std::max(1, omp_get_max_threads());
+}
+
 void share_cores_with_load()
 {
     if (std::getenv("OMP_NUM_THREADS") != nullptr)

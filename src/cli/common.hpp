@@ -83,6 +83,9 @@ void run_in_parallel(const std::vector<std::function<void()>>& tasks,
 /// The cores this process may use (at least 1).
 int core_count();
 
+/// The threads a parallel step started now gets (share_cores_with_load).
+int thread_count();
+
 /// Sets the OpenMP threads of the steps that follow to the cores this
 /// process may use plus one for each other task ready to run, up to twice the
 /// cores; a user's OMP_NUM_THREADS is kept. Called before each step: a fair

@@ -84,7 +84,8 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     names.push_back("report.html");
     r.steps.push_back(
         {"write outputs",
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+         std::min(core_count(), thread_count())});
     const std::string report = job_report_json(job, r, names);
     write_text_file(folder / "report.json", report);
     write_job_html(folder, job, report, names, page);
@@ -240,7 +241,8 @@ std::string job_report_json(const JobSpec& job, const JobResult& r,
       << "},\"steps\":[";
     for (std::size_t i = 0; i < r.steps.size(); ++i)
         o << (i ? "," : "") << "{\"name\":" << quoted(r.steps[i].name)
-          << ",\"seconds\":" << num(r.steps[i].seconds) << "}";
+          << ",\"seconds\":" << num(r.steps[i].seconds) << ",\"threads\":" << r.steps[i].threads
+          << "}";
     o << "],\"peak_memory_mb\":" << num(std::round(peak_memory_mb()))
       << ",\"outputs\":" << files_json(outputs) << "}\n";
     return o.str();

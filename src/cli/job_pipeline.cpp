@@ -27,7 +27,8 @@ public:
     void lap(const std::string& name)
     {
         const auto now = std::chrono::steady_clock::now();
-        m_steps.push_back({name, std::chrono::duration<double>(now - m_start).count()});
+        m_steps.push_back(
+            {name, std::chrono::duration<double>(now - m_start).count(), thread_count()});
         m_start = now;
         share_cores_with_load(); // about 0.1 ms, counted in the next step
     }

@@ -46,6 +46,7 @@ struct OperationResult {
 struct StepTime {
     std::string name;
     double seconds = 0.0;
+    int threads = 1; ///< the threads the step had (share_cores_with_load)
 };
 
 struct JobResult {

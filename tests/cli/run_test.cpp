@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <regex>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <omp.h>
 
 using namespace basso;
 using test::quoted;
@@ -361,4 +364,43 @@ TEST_CASE("basso run cuts at the feeds basso mill cuts at, ramps included")
     const std::vector<double> from_mill = feed_words(test::read_file(dir / "mill.ngc"));
     CHECK(std::count(from_mill.begin(), from_mill.end(), 3442.0) > 0);
     CHECK(from_run == from_mill);
+}
+
+TEST_CASE("a job's steps take more threads on a busy machine, and say so")
+{
+    const int cores = std::max(1, omp_get_num_procs());
+    test::TempDir dir;
+    const fs::path job = test::example_job(dir, "plaque.toml",
+                                           {{"width_px = 400", "width_px = 120"},
+                                            {"stepover = 0.4", "stepover = 1.0"},
+                                            {"stepover = 0.4", "stepover = 1.0"}});
+    const auto step_threads = [&](const std::string& env) {
+        const auto run = run_basso("-q run " + quoted(job) + " -o " + quoted(dir / "out"), env);
+        INFO(run.err);
+        REQUIRE(run.exit_code == 0);
+        const std::string report = test::read_file(dir / "out" / "report.json");
+        std::map<std::string, int> threads;
+        const std::regex step(
+            R"re(\{"name":"([^"]*)","seconds":[-0-9.eE+]+,"threads":([0-9]+)\})re");
+        for (auto it = std::sregex_iterator(report.begin(), report.end(), step);
+             it != std::sregex_iterator(); ++it)
+            threads[(*it)[1].str()] = std::stoi((*it)[2].str());
+        REQUIRE(threads.count("relief") == 1);
+        REQUIRE(threads.count("write outputs") == 1);
+        return threads;
+    };
+    for (const auto& [name, n] : step_threads("OMP_NUM_THREADS=1")) {
+        INFO(name);
+        CHECK(n == 1);
+    }
+    const test::BusyProcesses busy(2); // each step sees two or more tasks ready to run
+    for (const auto& [name, n] : step_threads("env -u OMP_NUM_THREADS")) {
+        INFO(name);
+        if (name == "write outputs") {
+            CHECK(n == cores); // the outputs' memory: on the cores alone
+        } else {
+            CHECK(n > cores);
+            CHECK(n <= 2 * cores);
+        }
+    }
 }

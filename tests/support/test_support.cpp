@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -87,12 +88,36 @@ void write_file(const fs::path& path, const std::string& bytes)
     out << bytes;
 }
 
-RunResult run_basso(const std::string& args)
+BusyProcesses::BusyProcesses(int count)
+{
+    for (int i = 0; i < count; ++i) {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            alarm(60);
+            volatile unsigned long spin = 0;
+            for (;;)
+                spin = spin + 1;
+        }
+        REQUIRE(pid > 0);
+        m_pids.push_back(pid);
+    }
+    usleep(50000); // let them start
+}
+
+BusyProcesses::~BusyProcesses()
+{
+    for (const int pid : m_pids)
+        kill(pid, SIGKILL);
+    for (const int pid : m_pids)
+        waitpid(pid, nullptr, 0);
+}
+
+RunResult run_basso(const std::string& args, const std::string& env)
 {
     TempDir capture;
     const fs::path out = capture / "stdout";
     const fs::path err = capture / "stderr";
-    const std::string command = std::string("'") + BASSO_EXE + "' " + args + " </dev/null >'" +
+    const std::string command = env + " '" + BASSO_EXE + "' " + args + " </dev/null >'" +
                                 out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     RunResult result;

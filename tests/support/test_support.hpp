@@ -46,13 +46,31 @@ struct RunResult {
     std::string out; // stdout
     std::string err; // stderr
 };
-/// Runs `basso <args>` through /bin/sh (quote as needed) with stdin closed.
-RunResult run_basso(const std::string& args);
+/// Runs `basso <args>` through /bin/sh (quote as needed) with stdin closed;
+/// `env` goes before the command ("OMP_NUM_THREADS=1", "env -u VAR").
+RunResult run_basso(const std::string& args, const std::string& env = "");
+
+/// Child processes that each spin on a core until this object goes (or for
+/// at most 60 s, should the test die): a machine busy with other work.
+class BusyProcesses {
+public:
+    explicit BusyProcesses(int count);
+    ~BusyProcesses();
+    BusyProcesses(const BusyProcesses&) = delete;
+    BusyProcesses& operator=(const BusyProcesses&) = delete;
+
+private:
+    std::vector<int> m_pids;
+};
 
 /// `path` in single quotes, for run_basso's shell (paths hold no quotes).
 inline std::string quoted(const std::filesystem::path& path)
 {
-    return "'" + path.string() + "'";
+    // Appended, not "'" + s + "'": GCC 12's -Wrestrict misfires on that at -O3.
+    std::string out(1, '\'');
+    out += path.string();
+    out += '\'';
+    return out;
 }
 
 /// Reads a whole file as bytes ("" if it does not exist).
