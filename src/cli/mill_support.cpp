@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 
 namespace basso::cli {
@@ -39,10 +41,17 @@ HeightField place_relief(const HeightField& relief, bool die)
 {
     HeightField out = relief;
     const int rows = relief.rows(), cols = relief.cols();
+    const std::uint8_t* mask = relief.mask().data();
+    const float* heights = relief.heights().data();
+    const auto n = static_cast<std::ptrdiff_t>(relief.size());
     float top = 0.0f;
-    for (std::size_t i = 0; i < relief.size(); ++i)
-        if (relief.mask()[i] && std::isfinite(relief.heights()[i]))
-            top = std::max(top, relief.heights()[i]);
+    // Both loops on all threads (at 1600 px, 2.2 M cells, about 20 ms on one);
+    // the maximum is the same in any order.
+#pragma omp parallel for schedule(static) reduction(max : top)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        if (mask[i] && std::isfinite(heights[i]))
+            top = std::max(top, heights[i]);
+#pragma omp parallel for schedule(static)
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int src = die ? cols - 1 - c : c;

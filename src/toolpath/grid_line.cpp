@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace basso::toolpath {
@@ -77,25 +78,35 @@ GridRaster::GridRaster(const DropCutter& drop, GridAxis axis) : m_drop(drop), m_
         m_along_n = f.rows();
         m_perp_n = f.cols();
         m_transposed.resize(f.size());
-        for (int r = 0; r < f.rows(); ++r)
-            for (int c = 0; c < f.cols(); ++c)
-                m_transposed[static_cast<std::size_t>(c) * m_along_n + (f.rows() - 1 - r)] =
-                    f.at(r, c);
+        const int rows = f.rows(), cols = f.cols();
+        // On all threads, as the scans below (2.2 M cells at 1600 px).
+#pragma omp parallel for schedule(static)
+        for (int c = 0; c < cols; ++c)
+            for (int r = 0; r < rows; ++r)
+                m_transposed[static_cast<std::size_t>(c) * m_along_n + (rows - 1 - r)] = f.at(r, c);
         m_data = m_transposed.data();
     }
     // A float row maximum h - t is off by at most half an ulp of its
     // magnitude (t is rounded down): pad by a few ulps of the largest one.
-    double largest = drop.cutter().radius() + 1.0;
-    for (float h : f.heights()) {
+    const double radius = drop.cutter().radius();
+    const float* heights = f.heights().data();
+    const auto n = static_cast<std::ptrdiff_t>(f.size());
+    double largest = radius + 1.0;
+    bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : largest) reduction(&& : finite)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const float h = heights[k];
         if (std::isfinite(h))
-            largest = std::max(largest, std::fabs(static_cast<double>(h)) + drop.cutter().radius());
+            largest = std::max(largest, std::fabs(static_cast<double>(h)) + radius);
         else
-            m_finite = false;
+            finite = false;
     }
+    m_finite = finite;
     m_pad = 4.0 * std::numeric_limits<float>::epsilon() * largest;
     m_chunks = (m_along_n + chunk - 1) / chunk;
     m_chunk_max.assign(static_cast<std::size_t>(m_chunks) * static_cast<std::size_t>(m_perp_n),
                        -std::numeric_limits<float>::infinity());
+#pragma omp parallel for schedule(static)
     for (int i = 0; i < m_perp_n; ++i) {
         const float* line = m_data + static_cast<std::size_t>(i) * m_along_n;
         float* out = m_chunk_max.data() + static_cast<std::size_t>(i) * m_chunks;

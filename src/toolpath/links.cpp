@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
+#include <vector>
 
 namespace basso::toolpath {
 
@@ -154,11 +156,41 @@ double stay_down_lift(const DropCutter& drop, const Vec3& a, const Vec3& b, cons
 
 } // namespace
 
+namespace {
+
+/// How the tool gets from the end of one pass to the start of the next.
+struct LinkChoice {
+    bool direct = false; ///< straight along the surface (can_link_direct)
+    double lift = 0.0;   ///< else staying down this far above it; 0: retract
+};
+
+/// The link before each pass but the first, on all threads: each depends
+/// on its two ends alone (thousands of segment bounds a finishing pass).
+std::vector<LinkChoice> link_choices(const std::vector<FittedPass>& passes, const DropCutter& drop,
+                                     const LinkParams& params)
+{
+    std::vector<LinkChoice> choices(passes.size());
+    const auto n = static_cast<std::ptrdiff_t>(passes.size());
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::ptrdiff_t k = 1; k < n; ++k) {
+        const Vec3 from = passes[static_cast<std::size_t>(k) - 1].end();
+        const Vec3& to = passes[static_cast<std::size_t>(k)].start;
+        LinkChoice& choice = choices[static_cast<std::size_t>(k)];
+        choice.direct = params.direct_max_mm > 0 && can_link_direct(drop, from, to, params);
+        if (!choice.direct)
+            choice.lift = stay_down_lift(drop, from, to, params);
+    }
+    return choices;
+}
+
+} // namespace
+
 void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const DropCutter& drop,
                  const LinkParams& params, LinkStats* stats)
 {
     Builder b{path, params};
     LinkStats local;
+    const std::vector<LinkChoice> choices = link_choices(passes, drop, params);
     for (std::size_t k = 0; k < passes.size(); ++k) {
         const FittedPass& pass = passes[k];
         if (k == 0) {
@@ -166,12 +198,11 @@ void link_passes(Toolpath& path, const std::vector<FittedPass>& passes, const Dr
             ++local.retracts;
         } else {
             const Vec3 from = passes[k - 1].end();
-            if (params.direct_max_mm > 0 && can_link_direct(drop, from, pass.start, params)) {
+            if (choices[k].direct) {
                 b.set_feed(params.feed_mm_min);
                 path.line(pass.start);
                 ++local.direct;
-            } else if (const double lift = stay_down_lift(drop, from, pass.start, params);
-                       lift > 0) {
+            } else if (const double lift = choices[k].lift; lift > 0) {
                 b.stay_down(from, pass.start, lift);
                 ++local.stay_down;
             } else {
