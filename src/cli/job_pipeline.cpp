@@ -3,6 +3,7 @@
 #include "common.hpp"
 #include "job_coin.hpp"
 #include "mill_support.hpp"
+#include "rank_select.hpp"
 
 #include "basso/core/error.hpp"
 #include "basso/gcode/parser.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <span>
 
 namespace basso::cli {
 
@@ -205,7 +207,7 @@ DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& bo
     s.max_gouge = d.max_gouge;
     s.gouged_cells = d.gouged_cells;
     // Rows on every thread, each row's cells inside the boundary gathered at
-    // the row's start, then packed; the sums per row added in row order.
+    // the row's start; the sums per row added in row order.
     const HeightField& left = d.leftover;
     const int rows = left.rows(), cols = left.cols();
     std::vector<float> inside(left.size());
@@ -231,26 +233,21 @@ DeviationSummary summarize(const sim::Deviation& d, const toolpath::Boundary& bo
         row_sum[static_cast<std::size_t>(r)] = sum;
     }
     double sum = 0.0;
-    std::size_t packed = 0;
+    std::size_t cells = 0;
+    std::vector<std::span<const float>> row_values(static_cast<std::size_t>(rows));
     for (int r = 0; r < rows; ++r) {
-        const auto first = inside.begin() + static_cast<std::ptrdiff_t>(left.index(r, 0));
         const std::size_t n = row_cells[static_cast<std::size_t>(r)];
-        std::copy(first, first + static_cast<std::ptrdiff_t>(n),
-                  inside.begin() + static_cast<std::ptrdiff_t>(packed));
-        packed += n;
+        row_values[static_cast<std::size_t>(r)] = {inside.data() + left.index(r, 0), n};
+        cells += n;
         sum += row_sum[static_cast<std::size_t>(r)];
     }
-    inside.resize(packed);
-    s.cells = packed;
+    s.cells = cells;
     s.max_leftover = max_leftover;
     s.leftover_cells = leftover_cells;
     s.mean_leftover = s.cells ? sum / static_cast<double>(s.cells) : 0.0;
-    if (!inside.empty()) {
-        const auto at = inside.begin() +
-                        static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(inside.size() - 1));
-        std::nth_element(inside.begin(), at, inside.end());
-        s.p95_leftover = *at;
-    }
+    if (cells > 0)
+        s.p95_leftover = value_at_rank(
+            row_values, static_cast<std::size_t>(0.95 * static_cast<double>(cells - 1)));
     return s;
 }
 
