@@ -132,22 +132,32 @@ double torus_root(double a, double b, double v, double m, double lo, double hi, 
     if (g_hi < 0.0)
         return infinity;
     double u = std::clamp(u_start >= 0.0 ? u_start : m / std::sqrt(1.0 + m2), u_lo, u_hi);
+    int last = 0; // the end the step before moved: -1 the low one, 1 the high one
     for (int i = 0; i < 60 && u_hi - u_lo > 1e-15; ++i) {
         const double g = G(u, dG);
         if (g == 0.0)
             break;
+        const int moved = g < 0.0 ? -1 : 1;
         if (g < 0.0)
             u_lo = u, g_lo = g;
         else
             u_hi = u, g_hi = g;
+        // Illinois: the end that stays twice weighs half in the secant. A
+        // plain secant creeps along G's flat stretch where v is just past the
+        // flat piece (60 steps of 1e-5 in u, ending far from the root).
+        if (moved == last)
+            (moved < 0 ? g_hi : g_lo) *= 0.5;
+        last = moved;
         // Newton's step, else the secant through the bracket's ends (G's
         // curvature sends Newton's steps out of it near the piece's ends).
         double next = u - g / dG;
-        if (!(next > u_lo && next < u_hi))
+        const bool newton = next > u_lo && next < u_hi;
+        if (!newton)
             next = u_lo - g_lo * (u_hi - u_lo) / (g_hi - g_lo);
         if (!(next > u_lo && next < u_hi))
             next = 0.5 * (u_lo + u_hi);
-        const bool done = std::abs(next - u) <= 1e-13;
+        // Only Newton's step is small near the root: a secant's can be small anywhere.
+        const bool done = newton && std::abs(next - u) <= 1e-13;
         u = next;
         if (done)
             break;
