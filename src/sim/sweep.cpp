@@ -3,7 +3,9 @@
 #include "basso/core/simd_clones.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -166,6 +168,46 @@ double torus_root(double a, double b, double v, double m, double lo, double hi, 
         *u_root = u;
     const double rho = b + a * u;
     return std::sqrt(std::max(0.0, rho * rho - v2));
+}
+
+// Sweeper::best_offset for a bull (a flat piece of radius b, then a torus of
+// tube radius a out to `radius`), its root started at u_start (torus_root's).
+double bull_best_offset(double a, double b, double radius, double v, double m, double u_start,
+                        double* u_root)
+{
+    double alpha = std::sqrt(std::max(0.0, radius * radius - v * v)); // no piece has a root
+    if (radius > v) { // (the flat piece has no root)
+        const double r_lo = std::max(b, v);
+        const double lo = std::sqrt(r_lo * r_lo - v * v);
+        const double hi = std::sqrt(radius * radius - v * v);
+        const double root = torus_root(a, b, v, m, lo, hi, u_start, u_root);
+        if (root <= hi)
+            alpha = std::max(root, lo);
+    }
+    return alpha;
+}
+
+// bull_best_offset from the default start, remembered per thread: a chain's
+// segment needs the offsets of its rows' |v| at the next segment's slope
+// (needed_row's a_next), and the next segment the same again (its rows'
+// ranges, its row kernel's first cells). Direct-mapped on (v, m).
+struct OffsetMemo {
+    double a = -1.0, b = 0.0, radius = 0.0, v = 0.0, m = 0.0, alpha = 0.0, u = -1.0;
+};
+thread_local OffsetMemo offset_memo[512];
+
+double remembered_bull_offset(double a, double b, double radius, double v, double m, double* u_root)
+{
+    const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+    const std::uint64_t h = (bits(v) * 0x9E3779B97F4A7C15ull) ^ (bits(m) * 0xC2B2AE3D27D4EB4Full);
+    OffsetMemo& e = offset_memo[h >> 55];
+    if (!(e.a == a && e.b == b && e.radius == radius && e.v == v && e.m == m)) {
+        double u = -1.0;
+        e = {a, b, radius, v, m, bull_best_offset(a, b, radius, v, m, -1.0, &u), u};
+    }
+    if (u_root && e.u >= 0.0)
+        *u_root = e.u;
+    return e.alpha;
 }
 
 /// A cell against a move of non-zero length (dx, dy: the cell minus the
@@ -441,6 +483,9 @@ double Sweeper::piece_root(const Piece& p, double v, double m, double lo, double
 
 double Sweeper::best_offset(double v, double m) const
 {
+    if (m_bull) // the same operations
+        return remembered_bull_offset(m_pieces.back().a, m_pieces.back().b, m_radius, v, m,
+                                      nullptr);
     for (const Piece& p : m_pieces) {
         if (p.r_hi <= v)
             continue;
@@ -580,16 +625,11 @@ void Sweeper::bull_tips_row(const Frame& f, double y, double x_first, double ste
         const double along = c.along, v = c.v, v2 = c.v2, lo = c.lo, hi = c.hi;
         double a = 0.0;
         if (f.slope != 0.0) {
+            // A row's first root is best_offset's (started alike): remembered.
             const double av = std::abs(v);
-            double alpha = std::sqrt(std::max(0.0, r2 - av * av)); // no piece has a root
-            if (torus.r_hi > av) {                                 // (the flat piece has no root)
-                const double r_lo = std::max(torus.r_lo, av);
-                const double t_lo = std::sqrt(r_lo * r_lo - av * av);
-                const double t_hi = std::sqrt(torus.r_hi * torus.r_hi - av * av);
-                const double root = torus_root(torus.a, b, av, m, t_lo, t_hi, u_prev, &u_prev);
-                if (root <= t_hi)
-                    alpha = std::max(root, t_lo);
-            }
+            const double alpha = u_prev < 0.0
+                                     ? remembered_bull_offset(torus.a, b, radius, av, m, &u_prev)
+                                     : bull_best_offset(torus.a, b, radius, av, m, u_prev, &u_prev);
             a = f.slope > 0.0 ? -alpha : alpha;
         }
         a = std::clamp(a, lo, hi);
@@ -701,6 +741,15 @@ void Sweeper::offset_range(const Frame& f, double v_min, double v_max, double& l
     if (m_ball) { // alpha = ball_factor sqrt(R^2 - v^2), decreasing in |v|
         alpha_lo = f.ball_factor * std::sqrt(std::max(0.0, r2 - v_max * v_max));
         alpha_hi *= f.ball_factor;
+    } else if (m_bull) {
+        // The bull's best_offset is non-increasing in |v| too: phi = t'(rho)
+        // alpha / rho = alpha (1 - b / rho) / sqrt(a^2 - (rho - b)^2) grows
+        // with rho at a fixed alpha, so its root (capped by sqrt(R^2 - v^2),
+        // also decreasing) does not grow. Its ends bound it, within a cell
+        // where max_offset's R would leave half the disc to sweep.
+        const double m = std::abs(f.slope);
+        alpha_hi = best_offset(v_min, m);
+        alpha_lo = v_max == v_min ? alpha_hi : best_offset(v_max, m);
     } else {
         alpha_hi = std::min(alpha_hi, known_offset(f));
     }
@@ -745,8 +794,12 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
         // The cells at the end for both: along + a >= L here (a <= a_end) and
         // along' + a' <= 0 on the next segment (a' >= -a_next).
         const Frame& n = *links.next;
-        const double a_end = f.slope >= 0.0 ? 0.0 : known_offset(f);
-        const double a_next = n.slope <= 0.0 ? 0.0 : known_offset(n);
+        double a_end = f.slope >= 0.0 ? 0.0 : known_offset(f);
+        double a_next = n.slope <= 0.0 ? 0.0 : known_offset(n);
+        if (m_bull) { // the line's own bounds: the bull's max_offset is R
+            a_end = a_hi;
+            a_next = next_offset_bound(n, y, lo, hi);
+        }
         const double ey = y - f.y1;
         const double r = m_radius;
         if (std::abs(ey) <= r + slack) {
@@ -776,10 +829,25 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
     return lo <= hi;
 }
 
+// -a'_lo: a bound of -a' over the next segment's cells of [lo, hi] on the
+// line Y = y (offset_range over their |v'|), needed_row's a_next for a bull.
+double Sweeper::next_offset_bound(const Frame& n, double y, double lo, double hi) const
+{
+    const double c2 = (y - n.y0) * n.ux + n.x0 * n.uy; // v'(x) = -uy' x + c2
+    const double v_lo = -n.uy * lo + c2, v_hi = -n.uy * hi + c2;
+    const double v_min =
+        (v_lo < 0.0) != (v_hi < 0.0) ? 0.0 : std::min(std::abs(v_lo), std::abs(v_hi));
+    const double v_max = std::max(std::abs(v_lo), std::abs(v_hi));
+    double a_lo, a_hi;
+    offset_range(n, v_min, v_max, a_lo, a_hi);
+    return -a_lo;
+}
+
 void Sweeper::needed_row_ranges(const Frame& f, const Links& links, const double* y, int n,
                                 double radius, double* lo, double* hi, unsigned char* found) const
 {
-    if (f.length == 0.0 || !(links.start_shared || links.end_shared)) {
+    // The bull's offsets are roots: needed_row line by line.
+    if (m_bull || f.length == 0.0 || !(links.start_shared || links.end_shared)) {
         for (int k = 0; k < n; ++k)
             found[k] = needed_row(f, links, y[k], lo[k], hi[k], radius);
         return;

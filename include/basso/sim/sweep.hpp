@@ -153,6 +153,9 @@ private:
     // Bounds [lo, hi] of the signed offset a (tool centre minus the cell's
     // foot, along the segment) over cells with |v| in [v_min, v_max].
     void offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const;
+    // A bound of -a' over the next segment's cells in [lo, hi] on the line
+    // Y = y (needed_row's a_next for a bull: a' >= -a_next there).
+    double next_offset_bound(const Frame& next, double y, double lo, double hi) const;
 
     double m_radius = 0;
     bool m_ball = false; // one sphere piece: the hot path of most finishing programs
