@@ -7,7 +7,8 @@
 /// Along the segment the distance is convex in s and t is convex and
 /// non-decreasing, so the bracket is convex in s: its minimum is the root of
 /// the derivative clamped to the reachable interval, solved in closed form per
-/// profile piece (flat, sphere, cone; the bull's torus by bisection).
+/// profile piece (flat, sphere, cone; the bull's torus by Newton steps
+/// guarded by Illinois secant steps, torus_root in sweep.cpp).
 ///
 /// Chains. Where the clamped minimum of a segment is at an end point P, its
 /// value is the tool standing at P. When the previous segment ends at P (or the
