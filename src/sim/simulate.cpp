@@ -180,17 +180,35 @@ void sweep_rows(const Sweeper& sweeper, const std::vector<Segment>& segments,
             continue;
         const int row = row_first + k;
         const double y = band.y[static_cast<std::size_t>(k)];
-        const double x_lo = band.x_lo[static_cast<std::size_t>(k)];
-        const double x_hi = band.x_hi[static_cast<std::size_t>(k)];
+        double x_lo = band.x_lo[static_cast<std::size_t>(k)];
+        double x_hi = band.x_hi[static_cast<std::size_t>(k)];
+        // A bull's cells that a neighbour cuts as low: out of [x_lo, x_hi]
+        // and in a middle [m_lo, m_hi].
+        double m_lo = 0.0, m_hi = 0.0;
+        const bool middle = sweeper.excluded_middle(f, link, y, x_lo, x_hi, m_lo, m_hi);
         const int c0 = clamped_index(std::ceil(x_lo / pixel - 0.5), 0, cols);
         const int c1 = clamped_index(std::floor(x_hi / pixel - 0.5), -1, cols - 1);
         if (c1 < c0)
             continue;
-        const int n = c1 - c0 + 1;
-        sweeper.lowest_tips_row(f, y, (c0 + 0.5) * pixel, pixel, n, band.scratch.data());
-        const std::size_t first = band.map.index(row, c0);
-        lower_cells(band.scratch.data(), n, s.motion, band.bottom, &band.map.heights()[first],
-                    &band.owner[first], removed, lowest);
+        const auto sweep_cells = [&](int first_col, int last_col) {
+            const int n = last_col - first_col + 1;
+            if (n <= 0)
+                return;
+            sweeper.lowest_tips_row(f, y, (first_col + 0.5) * pixel, pixel, n, band.scratch.data());
+            const std::size_t first = band.map.index(row, first_col);
+            lower_cells(band.scratch.data(), n, s.motion, band.bottom, &band.map.heights()[first],
+                        &band.owner[first], removed, lowest);
+        };
+        if (middle) {
+            const int g0 = clamped_index(std::ceil(m_lo / pixel - 0.5), c0, c1 + 1);
+            const int g1 = clamped_index(std::floor(m_hi / pixel - 0.5), c0 - 1, c1);
+            if (g0 <= g1) {
+                sweep_cells(c0, g0 - 1);
+                sweep_cells(g1 + 1, c1);
+                continue;
+            }
+        }
+        sweep_cells(c0, c1);
     }
     band.marks.note(s.motion, removed, -lowest);
 }

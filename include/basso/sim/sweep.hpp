@@ -19,7 +19,9 @@
 /// the outside of a corner). needed_row gives an x range per footprint row
 /// that holds them; every cell outside it is cut at least as low by a
 /// neighbour, so sweeping only that range gives the same surface as sweeping
-/// every footprint.
+/// every footprint. A bull's minimum lies so far ahead that, where the rows
+/// run across the move, that range holds whole chords of which only a
+/// crescent is needed: excluded_middle narrows it and cuts a middle out.
 ///
 /// Reach. A tool whose tip goes no lower than z_low cuts nothing above
 /// z_low + t(rho) at distance rho from its axis: where the material is no
@@ -111,6 +113,19 @@ public:
     /// range that footprint_row with `radius` holds.
     bool needed_row(const Frame& f, const Links& links, double y, double& lo, double& hi,
                     double radius) const;
+
+    /// For a bull on a sloped segment of a chain, the cells of needed_row's
+    /// range [lo, hi] on the line Y = y that a neighbour cuts at least as
+    /// low, so they need not be swept: their clamped minimum is at a shared
+    /// start, or at a shared end and not also at the next segment's start
+    /// (checked for a next segment sloped the same way or a plunge). Where
+    /// the minimum is at the segment's upper end they are outside a range:
+    /// [lo, hi] narrows to it; where at its lower end, in a middle: true and
+    /// [m_lo, m_hi] inside [lo, hi]. When the rows run across the move, |v|
+    /// changes along the row and needed_row's one range holds both
+    /// (src/sim/bull_middle.cpp). False and [lo, hi] as given for other tools.
+    bool excluded_middle(const Frame& f, const Links& links, double y, double& lo, double& hi,
+                         double& m_lo, double& m_hi) const;
 
     /// needed_row on the n lines Y = y[k] at once: found[k] (0 or 1) and, where
     /// found, lo[k] and hi[k] as needed_row gives them (a segment's rows in
