@@ -773,12 +773,8 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
     const double dy = y - f.y0;
     const double c1 = dy * f.uy - f.x0 * f.ux;
     const double c2 = dy * f.ux + f.x0 * f.uy;
-    const double v_lo = -f.uy * lo + c2, v_hi = -f.uy * hi + c2;
-    const double v_min =
-        (v_lo < 0.0) != (v_hi < 0.0) ? 0.0 : std::min(std::abs(v_lo), std::abs(v_hi));
-    const double v_max = std::max(std::abs(v_lo), std::abs(v_hi));
     double a_lo, a_hi;
-    offset_range(f, v_min, v_max, a_lo, a_hi);
+    line_offset_range(f, c2, lo, hi, a_lo, a_hi);
     // The clamped minimum is inside the segment where 0 < along + a < L.
     const double along_lo = links.start_shared ? -a_hi - slack : -infinity;
     const double along_hi = links.end_shared ? f.length - a_lo + slack : infinity;
@@ -834,13 +830,19 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
 double Sweeper::next_offset_bound(const Frame& n, double y, double lo, double hi) const
 {
     const double c2 = (y - n.y0) * n.ux + n.x0 * n.uy; // v'(x) = -uy' x + c2
-    const double v_lo = -n.uy * lo + c2, v_hi = -n.uy * hi + c2;
+    double a_lo, a_hi;
+    line_offset_range(n, c2, lo, hi, a_lo, a_hi);
+    return -a_lo;
+}
+
+void Sweeper::line_offset_range(const Frame& f, double c2, double lo, double hi, double& a_lo,
+                                double& a_hi) const
+{
+    const double v_lo = -f.uy * lo + c2, v_hi = -f.uy * hi + c2;
     const double v_min =
         (v_lo < 0.0) != (v_hi < 0.0) ? 0.0 : std::min(std::abs(v_lo), std::abs(v_hi));
     const double v_max = std::max(std::abs(v_lo), std::abs(v_hi));
-    double a_lo, a_hi;
-    offset_range(n, v_min, v_max, a_lo, a_hi);
-    return -a_lo;
+    offset_range(f, v_min, v_max, a_lo, a_hi);
 }
 
 void Sweeper::needed_row_ranges(const Frame& f, const Links& links, const double* y, int n,

@@ -22,21 +22,6 @@ using namespace basso::sim;
 
 namespace {
 
-// min over s of z(s) + t(|q - xy(s)|), sampled at `samples` points.
-double brute_force(const tool::Cutter& cutter, const Segment& s, double qx, double qy, int samples)
-{
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i <= samples; ++i) {
-        const double t = static_cast<double>(i) / samples;
-        const double x = s.x0 + (s.x1 - s.x0) * t, y = s.y0 + (s.y1 - s.y0) * t;
-        const double z = s.z0 + (s.z1 - s.z0) * t;
-        const double d = std::hypot(qx - x, qy - y);
-        if (d <= cutter.radius())
-            best = std::min(best, z + cutter.height_at(d));
-    }
-    return best;
-}
-
 // A raster of `passes` zigzag rows of moves `step` mm long over a wavy
 // relief (slopes up and down), along X or Y, with one long move and a few
 // moves far shorter than a cell in every row, as a relief job writes them.
@@ -84,7 +69,7 @@ TEST_CASE("a bull's lowest tip where |v| is just past the flat centre, small slo
                 sweeper.lowest_tips_row(f, b + dv, -1.0, 0.1, 41, row.data());
                 for (int i = 0; i < 41; ++i) {
                     const double x = -1.0 + 0.1 * i;
-                    const double exact = brute_force(cutter, s, x, b + dv, 40000);
+                    const double exact = test::brute_force_lowest(cutter, s, x, b + dv, 40000);
                     INFO("slope " << sign * m << ", v = b + " << dv << ", x " << x);
                     CHECK(sweeper.lowest_tip(f, x, b + dv) == Approx(exact).margin(1e-7));
                     CHECK(row[static_cast<std::size_t>(i)] == Approx(exact).margin(1e-7));
@@ -105,11 +90,7 @@ TEST_CASE("a bull's raster chains sweep the same surface as every segment's whol
                 const std::string text = raster(along_y ? 6 : 8, along_y ? 8 : 6, 9, step, along_y);
                 INFO(cutter.describe() << (along_y ? " along Y" : " along X") << ", step " << step);
                 const gcode::Program program = gcode::parse_program(text, "raster.nc");
-                SimOptions whole;
-                whole.whole_footprints = true;
-                const SimResult fast = simulate(program, cutter, stock);
-                const SimResult reference = simulate(program, cutter, stock, whole);
-                CHECK(test::check_same_cut(program, cutter, stock, fast, reference) > 1000);
+                CHECK(test::check_same_as_whole_footprints(program, cutter, stock) > 1000);
             }
 }
 
@@ -175,11 +156,7 @@ TEST_CASE("a bull's chains across the rows sweep the same surface as every whole
             const std::string text = random_cross_program(rng);
             INFO(cutter.describe() << ", program " << program_number << ":\n" << text);
             const gcode::Program program = gcode::parse_program(text, "cross.nc");
-            SimOptions whole;
-            whole.whole_footprints = true;
-            const SimResult fast = simulate(program, cutter, stock);
-            const SimResult reference = simulate(program, cutter, stock, whole);
-            CHECK(test::check_same_cut(program, cutter, stock, fast, reference) > 1000);
+            CHECK(test::check_same_as_whole_footprints(program, cutter, stock) > 1000);
         }
 }
 

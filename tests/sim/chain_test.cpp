@@ -171,11 +171,7 @@ TEST_CASE("a chain sweeps the same surface as every segment's whole footprint", 
             const std::string text = random_program(rng);
             INFO(cutter.describe() << ", program " << program_number << ":\n" << text);
             const gcode::Program program = gcode::parse_program(text, "random.nc");
-            SimOptions whole;
-            whole.whole_footprints = true;
-            const SimResult fast = simulate(program, cutter, stock);
-            const SimResult reference = simulate(program, cutter, stock, whole);
-            test::check_same_cut(program, cutter, stock, fast, reference);
+            test::check_same_as_whole_footprints(program, cutter, stock);
         }
     }
 }

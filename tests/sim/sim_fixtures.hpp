@@ -16,6 +16,23 @@
 
 namespace basso::test {
 
+/// min over s of z(s) + t(|q - xy(s)|) along segment `s`, sampled at
+/// `samples` + 1 points: the brute force the sweeps are checked against.
+inline double brute_force_lowest(const tool::Cutter& cutter, const sim::Segment& s, double qx,
+                                 double qy, int samples)
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= samples; ++i) {
+        const double t = static_cast<double>(i) / samples;
+        const double x = s.x0 + (s.x1 - s.x0) * t, y = s.y0 + (s.y1 - s.y0) * t;
+        const double z = s.z0 + (s.z1 - s.z0) * t;
+        const double d = std::hypot(qx - x, qy - y);
+        if (d <= cutter.radius())
+            best = std::min(best, z + cutter.height_at(d));
+    }
+    return best;
+}
+
 /// A stock of w x h x t mm on cells of `pixel` mm.
 inline sim::StockSpec stock_spec(double w, double h, double t, double pixel)
 {
@@ -100,6 +117,19 @@ inline std::size_t check_same_cut(const gcode::Program& program, const tool::Cut
         CHECK(fast.warnings[w].line == reference.warnings[w].line);
     }
     return cut;
+}
+
+/// `program` simulated as the simulator does and with every segment's
+/// whole footprint, compared by check_same_cut (whose count it returns).
+inline std::size_t check_same_as_whole_footprints(const gcode::Program& program,
+                                                  const tool::Cutter& cutter,
+                                                  const sim::StockSpec& stock)
+{
+    sim::SimOptions whole;
+    whole.whole_footprints = true;
+    const sim::SimResult fast = sim::simulate(program, cutter, stock);
+    const sim::SimResult reference = sim::simulate(program, cutter, stock, whole);
+    return check_same_cut(program, cutter, stock, fast, reference);
 }
 
 } // namespace basso::test

@@ -1,5 +1,7 @@
 #include "basso/sim/sweep.hpp"
 
+#include "sim_fixtures.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,21 +12,6 @@ using namespace basso;
 using namespace basso::sim;
 
 namespace {
-
-// min over s of z(s) + t(|q - xy(s)|), sampled at `samples` points.
-double brute_force(const tool::Cutter& cutter, const Segment& s, double qx, double qy, int samples)
-{
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i <= samples; ++i) {
-        const double t = static_cast<double>(i) / samples;
-        const double x = s.x0 + (s.x1 - s.x0) * t, y = s.y0 + (s.y1 - s.y0) * t;
-        const double z = s.z0 + (s.z1 - s.z0) * t;
-        const double d = std::hypot(qx - x, qy - y);
-        if (d <= cutter.radius())
-            best = std::min(best, z + cutter.height_at(d));
-    }
-    return best;
-}
 
 std::vector<tool::Cutter> all_cutters()
 {
@@ -55,7 +42,7 @@ TEST_CASE("straight sweeps equal a brute-force sweep within 1 um, every cutter s
             for (int k = 0; k < 10; ++k) {
                 const double qx = xy(rng), qy = xy(rng);
                 const double exact = sweeper.lowest_tip(f, qx, qy);
-                const double sampled = brute_force(cutter, s, qx, qy, 100000);
+                const double sampled = test::brute_force_lowest(cutter, s, qx, qy, 100000);
                 if (std::isinf(sampled)) {
                     // Sampling can miss a sliver at the footprint's edge; the exact
                     // sweep may reach it, but only near the edge.

@@ -169,6 +169,10 @@ private:
     // Bounds [lo, hi] of the signed offset a (tool centre minus the cell's
     // foot, along the segment) over cells with |v| in [v_min, v_max].
     void offset_range(const Frame& f, double v_min, double v_max, double& lo, double& hi) const;
+    /// offset_range over the |v| of the cells [lo, hi] of a line on which
+    /// v(x) = -uy x + c2.
+    void line_offset_range(const Frame& f, double c2, double lo, double hi, double& a_lo,
+                           double& a_hi) const;
     // A bound of -a' over the next segment's cells in [lo, hi] on the line
     // Y = y (needed_row's a_next for a bull: a' >= -a_next there).
     double next_offset_bound(const Frame& next, double y, double lo, double hi) const;
