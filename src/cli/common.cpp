@@ -122,8 +122,7 @@ void run_in_parallel(const std::vector<std::function<void()>>& tasks,
     std::vector<std::exception_ptr> errors(tasks.size());
     std::size_t done = 0;
     const auto n = static_cast<std::ptrdiff_t>(tasks.size());
-    const int threads =
-        most_threads > 0 ? std::min(most_threads, omp_get_max_threads()) : omp_get_max_threads();
+    const int threads = most_threads > 0 ? std::min(most_threads, thread_count()) : thread_count();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);

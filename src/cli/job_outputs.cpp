@@ -74,18 +74,18 @@ std::vector<std::string> write_job_outputs(const JobSpec& job, JobResult& r, con
     // On the cores alone, even on a busy machine (share_cores_with_load):
     // each write holds a whole image or file besides the job's grids, and
     // two more at once raised the 1600-px job's peak from 185 to 266 MB.
+    const int threads = std::min(core_count(), thread_count());
     run_in_parallel(
         tasks,
         [&](std::size_t done) {
             progress.update("run: writing outputs", double(done) / double(tasks.size()));
         },
-        core_count());
+        threads);
     names.push_back("report.json");
     names.push_back("report.html");
     r.steps.push_back(
         {"write outputs",
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-         std::min(core_count(), thread_count())});
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), threads});
     const std::string report = job_report_json(job, r, names);
     write_text_file(folder / "report.json", report);
     write_job_html(folder, job, report, names, page);

@@ -1,11 +1,8 @@
 #include "rank_select.hpp"
 
-#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
-
-#include <omp.h>
 
 namespace basso::cli {
 

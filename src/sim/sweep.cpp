@@ -790,12 +790,11 @@ bool Sweeper::needed_row(const Frame& f, const Links& links, double y, double& l
         // The cells at the end for both: along + a >= L here (a <= a_end) and
         // along' + a' <= 0 on the next segment (a' >= -a_next).
         const Frame& n = *links.next;
-        double a_end = f.slope >= 0.0 ? 0.0 : known_offset(f);
-        double a_next = n.slope <= 0.0 ? 0.0 : known_offset(n);
-        if (m_bull) { // the line's own bounds: the bull's max_offset is R
-            a_end = a_hi;
-            a_next = next_offset_bound(n, y, lo, hi);
-        }
+        // A bull's max_offset is R: it takes the line's own bounds instead.
+        const double a_end = m_bull ? a_hi : f.slope >= 0.0 ? 0.0 : known_offset(f);
+        const double a_next = m_bull           ? next_offset_bound(n, y, lo, hi)
+                              : n.slope <= 0.0 ? 0.0
+                                               : known_offset(n);
         const double ey = y - f.y1;
         const double r = m_radius;
         if (std::abs(ey) <= r + slack) {
