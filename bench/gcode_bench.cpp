@@ -1,10 +1,14 @@
 // G-code emission speed: a raster-like finishing toolpath (mostly short G1
 // moves with arcs at the row ends) through several posts. Prints JSON lines:
-// {"bench":"emit","post":...,"moves":...,"megabytes":...,"seconds":...,"mb_per_s":...}
+// {"bench":"emit","post":...,"moves":...,"threads":...,"pieces":...,"megabytes":...,
+//  "seconds":...,"mb_per_s":...}: each post written in order on one thread
+// ("pieces":0) and in pieces written ahead on OpenMP's threads.
 // Usage: gcode_bench [MOVES] [POST_DIR]
 #include "basso/gcode/post.hpp"
 #include "basso/gcode/writer.hpp"
 #include "basso/toolpath/toolpath.hpp"
+
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -56,24 +60,27 @@ int main(int argc, char** argv)
     // folder: __FILE__ may be relative, e.g. under ccache).
     const std::string dir = argc > 2 ? argv[2] : BASSO_SOURCE_POST_DIR;
     const Program program = raster(moves);
-    for (const char* name : {"linuxcnc", "grbl", "fanuc", "marlin"}) {
-        const gcode::Post post = gcode::load_post(name, {dir});
-        double best = 1e300;
-        std::size_t bytes = 0;
-        for (int repeat = 0; repeat < 3; ++repeat) {
-            const auto start = std::chrono::steady_clock::now();
-            const auto files = gcode::write_gcode(program, post);
-            const double seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            bytes = 0;
-            for (const auto& f : files)
-                bytes += f.text.size();
-            best = std::min(best, seconds);
+    for (const char* name : {"linuxcnc", "grbl", "fanuc", "marlin"})
+        for (const std::size_t piece_moves : {std::size_t(0), gcode::WriteOptions{}.piece_moves}) {
+            const gcode::Post post = gcode::load_post(name, {dir});
+            double best = 1e300;
+            std::size_t bytes = 0, pieces = 0;
+            for (int repeat = 0; repeat < 3; ++repeat) {
+                const auto start = std::chrono::steady_clock::now();
+                const auto files =
+                    gcode::write_gcode(program, post, {piece_moves, &pieces, nullptr});
+                const double seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                bytes = 0;
+                for (const auto& f : files)
+                    bytes += f.text.size();
+                best = std::min(best, seconds);
+            }
+            const double mb = static_cast<double>(bytes) / 1e6;
+            std::printf("{\"bench\":\"emit\",\"post\":\"%s\",\"moves\":%d,\"threads\":%d,"
+                        "\"pieces\":%zu,\"megabytes\":%.3f,\"seconds\":%.4f,\"mb_per_s\":%.1f}\n",
+                        name, moves, pieces > 0 ? omp_get_max_threads() : 1, pieces, mb, best,
+                        mb / best);
         }
-        const double mb = static_cast<double>(bytes) / 1e6;
-        std::printf("{\"bench\":\"emit\",\"post\":\"%s\",\"moves\":%d,\"megabytes\":%.3f,"
-                    "\"seconds\":%.4f,\"mb_per_s\":%.1f}\n",
-                    name, moves, mb, best, mb / best);
-    }
     return 0;
 }

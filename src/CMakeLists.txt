@@ -35,7 +35,7 @@ basso_module(design DEPS basso::core basso::relief basso::tool basso::morph
 # only, so the simulator can read G-code without the toolpath and writer.
 basso_module(gcode_parse DIR gcode/parse DEPS basso::core)
 basso_module(gcode DEPS basso::core basso::toolpath basso::gcode_parse
-             PRIVATE_DEPS tomlplusplus::tomlplusplus)
+             PRIVATE_DEPS tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
 basso_module(sim DEPS basso::core basso::tool basso::gcode_parse PRIVATE_DEPS OpenMP::OpenMP_CXX)
 # The sweep's cell loops (Sweeper::lowest_tips_row, and lower_cells merging a
 # row into the map) vectorize without errno (their square roots are of values

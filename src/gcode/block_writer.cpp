@@ -11,6 +11,11 @@ namespace basso::gcode::detail {
 
 BlockWriter::BlockWriter(const Post& post) : m_post(post), m_next_number(post.line_numbers.start) {}
 
+BlockWriter::BlockWriter(const Post& post, NumbersLater) : BlockWriter(post)
+{
+    m_numbers_later = post.line_numbers.enabled;
+}
+
 void BlockWriter::start_file(std::string& out)
 {
     m_out = &out;
@@ -22,7 +27,7 @@ void BlockWriter::begin()
 {
     m_line_start = m_out->size();
     m_first_word = true;
-    if (!m_post.line_numbers.enabled)
+    if (!m_post.line_numbers.enabled || m_numbers_later)
         return;
     *m_out += m_post.line_numbers.prefix;
     char buffer[24];
@@ -54,9 +59,31 @@ void BlockWriter::word(char letter, std::int64_t q, int decimals)
 
 void BlockWriter::end()
 {
-    check_length();
+    if (m_numbers_later)
+        m_line_ends.push_back(m_out->size()); // its length is known once numbered
+    else
+        check_length();
     *m_out += m_post.end_of_line;
     ++m_lines;
+}
+
+void BlockWriter::append_piece(std::string_view text, const std::vector<std::size_t>& line_ends,
+                               std::size_t lines)
+{
+    if (!m_post.line_numbers.enabled) {
+        m_out->append(text);
+        m_lines += lines;
+        return;
+    }
+    std::size_t start = 0;
+    for (const std::size_t line_end : line_ends) {
+        begin();
+        if (line_end > start) // what code() and word() would have written after the number
+            *m_out += m_post.separator;
+        m_out->append(text.substr(start, line_end - start));
+        end();
+        start = line_end + m_post.end_of_line.size();
+    }
 }
 
 void BlockWriter::check_length() const

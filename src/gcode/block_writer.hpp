@@ -7,12 +7,18 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace basso::gcode::detail {
 
 class BlockWriter {
 public:
     explicit BlockWriter(const Post& post);
+    /// A writer for a piece written ahead of its place, whose line numbers
+    /// are not known yet: if the post numbers lines, it numbers none and
+    /// leaves their length check to append_piece.
+    struct NumbersLater {};
+    BlockWriter(const Post& post, NumbersLater);
 
     /// Writes from now on to the end of `out` (a new file: numbering restarts).
     void start_file(std::string& out);
@@ -35,6 +41,15 @@ public:
     void template_line(std::string_view text);
 
     std::size_t lines() const noexcept { return m_lines; }
+    /// A NumbersLater writer's lines: where each one's end of line starts
+    /// (empty if the post does not number lines).
+    std::vector<std::size_t> take_line_ends() noexcept { return std::move(m_line_ends); }
+
+    /// Appends the `lines` blocks a NumbersLater writer wrote as `text`,
+    /// numbering them and checking their length (JobError) where the post
+    /// wants that, as if they had been written here.
+    void append_piece(std::string_view text, const std::vector<std::size_t>& line_ends,
+                      std::size_t lines);
 
 private:
     void check_length() const;
@@ -46,6 +61,8 @@ private:
     bool m_first_word = true;
     long m_next_number = 0;
     std::size_t m_lines = 0;
+    bool m_numbers_later = false;         ///< a NumbersLater writer of a numbering post
+    std::vector<std::size_t> m_line_ends; ///< its lines, for append_piece
 };
 
 } // namespace basso::gcode::detail

@@ -45,10 +45,18 @@ Emitter::Emitter(const Post& post, BlockWriter& blocks) : m_post(post), m_blocks
 
 void Emitter::reset_modal()
 {
-    std::fill(std::begin(m_q_valid), std::end(m_q_valid), false);
-    m_motion = motion_none;
-    m_plane = -1;
-    m_feed_valid = false;
+    std::fill(std::begin(m_state.q_valid), std::end(m_state.q_valid), false);
+    m_state.motion = motion_none;
+    m_state.plane = -1;
+    m_state.feed_valid = false;
+}
+
+void Emitter::place(const Vec3& position, bool known)
+{
+    reset_modal();
+    m_state.position = position;
+    m_state.known = known;
+    quantize_point(position, m_state.q);
 }
 
 void Emitter::quantize_point(const Vec3& p, std::int64_t q[3]) const
@@ -60,33 +68,33 @@ void Emitter::quantize_point(const Vec3& p, std::int64_t q[3]) const
 
 double Emitter::written(int axis) const
 {
-    return dequantize(m_q[axis], m_decimals[axis]);
+    return dequantize(m_state.q[axis], m_decimals[axis]);
 }
 
 void Emitter::require_start(const char* what) const
 {
-    if (!m_known)
+    if (!m_state.known)
         throw InputError("toolpath", std::string("a ") + what +
                                          " comes before the first rapid or line: its start "
                                          "point is unknown");
-    if (what[0] != 'r' && !(m_feed > 0.0))
+    if (what[0] != 'r' && !(m_state.feed > 0.0))
         throw InputError("toolpath", std::string("a ") + what + " comes before any feed rate");
 }
 
 void Emitter::motion_code(Motion motion)
 {
-    if (motion == m_motion && m_post.modal_motion)
+    if (motion == m_state.motion && m_post.modal_motion)
         return;
     static const std::string Codes::*const codes[] = {&Codes::rapid, &Codes::line, &Codes::arc_cw,
                                                       &Codes::arc_ccw, &Codes::spline};
     m_blocks.code(m_post.codes.*codes[motion]);
-    m_motion = motion;
+    m_state.motion = motion;
 }
 
 void Emitter::axis_word(int axis, const std::int64_t q[3], bool force)
 {
     const char letter = axis_letters[axis];
-    if (!force && m_q_valid[axis] && q[axis] == m_q[axis] && m_post.word(letter).modal)
+    if (!force && m_state.q_valid[axis] && q[axis] == m_state.q[axis] && m_post.word(letter).modal)
         return;
     m_blocks.word(letter, q[axis], m_decimals[axis]);
 }
@@ -94,10 +102,10 @@ void Emitter::axis_word(int axis, const std::int64_t q[3], bool force)
 void Emitter::feed_word()
 {
     const NumberFormat& f = m_post.word('F');
-    if (m_feed_valid && f.modal)
+    if (m_state.feed_valid && f.modal)
         return;
-    m_blocks.word('F', m_feed_q, f.decimals(m_post.units));
-    m_feed_valid = true;
+    m_blocks.word('F', m_state.feed_q, f.decimals(m_post.units));
+    m_state.feed_valid = true;
 }
 
 void Emitter::set_feed(double mm_per_min)
@@ -108,20 +116,20 @@ void Emitter::set_feed(double mm_per_min)
     const std::int64_t q = quantize(mm_per_min * m_factor * f.scale, f.decimals(m_post.units));
     if (q == 0)
         throw InputError("toolpath", "feed rate", "rounds to 0 in this post's F format");
-    m_feed = mm_per_min;
-    if (!m_feed_valid || q != m_feed_q)
-        m_feed_valid = false;
-    m_feed_q = q;
+    m_state.feed = mm_per_min;
+    if (!m_state.feed_valid || q != m_state.feed_q)
+        m_state.feed_valid = false;
+    m_state.feed_q = q;
 }
 
 void Emitter::straight(Motion motion, const Vec3& end)
 {
     std::int64_t q[3];
     quantize_point(end, q);
-    m_position = end;
-    m_known = true;
-    const bool same = m_q_valid[0] && m_q_valid[1] && m_q_valid[2] && q[0] == m_q[0] &&
-                      q[1] == m_q[1] && q[2] == m_q[2];
+    m_state.position = end;
+    m_state.known = true;
+    const bool same = m_state.q_valid[0] && m_state.q_valid[1] && m_state.q_valid[2] &&
+                      q[0] == m_state.q[0] && q[1] == m_state.q[1] && q[2] == m_state.q[2];
     if (same)
         return; // shorter than the post's precision
     m_blocks.begin();
@@ -131,8 +139,8 @@ void Emitter::straight(Motion motion, const Vec3& end)
     if (motion != motion_rapid)
         feed_word();
     m_blocks.end();
-    std::copy(q, q + 3, m_q);
-    std::fill(std::begin(m_q_valid), std::end(m_q_valid), true);
+    std::copy(q, q + 3, m_state.q);
+    std::fill(std::begin(m_state.q_valid), std::end(m_state.q_valid), true);
 }
 
 void Emitter::rapid(const Vec3& end)
@@ -152,7 +160,7 @@ bool Emitter::arc_writable(const Arc& arc, double radius) const
     const bool plane_ok = (arc.plane == Plane::xy && a.plane_xy) ||
                           (arc.plane == Plane::zx && a.plane_xz) ||
                           (arc.plane == Plane::yz && a.plane_yz);
-    const PlaneCoords s = to_plane(m_position, arc.plane);
+    const PlaneCoords s = to_plane(m_state.position, arc.plane);
     const PlaneCoords e = to_plane(arc.end, arc.plane);
     const int normal_axis = plane_axes[plane_index(arc.plane)][2];
     const bool helix = quantize(s.w * m_factor, m_decimals[normal_axis]) !=
@@ -164,7 +172,7 @@ bool Emitter::arc_writable(const Arc& arc, double radius) const
 void Emitter::linearize(const Arc& arc)
 {
     m_points.clear();
-    basso::linearize(toolpath::curve(m_position, arc), m_post.arcs.linearize_tolerance_mm,
+    basso::linearize(toolpath::curve(m_state.position, arc), m_post.arcs.linearize_tolerance_mm,
                      m_points);
     for (const Vec3& p : m_points)
         straight(motion_line, p);
@@ -173,7 +181,7 @@ void Emitter::linearize(const Arc& arc)
 void Emitter::arc(const Arc& arc)
 {
     require_start("arc");
-    const PlaneCoords s = to_plane(m_position, arc.plane);
+    const PlaneCoords s = to_plane(m_state.position, arc.plane);
     const PlaneCoords c = to_plane(arc.centre, arc.plane);
     const double radius = std::hypot(s.u - c.u, s.v - c.v);
     if (!std::isfinite(radius) || !std::isfinite(arc.end.x + arc.end.y + arc.end.z))
@@ -191,7 +199,7 @@ void Emitter::arc(const Arc& arc)
         linearize(arc);
         return;
     }
-    const ArcCurve whole = toolpath::curve(m_position, arc);
+    const ArcCurve whole = toolpath::curve(m_state.position, arc);
     const double sweep = arc_sweep(whole);
     const double max_sweep = m_post.arcs.max_sweep_deg * std::numbers::pi / 180.0;
     int pieces = static_cast<int>(std::ceil(std::fabs(sweep) / max_sweep - 1e-9));
@@ -231,11 +239,11 @@ void Emitter::arc_piece(const Arc& piece, double sweep)
     }
     const int plane = plane_index(piece.plane);
     m_blocks.begin();
-    if (plane != m_plane || !m_post.modal_plane) {
+    if (plane != m_state.plane || !m_post.modal_plane) {
         const std::string Codes::*const planes[] = {&Codes::plane_xy, &Codes::plane_xz,
                                                     &Codes::plane_yz};
         m_blocks.code(m_post.codes.*planes[plane]);
-        m_plane = plane;
+        m_state.plane = plane;
     }
     motion_code(piece.direction == ArcDirection::clockwise ? motion_cw : motion_ccw);
     for (int axis = 0; axis < 3; ++axis)
@@ -252,40 +260,40 @@ void Emitter::arc_piece(const Arc& piece, double sweep)
     }
     feed_word();
     m_blocks.end();
-    m_position = piece.end;
-    std::copy(q, q + 3, m_q);
-    std::fill(std::begin(m_q_valid), std::end(m_q_valid), true);
+    m_state.position = piece.end;
+    std::copy(q, q + 3, m_state.q);
+    std::fill(std::begin(m_state.q_valid), std::end(m_state.q_valid), true);
 }
 
 void Emitter::spline(const toolpath::Spline& spline)
 {
     require_start("spline");
     const bool flat = quantize(spline.end.z * m_factor, m_decimals[2]) ==
-                      quantize(m_position.z * m_factor, m_decimals[2]);
-    if (m_post.splines.mode != SplineMode::g5 || !flat || !m_q_valid[2]) {
+                      quantize(m_state.position.z * m_factor, m_decimals[2]);
+    if (m_post.splines.mode != SplineMode::g5 || !flat || !m_state.q_valid[2]) {
         m_points.clear();
-        basso::linearize(toolpath::curve(m_position, spline), m_post.splines.linearize_tolerance_mm,
-                         m_points);
+        basso::linearize(toolpath::curve(m_state.position, spline),
+                         m_post.splines.linearize_tolerance_mm, m_points);
         for (const Vec3& p : m_points)
             straight(motion_line, p);
         return;
     }
     std::int64_t q[3];
     quantize_point(spline.end, q);
-    q[2] = m_q[2];
-    m_position = spline.end;
-    if (q[0] == m_q[0] && q[1] == m_q[1])
+    q[2] = m_state.q[2];
+    m_state.position = spline.end;
+    if (q[0] == m_state.q[0] && q[1] == m_state.q[1])
         return;
     m_blocks.begin();
-    if (m_plane != 0 || !m_post.modal_plane) {
+    if (m_state.plane != 0 || !m_post.modal_plane) {
         m_blocks.code(m_post.codes.plane_xy); // G5 is defined in XY only
-        m_plane = 0;
+        m_state.plane = 0;
     }
     // G5 is not modal in LinuxCNC (the next block without a G word is an
     // error): write it on every block and forget the motion mode after it.
-    m_motion = motion_none;
+    m_state.motion = motion_none;
     motion_code(motion_spline);
-    m_motion = motion_none;
+    m_state.motion = motion_none;
     axis_word(0, q, true);
     axis_word(1, q, true);
     const auto control = [&](char letter, double value) {
@@ -298,7 +306,7 @@ void Emitter::spline(const toolpath::Spline& spline)
     control('Q', spline.second_control.y);
     feed_word();
     m_blocks.end();
-    std::copy(q, q + 3, m_q);
+    std::copy(q, q + 3, m_state.q);
 }
 
 void Emitter::dwell(double seconds)

@@ -15,6 +15,30 @@ namespace basso::gcode::detail {
 
 class Emitter {
 public:
+    enum Motion {
+        motion_none = -1,
+        motion_rapid,
+        motion_line,
+        motion_cw,
+        motion_ccw,
+        motion_spline
+    };
+
+    /// All the Emitter carries from one move to the next: what it writes next
+    /// depends on the post, the move and this only.
+    struct Modal {
+        Vec3 position;                 ///< true position, mm
+        bool known = false;            ///< a first straight move happened
+        std::int64_t q[3] = {0, 0, 0}; ///< written position, quanta
+        bool q_valid[3] = {false, false, false};
+        Motion motion = motion_none;
+        int plane = -1;
+        double feed = 0.0;
+        std::int64_t feed_q = 0;
+        bool feed_valid = false;
+        friend bool operator==(const Modal&, const Modal&) = default;
+    };
+
     Emitter(const Post& post, BlockWriter& blocks);
 
     void rapid(const Vec3& end);
@@ -30,16 +54,15 @@ public:
     /// Output units per mm (1 or 1/25.4).
     double factor() const noexcept { return m_factor; }
 
-private:
-    enum Motion {
-        motion_none = -1,
-        motion_rapid,
-        motion_line,
-        motion_cw,
-        motion_ccw,
-        motion_spline
-    };
+    const Modal& modal() const noexcept { return m_state; }
+    /// Goes on from `state` (e.g. where a piece written ahead ended).
+    void resume(const Modal& state) noexcept { m_state = state; }
+    /// The tool at `position` (known: after a straight move), last written
+    /// there, every word forgotten: the state a new file or a tool change
+    /// leaves, but for the arc plane and feed rate.
+    void place(const Vec3& position, bool known);
 
+private:
     void straight(Motion motion, const Vec3& end);
     void arc_piece(const toolpath::Arc& piece, double sweep);
     void linearize(const toolpath::Arc& arc);
@@ -56,15 +79,7 @@ private:
     double m_factor = 1.0;
     int m_decimals[3] = {3, 3, 3};        ///< X, Y, Z
     int m_offset_decimals[3] = {3, 3, 3}; ///< I, J, K
-    Vec3 m_position;                      ///< true position, mm
-    bool m_known = false;                 ///< a first straight move happened
-    std::int64_t m_q[3] = {0, 0, 0};      ///< written position, quanta
-    bool m_q_valid[3] = {false, false, false};
-    Motion m_motion = motion_none;
-    int m_plane = -1;
-    double m_feed = 0.0;
-    std::int64_t m_feed_q = 0;
-    bool m_feed_valid = false;
+    Modal m_state;
     std::vector<Vec3> m_points; ///< scratch for linearization
 };
 

@@ -4,6 +4,7 @@
 
 #include "block_writer.hpp"
 #include "emitter.hpp"
+#include "pieces_ahead.hpp"
 #include "template.hpp"
 
 #include "basso/core/error.hpp"
@@ -30,14 +31,18 @@ std::string plain(double value)
 
 class ProgramWriter {
 public:
-    ProgramWriter(const Program& program, const Post& post)
-        : m_program(program), m_post(post), m_blocks(post), m_emitter(post, m_blocks)
+    ProgramWriter(const Program& program, const Post& post, const WriteOptions& options)
+        : m_program(program), m_post(post), m_blocks(post), m_emitter(post, m_blocks),
+          m_ahead(program, post, options.piece_moves)
     {
     }
 
     std::vector<GcodeFile> run();
+    const detail::PiecesAhead& ahead() const noexcept { return m_ahead; }
 
 private:
+    void write_operation(std::size_t index);
+    bool take_piece(std::size_t operation, std::size_t& move);
     void begin_file(int tool);
     void end_file();
     void move(const Move& m);
@@ -58,6 +63,7 @@ private:
     std::string m_text; ///< the file being written
     detail::BlockWriter m_blocks;
     detail::Emitter m_emitter;
+    detail::PiecesAhead m_ahead;
     int m_tool = -1;
     int m_file_tool = -1;
     SpindleChange m_spindle{SpindleDirection::off, 0.0};
@@ -279,31 +285,38 @@ void ProgramWriter::coolant(Coolant coolant)
 
 void ProgramWriter::move(const Move& m)
 {
+    if (detail::is_motion(m)) {
+        m_moved = detail::write_motion(m, m_emitter, m_blocks) || m_moved;
+        return;
+    }
     std::visit(
         [this](const auto& v) {
             using T = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<T, toolpath::Rapid>)
-                m_emitter.rapid(v.end), m_moved = true;
-            else if constexpr (std::is_same_v<T, toolpath::Line>)
-                m_emitter.line(v.end), m_moved = true;
-            else if constexpr (std::is_same_v<T, toolpath::Arc>)
-                m_emitter.arc(v), m_moved = true;
-            else if constexpr (std::is_same_v<T, toolpath::Spline>)
-                m_emitter.spline(v), m_moved = true;
-            else if constexpr (std::is_same_v<T, toolpath::Dwell>)
-                m_emitter.dwell(v.seconds);
-            else if constexpr (std::is_same_v<T, toolpath::ToolChange>)
+            if constexpr (std::is_same_v<T, toolpath::ToolChange>)
                 tool_change(v.number);
             else if constexpr (std::is_same_v<T, toolpath::SpindleChange>)
                 spindle(v);
-            else if constexpr (std::is_same_v<T, toolpath::FeedRate>)
-                m_emitter.set_feed(v.mm_per_min);
             else if constexpr (std::is_same_v<T, toolpath::CoolantChange>)
                 coolant(v.coolant);
-            else if constexpr (std::is_same_v<T, toolpath::Comment>)
-                m_blocks.comment_line(v.text);
         },
         m);
+}
+
+/// The piece written ahead that begins at `move`, if it was written from the
+/// state the writer is in: its text is the moves' text, and `move` goes past it.
+bool ProgramWriter::take_piece(std::size_t operation, std::size_t& move)
+{
+    const detail::Piece* piece = m_ahead.take({operation, move}, m_emitter.modal());
+    if (!piece)
+        return false;
+    m_blocks.append_piece(piece->text, piece->line_ends, piece->lines);
+    if (piece->error)
+        std::rethrow_exception(piece->error);
+    m_emitter.resume(piece->finish);
+    m_moved = m_moved || piece->moved;
+    move = piece->end;
+    m_ahead.release(*piece);
+    return true;
 }
 
 int first_tool(const Program& program)
@@ -315,39 +328,53 @@ int first_tool(const Program& program)
     return -1;
 }
 
+void ProgramWriter::write_operation(std::size_t index)
+{
+    const Operation& op = m_program.operations[index];
+    m_operation = &op;
+    // Without tool changes a leading ToolChange starts a new file: the
+    // operation's start belongs in that file.
+    bool started = m_post.tool_changes;
+    if (started)
+        emit_template("operation_start", m_post.templates.operation_start);
+    const std::vector<Move>& moves = op.path.moves;
+    for (std::size_t i = 0; i < moves.size();) {
+        if (!started && !std::holds_alternative<ToolChange>(moves[i])) {
+            emit_template("operation_start", m_post.templates.operation_start);
+            started = true;
+        }
+        if (!take_piece(index, i))
+            move(moves[i++]);
+    }
+    if (!started)
+        emit_template("operation_start", m_post.templates.operation_start);
+    emit_template("operation_end", m_post.templates.operation_end);
+}
+
 std::vector<GcodeFile> ProgramWriter::run()
 {
     const int first = first_tool(m_program);
     begin_file(m_post.tool_changes ? -1 : first);
     if (m_post.tool_changes)
         m_tool = first; // for the header's {tool}; the ToolChange itself is written in place
-    for (const Operation& op : m_program.operations) {
-        m_operation = &op;
-        // Without tool changes a leading ToolChange starts a new file: the
-        // operation's start belongs in that file.
-        bool started = m_post.tool_changes;
-        if (started)
-            emit_template("operation_start", m_post.templates.operation_start);
-        for (const Move& m : op.path.moves) {
-            if (!started && !std::holds_alternative<ToolChange>(m)) {
-                emit_template("operation_start", m_post.templates.operation_start);
-                started = true;
-            }
-            move(m);
-        }
-        if (!started)
-            emit_template("operation_start", m_post.templates.operation_start);
-        emit_template("operation_end", m_post.templates.operation_end);
-    }
+    for (std::size_t k = 0; k < m_program.operations.size(); ++k)
+        write_operation(k);
     end_file();
     return std::move(m_files);
 }
 
 } // namespace
 
-std::vector<GcodeFile> write_gcode(const Program& program, const Post& post)
+std::vector<GcodeFile> write_gcode(const Program& program, const Post& post,
+                                   const WriteOptions& options)
 {
-    return ProgramWriter(program, post).run();
+    ProgramWriter writer(program, post, options);
+    std::vector<GcodeFile> files = writer.run();
+    if (options.pieces)
+        *options.pieces = writer.ahead().pieces();
+    if (options.pieces_taken)
+        *options.pieces_taken = writer.ahead().taken();
+    return files;
 }
 
 std::vector<std::filesystem::path> gcode_file_paths(const std::filesystem::path& requested,

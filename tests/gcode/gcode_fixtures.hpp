@@ -88,6 +88,35 @@ inline toolpath::Program golden_program()
 
 namespace random_detail {
 using namespace toolpath;
+
+/// A random arc from `pos` (any radius from 3 um to 300 mm, any plane, up to
+/// two turns, helical half the time); `pos` becomes its end.
+inline void random_arc(Toolpath& p, Vec3& pos, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Plane plane = static_cast<Plane>(static_cast<int>(u(rng) * 3) % 3);
+    const double r = std::exp(std::log(0.003) + u(rng) * std::log(300.0 / 0.003));
+    const double a0 = u(rng) * 2 * std::numbers::pi;
+    const double sweep = (u(rng) - 0.5) * 4 * std::numbers::pi;
+    const PlaneCoords s = to_plane(pos, plane);
+    const PlaneCoords c{s.u - r * std::cos(a0), s.v - r * std::sin(a0), 0};
+    const double dn = u(rng) < 0.5 ? 0.0 : (u(rng) - 0.5) * 2.0;
+    const PlaneCoords e{c.u + r * std::cos(a0 + sweep), c.v + r * std::sin(a0 + sweep), s.w + dn};
+    pos = from_plane(e, plane);
+    p.arc(plane, sweep > 0 ? ArcDirection::counterclockwise : ArcDirection::clockwise,
+          from_plane(c, plane), pos);
+}
+
+/// A random flat spline from `pos`, up to 5 mm away; `pos` becomes its end.
+inline void random_spline(Toolpath& p, Vec3& pos, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Vec3 end{pos.x + 10 * (u(rng) - 0.5), pos.y + 10 * (u(rng) - 0.5), pos.z};
+    p.spline(end, {3 * (u(rng) - 0.5), 3 * (u(rng) - 0.5), 0},
+             {3 * (u(rng) - 0.5), 3 * (u(rng) - 0.5), 0});
+    pos = end;
+}
+
 /// A random program: long and tiny lines, arcs of every size in every plane
 /// (helical too), splines, values with many decimals. Fixed seed.
 inline Program random_program(std::uint32_t seed, int moves)
@@ -111,23 +140,9 @@ inline Program random_program(std::uint32_t seed, int moves)
                    -3.0 * u(rng) - 1e-4 * u(rng)};
             p.line(pos);
         } else if (kind < 0.85) {
-            const Plane plane = static_cast<Plane>(static_cast<int>(u(rng) * 3) % 3);
-            const double r = std::exp(std::log(0.003) + u(rng) * std::log(300.0 / 0.003));
-            const double a0 = u(rng) * 2 * std::numbers::pi;
-            const double sweep = (u(rng) - 0.5) * 4 * std::numbers::pi;
-            const PlaneCoords s = to_plane(pos, plane);
-            const PlaneCoords c{s.u - r * std::cos(a0), s.v - r * std::sin(a0), 0};
-            const double dn = u(rng) < 0.5 ? 0.0 : (u(rng) - 0.5) * 2.0;
-            const PlaneCoords e{c.u + r * std::cos(a0 + sweep), c.v + r * std::sin(a0 + sweep),
-                                s.w + dn};
-            pos = from_plane(e, plane);
-            p.arc(plane, sweep > 0 ? ArcDirection::counterclockwise : ArcDirection::clockwise,
-                  from_plane(c, plane), pos);
+            random_arc(p, pos, rng);
         } else {
-            const Vec3 end{pos.x + 10 * (u(rng) - 0.5), pos.y + 10 * (u(rng) - 0.5), pos.z};
-            p.spline(end, {3 * (u(rng) - 0.5), 3 * (u(rng) - 0.5), 0},
-                     {3 * (u(rng) - 0.5), 3 * (u(rng) - 0.5), 0});
-            pos = end;
+            random_spline(p, pos, rng);
         }
     }
     p.rapid({pos.x, pos.y, 5});

@@ -18,6 +18,18 @@ struct GcodeFile {
     std::size_t lines = 0;
 };
 
+/// How write_gcode shares its work among the threads. The text is the same
+/// whatever the options.
+struct WriteOptions {
+    /// Long runs of motion are cut into pieces of about this many moves,
+    /// written in parallel, each from the state it is guessed to start in
+    /// and used where the guess was right (0: one thread, in order).
+    std::size_t piece_moves = 4096;
+    /// If set, how many pieces there were and how many were used.
+    std::size_t* pieces = nullptr;
+    std::size_t* pieces_taken = nullptr;
+};
+
 /// Writes `program` in the dialect of `post`: header (with the job's units,
 /// stock, tools, origin and estimated time as comments), each operation's
 /// moves, footer. Coordinates are rounded to the post's decimals only here;
@@ -28,7 +40,8 @@ struct GcodeFile {
 /// before any feed rate, an arc before the first straight move, a ToolChange
 /// naming a tool not in program.tools, a negative dwell), NumericalError for
 /// a non-finite coordinate, JobError for a line longer than the post allows.
-std::vector<GcodeFile> write_gcode(const toolpath::Program& program, const Post& post);
+std::vector<GcodeFile> write_gcode(const toolpath::Program& program, const Post& post,
+                                   const WriteOptions& options = {});
 
 /// Where each file goes when the user asked for `requested`: the path itself
 /// for a single file, else "<stem>_T<tool><extension>" next to it.
