@@ -67,7 +67,9 @@ double ratio_root(const Bull& t, double k)
         const bool newton = next >= lo && next <= hi;
         if (!newton)
             next = 0.5 * (lo + hi);
-        const bool done = (newton && std::abs(next - u) <= 1e-13) || hi - lo <= 1e-13;
+        // After a Newton step of 1e-7 the root is good to about 1e-14, far
+        // inside the 1e-9 the callers step off it (4.7 steps a root -> 3.7).
+        const bool done = (newton && std::abs(next - u) <= 1e-7) || hi - lo <= 1e-13;
         u = next;
         if (done)
             break;

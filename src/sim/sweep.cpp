@@ -158,8 +158,12 @@ double torus_root(double a, double b, double v, double m, double lo, double hi, 
             next = u_lo - g_lo * (u_hi - u_lo) / (g_hi - g_lo);
         if (!(next > u_lo && next < u_hi))
             next = 0.5 * (u_lo + u_hi);
-        // Only Newton's step is small near the root: a secant's can be small anywhere.
-        const bool done = newton && std::abs(next - u) <= 1e-13;
+        // Only Newton's step is small near the root: a secant's can be small
+        // anywhere. Newton's steps shrink quadratically, so after one of 1e-7
+        // the root is good to about 1e-14, and the lowest tip to its square
+        // (stopping at 1e-13 instead took 5.5 steps a root on fine_y, not 4.1,
+        // for the very same cut).
+        const bool done = newton && std::abs(next - u) <= 1e-7;
         u = next;
         if (done)
             break;
