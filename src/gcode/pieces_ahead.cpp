@@ -19,8 +19,9 @@ constexpr std::size_t batch_pieces = 16;
 
 bool moves_tool(const toolpath::Move& m)
 {
-    return std::holds_alternative<toolpath::Rapid>(m) || std::holds_alternative<toolpath::Line>(m) ||
-           std::holds_alternative<toolpath::Arc>(m) || std::holds_alternative<toolpath::Spline>(m);
+    return std::holds_alternative<toolpath::Rapid>(m) ||
+           std::holds_alternative<toolpath::Line>(m) || std::holds_alternative<toolpath::Arc>(m) ||
+           std::holds_alternative<toolpath::Spline>(m);
 }
 
 /// A move that changes what the Emitter carries: motion and feed rates.
@@ -63,7 +64,8 @@ bool write_motion(const toolpath::Move& move, Emitter& emitter, BlockWriter& blo
         move);
 }
 
-PiecesAhead::PiecesAhead(const toolpath::Program& program, const Post& post, std::size_t piece_moves)
+PiecesAhead::PiecesAhead(const toolpath::Program& program, const Post& post,
+                         std::size_t piece_moves)
     : m_program(program), m_post(post)
 {
     if (piece_moves == 0)
@@ -129,23 +131,11 @@ MoveIndex PiecesAhead::window_start(MoveIndex begin) const
 
 void PiecesAhead::record_what_is_known()
 {
-    Vec3 position;
-    bool known = false, has_feed = false, has_plane_set = false;
-    double feed = 0.0;
-    int plane = -1;
-    MoveIndex plane_set;
+    Known now;
     std::size_t k = 0;
     const auto record_up_to = [&](MoveIndex here) {
-        for (; k < m_pieces.size() && m_pieces[k].window <= here; ++k) {
-            Piece& p = m_pieces[k];
-            p.position = position;
-            p.known = known;
-            p.feed = feed;
-            p.has_feed = has_feed;
-            p.plane_set = plane_set;
-            p.has_plane_set = has_plane_set;
-            p.plane = plane;
-        }
+        for (; k < m_pieces.size() && m_pieces[k].window <= here; ++k)
+            m_pieces[k].at_window = now;
     };
     for (std::size_t o = 0; o < m_program.operations.size() && k < m_pieces.size(); ++o) {
         const std::vector<toolpath::Move>& moves = m_program.operations[o].path.moves;
@@ -154,27 +144,27 @@ void PiecesAhead::record_what_is_known()
             record_up_to(here);
             const toolpath::Move& m = moves[i];
             const auto set_plane = [&](int value) {
-                plane = value;
-                plane_set = here;
-                has_plane_set = true;
+                now.plane = value;
+                now.plane_set = here;
+                now.has_plane_set = true;
             };
             if (const auto* r = std::get_if<toolpath::Rapid>(&m)) {
-                position = r->end;
-                known = true;
+                now.position = r->end;
+                now.known = true;
             } else if (const auto* l = std::get_if<toolpath::Line>(&m)) {
-                position = l->end;
-                known = true;
+                now.position = l->end;
+                now.known = true;
             } else if (const auto* a = std::get_if<toolpath::Arc>(&m)) {
-                position = a->end;
+                now.position = a->end;
                 if (m_post.arcs.mode != ArcMode::none) // a guess: it may still become lines
                     set_plane(static_cast<int>(a->plane));
             } else if (const auto* s = std::get_if<toolpath::Spline>(&m)) {
-                position = s->end;
+                now.position = s->end;
                 if (m_post.splines.mode == SplineMode::g5)
                     set_plane(0);
             } else if (const auto* f = std::get_if<toolpath::FeedRate>(&m)) {
-                feed = f->mm_per_min;
-                has_feed = true;
+                now.feed = f->mm_per_min;
+                now.has_feed = true;
             } else if (std::holds_alternative<toolpath::ToolChange>(m)) {
                 set_plane(-1);
             }
@@ -225,7 +215,8 @@ void PiecesAhead::write_piece(Piece& piece, const Emitter::Modal* exact, MoveInd
         piece.start = *exact;
     else if (!guess_start(piece, origin, origin_plane, piece.start))
         return;
-    const std::vector<toolpath::Move>& moves = m_program.operations[piece.begin.operation].path.moves;
+    const std::vector<toolpath::Move>& moves =
+        m_program.operations[piece.begin.operation].path.moves;
     piece.text.reserve((piece.end - piece.begin.move) * 24);
     BlockWriter blocks(m_post, BlockWriter::NumbersLater{});
     blocks.start_file(piece.text);
@@ -251,13 +242,14 @@ bool PiecesAhead::guess_start(const Piece& piece, MoveIndex origin, int origin_p
     blocks.start_file(scratch);
     Emitter emitter(m_post, blocks);
     try {
-        emitter.place(piece.position, piece.known);
+        const Known& known = piece.at_window;
+        emitter.place(known.position, known.known);
         Emitter::Modal seed = emitter.modal();
         // Unless an arc or a tool change came after the origin, the plane there is the writer's.
-        seed.plane = piece.has_plane_set && piece.plane_set >= origin ? piece.plane : origin_plane;
+        seed.plane = known.has_plane_set && known.plane_set >= origin ? known.plane : origin_plane;
         emitter.resume(seed);
-        if (piece.has_feed)
-            emitter.set_feed(piece.feed);
+        if (known.has_feed)
+            emitter.set_feed(known.feed);
         for (MoveIndex i = piece.window; i < piece.begin;) {
             if (i.move >= m_program.operations[i.operation].path.moves.size()) {
                 i = {i.operation + 1, 0};

@@ -30,21 +30,26 @@ struct MoveIndex {
     friend auto operator<=>(const MoveIndex&, const MoveIndex&) = default;
 };
 
+/// What is known at a move without writing: the tool's position, the feed
+/// rate and the last move that set the arc plane.
+struct Known {
+    Vec3 position;
+    bool known = false; ///< a straight move came before (Emitter::Modal::known)
+    double feed = 0.0;
+    bool has_feed = false;
+    MoveIndex plane_set; ///< the last arc, spline or tool change
+    bool has_plane_set = false;
+    int plane = -1; ///< the plane it set
+};
+
 /// The text of moves [begin.move, end) of one operation, written ahead.
 struct Piece {
     MoveIndex begin;
     std::size_t end = 0;
     /// Where the moves replayed to find its start state begin, and what is
-    /// known there without writing: the tool's position, the feed rate and
-    /// the last move that set the arc plane.
+    /// known there.
     MoveIndex window;
-    Vec3 position;
-    bool known = false;
-    double feed = 0.0;
-    bool has_feed = false;
-    MoveIndex plane_set; ///< the last arc, spline or tool change before `window`
-    bool has_plane_set = false;
-    int plane = -1; ///< the plane it set
+    Known at_window;
 
     bool written = false; ///< false: the moves are written in order
     Emitter::Modal start;
