@@ -94,17 +94,23 @@ std::string base64(const std::string& bytes)
 {
     // Into a buffer of the final size (a job's page encodes 20 MB: its
     // previews and surfaces), four characters per three bytes.
+    // Each group of three bytes on its own, on all threads (report.html is
+    // written after the other outputs, by one thread).
     std::string out((bytes.size() + 2) / 3 * 4, '=');
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-    char* o = out.data();
-    std::size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3, o += 4) {
+    const auto groups = static_cast<std::ptrdiff_t>(bytes.size() / 3);
+#pragma omp parallel for schedule(static) if (groups > (1 << 18))
+    for (std::ptrdiff_t g = 0; g < groups; ++g) {
+        const std::size_t i = 3 * static_cast<std::size_t>(g);
+        char* o = out.data() + 4 * static_cast<std::size_t>(g);
         const unsigned v = unsigned(b[i]) << 16 | unsigned(b[i + 1]) << 8 | b[i + 2];
         o[0] = alphabet[(v >> 18) & 63];
         o[1] = alphabet[(v >> 12) & 63];
         o[2] = alphabet[(v >> 6) & 63];
         o[3] = alphabet[v & 63];
     }
+    const std::size_t i = 3 * static_cast<std::size_t>(groups);
+    char* o = out.data() + 4 * static_cast<std::size_t>(groups);
     if (i < bytes.size()) { // one or two bytes left: '=' pads the rest
         const unsigned v =
             unsigned(b[i]) << 16 | (i + 1 < bytes.size() ? unsigned(b[i + 1]) << 8 : 0u);

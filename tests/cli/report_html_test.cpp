@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <regex>
 #include <string>
@@ -241,7 +242,11 @@ TEST_CASE("a decimated page holds the field's heights at its vertices")
 TEST_CASE("base64 round trip and decimation bound")
 {
     std::mt19937 random(3);
-    for (std::size_t n = 0; n < 40; ++n) {
+    std::vector<std::size_t> sizes(40);
+    std::iota(sizes.begin(), sizes.end(), std::size_t(0));
+    for (const std::size_t big : {786435, 786436, 786437}) // encoded on all threads
+        sizes.push_back(big);
+    for (const std::size_t n : sizes) {
         std::string bytes(n, '\0');
         for (char& c : bytes)
             c = static_cast<char>(random() & 0xff);

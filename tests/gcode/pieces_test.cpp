@@ -43,8 +43,7 @@ Program varied_program(std::uint32_t seed, int moves, bool broken)
                 p.line({pos.x, std::numeric_limits<double>::quiet_NaN(), pos.z});
             } else if (kind < 0.35) {
                 const double step = u(rng) < 0.15 ? 1e-4 : 6.0;
-                pos = {pos.x + step * (u(rng) - 0.5), pos.y + step * (u(rng) - 0.5),
-                       -2.0 * u(rng)};
+                pos = {pos.x + step * (u(rng) - 0.5), pos.y + step * (u(rng) - 0.5), -2.0 * u(rng)};
                 p.line(pos);
             } else if (kind < 0.45) {
                 pos = {pos.x + 10 * (u(rng) - 0.5), pos.y + 10 * (u(rng) - 0.5), 5.0 * u(rng)};
