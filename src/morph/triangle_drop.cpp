@@ -262,6 +262,26 @@ TriangleDrop::TriangleDrop(const HeightField& field, const tool::Cutter& cutter,
         // Rounding: 1e-12 mm below t at the step's start (t's slope is finite there).
         m_t_table[static_cast<std::size_t>(i)] =
             m_profile.t(std::sqrt(r2 * i / table)) * (1.0 - 1e-12) - 1e-12;
+    m_t_rest = m_t_table;
+    for (int i = table - 2; i >= 0; --i)
+        m_t_rest[static_cast<std::size_t>(i)] = std::min(m_t_rest[static_cast<std::size_t>(i)],
+                                                         m_t_rest[static_cast<std::size_t>(i) + 1]);
+    m_top = *std::max_element(m_h, m_h + static_cast<std::size_t>(m_rows) *
+                                             static_cast<std::size_t>(m_cols));
+}
+
+double TriangleDrop::reach_above(double floor) const
+{
+    // t_below(d2) >= m_t_rest[i] for every d2 >= i / m_table_scale: a block
+    // (its top <= m_top) that far off is at most floor - 1e-9, which the
+    // callers' tests (bound > floor, or > best + bound_tie, best >= floor) reject.
+    const double need = m_top - floor + 1e-9;
+    const auto it = std::lower_bound(m_t_rest.begin(), m_t_rest.end(), need);
+    const double whole = m_profile.radius();
+    if (!(floor > minus_inf) || it == m_t_rest.end())
+        return whole;
+    const double d2 = static_cast<double>(it - m_t_rest.begin()) / m_table_scale;
+    return std::min(whole, std::sqrt(d2 * (1.0 + 1e-9)) * (1.0 + 1e-9));
 }
 
 TriangleDrop::Box TriangleDrop::blocks_near(double x0, double y0, double x1, double y1) const
@@ -412,7 +432,7 @@ double TriangleDrop::face_at(const Face& f, double x, double y) const
 
 TriangleDrop::Contact TriangleDrop::above(double x, double y, double floor) const
 {
-    const double reach = m_profile.radius();
+    const double reach = reach_above(floor);
     const Box b = blocks_near(x - reach, y - reach, x + reach, y + reach);
     Contact best{floor, {}};
     for (int r = b.r0; r <= b.r1; ++r)
@@ -680,7 +700,8 @@ void TriangleDrop::faces_near(double ax, double ay, double bx, double by, double
 
 double TriangleDrop::segment_bound(double ax, double ay, double bx, double by, double floor) const
 {
-    const double reach = m_profile.radius();
+    // (face_bound's t(d) >= t_below(d^2): a block beyond this stays under floor.)
+    const double reach = reach_above(floor);
     const Box b = blocks_near(std::min(ax, bx) - reach, std::min(ay, by) - reach,
                               std::max(ax, bx) + reach, std::max(ay, by) + reach);
     const double len = planar_length(bx - ax, by - ay);

@@ -147,6 +147,14 @@ private:
     }
     std::vector<double> m_t_table;
     double m_table_scale = 0.0;
+    /// The distance (mm) from the axis (or a segment) beyond which no block
+    /// can beat `floor`: even the field's highest vertex, less t_below there,
+    /// lies under it (by 1e-9 mm or more). The whole reach for floor = -inf.
+    /// A tall tool's footprint (a tapered ball's shank, a V-bit's cone) is
+    /// mostly far too high to touch: the scans go no further than this.
+    double reach_above(double floor) const;
+    std::vector<double> m_t_rest; // per table step: min of m_t_table from it on
+    double m_top = 0.0;           // the highest vertex (mm)
     const HeightField* m_field;
     std::vector<float> m_storage;
     const float* m_h = nullptr;

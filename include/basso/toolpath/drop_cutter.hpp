@@ -113,6 +113,20 @@ private:
         const double under = rc * rc - x * x;
         return rc - std::sqrt(std::max(under, 0.0));
     }
+    /// The distance (mm) from the axis (or a segment) beyond which no cell
+    /// can beat `best`: even the relief's highest cell, less the lift there,
+    /// lies under it (by 1e-9 mm or more). The whole reach for best = -inf.
+    /// A tall tool's footprint (a tapered ball's shank, a V-bit's cone) is
+    /// mostly far too high to touch: the scans go no further than this.
+    double reach_above(double best) const noexcept;
+    /// The points' scans of at() and segment_bound() over the cells within
+    /// `cut` (<= the reach) of the axis / of the segment a-b: raise `best`.
+    void scan_at(double x, double y, double cut, double& best) const noexcept;
+    void scan_segment(double ax, double ay, double bx, double by, double cut,
+                      double& best) const noexcept;
+    static constexpr int cut_steps = 512;
+    std::vector<double> m_cut_lift; // lift at reach * i / cut_steps, then min of those from i on
+    double m_top = 0.0;             // the highest finite height (mm)
     double m_r2 = 0.0;
     double m_margin = 0.0;
     double m_floor = 0.0;
