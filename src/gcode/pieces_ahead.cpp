@@ -190,7 +190,12 @@ const Piece* PiecesAhead::take(MoveIndex at, const Emitter::Modal& state)
 
 void PiecesAhead::release(const Piece& piece)
 {
+    // Its text's buffer goes to a later piece: freed and allocated again by
+    // the threads, a batch's buffers were given back to the system and
+    // faulted in anew (2M moves: 0.12 s on two threads against 0.13 s on one).
     Piece& p = m_pieces[static_cast<std::size_t>(&piece - m_pieces.data())];
+    p.text.clear();
+    m_spare_texts.push_back(std::move(p.text));
     p.text = std::string();
     p.line_ends = std::vector<std::size_t>();
 }
@@ -200,6 +205,10 @@ void PiecesAhead::write_batch(std::size_t first, const Emitter::Modal& state)
     const std::size_t last = std::min(m_pieces.size(), first + batch_pieces);
     const MoveIndex origin = m_pieces[first].begin;
     const auto count = static_cast<std::ptrdiff_t>(last - first);
+    for (std::size_t k = first; k < last && !m_spare_texts.empty(); ++k) {
+        m_pieces[k].text = std::move(m_spare_texts.back());
+        m_spare_texts.pop_back();
+    }
     // The first piece from the writer's own state, the others from guesses.
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t k = 0; k < count; ++k)

@@ -95,6 +95,7 @@ private:
     std::size_t m_next = 0;    ///< the next piece a call to take() may reach
     std::size_t m_written = 0; ///< pieces [0, m_written) are written
     std::size_t m_taken = 0;
+    std::vector<std::string> m_spare_texts; ///< released pieces' buffers, for the next batch
 };
 
 } // namespace basso::gcode::detail
