@@ -48,7 +48,7 @@ basso_module_tests(tool basso::tool)
 basso_module_tests(morph basso::morph basso::tool)
 basso_module_tests(toolpath basso::toolpath basso::morph basso::tool basso::io)
 basso_module_tests(design basso::design basso::io)
-basso_module_tests(gcode basso::gcode basso::toolpath)
+basso_module_tests(gcode basso::gcode basso::toolpath OpenMP::OpenMP_CXX) # pieces_test sets the threads
 basso_module_tests(sim basso::sim basso::gcode basso::tool basso::io)
 basso_module_tests(cli basso_cli)
 

@@ -1,5 +1,7 @@
 #include "pieces_ahead.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
@@ -68,7 +70,10 @@ PiecesAhead::PiecesAhead(const toolpath::Program& program, const Post& post,
                          std::size_t piece_moves)
     : m_program(program), m_post(post)
 {
-    if (piece_moves == 0)
+    // On one thread the pieces would only cost (cutting, replays, copies):
+    // in order then, also inside another parallel region (a job writes each
+    // operation's program for its simulation on a thread of its own).
+    if (piece_moves == 0 || omp_in_parallel() || omp_get_max_threads() < 2)
         return;
     cut(piece_moves);
     if (m_pieces.size() < 2) {

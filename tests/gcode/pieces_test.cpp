@@ -6,6 +6,7 @@
 #include "basso/gcode/writer.hpp"
 
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <limits>
 #include <typeinfo>
@@ -127,8 +128,16 @@ std::vector<gcode::Post> posts()
 
 } // namespace
 
+/// Pieces need two threads or more (on one the writer keeps to the order).
+void at_least_two_threads()
+{
+    if (omp_get_max_threads() < 2)
+        omp_set_num_threads(2);
+}
+
 TEST_CASE("pieces written ahead give the text written in order", "[writer][pieces]")
 {
+    at_least_two_threads();
     const std::vector<gcode::Post> all = posts();
     std::size_t pieces = 0, taken = 0, errors = 0;
     for (std::uint32_t seed = 1; seed <= 16; ++seed) {
@@ -164,6 +173,7 @@ TEST_CASE("a long program's pieces are nearly all used", "[writer][pieces]")
 {
     // A finishing-like program: the guesses hold wherever nothing unusual
     // happens at a piece's start.
+    at_least_two_threads();
     const Program program = test::random_program(3, 20000);
     for (const std::string& name : test::shipped_post_names()) {
         std::size_t pieces = 0, taken = 0, unused = 0;
@@ -176,4 +186,19 @@ TEST_CASE("a long program's pieces are nearly all used", "[writer][pieces]")
         CHECK(pieces == 20);
         CHECK(taken == pieces);
     }
+}
+
+TEST_CASE("on one thread the writer keeps to the order", "[writer][pieces]")
+{
+    const Program program = test::random_program(3, 3000);
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    std::size_t pieces = 0, taken = 0;
+    const Written one = write(program, test::shipped_post("linuxcnc"), 500, pieces, taken);
+    omp_set_num_threads(threads);
+    CHECK(pieces == 0);
+    REQUIRE(one.files.size() == 1);
+    std::size_t unused = 0;
+    CHECK(one.files[0].text ==
+          write(program, test::shipped_post("linuxcnc"), 0, unused, unused).files[0].text);
 }

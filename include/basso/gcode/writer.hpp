@@ -23,7 +23,8 @@ struct GcodeFile {
 struct WriteOptions {
     /// Long runs of motion are cut into pieces of about this many moves,
     /// written in parallel, each from the state it is guessed to start in
-    /// and used where the guess was right (0: one thread, in order).
+    /// and used where the guess was right (0: in order; so too on one
+    /// OpenMP thread or inside a parallel region).
     std::size_t piece_moves = 4096;
     /// If set, how many pieces there were and how many were used.
     std::size_t* pieces = nullptr;
