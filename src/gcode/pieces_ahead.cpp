@@ -43,7 +43,7 @@ bool is_motion(const toolpath::Move& move)
 
 bool write_motion(const toolpath::Move& move, Emitter& emitter, BlockWriter& blocks)
 {
-    return std::visit(
+    std::visit(
         [&](const auto& v) {
             using T = std::decay_t<decltype(v)>;
             if constexpr (std::is_same_v<T, toolpath::Rapid>)
@@ -60,10 +60,9 @@ bool write_motion(const toolpath::Move& move, Emitter& emitter, BlockWriter& blo
                 emitter.set_feed(v.mm_per_min);
             else if constexpr (std::is_same_v<T, toolpath::Comment>)
                 blocks.comment_line(v.text);
-            return std::is_same_v<T, toolpath::Rapid> || std::is_same_v<T, toolpath::Line> ||
-                   std::is_same_v<T, toolpath::Arc> || std::is_same_v<T, toolpath::Spline>;
         },
         move);
+    return moves_tool(move);
 }
 
 PiecesAhead::PiecesAhead(const toolpath::Program& program, const Post& post,
